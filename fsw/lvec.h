@@ -1,0 +1,226 @@
+/*
+ * lvec.h - public interface of the lvec flight module.
+ *
+ * lvec predicts where a spacecraft's angular-momentum direction l = L/|L|
+ * points, as solar-radiation-pressure torque turns it slowly, from the
+ * first-order averaged theory (see docs/theory.md). The fast torque-free
+ * tumbling of the triaxial body is averaged out; l then turns in closed form
+ * about a fixed axis of the frame that turns with the Sun line.
+ *
+ * Conventions
+ *   OXYZ   orbit frame, inertially fixed: Z to perihelion, X along the
+ *          velocity at perihelion, Y = Z x X (orbit normal).
+ *   e_r    Sun -> spacecraft unit vector = (sin nu, 0, cos nu) in OXYZ.
+ *   q_BO   attitude quaternion, scalar first, body -> OXYZ: v_O = q v_B q*.
+ *   Time   lvec_time_t, integer milliseconds of mission time.
+ *   Units  SI throughout.
+ *
+ * Usage: the caller owns every object. lvec_cfg_defaults(), fill the body,
+ * torque and orbit fields, then one of the lvec_init_* functions, then
+ * lvec_predict() (or lvec_predict_sun()) as often as needed. Every function
+ * returns an lvec_status; on any status other than LVEC_OK the objects the
+ * caller passed in are left exactly as they were.
+ *
+ * Both precisions can be linked into one program: every name below is a
+ * macro for the precision-suffixed symbol (lvec_predict -> lvec_predict_f32
+ * when LVEC_DOUBLE is 0, lvec_predict_f64 when it is 1).
+ */
+#ifndef LVEC_H
+#define LVEC_H
+
+#include "lvec_config.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/** Mission time [ms]. int64 ms covers +-2.9e8 years at 1 ms resolution. */
+typedef int64_t lvec_time_t;
+
+/** Status codes. Each bad-input class has its own code. */
+typedef enum {
+    LVEC_OK = 0,
+    LVEC_E_NULL = 1,          /**< a required pointer is NULL */
+    LVEC_E_NONFINITE = 2,     /**< NaN or +-Inf in an input */
+    LVEC_E_INERTIA = 3,       /**< a principal moment <= 0 */
+    LVEC_E_TRIANGLE = 4,      /**< moments violate the triangle inequality */
+    LVEC_E_L_ZERO = 5,        /**< angular momentum is zero */
+    LVEC_E_ENERGY = 6,        /**< T outside [L^2/(2 Imax), L^2/(2 Imin)] */
+    LVEC_E_ECC = 7,           /**< eccentricity < 0 or >= 1 */
+    LVEC_E_P = 8,             /**< semi-latus rectum <= 0 */
+    LVEC_E_MU = 9,            /**< gravitational parameter <= 0 */
+    LVEC_E_R0 = 10,           /**< reference distance <= 0 */
+    LVEC_E_SUN = 11,          /**< sun vector zero or not unit */
+    LVEC_E_TIME = 12,         /**< time arithmetic would overflow */
+    LVEC_E_UNSUPPORTED = 13,  /**< a1 != 0: not supported by this build */
+    LVEC_E_QUAT = 14,         /**< quaternion zero or not unit */
+    LVEC_E_STATE = 15,        /**< state not initialised (or corrupt) */
+    LVEC_E_AMBIGUOUS = 16,    /**< averages need the body attitude: use lvec_init_omega */
+    LVEC_E_RANGE = 17,        /**< a derived quantity outside the module's range */
+    LVEC_E_TOL = 18,          /**< a tolerance in lvec_cfg is negative or too large */
+    LVEC_E_COSZ = 19          /**< cos(L, body z) outside [-1, 1] */
+} lvec_status;
+
+/** Regime of the torque-free motion (which principal axis the polhode circulates about). */
+typedef enum {
+    LVEC_REGIME_AXIS_MAX = 0, /**< circulation about the axis of largest moment (D > I2) */
+    LVEC_REGIME_AXIS_MIN = 1, /**< circulation about the axis of smallest moment (D < I2) */
+    LVEC_REGIME_SEPARATRIX = 2, /**< D == I2: outside the theory, averages are the limits */
+    LVEC_REGIME_SPHERE = 3    /**< all moments equal: F = G = 0, L is inertially fixed */
+} lvec_regime;
+
+/** Flag bits of lvec_state.flags. */
+#define LVEC_FLAG_NEAR_SEPARATRIX 0x01u /**< |sep| < cfg.sep_tol: averaging unreliable */
+#define LVEC_FLAG_EQUAL_MOMENTS 0x02u   /**< two moments equal (axisymmetric inertia) */
+#define LVEC_FLAG_PURE_SPIN 0x04u       /**< L along a principal axis: no nutation */
+#define LVEC_FLAG_Z_CIRCULATES 0x08u    /**< body z is the circulation axis: F != 0 */
+
+/** Module configuration. Fill it after lvec_cfg_defaults(). */
+typedef struct {
+    lvec_real inertia_B[3]; /* [kg m^2] principal moments about body x, y, z, any order */
+    lvec_real a0;           /* [N m] SRP torque coefficient at r0, constant term */
+    lvec_real a1;           /* [N m] SRP torque coefficient at r0, cos(eps) term */
+    lvec_real r0;           /* [m] reference Sun distance of a0, a1 */
+    lvec_real mu;           /* [m^3/s^2] Sun's gravitational parameter */
+    lvec_real p;            /* [m] semi-latus rectum of the heliocentric orbit */
+    lvec_real e;            /* [-] eccentricity, 0 <= e < 1 */
+    lvec_time_t t_peri;     /* [ms] mission time of a perihelion passage */
+    lvec_real sep_tol;      /* [-] near-separatrix flag threshold on |sep| (default 1e-3) */
+    lvec_real sun_nu_tol;   /* [rad] sun-vs-Kepler consistency threshold (default 0.01) */
+    lvec_real sun_unit_tol; /* [-] accepted | |s| - 1 | of a sun vector (default 1e-3) */
+    lvec_real quat_unit_tol; /* [-] accepted | |q| - 1 | of a quaternion (default 1e-3) */
+} lvec_cfg;
+
+/**
+ * Module state, owned by the caller. Read-only for the caller: fields are
+ * public so that telemetry can report them; change them only through the API.
+ */
+typedef struct {
+    uint32_t magic;         /* LVEC_MAGIC ^ precision when initialised, else anything */
+    uint32_t regime;        /* lvec_regime */
+    uint32_t flags;         /* LVEC_FLAG_* */
+    /* orbit */
+    lvec_time_t t_peri;     /* [ms] */
+    uint64_t rate_hi;       /* [rev/ms] mean motion, fixed point: rate_hi 2^-64 ... */
+    uint64_t rate_lo;       /* [rev/ms] ... + rate_lo 2^-128 */
+    lvec_real e;            /* [-] */
+    lvec_real p;            /* [m] */
+    lvec_real sq1pe;        /* [-] sqrt(1 + e) */
+    lvec_real sq1me;        /* [-] sqrt(1 - e) */
+    /* body and torque */
+    lvec_real inertia_B[3]; /* [kg m^2] */
+    lvec_real a0;           /* [N m] */
+    lvec_real a1;           /* [N m] */
+    lvec_real kscale;       /* [s m^0 / (kg m^2)]: r0^2 / sqrt(mu p); kappa = a F kscale / |L| */
+    lvec_real L;            /* [kg m^2/s] |L| */
+    lvec_real D;            /* [kg m^2] |L|^2 / (2 T) */
+    lvec_real F;            /* [-] <l.k> over the polhode, signed */
+    lvec_real G;            /* [-] (3 <(l.k)^2> - 1) / 2 */
+    lvec_real k2;           /* [-] elliptic parameter of the polhode */
+    lvec_real sep;          /* [-] (D - I2) / (Imax - Imin), signed distance to the separatrix */
+    lvec_real t_nut;        /* [s] nutation period of l in the body frame (0 if none) */
+    lvec_real kappa0;       /* [-] a0 F kscale / |L| */
+    lvec_real kappa1;       /* [-] a1 G kscale / |L| */
+    lvec_real w_mag;        /* [-] |Omega| = sqrt(1 + kappa0^2), rate per radian of nu */
+    lvec_real w_m1;         /* [-] |Omega| - 1, without cancellation */
+    lvec_real w_hat[3];     /* [-] Omega/|Omega| in the turning frame (tau, n, e_r) */
+    lvec_real sun_nu_tol;   /* [rad] */
+    lvec_real sun_unit_tol; /* [-] */
+    /* anchor: l at epoch t0, as l(phi) = cA + cB cos(phi) + cC sin(phi) in (tau, n, e_r) */
+    lvec_time_t t0;         /* [ms] epoch */
+    int32_t rev0;           /* [rev] revolution number at t0 */
+    lvec_real nu0;          /* [rad] true anomaly at t0, in [-pi, pi) */
+    lvec_real cA[3];        /* [-] */
+    lvec_real cB[3];        /* [-] */
+    lvec_real cC[3];        /* [-] */
+} lvec_state;
+
+/** One prediction. */
+typedef struct {
+    lvec_real l_O[3];       /* [-] unit angular-momentum direction in OXYZ */
+    lvec_real rho;          /* [rad] angle of l from Y, [0, pi] */
+    lvec_real sigma;        /* [rad] azimuth of l from Z towards X, [-pi, pi) */
+    lvec_real chi;          /* [rad] sigma - nu, [-pi, pi) */
+    lvec_real eps_L;        /* [rad] angle between l and e_r (Sun -> spacecraft), [0, pi] */
+    lvec_real nu;           /* [rad] true anomaly, continuous: 2 pi rev + nu_frac */
+    lvec_real nu_frac;      /* [rad] true anomaly in [-pi, pi) */
+    int32_t rev;            /* [rev] revolution number: nu = 2 pi rev + nu_frac */
+    lvec_real R;            /* [m] Sun distance */
+} lvec_out;
+
+/** Result of a sun-vector consistency check. */
+typedef struct {
+    lvec_real nu_sun;       /* [rad] true anomaly from the sun vector, [-pi, pi) */
+    lvec_real nu_kepler;    /* [rad] true anomaly from Kepler at t, [-pi, pi) */
+    lvec_real dnu;          /* [rad] nu_sun - nu_kepler wrapped to [-pi, pi) */
+    int32_t rev;            /* [rev] revolution number that goes with nu_sun at t */
+    bool mismatch;          /* |dnu| > cfg.sun_nu_tol */
+} lvec_sun_chk;
+
+#define lvec_cfg_defaults LVEC_SYM(lvec_cfg_defaults)
+#define lvec_init_lt LVEC_SYM(lvec_init_lt)
+#define lvec_init_omega LVEC_SYM(lvec_init_omega)
+#define lvec_predict LVEC_SYM(lvec_predict)
+#define lvec_predict_sun LVEC_SYM(lvec_predict_sun)
+#define lvec_sun_check LVEC_SYM(lvec_sun_check)
+#define lvec_reanchor_epoch LVEC_SYM(lvec_reanchor_epoch)
+#define lvec_reanchor_l LVEC_SYM(lvec_reanchor_l)
+#define lvec_cfg LVEC_SYM(lvec_cfg)
+#define lvec_state LVEC_SYM(lvec_state)
+#define lvec_out LVEC_SYM(lvec_out)
+#define lvec_sun_chk LVEC_SYM(lvec_sun_chk)
+#define lvec_status_name LVEC_SYM(lvec_status_name)
+
+/** Fill cfg with zeros and the default tolerances. */
+lvec_status lvec_cfg_defaults(lvec_cfg *cfg);
+
+/**
+ * Initialise from the angular momentum L_O in OXYZ [kg m^2/s] and the
+ * rotational kinetic energy T [J] at epoch t0.
+ * cos_lz is l.k at t0 (cosine of the angle between L and body z): its sign
+ * sets the sign of F; its value is used only where the averages depend on
+ * it (a pure spin about an axis in a plane of equal moments).
+ */
+lvec_status lvec_init_lt(lvec_state *st, const lvec_cfg *cfg, const lvec_real L_O[3],
+                         lvec_real T, lvec_real cos_lz, lvec_time_t t0);
+
+/**
+ * Initialise from the body rate omega_B [rad/s] and the attitude q_BO
+ * (scalar first, body -> OXYZ) at epoch t0. q_BO must be unit within
+ * cfg.quat_unit_tol; it is normalised.
+ */
+lvec_status lvec_init_omega(lvec_state *st, const lvec_cfg *cfg, const lvec_real omega_B[3],
+                            const lvec_real q_BO[4], lvec_time_t t0);
+
+/** Predict at mission time t (the true anomaly comes from Kepler's equation). */
+lvec_status lvec_predict(const lvec_state *st, lvec_time_t t, lvec_out *out);
+
+/**
+ * Predict from a measured unit vector s_O from the spacecraft to the Sun, in
+ * OXYZ. rev is the revolution number (out.rev of a time prediction, or
+ * st->rev0): nu = 2 pi rev + atan2(-s_x, -s_z). No Kepler solve.
+ */
+lvec_status lvec_predict_sun(const lvec_state *st, const lvec_real s_O[3], int32_t rev,
+                             lvec_out *out);
+
+/** Compare the sun vector's true anomaly with Kepler's at t. */
+lvec_status lvec_sun_check(const lvec_state *st, const lvec_real s_O[3], lvec_time_t t,
+                           lvec_sun_chk *chk);
+
+/** Move the anchor to epoch t (l propagated there); the averages are kept. */
+lvec_status lvec_reanchor_epoch(lvec_state *st, lvec_time_t t);
+
+/**
+ * Re-anchor to a newly measured L_O [kg m^2/s] at t. The polhode (D, F, G) is
+ * kept; kappa0 is rescaled to the new |L|.
+ */
+lvec_status lvec_reanchor_l(lvec_state *st, const lvec_real L_O[3], lvec_time_t t);
+
+/** Short constant name of a status, e.g. "LVEC_E_NULL". Never NULL. */
+const char *lvec_status_name(lvec_status s);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* LVEC_H */

@@ -1,0 +1,61 @@
+/*
+ * lvec_math.h - in-house math kernels of the flight module (no libm).
+ * Internal: not part of the public API. One kernel per .c file.
+ * Every kernel: no loops (or a fixed, documented bound), no state, no
+ * float->double promotion in the float build. The maximum error of each,
+ * measured against host libm over a dense sweep, is in its .c file header
+ * and in docs/footprint.md; test/test_math.c enforces it.
+ */
+#ifndef LVEC_MATH_H
+#define LVEC_MATH_H
+
+#include "lvec_config.h"
+
+#define LVEC_PI LVEC_R(3.14159265358979323846)
+#define LVEC_2PI LVEC_R(6.28318530717958647693)
+#define LVEC_PI_2 LVEC_R(1.57079632679489661923)
+
+#define lvec_sincos LVEC_SYM(lvec_sincos)
+#define lvec_atan2 LVEC_SYM(lvec_atan2)
+#define lvec_asin LVEC_SYM(lvec_asin)
+#define lvec_acos LVEC_SYM(lvec_acos)
+#define lvec_wrap_pi LVEC_SYM(lvec_wrap_pi)
+
+/** sin and cos of x [rad]. Documented accuracy for |x| <= LVEC_SINCOS_XMAX. */
+void lvec_sincos(lvec_real x, lvec_real *s, lvec_real *c);
+#if LVEC_DOUBLE
+#define LVEC_SINCOS_XMAX LVEC_R(1.0e6)
+#else
+#define LVEC_SINCOS_XMAX LVEC_R(1.0e4)
+#endif
+
+/** atan2(y, x) in [-pi, pi]; atan2(0, 0) = 0. Finite for finite inputs. */
+lvec_real lvec_atan2(lvec_real y, lvec_real x);
+
+/** asin(x), acos(x) for x in [-1, 1]; x outside is clamped. */
+lvec_real lvec_asin(lvec_real x);
+lvec_real lvec_acos(lvec_real x);
+
+/** x wrapped to [-pi, pi), for |x| <= LVEC_SINCOS_XMAX. */
+lvec_real lvec_wrap_pi(lvec_real x);
+
+/** Square root: the hardware instruction where there is one. */
+static inline lvec_real lvec_sqrt(lvec_real x)
+{
+#if LVEC_DOUBLE
+    return __builtin_sqrt(x);
+#else
+    return __builtin_sqrtf(x);
+#endif
+}
+
+/** True when x is neither NaN nor +-Inf (no libm, no bit tricks). */
+static inline bool lvec_finite(lvec_real x)
+{
+    lvec_real d = x - x; /* 0 for finite x, NaN otherwise */
+    return d == d;
+}
+
+static inline lvec_real lvec_abs(lvec_real x) { return (x < LVEC_R(0.0)) ? -x : x; }
+
+#endif /* LVEC_MATH_H */
