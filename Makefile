@@ -13,7 +13,7 @@ PRECISIONS := f32 f64
 
 WARN := -std=c99 -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Wdouble-promotion -Werror
 FSW_FLAGS := $(WARN) -ffreestanding -fno-common -O2 -g -Ifsw -Ihal
-HOST_FLAGS := $(WARN) -O2 -g -Ifsw -Ihal -Iport/host -Isim_host -D_POSIX_C_SOURCE=200809L
+HOST_FLAGS := $(WARN) -O2 -g -Ifsw -Ihal -Iport/host -Isim_host -Itest/support -Itest -D_POSIX_C_SOURCE=200809L
 SAN_FLAGS := -O1 -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 
 def_f32 := -DLVEC_DOUBLE=0
@@ -51,17 +51,19 @@ $(HOST)/$(1)/obj/%.o: %.c $(wildcard fsw/*.h hal/*.h port/host/*.h sim_host/*.h 
 	$$(CC) $$(HOST_FLAGS) $$(def_$(call prec,$(1))) $(call san,$(1)) -c $$< -o $$@
 $(HOST)/$(1)/liblvec.a: $(patsubst fsw/%.c,$(HOST)/$(1)/fsw/%.o,$(FSW_SRC))
 	@rm -f $$@ && ar rcs $$@ $$^
-$(HOST)/$(1)/libsupport.a: $(patsubst %.c,$(HOST)/$(1)/obj/%.o,$(PORT_SRC) $(SIM_SRC) $(TSUP_SRC))
+$(HOST)/$(1)/libsim.a: $(patsubst %.c,$(HOST)/$(1)/obj/%.o,$(PORT_SRC) $(SIM_SRC))
 	@rm -f $$@ && ar rcs $$@ $$^
-$(HOST)/$(1)/test_%: $(HOST)/$(1)/obj/test/test_%.o $(HOST)/$(1)/libsupport.a $(HOST)/$(1)/liblvec.a
-	$$(CC) $(call san,$(1)) $$^ -lcmocka -lm -lpthread -o $$@
+$(HOST)/$(1)/libtsup.a: $(patsubst %.c,$(HOST)/$(1)/obj/%.o,$(TSUP_SRC))
+	@rm -f $$@ && ar rcs $$@ $$^
+$(HOST)/$(1)/test_%: $(HOST)/$(1)/obj/test/test_%.o $(HOST)/$(1)/libtsup.a $(HOST)/$(1)/libsim.a $(HOST)/$(1)/liblvec.a
+	$$(CC) $(call san,$(1)) -Wl,--start-group $$^ -Wl,--end-group -lcmocka -lm -lpthread -o $$@
 endef
 $(foreach v,$(VARIANTS),$(eval $(call VARIANT_RULES,$(v))))
 
 # ---- host CLI: links the float and the double flight module ------------------
 CLI_OBJ := $(HOST)/f64/obj/sim_host/main.o \
            $(HOST)/f32/obj/sim_host/avg_run.o $(HOST)/f64/obj/sim_host/avg_run.o
-$(HOST)/lvec-sim: $(CLI_OBJ) $(HOST)/f64/libsupport.a $(HOST)/f32/liblvec.a $(HOST)/f64/liblvec.a
+$(HOST)/lvec-sim: $(CLI_OBJ) $(HOST)/f64/libsim.a $(HOST)/f32/liblvec.a $(HOST)/f64/liblvec.a
 	$(CC) $^ -lm -lpthread -o $@
 
 # ---- tests -------------------------------------------------------------------

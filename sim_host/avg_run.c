@@ -1,0 +1,111 @@
+/*
+ * avg_run.c - the flight module over a scenario grid (compiled per precision).
+ */
+#include "avg_run.h"
+
+#include <math.h>
+#include <stdio.h>
+
+#include "lvec.h"
+
+#define AVG_RUN LVEC_SYM(avg_run)
+
+#if LVEC_DOUBLE
+long long avg_time_ms(double t_s)
+{
+    return llround(t_s * 1000.0);
+}
+#endif
+
+static const char *status_key(lvec_status s)
+{
+    switch (s) {
+    case LVEC_E_INERTIA: return "inertia: moments must be > 0";
+    case LVEC_E_TRIANGLE: return "inertia: moments violate the triangle inequality";
+    case LVEC_E_L_ZERO: return "omega: zero angular momentum";
+    case LVEC_E_ENERGY: return "omega: kinetic energy inconsistent with the inertia";
+    case LVEC_E_ECC: return "e: must be in [0, 1)";
+    case LVEC_E_P: return "p: must be > 0";
+    case LVEC_E_MU: return "mu: must be > 0";
+    case LVEC_E_R0: return "r0: must be > 0";
+    case LVEC_E_TIME: return "t_start: time out of the module's range";
+    case LVEC_E_UNSUPPORTED: return "a1: a1 != 0 is not supported by this build";
+    case LVEC_E_QUAT: return "q_BO: not a unit quaternion";
+    case LVEC_E_RANGE: return "a0: derived quantity (kappa0 or mean motion) out of range";
+    case LVEC_E_NONFINITE: return "scenario: value not representable in this precision";
+    default: return "scenario: rejected by the flight module";
+    }
+}
+
+int AVG_RUN(const scenario_t *sc, avg_row_fn fn, void *ctx, avg_info_t *info, char *err,
+            size_t errlen)
+{
+    lvec_cfg cfg;
+    lvec_state st;
+    lvec_out out;
+    lvec_real w[3], q[4];
+    lvec_status rc;
+    long n = scenario_rows(sc), k;
+    int i;
+    lvec_cfg_defaults(&cfg);
+    for (i = 0; i < 3; i++) {
+        cfg.inertia_B[i] = (lvec_real)sc->inertia_B[i];
+        w[i] = (lvec_real)sc->omega_B[i];
+    }
+    for (i = 0; i < 4; i++) {
+        q[i] = (lvec_real)sc->q_BO[i];
+    }
+    cfg.a0 = (lvec_real)sc->a0;
+    cfg.a1 = (lvec_real)sc->a1;
+    cfg.r0 = (lvec_real)sc->r0;
+    cfg.mu = (lvec_real)sc->mu;
+    cfg.p = (lvec_real)sc->p;
+    cfg.e = (lvec_real)sc->e;
+    cfg.t_peri = avg_time_ms(sc->t_peri);
+    rc = lvec_init_omega(&st, &cfg, w, q, avg_time_ms(sc->t_start));
+    if (rc != LVEC_OK) {
+        snprintf(err, errlen, "%s (%s)", status_key(rc), lvec_status_name(rc));
+        return 2;
+    }
+    /* pre-flight: both ends of the grid must be predictable, so no partial CSV */
+    if (lvec_predict(&st, avg_time_ms(sc->t_end), &out) != LVEC_OK) {
+        snprintf(err, errlen, "t_end: beyond the module's time range from t_start (re-anchor)");
+        return 2;
+    }
+    if (info != NULL) {
+        info->F = (double)st.F;
+        info->G = (double)st.G;
+        info->kappa0 = (double)st.kappa0;
+        info->k2 = (double)st.k2;
+        info->sep = (double)st.sep;
+        info->t_nut = (double)st.t_nut;
+        info->regime = st.regime;
+        info->flags = st.flags;
+    }
+    for (k = 0; k < n; k++) {
+        avg_row_t r;
+        double t = sc->t_start + (double)k * sc->dt;
+        rc = lvec_predict(&st, avg_time_ms(t), &out);
+        if (rc != LVEC_OK) {
+            snprintf(err, errlen, "t_end: prediction failed at t = %.17g (%s)", t,
+                     lvec_status_name(rc));
+            return 2;
+        }
+        r.t = t;
+        r.nu = (double)out.nu;
+        for (i = 0; i < 3; i++) {
+            r.l_O[i] = (double)out.l_O[i];
+        }
+        r.rho = (double)out.rho;
+        r.sigma = (double)out.sigma;
+        r.chi = (double)out.chi;
+        r.eps_L = (double)out.eps_L;
+        r.R = (double)out.R;
+        r.rev = (long)out.rev;
+        if (fn(&r, ctx) != 0) {
+            snprintf(err, errlen, "output: write failed");
+            return 2;
+        }
+    }
+    return 0;
+}

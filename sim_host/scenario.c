@@ -1,0 +1,187 @@
+/*
+ * scenario.c - parse and check an lvec-sim scenario file (see scenario.h).
+ */
+#include "scenario.h"
+
+#include <ctype.h>
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef struct {
+    const char *key;
+    int n;          /* number of values */
+    size_t off;     /* offset of the first double in scenario_t */
+    int required;
+} key_t_;
+
+#define OFF(f) offsetof(scenario_t, f)
+static const key_t_ keys[] = {
+    {"inertia", 3, OFF(inertia_B), 1}, {"omega", 3, OFF(omega_B), 1}, {"q_BO", 4, OFF(q_BO), 1},
+    {"a0", 1, OFF(a0), 1},             {"a1", 1, OFF(a1), 0},         {"r0", 1, OFF(r0), 1},
+    {"mu", 1, OFF(mu), 1},             {"p", 1, OFF(p), 1},           {"e", 1, OFF(e), 1},
+    {"t_peri", 1, OFF(t_peri), 1},     {"t_start", 1, OFF(t_start), 1},
+    {"t_end", 1, OFF(t_end), 1},       {"dt", 1, OFF(dt), 1},
+};
+#define NKEYS (sizeof keys / sizeof keys[0])
+#define MAX_ROWS 10000000L
+
+static char *trim(char *s)
+{
+    char *e;
+    while (*s != '\0' && isspace((unsigned char)*s)) {
+        s++;
+    }
+    e = s + strlen(s);
+    while (e > s && isspace((unsigned char)e[-1])) {
+        *--e = '\0';
+    }
+    return s;
+}
+
+static int fail(char *err, size_t len, const char *key, const char *why)
+{
+    snprintf(err, len, "%s: %s", key, why);
+    return 2;
+}
+
+static int check_physical(const scenario_t *sc, char *err, size_t len)
+{
+    const double *I = sc->inertia_B, *q = sc->q_BO, *w = sc->omega_B;
+    double qn = sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+    if (!(I[0] > 0.0 && I[1] > 0.0 && I[2] > 0.0)) {
+        return fail(err, len, "inertia", "moments must be > 0");
+    }
+    if (I[0] > I[1] + I[2] || I[1] > I[0] + I[2] || I[2] > I[0] + I[1]) {
+        return fail(err, len, "inertia", "moments violate the triangle inequality");
+    }
+    if (w[0] == 0.0 && w[1] == 0.0 && w[2] == 0.0) {
+        return fail(err, len, "omega", "zero rate: the angular momentum is zero");
+    }
+    if (!(qn > 1e-6)) {
+        return fail(err, len, "q_BO", "zero quaternion");
+    }
+    if (!(sc->r0 > 0.0)) {
+        return fail(err, len, "r0", "must be > 0");
+    }
+    if (!(sc->mu > 0.0)) {
+        return fail(err, len, "mu", "must be > 0");
+    }
+    if (!(sc->p > 0.0)) {
+        return fail(err, len, "p", "must be > 0");
+    }
+    if (!(sc->e >= 0.0 && sc->e < 1.0)) {
+        return fail(err, len, "e", "must be in [0, 1)");
+    }
+    if (!(sc->dt > 0.0)) {
+        return fail(err, len, "dt", "must be > 0");
+    }
+    if (!(sc->t_end >= sc->t_start)) {
+        return fail(err, len, "t_end", "must be >= t_start");
+    }
+    if ((sc->t_end - sc->t_start) / sc->dt >= (double)MAX_ROWS) {
+        return fail(err, len, "dt", "too many output rows (limit 1e7)");
+    }
+    {
+        const double tmax = 9.0e15; /* [s] keeps t in ms well inside int64 */
+        if (fabs(sc->t_start) > tmax || fabs(sc->t_end) > tmax || fabs(sc->t_peri) > tmax) {
+            return fail(err, len, fabs(sc->t_peri) > tmax ? "t_peri" : "t_start", "time out of range");
+        }
+    }
+    return 0;
+}
+
+int scenario_load(const char *path, scenario_t *sc, char *err, size_t errlen)
+{
+    FILE *f = fopen(path, "r");
+    char line[1024];
+    int seen[NKEYS] = {0};
+    int lineno = 0;
+    size_t k;
+    scenario_t s;
+    memset(&s, 0, sizeof s);
+    if (f == NULL) {
+        snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno));
+        return 2;
+    }
+    while (fgets(line, sizeof line, f) != NULL) {
+        char *hash, *eq, *key, *val, *p, *end;
+        int i;
+        lineno++;
+        hash = strchr(line, '#');
+        if (hash != NULL) {
+            *hash = '\0';
+        }
+        key = trim(line);
+        if (*key == '\0') {
+            continue;
+        }
+        eq = strchr(key, '=');
+        if (eq == NULL) {
+            fclose(f);
+            snprintf(err, errlen, "line %d: expected 'key = value'", lineno);
+            return 2;
+        }
+        *eq = '\0';
+        val = trim(eq + 1);
+        key = trim(key);
+        for (k = 0; k < NKEYS; k++) {
+            if (strcmp(key, keys[k].key) == 0) {
+                break;
+            }
+        }
+        if (k == NKEYS) {
+            fclose(f);
+            return fail(err, errlen, key, "unknown key");
+        }
+        if (seen[k]) {
+            fclose(f);
+            return fail(err, errlen, key, "given twice");
+        }
+        seen[k] = 1;
+        p = val;
+        for (i = 0; i < keys[k].n; i++) {
+            double v;
+            errno = 0;
+            v = strtod(p, &end);
+            if (end == p || errno == ERANGE || !isfinite(v) ||
+                (*end != '\0' && !isspace((unsigned char)*end))) {
+                fclose(f);
+                return fail(err, errlen, key, keys[k].n == 1 ? "malformed number"
+                                                            : "malformed number (expected numbers separated by spaces)");
+            }
+            ((double *)(void *)((char *)&s + keys[k].off))[i] = v;
+            p = end;
+        }
+        if (*trim(p) != '\0') {
+            fclose(f);
+            return fail(err, errlen, key, "too many values");
+        }
+    }
+    fclose(f);
+    for (k = 0; k < NKEYS; k++) {
+        if (keys[k].required && !seen[k]) {
+            return fail(err, errlen, keys[k].key, "missing key");
+        }
+    }
+    {
+        double qn = sqrt(s.q_BO[0] * s.q_BO[0] + s.q_BO[1] * s.q_BO[1] + s.q_BO[2] * s.q_BO[2] +
+                         s.q_BO[3] * s.q_BO[3]);
+        int rc = check_physical(&s, err, errlen);
+        if (rc != 0) {
+            return rc;
+        }
+        for (k = 0; k < 4; k++) {
+            s.q_BO[k] /= qn;
+        }
+    }
+    *sc = s;
+    return 0;
+}
+
+long scenario_rows(const scenario_t *sc)
+{
+    return (long)floor((sc->t_end - sc->t_start) / sc->dt * (1.0 + 1e-12)) + 1;
+}
