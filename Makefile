@@ -13,14 +13,14 @@ PRECISIONS := f32 f64
 
 WARN := -std=c99 -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Wdouble-promotion -Werror
 FSW_FLAGS := $(WARN) -ffreestanding -fno-common -O2 -g -Ifsw -Ihal
-HOST_FLAGS := $(WARN) -O2 -g -Ifsw -Ihal -Iport/host -Isim_host -Itest/support -Itest -D_POSIX_C_SOURCE=200809L
+HOST_FLAGS := $(WARN) -O2 -g -Ifsw -Ihal -Iport/host -Isim_host -Itest/support -Itest -D_DEFAULT_SOURCE
 SAN_FLAGS := -O1 -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 
 def_f32 := -DLVEC_DOUBLE=0
 def_f64 := -DLVEC_DOUBLE=1
 
 FSW_SRC := $(sort $(wildcard fsw/*.c))
-PORT_SRC := $(sort $(wildcard port/host/*.c))
+PORT_SRC := $(sort $(wildcard port/host/*.c hal/*.c))
 SIM_SRC := $(sort $(filter-out sim_host/main.c sim_host/avg_run.c,$(wildcard sim_host/*.c)))
 TEST_SRC := $(sort $(wildcard test/test_*.c))
 TSUP_SRC := $(sort $(wildcard test/support/*.c))

@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# Contract tests of the host CLI lvec-sim: output format, precision switch,
+# --csv, and the bad-scenario contract (exit 2, one line on stderr naming
+# the key, no CSV output). Prints "N passed, N failed".
+set -u
+SIM=${1:-build/host/lvec-sim}
+DEMO=sim_host/scenarios/demo.scn
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+pass=0; fail=0
+ok() { pass=$((pass+1)); }
+ko() { fail=$((fail+1)); echo "  FAIL cli: $*"; }
+
+# --- good runs ---------------------------------------------------------------
+if "$SIM" "$DEMO" >"$tmp/d.csv" 2>"$tmp/d.err"; then ok; else ko "demo run exit $?"; fi
+[ "$(head -1 "$tmp/d.csv" | cut -d, -f1-5)" = "t,nu,lx,ly,lz" ] && ok || ko "header: $(head -1 "$tmp/d.csv")"
+rows=$(($(wc -l <"$tmp/d.csv") - 1))
+[ "$rows" -eq 1827 ] && ok || ko "rows $rows != 1827 (t_end/dt + 1)"
+awk -F, 'NR>1 { n = sqrt($3*$3+$4*$4+$5*$5); if (n < 1-1e-12 || n > 1+1e-12) bad++ } END { exit bad>0 }' "$tmp/d.csv" && ok || ko "l not unit"
+awk -F, 'NR>2 && $2 <= prev { bad++ } { prev = $2 } END { exit bad>0 }' "$tmp/d.csv" && ok || ko "nu not increasing"
+awk -F, 'NR>1 && ($1 - (NR-2)*172800) != 0 { bad++ } END { exit bad>0 }' "$tmp/d.csv" && ok || ko "t grid"
+"$SIM" --model averaged --precision float "$DEMO" >"$tmp/f.csv" 2>/dev/null && ok || ko "float run"
+paste -d, "$tmp/d.csv" "$tmp/f.csv" | awk -F, -v n=11 'NR>1 { d = 0; for (i = 3; i <= 5; i++) d += ($i - $(i+n))^2; if (sqrt(d) > 1e-4) bad++ } END { exit bad>0 }' && ok || ko "float vs double > 1e-4"
+cmp -s "$tmp/d.csv" "$tmp/f.csv" && ko "float output identical to double (not the float build?)" || ok
+"$SIM" --csv "$tmp/out.csv" "$DEMO" >"$tmp/stdout" 2>/dev/null && ok || ko "--csv run"
+[ ! -s "$tmp/stdout" ] && cmp -s "$tmp/out.csv" "$tmp/d.csv" && ok || ko "--csv output differs from stdout run"
+
+# --- bad scenarios ---------------------------------------------------------------
+bad() { # name, expected key, sed expression applied to the demo
+  local name=$1 key=$2 expr=$3
+  sed -e "$expr" "$DEMO" >"$tmp/$name.scn"
+  rm -f "$tmp/bad.csv"
+  "$SIM" --csv "$tmp/bad.csv" "$tmp/$name.scn" >"$tmp/bad.out" 2>"$tmp/bad.err"; rc=$?
+  "$SIM" "$tmp/$name.scn" >"$tmp/bad2.out" 2>/dev/null
+  if [ $rc -ne 2 ]; then ko "$name: exit $rc, want 2"; return; fi
+  if [ "$(wc -l <"$tmp/bad.err")" -ne 1 ]; then ko "$name: stderr not one line: $(cat "$tmp/bad.err")"; return; fi
+  if ! grep -q "$key" "$tmp/bad.err"; then ko "$name: message does not name $key: $(cat "$tmp/bad.err")"; return; fi
+  if [ -e "$tmp/bad.csv" ] || [ -s "$tmp/bad.out" ] || [ -s "$tmp/bad2.out" ]; then ko "$name: CSV output written"; return; fi
+  ok
+}
+bad missing_mu mu '/^mu /d'
+bad missing_dt dt '/^dt /d'
+bad unknown_key colour '$a colour = 3'
+bad malformed_a0 a0 's/^a0 .*/a0 = 2.3e-5x/'
+bad malformed_inertia inertia 's/^inertia .*/inertia = 1 2/'
+bad nan_e e 's/^e .*/e = nan/'
+bad ecc_1 e 's/^e .*/e = 1.0/'
+bad ecc_neg e 's/^e .*/e = -0.1/'
+bad p_zero p 's/^p .*/p = 0/'
+bad mu_neg mu 's/^mu .*/mu = -1/'
+bad r0_neg r0 's/^r0 .*/r0 = -1/'
+bad triangle inertia 's/^inertia .*/inertia = 1 1 3/'
+bad inertia_neg inertia 's/^inertia .*/inertia = -1 1 1/'
+bad omega_zero omega 's/^omega .*/omega = 0 0 0/'
+bad q_zero q_BO 's/^q_BO .*/q_BO = 0 0 0 0/'
+bad dt_zero dt 's/^dt .*/dt = 0/'
+bad t_end_before t_end 's/^t_end .*/t_end = -5/'
+bad duplicate a0 '$a a0 = 1e-5'
+bad no_equals line 's/^r0 .*/r0 1.5e11/'
+"$SIM" --model bogus "$DEMO" >/dev/null 2>&1; [ $? -eq 2 ] && ok || ko "--model bogus"
+"$SIM" --precision half "$DEMO" >/dev/null 2>&1; [ $? -eq 2 ] && ok || ko "--precision half"
+"$SIM" /nonexistent.scn >/dev/null 2>&1; [ $? -eq 2 ] && ok || ko "missing file"
+
+echo "cli: $pass passed, $fail failed"
+[ "$fail" -eq 0 ]
