@@ -37,6 +37,21 @@ extern "C" {
 /** Mission time [ms]. int64 ms covers +-2.9e8 years at 1 ms resolution. */
 typedef int64_t lvec_time_t;
 
+/* Precision-suffixed names (see LVEC_SYM in lvec_config.h). */
+#define lvec_cfg_defaults LVEC_SYM(lvec_cfg_defaults)
+#define lvec_init_lt LVEC_SYM(lvec_init_lt)
+#define lvec_init_omega LVEC_SYM(lvec_init_omega)
+#define lvec_predict LVEC_SYM(lvec_predict)
+#define lvec_predict_sun LVEC_SYM(lvec_predict_sun)
+#define lvec_sun_check LVEC_SYM(lvec_sun_check)
+#define lvec_reanchor_epoch LVEC_SYM(lvec_reanchor_epoch)
+#define lvec_reanchor_l LVEC_SYM(lvec_reanchor_l)
+#define lvec_cfg LVEC_SYM(lvec_cfg)
+#define lvec_state LVEC_SYM(lvec_state)
+#define lvec_out LVEC_SYM(lvec_out)
+#define lvec_sun_chk LVEC_SYM(lvec_sun_chk)
+#define lvec_status_name LVEC_SYM(lvec_status_name)
+
 /** Status codes. Each bad-input class has its own code. */
 typedef enum {
     LVEC_OK = 0,
@@ -157,19 +172,6 @@ typedef struct {
     bool mismatch;          /* |dnu| > cfg.sun_nu_tol */
 } lvec_sun_chk;
 
-#define lvec_cfg_defaults LVEC_SYM(lvec_cfg_defaults)
-#define lvec_init_lt LVEC_SYM(lvec_init_lt)
-#define lvec_init_omega LVEC_SYM(lvec_init_omega)
-#define lvec_predict LVEC_SYM(lvec_predict)
-#define lvec_predict_sun LVEC_SYM(lvec_predict_sun)
-#define lvec_sun_check LVEC_SYM(lvec_sun_check)
-#define lvec_reanchor_epoch LVEC_SYM(lvec_reanchor_epoch)
-#define lvec_reanchor_l LVEC_SYM(lvec_reanchor_l)
-#define lvec_cfg LVEC_SYM(lvec_cfg)
-#define lvec_state LVEC_SYM(lvec_state)
-#define lvec_out LVEC_SYM(lvec_out)
-#define lvec_sun_chk LVEC_SYM(lvec_sun_chk)
-#define lvec_status_name LVEC_SYM(lvec_status_name)
 
 /** Fill cfg with zeros and the default tolerances. */
 lvec_status lvec_cfg_defaults(lvec_cfg *cfg);
