@@ -62,7 +62,13 @@ typedef float lvec_real;
 #endif
 
 #ifndef LVEC_AGM_ITER
-#define LVEC_AGM_ITER 12
+/* Measured need down to 1 - m = smallest normal: 8 (binary32), 12 (binary64);
+ * one spare step each (tools/agm_iter.sh, fsw/lvec_ellip.c). */
+#if LVEC_DOUBLE
+#define LVEC_AGM_ITER 13
+#else
+#define LVEC_AGM_ITER 9
+#endif
 #endif
 
 #endif /* LVEC_CONFIG_H */

@@ -28,8 +28,11 @@ typedef struct {
  * cos_lz: l.k at the epoch, in [-1, 1]; its sign sets the sign of F, and its
  * value is used when l is fixed in the body along a direction that is
  * principal only because two moments are equal.
- * Returns LVEC_OK, LVEC_E_ENERGY (D outside the range beyond rounding),
- * or LVEC_E_AMBIGUOUS (never in the current design; reserved).
+ * Returns LVEC_OK, LVEC_E_ENERGY (D outside the range beyond rounding, or
+ * not finite), LVEC_E_RANGE (a result would not be finite: only for moments
+ * beyond ~sqrt(LVEC_REAL_MAX)), or LVEC_E_AMBIGUOUS (never in the current
+ * design; reserved). out is written only on LVEC_OK.
+ * Sphere: F = G = 0 by convention (lvec.h). Limits and flags: lvec_polhode.c.
  */
 lvec_status lvec_polhode_avg(const lvec_real inertia_B[3], lvec_real L, lvec_real T,
                              lvec_real cos_lz, lvec_real sep_tol, lvec_polhode *out);
