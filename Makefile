@@ -12,7 +12,7 @@ CC ?= gcc
 PRECISIONS := f32 f64
 
 WARN := -std=c99 -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Wdouble-promotion -Werror
-FSW_FLAGS := $(WARN) -ffreestanding -fno-common -O2 -g -Ifsw -Ihal
+FSW_FLAGS := $(WARN) -ffreestanding -fno-common -fno-math-errno -O2 -g -Ifsw -Ihal
 HOST_FLAGS := $(WARN) -O2 -g -Ifsw -Ihal -Iport/host -Isim_host -Itest/support -Itest -D_DEFAULT_SOURCE
 SAN_FLAGS := -O1 -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 
@@ -21,7 +21,7 @@ def_f64 := -DLVEC_DOUBLE=1
 
 FSW_SRC := $(sort $(wildcard fsw/*.c))
 PORT_SRC := $(sort $(wildcard port/host/*.c hal/*.c))
-SIM_SRC := $(sort $(filter-out sim_host/main.c sim_host/avg_run.c,$(wildcard sim_host/*.c)))
+SIM_SRC := $(sort $(filter-out sim_host/main.c sim_host/avg_run.c sim_host/accuracy.c,$(wildcard sim_host/*.c)))
 TEST_SRC := $(sort $(wildcard test/test_*.c))
 TSUP_SRC := $(sort $(wildcard test/support/*.c))
 TESTS := $(patsubst test/%.c,%,$(TEST_SRC))
@@ -64,7 +64,16 @@ $(foreach v,$(VARIANTS),$(eval $(call VARIANT_RULES,$(v))))
 CLI_OBJ := $(HOST)/f64/obj/sim_host/main.o \
            $(HOST)/f32/obj/sim_host/avg_run.o $(HOST)/f64/obj/sim_host/avg_run.o
 $(HOST)/lvec-sim: $(CLI_OBJ) $(HOST)/f64/libsim.a $(HOST)/f32/liblvec.a $(HOST)/f64/liblvec.a
-	$(CC) $^ -lm -lpthread -o $@
+	$(CC) -Wl,--start-group $^ -Wl,--end-group -lm -lpthread -o $@
+
+# ---- accuracy of the flight module (docs/accuracy.md) ------------------------
+ACC_OBJ := $(HOST)/f64/obj/sim_host/accuracy.o \
+           $(HOST)/f32/obj/sim_host/avg_run.o $(HOST)/f64/obj/sim_host/avg_run.o
+$(HOST)/lvec-accuracy: $(ACC_OBJ) $(HOST)/f64/libtsup.a $(HOST)/f64/libsim.a $(HOST)/f32/liblvec.a $(HOST)/f64/liblvec.a
+	$(CC) -Wl,--start-group $^ -Wl,--end-group -lm -lpthread -o $@
+.PHONY: accuracy
+accuracy: $(HOST)/lvec-accuracy
+	$(HOST)/lvec-accuracy --md docs/accuracy_table.md
 
 # ---- tests -------------------------------------------------------------------
 TEST_BINS := $(foreach v,$(VARIANTS),$(addprefix $(HOST)/$(v)/,$(TESTS)))

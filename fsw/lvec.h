@@ -73,7 +73,8 @@ typedef enum {
     LVEC_E_AMBIGUOUS = 16,    /**< averages need the body attitude: use lvec_init_omega */
     LVEC_E_RANGE = 17,        /**< a derived quantity outside the module's range */
     LVEC_E_TOL = 18,          /**< a tolerance in lvec_cfg is negative or too large */
-    LVEC_E_COSZ = 19          /**< cos(L, body z) outside [-1, 1] */
+    LVEC_E_COSZ = 19,         /**< cos(L, body z) outside [-1, 1] */
+    LVEC_E_PERIOD = 20        /**< period_ns outside (1 ms, 2^62 ns) or inconsistent with mu, p, e */
 } lvec_status;
 
 /** Regime of the torque-free motion (which principal axis the polhode circulates about). */
@@ -81,7 +82,7 @@ typedef enum {
     LVEC_REGIME_AXIS_MAX = 0, /**< circulation about the axis of largest moment (D > I2) */
     LVEC_REGIME_AXIS_MIN = 1, /**< circulation about the axis of smallest moment (D < I2) */
     LVEC_REGIME_SEPARATRIX = 2, /**< D == I2: outside the theory, averages are the limits */
-    LVEC_REGIME_SPHERE = 3    /**< all moments equal: F = G = 0, L is inertially fixed */
+    LVEC_REGIME_SPHERE = 3    /**< all moments equal: rigid spin about l, F = cos(l, z) */
 } lvec_regime;
 
 /** Flag bits of lvec_state.flags. */
@@ -104,6 +105,10 @@ typedef struct {
     lvec_real sun_nu_tol;   /* [rad] sun-vs-Kepler consistency threshold (default 0.01) */
     lvec_real sun_unit_tol; /* [-] accepted | |s| - 1 | of a sun vector (default 1e-3) */
     lvec_real quat_unit_tol; /* [-] accepted | |q| - 1 | of a quaternion (default 1e-3) */
+    uint64_t period_ns;     /* [ns] anomalistic period, optional (0: from mu, p, e). Exact
+                               integer timing: the float build then keeps the orbit phase
+                               to 1e-16 instead of the ~1e-7 of a float mean motion.
+                               Must agree with mu, p, e to 1e-3 (relative). */
 } lvec_cfg;
 
 /**

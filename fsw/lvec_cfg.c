@@ -8,7 +8,7 @@ lvec_status lvec_cfg_defaults(lvec_cfg *cfg)
 {
     lvec_cfg z = {{LVEC_R(0.0), LVEC_R(0.0), LVEC_R(0.0)},
                   LVEC_R(0.0), LVEC_R(0.0), LVEC_R(0.0), LVEC_R(0.0), LVEC_R(0.0), LVEC_R(0.0),
-                  0, LVEC_R(1.0e-3), LVEC_R(0.01), LVEC_R(1.0e-3), LVEC_R(1.0e-3)};
+                  0, LVEC_R(1.0e-3), LVEC_R(0.01), LVEC_R(1.0e-3), LVEC_R(1.0e-3), 0u};
     if (cfg == NULL) {
         return LVEC_E_NULL;
     }
@@ -85,7 +85,8 @@ const char *lvec_status_name(lvec_status s)
         "LVEC_E_TRIANGLE", "LVEC_E_L_ZERO",    "LVEC_E_ENERGY",    "LVEC_E_ECC",
         "LVEC_E_P",      "LVEC_E_MU",          "LVEC_E_R0",        "LVEC_E_SUN",
         "LVEC_E_TIME",   "LVEC_E_UNSUPPORTED", "LVEC_E_QUAT",      "LVEC_E_STATE",
-        "LVEC_E_AMBIGUOUS", "LVEC_E_RANGE",    "LVEC_E_TOL",       "LVEC_E_COSZ"};
+        "LVEC_E_AMBIGUOUS", "LVEC_E_RANGE",    "LVEC_E_TOL",       "LVEC_E_COSZ",
+        "LVEC_E_PERIOD"};
     unsigned i = (unsigned)s;
     return (i < sizeof names / sizeof names[0]) ? names[i] : "LVEC_E_UNKNOWN";
 }

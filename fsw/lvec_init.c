@@ -42,7 +42,17 @@ static lvec_status init_common(lvec_state *st, const lvec_cfg *cfg, const lvec_r
     /* orbit: n = sqrt(mu/p)/p (1 - e^2)^(3/2) [rad/s] */
     e2c = (LVEC_R(1.0) - cfg->e) * (LVEC_R(1.0) + cfg->e);
     n = lvec_sqrt(cfg->mu / cfg->p) / cfg->p * e2c * lvec_sqrt(e2c);
-    if (!lvec_finite(n) || !lvec_phase_rate(n * REV_MS_PER_RAD_S, &s.rate_hi, &s.rate_lo)) {
+    if (!lvec_finite(n) || !(n > LVEC_R(0.0))) {
+        return LVEC_E_RANGE;
+    }
+    if (cfg->period_ns != 0u) {
+        /* integer period: exact rate; it must describe the same orbit */
+        lvec_real ratio = n * ((lvec_real)cfg->period_ns * LVEC_R(1.0e-9)) / LVEC_2PI;
+        if (!lvec_phase_rate_period(cfg->period_ns, &s.rate_hi, &s.rate_lo) ||
+            !(lvec_abs(ratio - LVEC_R(1.0)) <= LVEC_R(1.0e-3))) {
+            return LVEC_E_PERIOD;
+        }
+    } else if (!lvec_phase_rate(n * REV_MS_PER_RAD_S, &s.rate_hi, &s.rate_lo)) {
         return LVEC_E_RANGE;
     }
     sp = lvec_sqrt(cfg->p);

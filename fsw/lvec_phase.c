@@ -54,6 +54,28 @@ bool lvec_phase_rate(lvec_real n_rev_ms, uint64_t *rate_hi, uint64_t *rate_lo)
     return true;
 }
 
+bool lvec_phase_rate_period(uint64_t period_ns, uint64_t *rate_hi, uint64_t *rate_lo)
+{
+    uint64_t r = 1000000u, hi = 0u, lo = 0u; /* 1 ms in ns over the period */
+    int i;
+    if (period_ns <= 1000000u || period_ns > ((uint64_t)1u << 62)) {
+        return false;
+    }
+    for (i = 0; i < 128; i++) { /* bound: 128 quotient bits */
+        uint64_t bit;
+        r <<= 1; /* r < 2 period_ns <= 2^63 */
+        bit = (r >= period_ns) ? 1u : 0u;
+        if (bit != 0u) {
+            r -= period_ns;
+        }
+        hi = (hi << 1) | (lo >> 63);
+        lo = (lo << 1) | bit;
+    }
+    *rate_hi = hi;
+    *rate_lo = lo;
+    return true;
+}
+
 void lvec_phase_at(uint64_t rate_hi, uint64_t rate_lo, int64_t dt, int64_t *rev,
                    uint64_t *frac_q64)
 {

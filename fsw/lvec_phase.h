@@ -22,6 +22,13 @@
 bool lvec_phase_rate(lvec_real n_rev_ms, uint64_t *rate_hi, uint64_t *rate_lo);
 
 /**
+ * Fixed-point rate 1e6 / period_ns [rev/ms] for 1e6 < period_ns <= 2^62,
+ * exact to 2^-128 (restoring division, 128 fixed steps). False if outside.
+ */
+#define lvec_phase_rate_period LVEC_SYM(lvec_phase_rate_period)
+bool lvec_phase_rate_period(uint64_t period_ns, uint64_t *rate_hi, uint64_t *rate_lo);
+
+/**
  * Phase at dt [ms]: dt * rate = rev + frac, rev an integer, frac in
  * [-1/2, 1/2) revolution, returned as a Q0.64 two's-complement fraction
  * (frac_q64 = frac * 2^64 mod 2^64). dt must not be INT64_MIN.

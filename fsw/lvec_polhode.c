@@ -29,8 +29,12 @@
  *     F = 0, <cos^2> = 0 otherwise. PURE_SPIN | EQUAL_MOMENTS, t_nut = 0.
  *   - D == I2, moments distinct: SEPARATRIX, k^2 = 1, the K -> infinity
  *     limits: F = 0, <cos^2> = 1 if z is the I2 axis, else 0. t_nut = 0.
- *   - all moments equal: SPHERE, F = G = 0 (the module's convention, see
- *     lvec.h), sep = 0, k^2 = 0, t_nut = 0.
+ *   - all moments equal: SPHERE. omega is parallel to L, the body spins
+ *     rigidly about l and l.k stays at cos_lz: F = cos_lz,
+ *     <cos^2> = cos_lz^2. sep = 0, k^2 = 0, t_nut = 0. (THEORY.md lists
+ *     "F = 0, G = 0" for a sphere; that holds only for cos_lz = 0 here -
+ *     the full-dynamics reference in sim_host shows L turning for a
+ *     spherical inertia with an offset centre of pressure.)
  * Nutation period of l.k in the body frame: dn 2K/beta, cn and sn 4K/beta,
  * beta^2 = e32 d1 L^2/(D I1 I2 I3) (AXIS_MAX), e21 d3 L^2/(D I1 I2 I3)
  * (AXIS_MIN); 0 when l is fixed in the body or at the separatrix.
@@ -113,9 +117,11 @@ lvec_status lvec_polhode_avg(const lvec_real inertia_B[3], lvec_real L, lvec_rea
     lvec_real c2 = LVEC_R(0.0); /* <cos^2 theta> */
 
     if (e31 == LVEC_R(0.0)) {
-        /* Sphere: module convention F = G = 0; l is fixed in the body. */
+        /* Sphere: l is fixed in the body, l.k = cos_lz for ever. */
         r.regime = LVEC_REGIME_SPHERE;
-        r.flags |= LVEC_FLAG_PURE_SPIN;
+        r.flags |= LVEC_FLAG_PURE_SPIN | LVEC_FLAG_Z_CIRCULATES;
+        F = cos_lz;
+        c2 = cos_lz * cos_lz;
     } else {
         r.sep = d2 / e31;
         if (d2 == LVEC_R(0.0) && (e21 == LVEC_R(0.0) || e32 == LVEC_R(0.0))) {
@@ -206,14 +212,10 @@ lvec_status lvec_polhode_avg(const lvec_real inertia_B[3], lvec_real L, lvec_rea
             }
         }
     }
-    if (r.regime == LVEC_REGIME_SPHERE) {
-        F = LVEC_R(0.0);
-        r.G = LVEC_R(0.0);
-    } else {
-        r.G = LVEC_R(1.5) * c2 - LVEC_R(0.5);
-    }
+    r.G = LVEC_R(1.5) * c2 - LVEC_R(0.5);
     r.F = F;
-    if (lvec_abs(r.sep) < sep_tol) {
+    /* with two equal moments there is no separatrix to be near */
+    if (e21 != LVEC_R(0.0) && e32 != LVEC_R(0.0) && lvec_abs(r.sep) < sep_tol) {
         r.flags |= LVEC_FLAG_NEAR_SEPARATRIX;
     }
     if (!lvec_finite(r.F) || !lvec_finite(r.G) || !lvec_finite(r.k2) || !lvec_finite(r.m1) ||

@@ -32,6 +32,7 @@ static const char *status_key(lvec_status s)
     case LVEC_E_UNSUPPORTED: return "a1: a1 != 0 is not supported by this build";
     case LVEC_E_QUAT: return "q_BO: not a unit quaternion";
     case LVEC_E_RANGE: return "a0: derived quantity (kappa0 or mean motion) out of range";
+    case LVEC_E_PERIOD: return "p: orbital period out of the module's range (1 ms .. 146 years)";
     case LVEC_E_NONFINITE: return "scenario: value not representable in this precision";
     default: return "scenario: rejected by the flight module";
     }
@@ -62,6 +63,12 @@ int AVG_RUN(const scenario_t *sc, avg_row_fn fn, void *ctx, avg_info_t *info, ch
     cfg.p = (lvec_real)sc->p;
     cfg.e = (lvec_real)sc->e;
     cfg.t_peri = avg_time_ms(sc->t_peri);
+    /* the anomalistic period, computed here in double, as ground would upload it */
+    {
+        double mm = sqrt(sc->mu / (sc->p * sc->p * sc->p)) * pow(1.0 - sc->e * sc->e, 1.5);
+        double P = 2.0 * M_PI / mm * 1e9;
+        cfg.period_ns = (P > 1e6 && P < 4.0e18) ? (uint64_t)llround(P) : 0u;
+    }
     rc = lvec_init_omega(&st, &cfg, w, q, avg_time_ms(sc->t_start));
     if (rc != LVEC_OK) {
         snprintf(err, errlen, "%s (%s)", status_key(rc), lvec_status_name(rc));

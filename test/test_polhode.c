@@ -148,11 +148,15 @@ static void test_sphere(void **state)
     lvec_polhode o;
     /* L = 4, D = 2: T = 4 */
     assert_int_equal(lvec_polhode_avg(I, LVEC_R(4.0), LVEC_R(4.0), LVEC_R(0.6), SEP_TOL, &o), LVEC_OK);
-    assert_true(o.F == LVEC_R(0.0) && o.G == LVEC_R(0.0) && o.t_nut == LVEC_R(0.0));
+    /* rigid spin about l: l.k = 0.6 for ever, so F = 0.6, G = P2(0.6) = 0.04 */
+    assert_true(fabs((double)o.F - 0.6) < 1e-7 && fabs((double)o.G - 0.04) < 1e-6);
+    assert_true(o.t_nut == LVEC_R(0.0));
     assert_int_equal(o.regime, LVEC_REGIME_SPHERE);
     assert_true((o.flags & (LVEC_FLAG_EQUAL_MOMENTS | LVEC_FLAG_PURE_SPIN)) ==
                 (LVEC_FLAG_EQUAL_MOMENTS | LVEC_FLAG_PURE_SPIN));
-    assert_true((o.flags & LVEC_FLAG_Z_CIRCULATES) == 0u && o.sep == LVEC_R(0.0));
+    assert_true((o.flags & LVEC_FLAG_NEAR_SEPARATRIX) == 0u && o.sep == LVEC_R(0.0));
+    assert_int_equal(lvec_polhode_avg(I, LVEC_R(4.0), LVEC_R(4.0), LVEC_R(-1.0), SEP_TOL, &o), LVEC_OK);
+    assert_true(o.F == LVEC_R(-1.0) && o.G == LVEC_R(1.0));
 }
 
 /* Pure spin about each principal axis of a triaxial body, z placed on each. */
