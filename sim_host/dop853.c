@@ -18,8 +18,11 @@
  * The update y1 = y0 + h sum b_i k_i is summed with Kahan compensation kept
  * across steps, so roundoff does not accumulate linearly over long runs.
  *
- * Measured (test_full): fixed-step order 7.9-8.0 on y' = [y2, -y1];
- * 1e4 torque-free spin periods with rtol 1e-13 keep |L_O| and T to ~1e-13.
+ * Measured (test_full): observed fixed-step order 7.8-8.4 on y' = 1 + y^2 and
+ * y' = -2 t y^2; adaptive runs reach 0.2-0.6 x rtol. Torque-free rigid body,
+ * 1e4 spin periods, rtol 1e-14 with hmax = period/100: L in OXYZ and T drift
+ * by 1.5e-13 .. 4.5e-13 (relative); with the error control alone (no hmax) the
+ * drift is ~1e-11, since the controller bounds the local, not the global, error.
  */
 #include "dop853.h"
 

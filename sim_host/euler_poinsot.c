@@ -7,8 +7,9 @@
  * sn = sin phi_0, cn = cos phi_0, and dn = sqrt((1-m) + m cn^2) (no cancellation,
  * unlike cos phi_0 / cos(phi_1 - phi_0) near u = K). The argument is first
  * reduced modulo 4K. Measured (test_full, against mpmath values): |error|
- * <= 3e-16 for |u| <= 4K, m <= 0.99; identities sn^2+cn^2 = 1 and
- * dn^2 + m sn^2 = 1 hold to 2 ulp.
+ * <= 1.8e-15 for |u| <= 40, m <= 0.99; sn^2+cn^2 = 1 and dn^2 + m sn^2 = 1
+ * hold to 2.3e-16. K(m) (AGM) and F(phi|m) (Carlson R_F, duplication to a
+ * relative spread < 1e-3): relative error <= 3.7e-16.
  *
  * Torque-free motion (Landau-Lifshitz Sec. 37), moments sorted I1 <= I2 <= I3,
  * D = |L|^2 / (2T):

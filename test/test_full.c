@@ -70,7 +70,7 @@ static void test_dop853_order(void **state)
     double e[3];
     for (int j = 0; j < 3; j++) {
         double y = 0.0;
-        assert_int_equal(dop853_fixed(rhs_tan, NULL, 1, 0.0, &y, 1.2, 6L << j), DOP853_OK);
+        assert_int_equal(dop853_fixed(rhs_tan, NULL, 1, 0.0, &y, 1.2, 12L << j), DOP853_OK);
         e[j] = fabs(y - tan(1.2));
     }
     double p1 = log2(e[0] / e[1]), p2 = log2(e[1] / e[2]);
