@@ -111,7 +111,7 @@ cross: $(X_LIBS) $(X_OS)
 	@rc=0; for t in $(CROSS_TARGETS); do for p in $(PRECISIONS); do \
 	  bash tools/cross-check-lib.sh $$t $$p $(BUILD)/$$t/$$p/liblvec.a || rc=1; done; done; exit $$rc
 
-size: $(X_LIBS) $(X_OS)
+size: $(X_LIBS) $(X_OS) $(foreach t,$(CROSS_TARGETS),$(foreach p,$(PRECISIONS),$(BUILD)/$(t)/$(p)/libport.a))
 	@bash tools/size-report.sh $(BUILD)
 
 SMOKE := test/target/smoke.c test/target/smoke_fail.c test/target/smoke_trap.c
