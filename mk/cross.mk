@@ -128,3 +128,7 @@ target-run:
 	  { echo "usage: make target-run T=m4f|rv32 P=f32|f64 MAIN=file.c [TIMEOUT=s]" >&2; exit 2; }
 	@$(MAKE) --no-print-directory $(call cross_elf,$(T),$(P),$(MAIN))
 	@bash tools/qemu-run.sh $(T) $(call cross_elf,$(T),$(P),$(MAIN)) $(TIMEOUT)
+
+# `make test` also runs the target smoke test (TEST_EXTRA is expanded in the
+# top Makefile before this file is read, so the prerequisite is added here).
+test: target-smoke

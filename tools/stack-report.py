@@ -100,6 +100,23 @@ def read_libs(objdump, libs, frame, calls):
             m = CALL.search(line) or RELOC.search(line)
             if m and m.group(1) != cur:
                 calls[cur].add(m.group(1))
+        # objdump names a function by one of its aliases only (__adddf3 /
+        # __aeabi_dadd): give the other names at the same address the same entry.
+        nm = objdump[:-len("objdump")] + "nm"
+        groups = {}
+        for line in subprocess.run([nm, "-A", "--defined-only", lib], check=True,
+                                   capture_output=True, text=True).stdout.splitlines():
+            parts = line.split()
+            if len(parts) == 3 and parts[1] in "Tt":
+                member = parts[0].rsplit(":", 1)[0]
+                groups.setdefault((member, parts[1].lower(), parts[0].rsplit(":", 1)[1]),
+                                  []).append(parts[2])
+        for names in groups.values():
+            known = [n for n in names if n in frame]
+            for n in names:
+                if n not in frame and known:
+                    frame[n] = frame[known[0]]
+                    calls[n] = calls[known[0]]
 
 
 def worst(fn, frame, calls, inexact, memo, stack):

@@ -1,7 +1,7 @@
 /*
  * smoke.c - self-test of the bare-metal QEMU infrastructure (not of lvec):
  * console output, exit status, the FPU, an indirect call, libgcc 64-bit
- * helpers, the instruction counter and stack painting. Prints
+ * helpers, the instruction counter, stack painting and the port HAL. Prints
  * "smoke: PASS" and returns 0, or prints what failed and returns 1.
  * Built for every target and precision by `make target-smoke`, which also
  * runs it twice and requires identical output (counts are repeatable).
@@ -11,7 +11,7 @@
  * compared with the tabulated constant; the asm loop's instruction count
  * is known from its two instructions per iteration.
  */
-#include "lvec_config.h"
+#include "lvec_port.h"
 #include "tgt.h"
 
 static int failures;
@@ -103,6 +103,21 @@ int main(void)
     size_t used = tgt_stack_measure(uses_256, &sink);
     check(used >= 256u && used <= 512u, "stack measure");
     tgt_put_kv("smoke: stack uses_256", used);
+
+    /* HAL: mission time from the set epoch, sun vectors from the table. */
+    static const lvec_port_sun_sample sun[2] = {
+        {5000, {LVEC_R(0.0), LVEC_R(0.0), LVEC_R(-1.0)}},
+        {INT64_C(1000000000000), {LVEC_R(1.0), LVEC_R(0.0), LVEC_R(0.0)}},
+    };
+    lvec_real s_O[3];
+    lvec_time_t t_now = 0, t_sun = 0;
+    check(lvec_hal_sun(s_O, &t_sun) == LVEC_HAL_NOT_IMPLEMENTED, "hal sun without table");
+    lvec_port_set_time(7000);
+    check(lvec_hal_time(&t_now) == LVEC_HAL_OK && t_now >= 7000 && t_now < 7010, "hal time");
+    lvec_port_set_sun_table(sun, 2u);
+    check(lvec_hal_sun(s_O, &t_sun) == LVEC_HAL_OK && t_sun == 5000 && s_O[2] == LVEC_R(-1.0),
+          "hal sun sample");
+    check(lvec_hal_sun(s_O, &t_sun) == LVEC_HAL_NOT_AVAILABLE, "hal sun not yet due");
 
     tgt_puts(failures == 0 ? "smoke: PASS\n" : "smoke: FAILED\n");
     return failures == 0 ? 0 : 1;
