@@ -64,11 +64,7 @@ static int out(double t, const double *y, void *ctx)
 
 long full_run_rows(const scenario_t *sc)
 {
-    if (!(sc->dt > 0.0) || !(sc->t_end >= sc->t_start) || !isfinite(sc->t_end - sc->t_start))
-        return 0;
-    double k = floor((sc->t_end - sc->t_start) / sc->dt + 1e-9);
-    if (k > 1e12) return 0;
-    return (long)k + 1;
+    return scenario_rows(sc); /* one grid rule for every model */
 }
 
 static double l_norm(const scenario_t *sc)

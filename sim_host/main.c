@@ -8,13 +8,43 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <math.h>
+
 #include "avg_run.h"
+#include "full_run.h"
 #include "scenario.h"
+
+#define COMPARE_HEADER AVG_HEADER ",lx_full,ly_full,lz_full,angle,eps_torque,eps_orbit"
 
 static void usage(void)
 {
     fprintf(stderr, "usage: lvec-sim [--model averaged|full|compare] [--precision double|float] "
-                    "[--csv FILE] SCENARIO\n");
+                    "[--csv FILE] [--rtol R] SCENARIO\n");
+}
+
+/* The angles of a row from l_O and nu (full model rows; same definitions as fsw). */
+static void row_from_l(avg_row_t *r, double t, double nu, const double l[3], const scenario_t *sc)
+{
+    double nf = remainder(nu, 2.0 * M_PI);
+    double cn = cos(nf), sn = sin(nf);
+    double ct = l[0] * cn - l[2] * sn, ce = l[0] * sn + l[2] * cn;
+    r->t = t;
+    r->nu = nu;
+    r->l_O[0] = l[0];
+    r->l_O[1] = l[1];
+    r->l_O[2] = l[2];
+    r->chi = atan2(ct, ce);
+    r->rho = atan2(sqrt(ct * ct + ce * ce), l[1]);
+    r->eps_L = atan2(sqrt(ct * ct + l[1] * l[1]), ce);
+    r->sigma = remainder(r->chi + nf, 2.0 * M_PI);
+    r->R = sc->p / (1.0 + sc->e * cn);
+    r->rev = lround((nu - nf) / (2.0 * M_PI));
+}
+
+static double angle(const double a[3], const double b[3])
+{
+    double cx = a[1] * b[2] - a[2] * b[1], cy = a[2] * b[0] - a[0] * b[2], cz = a[0] * b[1] - a[1] * b[0];
+    return atan2(sqrt(cx * cx + cy * cy + cz * cz), a[0] * b[0] + a[1] * b[1] + a[2] * b[2]);
 }
 
 /* Output opened at the first row: the run validates everything (init and
@@ -23,19 +53,77 @@ static void usage(void)
 typedef struct {
     FILE *f;
     const char *path;
+    const scenario_t *sc;
+    avg_row_t *avg;    /* compare: the averaged rows */
+    long n_avg, k;     /* compare: rows kept, next row */
+    double worst;      /* compare: largest angle */
+    int failed;
 } out_ctx;
 
-static int print_avg(const avg_row_t *r, void *vctx)
+static int open_out(out_ctx *c, const char *header);
+static int print_avg(const avg_row_t *r, void *vctx);
+
+static int keep_avg(const avg_row_t *r, void *vctx)
 {
     out_ctx *c = vctx;
-    int n;
+    if (c->k >= c->n_avg) {
+        return 1;
+    }
+    c->avg[c->k++] = *r;
+    return 0;
+}
+
+static void full_row(double t, double nu, const double l_O[3], void *vctx)
+{
+    out_ctx *c = vctx;
+    avg_row_t r;
+    row_from_l(&r, t, nu, l_O, c->sc);
+    if (!c->failed && print_avg(&r, c) != 0) {
+        c->failed = 1;
+    }
+}
+
+static void compare_row(double t, double nu, const double l_O[3], void *vctx)
+{
+    out_ctx *c = vctx;
+    const avg_row_t *r;
+    double a;
+    (void)nu;
+    if (c->failed || c->k >= c->n_avg || open_out(c, COMPARE_HEADER) != 0) {
+        c->failed = 1;
+        return;
+    }
+    r = &c->avg[c->k++];
+    a = angle(r->l_O, l_O);
+    if (a > c->worst) {
+        c->worst = a;
+    }
+    if (fprintf(c->f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%ld,%.17g,%.17g,%.17g,%.6e,%.6e,%.6e\n",
+                t, r->nu, r->l_O[0], r->l_O[1], r->l_O[2], r->rho, r->sigma, r->chi, r->eps_L, r->R,
+                r->rev, l_O[0], l_O[1], l_O[2], a, full_eps_torque(c->sc, t), full_eps_orbit(c->sc, t)) < 0) {
+        c->failed = 1;
+    }
+}
+
+static int open_out(out_ctx *c, const char *header)
+{
     if (c->f == NULL) {
         c->f = (c->path != NULL) ? fopen(c->path, "w") : stdout;
         if (c->f == NULL) {
             fprintf(stderr, "lvec-sim: --csv %s: cannot open for writing\n", c->path);
             return 1;
         }
-        fprintf(c->f, "%s\n", AVG_HEADER);
+        fprintf(c->f, "%s\n", header);
+    }
+    return 0;
+}
+
+static int print_avg(const avg_row_t *r, void *vctx)
+{
+    out_ctx *c = vctx;
+    int n;
+    if (open_out(c, AVG_HEADER) != 0) {
+        return 1;
     }
     n = fprintf(c->f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%ld\n", r->t,
                     r->nu, r->l_O[0], r->l_O[1], r->l_O[2], r->rho, r->sigma, r->chi, r->eps_L,
@@ -46,6 +134,7 @@ static int print_avg(const avg_row_t *r, void *vctx)
 int main(int argc, char **argv)
 {
     const char *model = "averaged", *prec = "double", *csv = NULL, *path = NULL;
+    double rtol = 1e-12;
     scenario_t sc;
     char err[512];
     out_ctx ctx;
@@ -56,6 +145,13 @@ int main(int argc, char **argv)
             model = argv[++i];
         } else if (strcmp(argv[i], "--precision") == 0 && i + 1 < argc) {
             prec = argv[++i];
+        } else if (strcmp(argv[i], "--rtol") == 0 && i + 1 < argc) {
+            char *end;
+            rtol = strtod(argv[++i], &end);
+            if (*end != '\0' || !(rtol >= 1e-14 && rtol <= 1e-3)) {
+                fprintf(stderr, "lvec-sim: --rtol must be a number in [1e-14, 1e-3]\n");
+                return 2;
+            }
         } else if (strcmp(argv[i], "--csv") == 0 && i + 1 < argc) {
             csv = argv[++i];
         } else if (strcmp(argv[i], "-h") == 0 || strcmp(argv[i], "--help") == 0) {
@@ -80,8 +176,8 @@ int main(int argc, char **argv)
         fprintf(stderr, "lvec-sim: --precision must be double or float\n");
         return 2;
     }
-    if (strcmp(model, "averaged") != 0) {
-        fprintf(stderr, "lvec-sim: --model must be averaged (full and compare: not built yet)\n");
+    if (strcmp(model, "averaged") != 0 && strcmp(model, "full") != 0 && strcmp(model, "compare") != 0) {
+        fprintf(stderr, "lvec-sim: --model must be averaged, full or compare\n");
         return 2;
     }
     if (scenario_load(path, &sc, err, sizeof err) != 0) {
@@ -91,9 +187,38 @@ int main(int argc, char **argv)
     {
         int (*run)(const scenario_t *, avg_row_fn, void *, avg_info_t *, char *, size_t) =
             (strcmp(prec, "float") == 0) ? avg_run_f32 : avg_run_f64;
-        ctx.f = NULL;
+        memset(&ctx, 0, sizeof ctx);
         ctx.path = csv;
-        rc = run(&sc, print_avg, &ctx, &info, err, sizeof err);
+        ctx.sc = &sc;
+        if (strcmp(model, "averaged") == 0) {
+            rc = run(&sc, print_avg, &ctx, &info, err, sizeof err);
+        } else if (strcmp(model, "full") == 0) {
+            memset(&info, 0, sizeof info);
+            rc = full_run(&sc, rtol, full_row, &ctx, err, sizeof err);
+        } else {
+            ctx.n_avg = scenario_rows(&sc);
+            ctx.avg = malloc((size_t)ctx.n_avg * sizeof *ctx.avg);
+            if (ctx.avg == NULL) {
+                fprintf(stderr, "lvec-sim: out of memory\n");
+                return 2;
+            }
+            rc = run(&sc, keep_avg, &ctx, &info, err, sizeof err);
+            ctx.k = 0;
+            if (rc == 0) {
+                rc = full_run(&sc, rtol, compare_row, &ctx, err, sizeof err);
+            }
+            free(ctx.avg);
+            if (rc == 0 && !ctx.failed) {
+                fprintf(stderr, "lvec-sim: compare: max angle averaged vs full %.3e rad over %ld rows; "
+                                "eps_torque %.3e, eps_orbit %.3e at t_start\n",
+                        ctx.worst, scenario_rows(&sc), full_eps_torque(&sc, sc.t_start),
+                        full_eps_orbit(&sc, sc.t_start));
+            }
+        }
+        if (rc == 0 && ctx.failed) {
+            snprintf(err, sizeof err, "output: write failed");
+            rc = 2;
+        }
         if (ctx.f != NULL && ctx.f != stdout) {
             fclose(ctx.f);
         }

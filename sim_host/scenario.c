@@ -183,5 +183,10 @@ int scenario_load(const char *path, scenario_t *sc, char *err, size_t errlen)
 
 long scenario_rows(const scenario_t *sc)
 {
-    return (long)floor((sc->t_end - sc->t_start) / sc->dt * (1.0 + 1e-12)) + 1;
+    double k;
+    if (!(sc->dt > 0.0) || !(sc->t_end >= sc->t_start) || !isfinite(sc->t_end - sc->t_start)) {
+        return 0;
+    }
+    k = floor((sc->t_end - sc->t_start) / sc->dt + 1e-9);
+    return (k > 1e12) ? 0 : (long)k + 1;
 }
