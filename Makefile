@@ -21,7 +21,8 @@ def_f64 := -DLVEC_DOUBLE=1
 
 FSW_SRC := $(sort $(wildcard fsw/*.c))
 PORT_SRC := $(sort $(wildcard port/host/*.c hal/*.c))
-SIM_SRC := $(sort $(filter-out sim_host/main.c sim_host/avg_run.c sim_host/accuracy.c,$(wildcard sim_host/*.c)))
+SIM_MAINS := sim_host/main.c sim_host/avg_run.c sim_host/accuracy.c sim_host/validate.c sim_host/montecarlo.c sim_host/plot.c
+SIM_SRC := $(sort $(filter-out $(SIM_MAINS),$(wildcard sim_host/*.c)))
 TEST_SRC := $(sort $(wildcard test/test_*.c))
 TSUP_SRC := $(sort $(wildcard test/support/*.c))
 TESTS := $(patsubst test/%.c,%,$(TEST_SRC))

@@ -37,3 +37,9 @@ awk -F, 'NR == 1 { next }
     }
     print "  S = start, E = end; l turns on a cone about a fixed axis of the frame that turns with the Sun line"
   }' "$OUT"
+# the same track as an SVG figure (lvec-plot, next to lvec-sim)
+PLOT="$(dirname "$SIM")/lvec-plot"
+if [ -x "$PLOT" ]; then
+  "$PLOT" --title "demo: track of l over 10 years (averaged model)" "$OUT" build/demo-track.svg
+  echo "  track figure: build/demo-track.svg"
+fi
