@@ -107,11 +107,10 @@ lvec_real lvec_phase_angle(uint64_t frac_q64)
 {
     bool neg = frac_q64 >= ((uint64_t)1u << 63);
     uint64_t m = neg ? ((uint64_t)0u - frac_q64) : frac_q64; /* |frac| in Q0.64, <= 2^63 */
-    lvec_real f = (lvec_real)(uint32_t)(m >> 32) * TWOM32
-#if LVEC_DOUBLE
-                  + (lvec_real)(uint32_t)(m & 0xffffffffu) * TWOM64
-#endif
-        ;
+    /* both words in both precisions: near perihelion (small M) the low word
+     * carries the relative precision that high eccentricity needs */
+    lvec_real f = (lvec_real)(uint32_t)(m >> 32) * TWOM32 +
+                  (lvec_real)(uint32_t)(m & 0xffffffffu) * TWOM64;
     f *= LVEC_R(6.28318530717958647692528676655900577);
     return neg ? -f : f;
 }
