@@ -24,6 +24,19 @@ cmp -s "$tmp/d.csv" "$tmp/f.csv" && ko "float output identical to double (not th
 "$SIM" --csv "$tmp/out.csv" "$DEMO" >"$tmp/stdout" 2>/dev/null && ok || ko "--csv run"
 [ ! -s "$tmp/stdout" ] && cmp -s "$tmp/out.csv" "$tmp/d.csv" && ok || ko "--csv output differs from stdout run"
 
+# --- full and compare models ---------------------------------------------------
+SHORT=test/cli/short.scn
+"$SIM" --model full "$SHORT" >"$tmp/full.csv" 2>/dev/null && ok || ko "full run"
+[ "$(head -1 "$tmp/full.csv")" = "$(head -1 "$tmp/d.csv")" ] && ok || ko "full header differs from averaged"
+[ "$(($(wc -l <"$tmp/full.csv") - 1))" -eq 21 ] && ok || ko "full rows != 21"
+awk -F, 'NR>1 { n = sqrt($3*$3+$4*$4+$5*$5); if (n < 1-1e-12 || n > 1+1e-12) bad++ } END { exit bad>0 }' "$tmp/full.csv" && ok || ko "full: l not unit"
+"$SIM" --model compare "$SHORT" >"$tmp/cmp.csv" 2>"$tmp/cmp.err" && ok || ko "compare run"
+head -1 "$tmp/cmp.csv" | grep -q '^t,nu,lx,ly,lz,.*,angle,eps_torque,eps_orbit$' && ok || ko "compare header: $(head -1 "$tmp/cmp.csv")"
+grep -q 'compare: max angle' "$tmp/cmp.err" && ok || ko "compare summary missing on stderr"
+awk -F, -v OFS=, 'NR==1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+  { if ($(c["angle"]) > 1e-3 || $(c["eps_torque"]) <= 0 || $(c["eps_orbit"]) <= 0) bad++ } END { exit bad>0 }' "$tmp/cmp.csv" && ok || ko "compare: angle > 1e-3 or eps not positive"
+paste -d, "$tmp/full.csv" "$tmp/cmp.csv" | awk -F, 'NR>1 { d = ($3-$(11+12))^2 + ($4-$(11+13))^2 + ($5-$(11+14))^2; if (d > 1e-24) bad++ } END { exit bad>0 }' && ok || ko "compare full columns differ from --model full"
+
 # --- bad scenarios ---------------------------------------------------------------
 bad() { # name, expected key, sed expression applied to the demo
   local name=$1 key=$2 expr=$3
