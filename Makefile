@@ -73,7 +73,7 @@ $(HOST)/lvec-accuracy: $(ACC_OBJ) $(HOST)/f64/libtsup.a $(HOST)/f64/libsim.a $(H
 	$(CC) -Wl,--start-group $^ -Wl,--end-group -lm -lpthread -o $@
 .PHONY: accuracy
 accuracy: $(HOST)/lvec-accuracy
-	$(HOST)/lvec-accuracy --md docs/accuracy_table.md
+	$(HOST)/lvec-accuracy --md docs/accuracy.md
 
 # ---- tests -------------------------------------------------------------------
 TEST_BINS := $(foreach v,$(VARIANTS),$(addprefix $(HOST)/$(v)/,$(TESTS)))
