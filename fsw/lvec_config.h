@@ -58,7 +58,13 @@ typedef float lvec_real;
 #endif
 
 #ifndef LVEC_KEPLER_ITER
+/* Measured (test/test_kepler.c, docs/math.md): float converges to its floor
+   in 2, double needs 3 (2 leave 7e-9 rad in nu at e = 0.99). */
+#if LVEC_DOUBLE
 #define LVEC_KEPLER_ITER 3
+#else
+#define LVEC_KEPLER_ITER 2
+#endif
 #endif
 
 #ifndef LVEC_AGM_ITER

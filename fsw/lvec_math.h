@@ -39,7 +39,9 @@ lvec_real lvec_acos(lvec_real x);
 /** x wrapped to [-pi, pi), for |x| <= LVEC_SINCOS_XMAX. */
 lvec_real lvec_wrap_pi(lvec_real x);
 
-/** Square root: the hardware instruction where there is one. */
+/** Square root: the hardware instruction where there is one. Build with
+    -fno-math-errno: otherwise GCC adds, for negative arguments, a call to
+    libm's sqrtf/sqrt (to set errno) next to the instruction. */
 static inline lvec_real lvec_sqrt(lvec_real x)
 {
 #if LVEC_DOUBLE

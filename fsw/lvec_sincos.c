@@ -1,0 +1,105 @@
+/*
+ * lvec_sincos.c - sin(x) and cos(x) together.
+ *
+ * Method
+ *   1. k = nearest integer to x * 2/pi, by adding and subtracting 1.5 * 2^p
+ *      (p = 23 float, 52 double): exact round-to-nearest for |x * 2/pi| < 2^(p-1).
+ *   2. Cody-Waite with pi/2 = C1 + C2 + C3 + tail. C1 has 11 (float) / 33
+ *      (double) significant bits and C2 11 / 20 bits, with its last bit at
+ *      2^-22 / 2^-53, so for |k| < 2^13 / 2^20 (|x| <= LVEC_SINCOS_XMAX)
+ *      k C1 and k C2 are exact, and so are r1 = x - k C1 (Sterbenz) and
+ *      r2 = r1 - k C2 (it lies on the grid of C2's last bit and is small).
+ *      Only the last step rounds: r = r2 - k C3, and its error is carried as
+ *      rl = (r2 - r) - k C3, so r + rl is x mod pi/2 to about 2^-36 / 2^-87
+ *      absolute. |r| <= pi/4 (plus rounding).
+ *   3. On [-pi/4, pi/4]: sin r = r + r^3 S(r^2), cos r = 1 - r^2/2 + r^4 C(r^2),
+ *      S and C minimax for relative error (tools/gen_minimax.py,
+ *      output in tools/minimax_coeffs.txt): float S, C of degree 2 (sin deg 7,
+ *      cos deg 8), double degree 5 (sin deg 13, cos deg 14). The rounding
+ *      error of 1 - r^2/2 is carried (fdlibm's trick) into the sum, and rl
+ *      enters to first order: sin += rl (1 - r^2/2), cos -= rl r.
+ *   4. Quadrant k mod 4 swaps and negates. No loops, no tables.
+ *
+ * Error (measured by test/test_math.c against host libm in long double,
+ * sweep of |x| <= LVEC_SINCOS_XMAX): see docs/math.md. In short: at most
+ * 1 ulp of the result plus a tiny absolute part from the finite pi/2 split,
+ * which only shows near the zeros of sin/cos at large |x|. sin(-0) = +0.
+ *
+ * Outside |x| <= LVEC_SINCOS_XMAX the result is that of +-LVEC_SINCOS_XMAX
+ * (finite, not accurate); NaN gives NaN. No undefined conversions either way.
+ */
+#include "lvec_math.h"
+
+#if LVEC_DOUBLE
+/* pi/2 split 33 + 20 + 53 bits; tail 1.5e-33 */
+#define PIO2_1 0x1.921fb544p+0         /* 1.57079632673412561e+00 */
+#define PIO2_2 0x1.0b462p-34           /* 6.07710548550244312e-11 */
+#define PIO2_3 -0x1.cb3b399d747f2p-55  /* -4.97899625051479937e-17 */
+#define TWO_OVER_PI 0x1.45f306dc9c883p-1 /* 6.36619772367581382e-01 */
+#define RND_MAGIC 0x1.8p52            /* 6755399441055744 */
+/* sin: r + r^3 (S0 + z S1 + ... + z^5 S5), fit rel err 3.6e-18 */
+#define S0 -0x1.5555555555548p-3  /* -1.66666666666666297e-01 */
+#define S1 0x1.111111110f7dp-7    /* 8.33333333332211823e-03 */
+#define S2 -0x1.a01a019bfdf01p-13 /* -1.98412698295895334e-04 */
+#define S3 0x1.71de3567d476dp-19  /* 2.75573136213844180e-06 */
+#define S4 -0x1.ae5e5a92849bdp-26 /* -2.50507477626768591e-08 */
+#define S5 0x1.5d8fd1f966964p-33  /* 1.58962301476256466e-10 */
+/* cos: 1 - z/2 + z^2 (C0 + z C1 + ... + z^5 C5), fit rel err 5.6e-20 */
+#define C0 0x1.555555555554bp-5   /* 4.16666666666665950e-02 */
+#define C1 -0x1.6c16c16c14f91p-10 /* -1.38888888888730557e-03 */
+#define C2 0x1.a01a019c844f5p-16  /* 2.48015872888517038e-05 */
+#define C3 -0x1.27e4f7eac4bc9p-22 /* -2.75573141792967559e-07 */
+#define C4 0x1.1ee9d7b4e3fabp-29  /* 2.08757008419754167e-09 */
+#define C5 -0x1.8fa49a0856ee2p-37 /* -1.13585365213166594e-11 */
+#define SPOLY(z) (S0 + (z) * (S1 + (z) * (S2 + (z) * (S3 + (z) * (S4 + (z) * S5)))))
+#define CPOLY(z) (C0 + (z) * (C1 + (z) * (C2 + (z) * (C3 + (z) * (C4 + (z) * C5)))))
+#else
+/* pi/2 split 11 + 11 + 24 bits; tail 1.7e-15 */
+#define PIO2_1 0x1.92p+0f         /* 1.570312500e+00 */
+#define PIO2_2 0x1.fb4p-12f       /* 4.837512970e-04 */
+#define PIO2_3 0x1.4442d2p-24f    /* 7.549790126e-08 */
+#define TWO_OVER_PI 0x1.45f306p-1f /* 6.366197467e-01 */
+#define RND_MAGIC 0x1.8p23f       /* 12582912 */
+/* sin: r + r^3 (S0 + z S1 + z^2 S2), fit rel err 3.8e-09 */
+#define S0 -0x1.555546p-3f  /* -1.666665524e-01 */
+#define S1 0x1.11073ap-7f   /* 8.332160302e-03 */
+#define S2 -0x1.9943ep-13f  /* -1.951528247e-04 */
+/* cos: 1 - z/2 + z^2 (C0 + z C1 + z^2 C2), fit rel err 1.2e-10 */
+#define C0 0x1.55554ap-5f   /* 4.166664556e-02 */
+#define C1 -0x1.6c0c34p-10f /* -1.388731645e-03 */
+#define C2 0x1.99eb9cp-16f  /* 2.443315680e-05 */
+#define SPOLY(z) (S0 + (z) * (S1 + (z) * S2))
+#define CPOLY(z) (C0 + (z) * (C1 + (z) * C2))
+#endif
+
+void lvec_sincos(lvec_real x, lvec_real *s, lvec_real *c)
+{
+    if (!(lvec_abs(x) <= LVEC_SINCOS_XMAX)) {
+        if (x > LVEC_R(0.0)) {
+            x = LVEC_SINCOS_XMAX;
+        } else if (x < LVEC_R(0.0)) {
+            x = -LVEC_SINCOS_XMAX;
+        } else { /* NaN */
+            *s = x;
+            *c = x;
+            return;
+        }
+    }
+    const lvec_real kf = (x * TWO_OVER_PI + RND_MAGIC) - RND_MAGIC;
+    const int32_t q = (int32_t)kf;
+    const lvec_real r2 = (x - kf * PIO2_1) - kf * PIO2_2; /* exact */
+    const lvec_real w3 = kf * PIO2_3;
+    const lvec_real r = r2 - w3;
+    const lvec_real rl = (r2 - r) - w3;
+
+    const lvec_real z = r * r;
+    const lvec_real hz = LVEC_R(0.5) * z;
+    const lvec_real w = LVEC_R(1.0) - hz;
+    const lvec_real sr = r + (r * z * SPOLY(z) + rl * w);
+    const lvec_real cr = w + (((LVEC_R(1.0) - w) - hz) + (z * z * CPOLY(z) - r * rl));
+
+    const lvec_real a = (q & 1) ? cr : sr; /* sin(x) up to sign */
+    const lvec_real b = (q & 1) ? sr : cr; /* cos(x) up to sign */
+    *s = (q & 2) ? -a : a;
+    *c = ((q + 1) & 2) ? -b : b;
+}
