@@ -41,6 +41,10 @@ static void cfg_std(lvec_cfg *c, double I0, double I1, double I2, double a0, dou
     c->p = (lvec_real)(AU * (1.0 - e * e));
     c->e = (lvec_real)e;
     c->t_peri = -20 * YEAR_MS;
+    /* the period from ground, in ns (exact mean motion in the float build) */
+    c->period_ns = (uint64_t)llroundl(2.0L * 3.141592653589793238L /
+                                      (sqrtl((long double)MU_SUN / powl((long double)AU * (1.0L - (long double)e * e), 3.0L)) *
+                                       powl(1.0L - (long double)e * e, 1.5L)) * 1e9L);
 }
 
 /* v_O = q v_B q*, long double */
