@@ -71,7 +71,7 @@ ACC_OBJ := $(HOST)/f64/obj/sim_host/accuracy.o \
            $(HOST)/f32/obj/sim_host/avg_run.o $(HOST)/f64/obj/sim_host/avg_run.o
 $(HOST)/lvec-accuracy: $(ACC_OBJ) $(HOST)/f64/libtsup.a $(HOST)/f64/libsim.a $(HOST)/f32/liblvec.a $(HOST)/f64/liblvec.a
 	$(CC) -Wl,--start-group $^ -Wl,--end-group -lm -lpthread -o $@
-.PHONY: accuracy
+.PHONY: accuracy accuracy-check
 accuracy: $(HOST)/lvec-accuracy
 	$(HOST)/lvec-accuracy --md docs/accuracy.md
 
@@ -81,7 +81,9 @@ TEST_EXTRA ?=
 host-tests: $(TEST_BINS) $(HOST)/lvec-sim
 	@bash tools/run-tests.sh $(TEST_BINS)
 	@bash test/cli/test_cli.sh $(HOST)/lvec-sim
-test: host-tests $(TEST_EXTRA)
+accuracy-check: $(HOST)/lvec-accuracy
+	@set -o pipefail; $(HOST)/lvec-accuracy --check | tail -1
+test: host-tests accuracy-check $(TEST_EXTRA)
 
 demo: $(HOST)/lvec-sim
 	@bash tools/demo.sh $(HOST)/lvec-sim

@@ -229,11 +229,11 @@ int main(int argc, char **argv)
         }
     }
     printf("worst: f64 vs exact %.3e rad (bar 1e-10); f32 vs f64 %.3e rad over 10 orbits (bar 1e-5), "
-           "%.3e rad over 100 orbits (bar 1e-4), |kappa0| <= 1\n",
-           worst_d, worst_f10, worst_f100);
+           "%.3e rad over 100 orbits (bar 1e-4), |kappa0| <= %.1f\n",
+           worst_d, worst_f10, worst_f100, KAPPA_BAR);
     if (md != NULL) {
-        fprintf(md, "\nWorst: f64 vs exact %.2e rad (bar 1e-10); f32 vs f64 %.2e rad over 10 orbits (bar 1e-5), %.2e rad over 100 orbits (bar 1e-4), over the cases with |kappa0| <= 1.\n",
-                worst_d, worst_f10, worst_f100);
+        fprintf(md, "\nWorst: f64 vs exact %.2e rad (bar 1e-10); f32 vs f64 %.2e rad over 10 orbits (bar 1e-5), %.2e rad over 100 orbits (bar 1e-4), over the cases with |kappa0| <= %.1f.\n",
+                worst_d, worst_f10, worst_f100, KAPPA_BAR);
         fclose(md);
     }
     if (check && fails > 0) {

@@ -173,12 +173,12 @@ static void run_vs_rk(double a0, double e, double bar_rk, double bar_cf)
 static void test_closed_vs_rk(void **unused)
 {
     (void)unused;
-    /* kappa0 = 0.125, 2.2, -0.55. In float the rotation phase after N orbits
+    /* kappa0 = 0.125, 2.2, -1.26. In float the rotation phase after N orbits
      * carries 2 pi N (kappa0^2/|Omega|) d, d ~ 2e-7 the relative rounding of
      * kappa0 (docs/accuracy.md): ~6e-4 rad at kappa0 = 2.2 over 100 orbits. */
     run_vs_rk(2.3e-5, 0.3, BAR(1e-10, 1e-4), BAR(1e-10, 1e-4));
     run_vs_rk(4.0e-4, 0.0167, BAR(1e-10, 2e-3), BAR(1e-10, 2e-3));
-    run_vs_rk(-1.0e-4, 0.9, BAR(1e-10, 2e-4), BAR(1e-10, 2e-4));
+    run_vs_rk(-1.0e-4, 0.9, BAR(1e-10, 5e-4), BAR(1e-10, 5e-4));
 }
 
 /* cos(rho) - kappa0 sin(rho) cos(chi) is conserved */

@@ -6,7 +6,7 @@ pass=0; fail=0; failed=()
 for t in "$@"; do
   name=${t#build/host/}
   if out=$("$t" 2>&1); then
-    pass=$((pass+1)); n=$(grep -oE 'PASSED \] [0-9]+' <<<"$out" | grep -oE '[0-9]+$' | tail -1)
+    pass=$((pass+1)); n=$(grep -oE 'PASSED +\] +[0-9]+' <<<"$out" | grep -oE '[0-9]+$' | tail -1)
     printf '  ok    %-40s %s tests\n' "$name" "${n:-?}"
   else
     fail=$((fail+1)); failed+=("$name")
