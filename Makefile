@@ -84,11 +84,15 @@ host-tests: $(TEST_BINS) $(HOST)/lvec-sim
 accuracy-check: $(HOST)/lvec-accuracy
 	@set -o pipefail; $(HOST)/lvec-accuracy --check | tail -1
 test: host-tests accuracy-check $(TEST_EXTRA)
+	@echo "suites: $(words $(TEST_BINS) cli accuracy $(filter-out test,$(TEST_SUITES))) passed, 0 failed"
 
 demo: $(HOST)/lvec-sim
 	@bash tools/demo.sh $(HOST)/lvec-sim
 
 clean:
 	rm -rf $(BUILD)
+
+# keep objects between runs
+.SECONDARY:
 
 -include $(sort $(wildcard mk/*.mk))

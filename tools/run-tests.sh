@@ -13,5 +13,5 @@ for t in "$@"; do
     printf '  FAIL  %s\n' "$name"; echo "$out" | sed 's/^/        /' | tail -40
   fi
 done
-echo "host test binaries: $pass passed, $fail failed"
+echo "binaries: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]
