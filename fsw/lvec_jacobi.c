@@ -1,0 +1,139 @@
+/*
+ * lvec_jacobi.c - Jacobi sn, cn, dn by the descending Landen transformation.
+ *
+ * Method. With k'_0 = sqrt(m1), k_0 = sqrt(m), the descending Landen moduli
+ *     k_{n+1} = (1 - k'_n) / (1 + k'_n) = (k_n / (1 + k'_n))^2,
+ *     k'_{n+1} = 2 sqrt(k'_n) / (1 + k'_n),
+ * (the first form of k_{n+1} while k'_n < 1/2, the second beyond, so neither
+ * cancels nor compounds relative error, whichever of m, m1 is small) shrink the
+ * parameter quadratically; K(m) = (pi/2) prod (1 + k_{n+1}) (= pi / (2 AGM),
+ * taken from lvec_ellip_agm, which rounds less). After
+ * LVEC_JACOBI_ITER steps the parameter is below eps/16, so at the bottom
+ * sn = sin theta, cn = cos theta, dn = 1 with theta = pi u / (2K). Going back
+ * up, with s, c, d at level n+1 and k = k_{n+1} (Gauss / Landen):
+ *     sn_n = (1 + k) s / (1 + k s^2)
+ *     cn_n = c d / (1 + k s^2)
+ *     dn_n = (1 - k s^2) / (1 + k s^2)
+ * where dn_n is formed as 1 - 2 k s^2 / (1 + k s^2) while k s^2 < 1/2 (exact
+ * 1 at s = 0) and as ((1 - k) + k c^2) / (1 + k s^2) beyond. Every step is products and sums of positive terms, so each of sn, cn, dn
+ * keeps its relative accuracy (cn near u = K included, which matters near the
+ * separatrix, m -> 1). One lvec_sincos and LVEC_JACOBI_ITER divisions per
+ * point; no trigonometry inside the loop.
+ *
+ * Inverse (setup only). The amplitude obeys phi_{n+1} = 2 phi_n - eps_n with
+ *     tan eps_n = (1 - k'_n) s c / (c^2 + k'_n s^2),   |eps_n| < pi/2,
+ *     (s, c)_{n+1} = ((1 + k'_n) s c, c^2 - k'_n s^2) / sqrt(c^2 + k'_n^2 s^2),
+ * and theta = lim phi_n / 2^n = phi_0 - sum eps_n / 2^(n+1): one lvec_atan2 per
+ * step, no branch tracking (the doubling is carried by the 2^-n weights).
+ *
+ * Error (measured against mpmath, test/test_jacobi.c, 182 points, |u| <= 4K,
+ * 1e-30 <= m1 <= 1; absolute, per unit of 1 + |u| since the argument's own
+ * rounding moves the functions by eps u):
+ *   binary64: sn, cn, dn <= 3.6e-16 (1 + |u|); K <= 2.0e-16 relative;
+ *             inverse theta <= 8.9e-16 rad; cn keeps its relative accuracy
+ *             near u = K (<= 2.1e-13 at 0.1 % from K).
+ *   binary32: sn, cn, dn <= 1.4e-7 (1 + |u|); K <= 1.0e-7; inverse <= 3.1e-7.
+ * Constants: pi/2 = 0x1.921fb54442d18p+0 (1.5707963267948966).
+ */
+#include "lvec_jacobi.h"
+#include "lvec_ellip.h"
+#include "lvec_math.h"
+
+lvec_status lvec_jacobi_init(lvec_real m, lvec_real m1, lvec_jacobi_prep *jp, bool *clamped)
+{
+    lvec_jacobi_prep p;
+    lvec_real kk, kc, agm, s_unused;
+    bool cl = false;
+    int n;
+
+    if (jp == NULL) {
+        return LVEC_E_NULL;
+    }
+    if (!lvec_finite(m) || !lvec_finite(m1)) {
+        return LVEC_E_RANGE;
+    }
+    if (m < LVEC_R(0.0) || m > LVEC_R(1.0) || m1 < LVEC_R(0.0) || m1 > LVEC_R(1.0) ||
+        lvec_abs(m + m1 - LVEC_R(1.0)) > LVEC_R(16.0) * LVEC_EPS) {
+        return LVEC_E_RANGE;
+    }
+    if (m1 < LVEC_REAL_MIN) {
+        m1 = LVEC_REAL_MIN;
+        cl = true;
+    }
+    kk = lvec_sqrt(m);
+    kc = lvec_sqrt(m1);
+    for (n = 0; n < LVEC_JACOBI_ITER; n++) { /* bound: LVEC_JACOBI_ITER */
+        /* k_{n+1}: from k'_n while k'_n < 1/2 (a squaring would double the
+         * relative error of k_n ~ 1 at every step), else from k_n */
+        lvec_real t = kk / (LVEC_R(1.0) + kc);
+        kk = (kc < LVEC_R(0.5)) ? (LVEC_R(1.0) - kc) / (LVEC_R(1.0) + kc) : t * t;
+        p.kc[n] = kc;
+        p.k[n] = kk;
+        p.k1m[n] = LVEC_R(2.0) * kc / (LVEC_R(1.0) + kc);
+        kc = LVEC_R(2.0) * lvec_sqrt(kc) / (LVEC_R(1.0) + kc);
+    }
+    /* K from the AGM kernel: prod (1 + k_n) would carry one rounding per step */
+    lvec_ellip_agm(LVEC_R(1.0) - m1, m1, &agm, &s_unused);
+    p.th_per_u = agm;
+    p.K = LVEC_PI_2 / agm;
+    *jp = p;
+    if (clamped != NULL) {
+        *clamped = cl;
+    }
+    return LVEC_OK;
+}
+
+void lvec_jacobi_theta(const lvec_jacobi_prep *jp, lvec_real theta, lvec_real *sn,
+                       lvec_real *cn, lvec_real *dn)
+{
+    lvec_real s, c, d = LVEC_R(1.0);
+    int n;
+
+    lvec_sincos(theta, &s, &c);
+    for (n = LVEC_JACOBI_ITER - 1; n >= 0; n--) { /* bound: LVEC_JACOBI_ITER */
+        lvec_real k = jp->k[n];
+        lvec_real ks2 = k * s * s;
+        lvec_real inv = LVEC_R(1.0) / (LVEC_R(1.0) + ks2);
+        lvec_real cd = c * d;
+        /* dn = (1 - k s^2)/(1 + k s^2): the form without cancellation */
+        d = (ks2 < LVEC_R(0.5)) ? LVEC_R(1.0) - LVEC_R(2.0) * ks2 * inv
+                                : (jp->k1m[n] + k * c * c) * inv;
+        s = (LVEC_R(1.0) + k) * s * inv;
+        c = cd * inv;
+    }
+    *sn = s;
+    *cn = c;
+    *dn = d;
+}
+
+void lvec_jacobi_u(const lvec_jacobi_prep *jp, lvec_real u, lvec_real *sn, lvec_real *cn,
+                   lvec_real *dn)
+{
+    lvec_jacobi_theta(jp, u * jp->th_per_u, sn, cn, dn);
+}
+
+lvec_real lvec_jacobi_theta_inv(const lvec_jacobi_prep *jp, lvec_real s, lvec_real c)
+{
+    lvec_real r = lvec_sqrt(s * s + c * c);
+    lvec_real theta, w = LVEC_R(1.0);
+    int n;
+
+    if (!(r > LVEC_R(0.0))) {
+        return LVEC_R(0.0);
+    }
+    s /= r;
+    c /= r;
+    theta = lvec_atan2(s, c);
+    for (n = 0; n < LVEC_JACOBI_ITER; n++) { /* bound: LVEC_JACOBI_ITER */
+        lvec_real kc = jp->kc[n];
+        lvec_real omk = jp->k[n] * (LVEC_R(1.0) + kc); /* 1 - k'_n, no cancellation */
+        lvec_real sc = s * c;
+        lvec_real dn = lvec_sqrt(c * c + kc * kc * s * s);
+        w *= LVEC_R(0.5);
+        theta -= w * lvec_atan2(omk * sc, c * c + kc * s * s);
+        lvec_real c_next = (c * c - kc * s * s) / dn;
+        s = (LVEC_R(1.0) + kc) * sc / dn;
+        c = c_next;
+    }
+    return theta;
+}
