@@ -32,8 +32,10 @@ XSTART_rv32 := port/rv32imf/start.S
 XPKGS := gcc-arm-none-eabi gcc-riscv64-unknown-elf qemu-system-arm qemu-system-misc
 
 # Flight code: the host's warning flags and -ffreestanding; -fno-math-errno so
-# that __builtin_sqrtf is the FPU instruction, not an errno-setting sqrtf call.
-XFSW_FLAGS := $(WARN) -ffreestanding -fno-common -fno-math-errno -ffunction-sections \
+# that __builtin_sqrtf is the FPU instruction, not an errno-setting sqrtf call;
+# -ffp-contract=off (implied by -std=c99, stated so that it stays): no fused
+# multiply-add, so targets and host round alike (make target-test checks it).
+XFSW_FLAGS := $(WARN) -ffreestanding -fno-common -fno-math-errno -ffp-contract=off -ffunction-sections \
               -fdata-sections -g -Ifsw -Ihal -fstack-usage -fcallgraph-info=su
 # Port and test programs: same warnings; no loop -> memset/memcpy rewriting
 # (port/common/tgt_libc.c implements those functions).

@@ -3,8 +3,9 @@
 # Usage: tools/cross-check-lib.sh TARGET PREC LIB    (TARGET m4f|rv32, PREC f32|f64)
 # Fails (exit 1) if LIB
 #   - needs a symbol that neither LIB nor libgcc defines, other than
-#     memcpy/memset/memmove/memcmp (the port provides those): e.g. a libm
-#     function such as sqrt;
+#     memcpy/memset/memmove/memcmp and, in the double build, sqrt (the port
+#     provides those: port/common/tgt_libc.c, tgt_sqrt.c): e.g. another libm
+#     function;
 #   - has writable data (.data/.bss/.sdata/.sbss): mutable static state;
 #   - for f32: calls a double-precision helper (a double operation slipped
 #     into the float build) or a soft single-precision arithmetic helper
@@ -23,6 +24,7 @@ tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 $pre-nm -g --defined-only "$lib" 2>/dev/null | awk 'NF==3{print $3}' | sort -u >"$tmp/def"
 $pre-nm -g --defined-only "$libgcc" | awk 'NF==3{print $3}' | sort -u >"$tmp/gcc"
 printf '%s\n' memcpy memset memmove memcmp >>"$tmp/gcc"
+[ "$p" = f64 ] && echo sqrt >>"$tmp/gcc"   # port/common/tgt_sqrt.c
 sort -u -o "$tmp/gcc" "$tmp/gcc"
 $pre-nm -u "$lib" 2>/dev/null | awk 'NF==2{print $2}' | sort -u >"$tmp/und"
 comm -23 "$tmp/und" "$tmp/def" >"$tmp/ext"           # needed from outside
