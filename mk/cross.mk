@@ -115,6 +115,7 @@ cross: $(X_LIBS) $(X_OS)
 
 size: $(X_LIBS) $(X_OS) $(foreach t,$(CROSS_TARGETS),$(foreach p,$(PRECISIONS),$(BUILD)/$(t)/$(p)/libport.a))
 	@bash tools/size-report.sh $(BUILD)
+	$(SIZE_AFTER)
 
 SMOKE := test/target/smoke.c test/target/smoke_fail.c test/target/smoke_trap.c
 SMOKE_ELFS := $(foreach t,$(CROSS_TARGETS),$(foreach p,$(PRECISIONS),$(foreach s,$(SMOKE),$(call cross_elf,$(t),$(p),$(s)))))

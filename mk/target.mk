@@ -41,3 +41,69 @@ target-test: $(TT_LOGS)
 	@grep -h '^target-test ' $(TT_LOGS)
 
 test: target-test
+
+# ---- bench ------------------------------------------------------------------
+BENCH_DIR := $(BUILD)/bench
+BENCH_DEPS := test/bench/bench_case.h test/bench/bench_host.h $(wildcard fsw/*.h)
+$(HOST)/f64/obj/test/bench/bench_host.o $(HOST)/f32/obj/test/bench/bench_host_prec.o \
+  $(HOST)/f64/obj/test/bench/bench_host_prec.o $(HOST)/f32/obj/test/bench/rk4_avg.o \
+  $(HOST)/f64/obj/test/bench/rk4_avg.o: $(BENCH_DEPS)
+$(HOST)/bench_host: $(HOST)/f64/obj/test/bench/bench_host.o \
+  $(foreach p,$(PRECISIONS),$(HOST)/$(p)/obj/test/bench/bench_host_prec.o $(HOST)/$(p)/obj/test/bench/rk4_avg.o \
+  $(HOST)/$(p)/liblvec.a)
+	$(CC) $^ -lm -o $@
+$(BENCH_DIR)/host.csv $(BENCH_DIR)/rk4_steps.h: $(HOST)/bench_host
+	@mkdir -p $(@D)
+	$(HOST)/bench_host $(BENCH_DIR)/host.csv $(BENCH_DIR)/rk4_steps.h
+
+# Target bench images: bench.c + rk4_avg.c (+ naive_libm.c and newlib's libm on m4f).
+BENCH_SRC := test/bench/bench.c
+XLIBM_m4f = $(shell $(XCC_m4f) $(XARCH_m4f) -print-file-name=libm.a) \
+            $(shell $(XCC_m4f) $(XARCH_m4f) -print-file-name=libc.a)
+XLIBM_rv32 :=
+BENCH_EXTRA_m4f := naive_libm
+BENCH_EXTRA_rv32 :=
+define BENCH_RULES
+$(BUILD)/$(1)/$(2)/obj/test/bench/bench.o: $(BENCH_SRC) $(BENCH_DIR)/rk4_steps.h $(BENCH_DEPS) \
+  test/bench/naive_libm.h $(X_HDRS) | $(X_DEPS)
+	@mkdir -p $$(@D)
+	$(XCC_$(1)) $(XARCH_$(1)) $(XPORT_FLAGS) -I$(XPORT_$(1)) -I$(BENCH_DIR) $(def_$(2)) -c $$< -o $$@
+$(BUILD)/$(1)/$(2)/obj/test/bench/rk4_avg.o $(BUILD)/$(1)/$(2)/obj/test/bench/naive_libm.o: \
+  $(BENCH_DEPS) test/bench/naive_libm.h
+X_BENCH_OBJ_$(1)_$(2) := $(BUILD)/$(1)/$(2)/obj/test/bench/bench.o $(BUILD)/$(1)/$(2)/obj/test/bench/rk4_avg.o \
+  $(foreach x,$(BENCH_EXTRA_$(1)),$(BUILD)/$(1)/$(2)/obj/test/bench/$(x).o)
+$(BUILD)/$(1)/$(2)/bin/test/bench/bench.elf: $$(X_BENCH_OBJ_$(1)_$(2)) $$(X_START_$(1)_$(2)) \
+  $(BUILD)/$(1)/$(2)/libport.a $(BUILD)/$(1)/$(2)/liblvec.a $(XPORT_$(1))/link.ld
+	@mkdir -p $$(@D)
+	$(XCC_$(1)) $(XARCH_$(1)) $(XLINK_FLAGS) $(XLINK_$(1)) -T $(XPORT_$(1))/link.ld -Wl,-Map=$$@.map \
+	  $$(filter %.o,$$^) -Wl,--start-group $(BUILD)/$(1)/$(2)/libport.a $(BUILD)/$(1)/$(2)/liblvec.a \
+	  $$(XLIBM_$(1)) -lgcc -Wl,--end-group -o $$@
+endef
+$(foreach t,$(CROSS_TARGETS),$(foreach p,$(PRECISIONS),$(eval $(call BENCH_RULES,$(t),$(p)))))
+
+BENCH_LOGS := $(foreach t,$(CROSS_TARGETS),$(foreach p,$(PRECISIONS),$(call cross_log,$(t),$(p),$(BENCH_SRC))))
+.PHONY: bench
+bench: $(BENCH_LOGS) $(BENCH_DIR)/host.csv
+	@{ echo "target,precision,function,instructions"; \
+	  for t in $(CROSS_TARGETS); do for p in $(PRECISIONS); do \
+	    awk -v t=$$t -v p=$$p '$$1 == "bench" && NF == 3 && $$2 != "target" {print t "," p "," $$2 "," $$3}' \
+	      $(BUILD)/$$t/$$p/run/test/bench/bench.log; done; done; \
+	  cat $(BENCH_DIR)/host.csv; } > $(BUILD)/bench.csv
+	@echo "bench: $$(($$(wc -l < $(BUILD)/bench.csv) - 1)) figures in $(BUILD)/bench.csv"
+
+# ---- stack painting, run by `make size` after the static report ------------------
+STACK_SRC := test/bench/stack_probe.c
+$(foreach t,$(CROSS_TARGETS),$(foreach p,$(PRECISIONS),$(BUILD)/$(t)/$(p)/obj/test/bench/stack_probe.o)): $(BENCH_DEPS)
+STACK_LOGS := $(foreach t,$(CROSS_TARGETS),$(foreach p,$(PRECISIONS),$(call cross_log,$(t),$(p),$(STACK_SRC))))
+size: $(STACK_LOGS)
+SIZE_AFTER = @for t in $(CROSS_TARGETS); do for p in $(PRECISIONS); do \
+	  echo "== $$t $$p -O2: stack measured by painting in QEMU [bytes] (test/bench/stack_probe.c)"; \
+	  awk '$$1 == "stack" {printf "  %-28s %5s\n", $$2, $$3}' $(BUILD)/$$t/$$p/run/$(basename $(STACK_SRC)).log; \
+	done; done
+
+# ---- docs/footprint.md --------------------------------------------------------
+.PHONY: footprint
+footprint: bench
+	@$(MAKE) --no-print-directory size > $(BUILD)/size.txt
+	python3 tools/footprint.py $(BUILD)/bench.csv $(BUILD)/size.txt > docs/footprint.md
+	@echo "footprint: docs/footprint.md"

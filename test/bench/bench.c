@@ -1,0 +1,417 @@
+/*
+ * bench.c - instructions per call of the flight API and its kernels, in
+ * QEMU with -icount shift=0 (tools/qemu-run.sh): every count repeats
+ * exactly from run to run. Prints "bench <what> <instructions>" lines;
+ * `make bench` turns them into build/bench.csv.
+ *
+ * A count is that of one call through a function pointer, including the
+ * loading of its arguments, minus the same loop around an empty function
+ * (the harness). Mean: over 64 different inputs of the nominal case
+ * (bench_case.h), one call each. Max (":max"): the largest per-call count
+ * over the sweep below, each point timed over 8 repeated calls (m4f counts
+ * in steps of 40 instructions: +-5 per call there; rv32 is exact).
+ * Sweep: e in {0, 0.0167, 0.5, 0.9, 0.99}, with and without the integer
+ * period; init_lt over m in {0, 0.5, 0.99, 1 - 1e-6} in both regimes,
+ * axisymmetric body and sphere; init_omega over 16 rates and attitudes;
+ * predict over 32 times per orbit (mean anomaly over the full circle);
+ * predict_sun and sun_check over 32 sun directions (full circle).
+ * Also: the kernels (lvec_sincos, lvec_atan2, lvec_kepler_nu, the polhode
+ * averages, the AGM, the exact integer period division, the phase) for the
+ * profile, RK4 of the averaged equation (cost a + b n from n = 16 and
+ * n = 80; the step counts that match the closed form come from the host,
+ * build/bench/rk4_steps.h), and on m4f the same closed form written with
+ * newlib's libm (naive_libm.c).
+ */
+#include "bench_case.h"
+#include "lvec_ellip.h"
+#include "lvec_internal.h"
+#include "lvec_kepler.h"
+#include "lvec_math.h"
+#include "lvec_phase.h"
+#include "lvec_polhode.h"
+#include "rk4_steps.h"
+#include "tgt.h"
+
+#if defined(__arm__)
+#include "naive_libm.h"
+#endif
+
+#define NMEAN 64u
+#define KREP 8u
+
+typedef void (*bfn)(void *ctx);
+
+typedef struct {
+    lvec_state st;
+    lvec_cfg cfg;
+    lvec_out out;
+    lvec_sun_chk chk;
+    lvec_time_t t;
+    lvec_real v[7], T, cz, x, y, e, s_, c_;
+    lvec_real L_O[3];
+    lvec_polhode ph;
+    uint32_t n;
+    uint64_t rh, rl;
+} bctx;
+
+static bctx C;
+static volatile int sink;
+
+static void f_empty(void *p) { (void)p; }
+static void f_init_omega(void *p)
+{
+    bctx *c = p;
+    lvec_state s;
+    sink = lvec_init_omega(&s, &c->cfg, &c->v[0], &c->v[3], c->t);
+}
+static void f_init_lt(void *p)
+{
+    bctx *c = p;
+    lvec_state s;
+    sink = lvec_init_lt(&s, &c->cfg, c->L_O, c->T, c->cz, c->t);
+}
+static void f_predict(void *p)
+{
+    bctx *c = p;
+    sink = lvec_predict(&c->st, c->t, &c->out);
+}
+static void f_predict_sun(void *p)
+{
+    bctx *c = p;
+    sink = lvec_predict_sun(&c->st, c->v, c->st.rev0, &c->out);
+}
+static void f_sun_check(void *p)
+{
+    bctx *c = p;
+    sink = lvec_sun_check(&c->st, c->v, c->t, &c->chk);
+}
+static lvec_state st2; /* scratch state of the re-anchor bench (a copy of C.st) */
+static void f_reanchor_epoch(void *p)
+{
+    bctx *c = p;
+    sink = lvec_reanchor_epoch(&st2, c->t);
+}
+static unsigned char buf_a[sizeof(lvec_state)], buf_b[sizeof(lvec_state)];
+void *memcpy(void *restrict dst, const void *restrict src, size_t n); /* port/common/tgt_libc.c */
+static void f_memcpy_state(void *p)
+{
+    (void)p;
+    (void)memcpy(buf_a, buf_b, sizeof buf_a);
+}
+static void f_sincos(void *p)
+{
+    bctx *c = p;
+    lvec_sincos(c->x, &c->s_, &c->c_);
+}
+static void f_atan2(void *p)
+{
+    bctx *c = p;
+    c->s_ = lvec_atan2(c->y, c->x);
+}
+static void f_kepler(void *p)
+{
+    bctx *c = p;
+    c->x = lvec_kepler_nu(c->y, c->e, lvec_sqrt(LVEC_R(1.0) + c->e), lvec_sqrt(LVEC_R(1.0) - c->e),
+                          &c->s_, &c->c_);
+}
+static void f_polhode(void *p)
+{
+    bctx *c = p;
+    sink = lvec_polhode_avg(c->cfg.inertia_B, c->x, c->T, c->cz, c->cfg.sep_tol, &c->ph);
+}
+static void f_ellip(void *p)
+{
+    bctx *c = p;
+    lvec_ellip_agm(c->x, LVEC_R(1.0) - c->x, &c->s_, &c->c_);
+}
+static void f_period(void *p)
+{
+    bctx *c = p;
+    sink = lvec_phase_rate_period(c->cfg.period_ns, &c->rh, &c->rl);
+}
+static void f_phase(void *p)
+{
+    bctx *c = p;
+    int64_t rev;
+    uint64_t fr;
+    lvec_phase_at(c->st.rate_hi, c->st.rate_lo, c->t, &rev, &fr);
+    c->x = lvec_phase_angle(fr);
+}
+static void f_rk4(void *p)
+{
+    bctx *c = p;
+    rk4_avg(c->st.kappa0, c->L_O, c->x, c->y, c->n, c->v);
+}
+#if defined(__arm__)
+static void f_naive(void *p)
+{
+    bctx *c = p;
+    naive_predict(&c->st, c->t, &c->out);
+}
+#endif
+
+/* Instructions of k calls of f (harness included). */
+static uint64_t run(bfn f, unsigned k)
+{
+    uint64_t t0 = tgt_icount();
+    for (unsigned i = 0; i < k; i++) {
+        f(&C);
+    }
+    return tgt_icount() - t0;
+}
+
+static uint64_t harness8;
+/* Per-call instructions of f at the current inputs, over KREP calls. */
+static uint64_t one(bfn f)
+{
+    uint64_t n = run(f, KREP);
+    return n > harness8 ? (n - harness8 + KREP / 2u) / KREP : 0u;
+}
+
+static void put(const char *what, uint64_t v)
+{
+    tgt_puts("bench ");
+    tgt_puts(what);
+    tgt_puts(" ");
+    tgt_put_u64(v);
+    tgt_puts("\n");
+}
+
+/* ---- inputs ---------------------------------------------------------------- */
+static uint64_t rng = 0x243F6A8885A308D3u;
+static lvec_real urand(void) /* [0, 1) */
+{
+    rng ^= rng << 13;
+    rng ^= rng >> 7;
+    rng ^= rng << 17;
+    return (lvec_real)(uint32_t)(rng >> 40) * LVEC_R(5.9604644775390625e-8); /* 2^-24 */
+}
+
+static void sun_vec(lvec_real nu, lvec_real *v)
+{
+    lvec_real s, c;
+    lvec_sincos(nu, &s, &c);
+    v[0] = -s;
+    v[1] = LVEC_R(0.01);
+    v[2] = -c;
+}
+
+static int nominal(lvec_real e, uint64_t period_ns)
+{
+    bench_cfg(&C.cfg, e, period_ns);
+    /* same semi-major axis (period ~1 year) for every e */
+    C.cfg.p = C.cfg.p * ((LVEC_R(1.0) - e * e) / (LVEC_R(1.0) - BENCH_E * BENCH_E));
+    return lvec_init_omega(&C.st, &C.cfg, bench_w, bench_q, BENCH_T0) == LVEC_OK ? 0 : 1;
+}
+
+static lvec_real period_ms(void) /* from the state's fixed-point rate */
+{
+    return LVEC_R(1.0) / ((lvec_real)C.st.rate_hi * LVEC_R(5.42101086242752217e-20));
+}
+
+/* D for elliptic parameter m about I3 (about3) or I1, for I = 1000, 1500, 2000. */
+static lvec_real d_for_m(lvec_real m, int about3)
+{
+    const lvec_real I1 = LVEC_R(1000.0), I2 = LVEC_R(1500.0), I3 = LVEC_R(2000.0);
+    if (about3) {
+        return ((I2 - I1) * I3 + m * (I3 - I2) * I1) / (m * (I3 - I2) + (I2 - I1));
+    }
+    return ((I3 - I2) * I1 + m * (I2 - I1) * I3) / (m * (I2 - I1) + (I3 - I2));
+}
+
+int main(void)
+{
+    static const lvec_real es[5] = {LVEC_R(0.0), LVEC_R(0.0167), LVEC_R(0.5), LVEC_R(0.9),
+                                    LVEC_R(0.99)};
+    uint64_t mx[8] = {0}, tot, h64 = 0u;
+    int bad = 0;
+
+    harness8 = run(f_empty, KREP);
+    for (unsigned i = 0; i < NMEAN; i++) {
+        h64 += run(f_empty, 1u); /* the harness of NMEAN single calls */
+    }
+    tgt_puts("bench target " TGT_NAME "\n");
+
+    /* ---- means over the nominal case ---- */
+    bad |= nominal(BENCH_E, BENCH_PERIOD_NS);
+    {
+        lvec_real P = period_ms();
+        lvec_time_t ts[NMEAN];
+        lvec_real sv[NMEAN][3];
+        for (unsigned i = 0; i < NMEAN; i++) {
+            ts[i] = BENCH_T0 + (lvec_time_t)(urand() * LVEC_R(30.0) * P);
+            sun_vec(LVEC_R(6.2831853) * urand() - LVEC_R(3.1415926), sv[i]);
+        }
+#define MEAN(name, fn, setup)                                                                      \
+    do {                                                                                           \
+        tot = 0u;                                                                                  \
+        for (unsigned i = 0; i < NMEAN; i++) {                                                     \
+            setup;                                                                                 \
+            tot += run(fn, 1u);                                                                    \
+        }                                                                                          \
+        put(name, (tot - h64 + NMEAN / 2u) / NMEAN);                                               \
+    } while (0)
+        MEAN("lvec_predict", f_predict, C.t = ts[i]);
+        MEAN("lvec_predict_sun", f_predict_sun, (C.v[0] = sv[i][0], C.v[1] = sv[i][1], C.v[2] = sv[i][2]));
+        MEAN("lvec_sun_check", f_sun_check,
+             (C.t = ts[i], C.v[0] = sv[i][0], C.v[1] = sv[i][1], C.v[2] = sv[i][2]));
+        MEAN("lvec_reanchor_epoch", f_reanchor_epoch, (st2 = C.st, C.t = ts[i]));
+        MEAN("port_memcpy_state", f_memcpy_state, (void)0);
+        MEAN("lvec_sincos", f_sincos, C.x = LVEC_R(12.0) * urand() - LVEC_R(6.0));
+        MEAN("lvec_atan2", f_atan2, (C.x = sv[i][0], C.y = sv[i][2]));
+        MEAN("lvec_kepler_nu", f_kepler, (C.e = BENCH_E, C.y = LVEC_R(6.2831853) * urand() - LVEC_R(3.1415926)));
+        MEAN("lvec_phase_at+angle", f_phase, C.t = ts[i]);
+#if defined(__arm__)
+        MEAN("naive_libm_predict", f_naive, C.t = ts[i]);
+#endif
+        for (unsigned i = 0; i < 7; i++) {
+            C.v[i] = (i < 3) ? bench_w[i] : bench_q[i - 3];
+        }
+        C.t = BENCH_T0;
+        MEAN("lvec_init_omega", f_init_omega, C.v[0] = bench_w[0] + LVEC_R(0.01) * urand());
+        {
+            lvec_real L = LVEC_R(600.0);
+            C.L_O[0] = LVEC_R(0.36) * L;
+            C.L_O[1] = LVEC_R(0.48) * L;
+            C.L_O[2] = LVEC_R(0.8) * L;
+            C.cz = LVEC_R(0.8);
+            MEAN("lvec_init_lt", f_init_lt, C.T = L * L / (LVEC_R(2.0) * d_for_m(LVEC_R(0.9) * urand(), 1)));
+            C.x = L;
+            MEAN("lvec_polhode_avg", f_polhode, C.T = L * L / (LVEC_R(2.0) * d_for_m(LVEC_R(0.9) * urand(), 1)));
+        }
+        MEAN("lvec_ellip_agm", f_ellip, C.x = LVEC_R(0.9) * urand());
+        MEAN("lvec_phase_rate_period", f_period, (void)0);
+    }
+
+    /* ---- RK4 of the averaged equation: a + b n ---- */
+    {
+        lvec_out o0;
+        uint64_t c16, c80, a, b;
+        bad |= nominal(BENCH_E, BENCH_PERIOD_NS);
+        bad |= lvec_predict(&C.st, BENCH_T0, &o0) != LVEC_OK;
+        C.L_O[0] = o0.l_O[0];
+        C.L_O[1] = o0.l_O[1];
+        C.L_O[2] = o0.l_O[2];
+        C.x = o0.nu;
+        C.y = o0.nu + LVEC_R(6.2831853);
+        C.n = 16u;
+        c16 = run(f_rk4, 1u) - harness8 / KREP;
+        C.n = 80u;
+        c80 = run(f_rk4, 1u) - harness8 / KREP;
+        b = (c80 - c16 + 32u) / 64u;
+        a = c16 > 16u * b ? c16 - 16u * b : 0u;
+        put("rk4:per_step", b);
+        put("rk4:fixed", a);
+#if LVEC_DOUBLE
+        put("rk4_0.1orb", a + b * RK4_N_f64_0);
+        put("rk4_1orb", a + b * RK4_N_f64_1);
+        put("rk4_10orb", a + b * RK4_N_f64_2);
+#else
+        put("rk4_0.1orb", a + b * RK4_N_f32_0);
+        put("rk4_1orb", a + b * RK4_N_f32_1);
+        put("rk4_10orb", a + b * RK4_N_f32_2);
+#endif
+    }
+
+    /* ---- worst case over the sweep ---- */
+    for (unsigned ie = 0; ie < 5; ie++) {
+        for (unsigned wp = 0; wp < 2; wp++) {
+            lvec_real P;
+            uint64_t pn = 0u;
+            bench_cfg(&C.cfg, es[ie], 0u);
+            if (wp) { /* the integer period of this orbit, from the float-free mean motion */
+                if (nominal(es[ie], 0u) != 0) {
+                    bad = 1;
+                    continue;
+                }
+                pn = (uint64_t)(period_ms() * LVEC_R(1.0e6));
+            }
+            if (nominal(es[ie], pn) != 0) {
+                tgt_puts("bench: sweep setup refused, e index ");
+                tgt_put_u64(ie);
+                tgt_puts(wp ? " with period\n" : "\n");
+                bad = 1;
+                continue;
+            }
+            P = period_ms();
+            for (unsigned k = 0; k < 32; k++) {
+                uint64_t n;
+                C.t = BENCH_T0 + (lvec_time_t)(((lvec_real)k + LVEC_R(0.5) * urand()) / LVEC_R(32.0) * P);
+                n = one(f_predict);
+                mx[2] = n > mx[2] ? n : mx[2];
+                sun_vec(LVEC_R(6.2831853) * (((lvec_real)k + urand()) / LVEC_R(32.0)) - LVEC_R(3.1415926), C.v);
+                n = one(f_predict_sun);
+                mx[3] = n > mx[3] ? n : mx[3];
+                n = one(f_sun_check);
+                mx[4] = n > mx[4] ? n : mx[4];
+                st2 = C.st;
+                n = one(f_reanchor_epoch);
+                mx[5] = n > mx[5] ? n : mx[5];
+                C.e = es[ie];
+                C.y = LVEC_R(6.2831853) * (((lvec_real)k + urand()) / LVEC_R(32.0)) - LVEC_R(3.1415926);
+                n = one(f_kepler);
+                mx[6] = n > mx[6] ? n : mx[6];
+            }
+            for (unsigned k = 0; k < 16; k++) { /* init_omega: rates and attitudes */
+                lvec_real qn = LVEC_R(0.0);
+                for (unsigned i = 0; i < 3; i++) {
+                    C.v[i] = LVEC_R(0.6) * urand() - LVEC_R(0.3);
+                }
+                C.v[k % 3] += LVEC_R(0.5);
+                for (unsigned i = 3; i < 7; i++) {
+                    C.v[i] = LVEC_R(2.0) * urand() - LVEC_R(1.0);
+                    qn += C.v[i] * C.v[i];
+                }
+                qn = lvec_sqrt(qn);
+                for (unsigned i = 3; i < 7; i++) {
+                    C.v[i] /= qn;
+                }
+                C.t = BENCH_T0 + (lvec_time_t)(urand() * P);
+                uint64_t n = one(f_init_omega);
+                mx[0] = n > mx[0] ? n : mx[0];
+            }
+            { /* init_lt: m over [0, 1 - 1e-6], both regimes, and other bodies */
+                static const lvec_real ms[4] = {LVEC_R(0.0), LVEC_R(0.5), LVEC_R(0.99), LVEC_R(0.999999)};
+                static const lvec_real bodies[3][3] = {
+                    {LVEC_R(2000.0), LVEC_R(1500.0), LVEC_R(1000.0)},
+                    {LVEC_R(1000.0), LVEC_R(1000.0), LVEC_R(600.0)},
+                    {LVEC_R(800.0), LVEC_R(800.0), LVEC_R(800.0)}};
+                lvec_real L = LVEC_R(700.0);
+                C.L_O[0] = LVEC_R(0.6) * L;
+                C.L_O[1] = LVEC_R(0.0);
+                C.L_O[2] = LVEC_R(-0.8) * L;
+                for (unsigned b = 0; b < 3; b++) {
+                    for (unsigned i = 0; i < 3; i++) {
+                        C.cfg.inertia_B[i] = bodies[b][i];
+                    }
+                    for (unsigned k = 0; k < 8; k++) {
+                        lvec_real D = (b == 0) ? d_for_m(ms[k % 4], (int)(k / 4))
+                                               : bodies[b][2] + (bodies[b][0] - bodies[b][2]) * urand();
+                        uint64_t n;
+                        C.T = L * L / (LVEC_R(2.0) * D);
+                        C.cz = (k % 2) ? LVEC_R(0.7) : LVEC_R(-0.3);
+                        C.t = BENCH_T0 + (lvec_time_t)(urand() * P);
+                        n = one(f_init_lt);
+                        mx[1] = n > mx[1] ? n : mx[1];
+                        if (sink != LVEC_OK) {
+                            tgt_puts("bench: init_lt sweep point refused, status ");
+                            tgt_put_u64((uint64_t)sink);
+                            tgt_puts("\n");
+                        }
+                    }
+                }
+            }
+        }
+    }
+    put("lvec_init_omega:max", mx[0]);
+    put("lvec_init_lt:max", mx[1]);
+    put("lvec_predict:max", mx[2]);
+    put("lvec_predict_sun:max", mx[3]);
+    put("lvec_sun_check:max", mx[4]);
+    put("lvec_reanchor_epoch:max", mx[5]);
+    put("lvec_kepler_nu:max", mx[6]);
+    put("sizeof_lvec_state", sizeof(lvec_state));
+    put("sizeof_lvec_out", sizeof(lvec_out));
+    tgt_puts(bad ? "bench: FAILED (a setup call was refused)\n" : "bench: done\n");
+    return bad;
+}

@@ -1,0 +1,45 @@
+/*
+ * bench_case.h - the nominal case of the benches (host and targets): the
+ * configuration of README's gnc_init example (1 au, e = 0.0167, integer
+ * period), a body rate mostly about the largest moment, and the RK4
+ * comparison (rk4_avg.c). Precision-generic: include after lvec.h.
+ */
+#ifndef BENCH_CASE_H
+#define BENCH_CASE_H
+
+#include "lvec.h"
+
+#define bench_cfg LVEC_SYM(bench_cfg)
+#define rk4_avg LVEC_SYM(rk4_avg)
+
+/** The nominal configuration; e and period_ns as given (period_ns 0: from mu, p, e). */
+static inline void bench_cfg(lvec_cfg *cfg, lvec_real e, uint64_t period_ns)
+{
+    (void)lvec_cfg_defaults(cfg);
+    cfg->inertia_B[0] = LVEC_R(2000.0);
+    cfg->inertia_B[1] = LVEC_R(1500.0);
+    cfg->inertia_B[2] = LVEC_R(1000.0);
+    cfg->a0 = LVEC_R(2.3e-5);
+    cfg->r0 = LVEC_R(1.495978707e11);
+    cfg->mu = LVEC_R(1.32712440018e20);
+    cfg->p = LVEC_R(1.4915e11);
+    cfg->e = e;
+    cfg->t_peri = 0;
+    cfg->period_ns = period_ns;
+}
+#define BENCH_E LVEC_R(0.0167)
+#define BENCH_PERIOD_NS UINT64_C(31429729536913344) /* 2 pi / n of this orbit [ns] */
+#define BENCH_T0 INT64_C(10000000000)               /* [ms] epoch of the anchor */
+static const lvec_real bench_w[3] = {LVEC_R(0.05), LVEC_R(0.02), LVEC_R(0.3)};
+static const lvec_real bench_q[4] = {LVEC_R(0.9238795), LVEC_R(0.0), LVEC_R(0.3826834), LVEC_R(0.0)};
+
+/**
+ * RK4 of the averaged equation dl/dnu = kappa0 e_r x l (a1 = 0) in OXYZ,
+ * e_r = (sin nu, 0, cos nu), from l_a at nu_a to nu_b in n equal steps;
+ * e_r by lvec_sincos, twice per step (the end of a step is the start of
+ * the next). What one would write without the closed form.
+ */
+void rk4_avg(lvec_real kappa0, const lvec_real l_a[3], lvec_real nu_a, lvec_real nu_b, uint32_t n,
+             lvec_real l_b[3]);
+
+#endif

@@ -1,0 +1,82 @@
+/*
+ * naive_libm.c - what a user would write instead of the flight module's
+ * kernels: the same closed form (the state's anchor, |Omega|, the
+ * rotation in the turning frame), but with newlib's libm (sinf, cosf,
+ * atan2f, acosf, sqrtf, fmodf; the double versions in the double build),
+ * the mean anomaly as a floating-point product n (t - t_peri), and
+ * Newton's method on Kepler's equation from E = M until |dE| < 1e-6
+ * (1e-12 in double), at most 50 steps. For the m4f bench only (there is
+ * no libm for the RV32 toolchain here). Not accurate at long times in
+ * float (the mean anomaly loses digits): it is a cost comparison.
+ */
+#include <math.h>
+
+#include "naive_libm.h"
+
+#if LVEC_DOUBLE
+#define SIN sin
+#define COS cos
+#define ATAN2 atan2
+#define ACOS acos
+#define SQRT sqrt
+#define FMOD fmod
+#define KTOL 1e-12
+#else
+#define SIN sinf
+#define COS cosf
+#define ATAN2 atan2f
+#define ACOS acosf
+#define SQRT sqrtf
+#define FMOD fmodf
+#define KTOL 1e-6f
+#endif
+#define TWO_PI LVEC_R(6.283185307179586)
+#define PI_ LVEC_R(3.141592653589793)
+
+void naive_predict(const lvec_state *st, lvec_time_t t, lvec_out *out)
+{
+    /* mean motion [rad/ms] from the fixed-point rate [rev/ms] */
+    lvec_real n = TWO_PI * (lvec_real)st->rate_hi * LVEC_R(5.42101086242752217e-20);
+    lvec_real Mt = n * (lvec_real)(t - st->t_peri);
+    lvec_real rev = (lvec_real)(int32_t)((Mt + PI_) / TWO_PI - (Mt + PI_ < LVEC_R(0.0) ? LVEC_R(1.0) : LVEC_R(0.0)));
+    lvec_real M = FMOD(Mt, TWO_PI), E, nu, cn, sn, phi, cp, sp, c[3], e = st->e;
+    if (M >= PI_) {
+        M -= TWO_PI;
+    } else if (M < -PI_) {
+        M += TWO_PI;
+    }
+    E = M;
+    for (int i = 0; i < 50; i++) {
+        lvec_real dE = (E - e * SIN(E) - M) / (LVEC_R(1.0) - e * COS(E));
+        E -= dE;
+        if (dE < KTOL && dE > -KTOL) {
+            break;
+        }
+    }
+    nu = LVEC_R(2.0) * ATAN2(SQRT(LVEC_R(1.0) + e) * SIN(LVEC_R(0.5) * E),
+                             SQRT(LVEC_R(1.0) - e) * COS(LVEC_R(0.5) * E));
+    cn = COS(nu);
+    sn = SIN(nu);
+    phi = st->w_mag * (nu + TWO_PI * (rev - (lvec_real)st->rev0) - st->nu0);
+    cp = COS(phi);
+    sp = SIN(phi);
+    for (int i = 0; i < 3; i++) {
+        c[i] = st->cA[i] + st->cB[i] * cp + st->cC[i] * sp;
+    }
+    out->l_O[0] = c[0] * cn + c[2] * sn;
+    out->l_O[1] = c[1];
+    out->l_O[2] = c[2] * cn - c[0] * sn;
+    out->rho = ACOS(out->l_O[1]);
+    out->sigma = ATAN2(out->l_O[0], out->l_O[2]);
+    out->chi = out->sigma - nu;
+    if (out->chi >= PI_) {
+        out->chi -= TWO_PI;
+    } else if (out->chi < -PI_) {
+        out->chi += TWO_PI;
+    }
+    out->eps_L = ACOS(c[2]);
+    out->nu_frac = nu;
+    out->rev = (int32_t)rev;
+    out->nu = TWO_PI * rev + nu;
+    out->R = st->p / (LVEC_R(1.0) + e * cn);
+}

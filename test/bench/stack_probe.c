@@ -1,0 +1,126 @@
+/*
+ * stack_probe.c - peak stack of every public function, measured by
+ * painting (tgt_stack_measure, port/common/tgt_stack.c) in QEMU, to confirm
+ * the static worst case of tools/stack-report.py (`make size` prints
+ * both). Each function runs on several inputs (nominal, e = 0.99, near
+ * the separatrix, bad inputs that take early exits); the largest figure
+ * is printed as "stack <function> <bytes>". The figure includes the
+ * call from the probe's thunk (one return address and the thunk's frame,
+ * a few words).
+ */
+#include "bench_case.h"
+#include "tgt.h"
+
+typedef struct {
+    lvec_state st;
+    lvec_cfg cfg;
+    lvec_out out;
+    lvec_sun_chk chk;
+    lvec_real L_O[3], s_O[3], T, cz;
+    lvec_time_t t;
+    int rc;
+} pctx;
+
+static pctx P;
+
+static void p_defaults(void *c) { ((pctx *)c)->rc = lvec_cfg_defaults(&((pctx *)c)->cfg); }
+static void p_init_omega(void *c)
+{
+    pctx *p = c;
+    p->rc = lvec_init_omega(&p->st, &p->cfg, bench_w, bench_q, p->t);
+}
+static void p_init_lt(void *c)
+{
+    pctx *p = c;
+    p->rc = lvec_init_lt(&p->st, &p->cfg, p->L_O, p->T, p->cz, p->t);
+}
+static void p_predict(void *c)
+{
+    pctx *p = c;
+    p->rc = lvec_predict(&p->st, p->t, &p->out);
+}
+static void p_predict_sun(void *c)
+{
+    pctx *p = c;
+    p->rc = lvec_predict_sun(&p->st, p->s_O, p->st.rev0, &p->out);
+}
+static void p_sun_check(void *c)
+{
+    pctx *p = c;
+    p->rc = lvec_sun_check(&p->st, p->s_O, p->t, &p->chk);
+}
+static void p_reanchor_epoch(void *c)
+{
+    pctx *p = c;
+    p->rc = lvec_reanchor_epoch(&p->st, p->t);
+}
+static void p_reanchor_l(void *c)
+{
+    pctx *p = c;
+    p->rc = lvec_reanchor_l(&p->st, p->L_O, p->t);
+}
+static void p_status_name(void *c)
+{
+    pctx *p = c;
+    p->rc = lvec_status_name((lvec_status)p->rc)[0];
+}
+
+static const struct {
+    const char *name;
+    void (*fn)(void *);
+} fns[] = {
+    {"lvec_cfg_defaults", p_defaults},     {"lvec_init_omega", p_init_omega},
+    {"lvec_init_lt", p_init_lt},           {"lvec_predict", p_predict},
+    {"lvec_predict_sun", p_predict_sun},   {"lvec_sun_check", p_sun_check},
+    {"lvec_reanchor_epoch", p_reanchor_epoch}, {"lvec_reanchor_l", p_reanchor_l},
+    {"lvec_status_name", p_status_name},
+};
+#define NFN (sizeof fns / sizeof fns[0])
+
+/* Input set k: 0 nominal, 1 e = 0.99, 2 near the separatrix, 3 bad inputs. */
+static void inputs(unsigned k)
+{
+    static const lvec_real es[4] = {LVEC_R(0.0167), LVEC_R(0.99), LVEC_R(0.3), LVEC_R(0.0167)};
+    lvec_real L = LVEC_R(700.0);
+    bench_cfg(&P.cfg, es[k], 0u);
+    P.cfg.p = P.cfg.p * (LVEC_R(1.0) - es[k] * es[k]);
+    P.t = BENCH_T0;
+    (void)lvec_init_omega(&P.st, &P.cfg, bench_w, bench_q, P.t);
+    P.L_O[0] = LVEC_R(0.6) * L;
+    P.L_O[1] = LVEC_R(0.0);
+    P.L_O[2] = LVEC_R(-0.8) * L;
+    /* D just above I2 = 1500 (1 - m ~ 1e-6 for k = 2), else mid-range */
+    P.T = L * L / (LVEC_R(2.0) * ((k == 2) ? LVEC_R(1500.0005) : LVEC_R(1800.0)));
+    P.cz = LVEC_R(0.7);
+    P.s_O[0] = LVEC_R(-0.6);
+    P.s_O[1] = LVEC_R(0.0);
+    P.s_O[2] = LVEC_R(-0.8);
+    P.t = BENCH_T0 + INT64_C(12345678901);
+    if (k == 3) {
+        P.cfg.inertia_B[0] = LVEC_R(-1.0);
+        P.s_O[1] = LVEC_R(0.9);
+        P.T = LVEC_R(0.0);
+    }
+}
+
+int main(void)
+{
+    for (unsigned f = 0; f < NFN; f++) {
+        size_t worst = 0;
+        for (unsigned k = 0; k < 4; k++) {
+            size_t s;
+            inputs(k);
+            s = tgt_stack_measure(fns[f].fn, &P);
+            worst = s > worst ? s : worst;
+        }
+        tgt_puts("stack ");
+        tgt_puts(fns[f].name);
+        tgt_puts(" ");
+        tgt_put_u64(worst);
+        tgt_puts("\n");
+    }
+    tgt_puts("stack sizeof_lvec_state ");
+    tgt_put_u64(sizeof(lvec_state));
+    tgt_puts("\n");
+    return 0;
+}
