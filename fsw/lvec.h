@@ -29,6 +29,8 @@
 #define LVEC_H
 
 #include "lvec_config.h"
+#include "lvec_status.h"
+#include "lvec_a1.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -52,30 +54,6 @@ typedef int64_t lvec_time_t;
 #define lvec_sun_chk LVEC_SYM(lvec_sun_chk)
 #define lvec_status_name LVEC_SYM(lvec_status_name)
 
-/** Status codes. Each bad-input class has its own code. */
-typedef enum {
-    LVEC_OK = 0,
-    LVEC_E_NULL = 1,          /**< a required pointer is NULL */
-    LVEC_E_NONFINITE = 2,     /**< NaN or +-Inf in an input */
-    LVEC_E_INERTIA = 3,       /**< a principal moment <= 0 */
-    LVEC_E_TRIANGLE = 4,      /**< moments violate the triangle inequality */
-    LVEC_E_L_ZERO = 5,        /**< angular momentum is zero */
-    LVEC_E_ENERGY = 6,        /**< T outside [L^2/(2 Imax), L^2/(2 Imin)] */
-    LVEC_E_ECC = 7,           /**< eccentricity < 0 or >= 1 */
-    LVEC_E_P = 8,             /**< semi-latus rectum <= 0 */
-    LVEC_E_MU = 9,            /**< gravitational parameter <= 0 */
-    LVEC_E_R0 = 10,           /**< reference distance <= 0 */
-    LVEC_E_SUN = 11,          /**< sun vector zero or not unit */
-    LVEC_E_TIME = 12,         /**< time arithmetic would overflow */
-    LVEC_E_UNSUPPORTED = 13,  /**< a1 != 0: not supported by this build */
-    LVEC_E_QUAT = 14,         /**< quaternion zero or not unit */
-    LVEC_E_STATE = 15,        /**< state not initialised (or corrupt) */
-    LVEC_E_AMBIGUOUS = 16,    /**< averages need the body attitude: use lvec_init_omega */
-    LVEC_E_RANGE = 17,        /**< a derived quantity outside the module's range */
-    LVEC_E_TOL = 18,          /**< a tolerance in lvec_cfg is negative or too large */
-    LVEC_E_COSZ = 19,         /**< cos(L, body z) outside [-1, 1] */
-    LVEC_E_PERIOD = 20        /**< period_ns outside (1 ms, 2^62 ns) or inconsistent with mu, p, e */
-} lvec_status;
 
 /** Regime of the torque-free motion (which principal axis the polhode circulates about). */
 typedef enum {
@@ -90,6 +68,10 @@ typedef enum {
 #define LVEC_FLAG_EQUAL_MOMENTS 0x02u   /**< two moments equal (axisymmetric inertia) */
 #define LVEC_FLAG_PURE_SPIN 0x04u       /**< L along a principal axis: no nutation */
 #define LVEC_FLAG_Z_CIRCULATES 0x08u    /**< body z is the circulation axis: F != 0 */
+#define LVEC_FLAG_A1 0x10u              /**< kappa1 != 0: the a1 (cos eps) solution is in use */
+#define LVEC_FLAG_A1_ROOTS4 0x20u       /**< a1: the quartic has four real roots */
+#define LVEC_FLAG_A1_EQUILIBRIUM 0x40u  /**< a1: l sits at a relative equilibrium */
+#define LVEC_FLAG_A1_NEAR_SEP 0x80u     /**< a1: near a separatrix of the averaged motion */
 
 /** Module configuration. Fill it after lvec_cfg_defaults(). */
 typedef struct {
@@ -144,6 +126,7 @@ typedef struct {
     lvec_real w_mag;        /* [-] |Omega| = sqrt(1 + kappa0^2), rate per radian of nu */
     lvec_real w_m1;         /* [-] |Omega| - 1, without cancellation */
     lvec_real w_hat[3];     /* [-] Omega/|Omega| in the turning frame (tau, n, e_r) */
+    lvec_real period_nu;    /* [rad] period of l in the turning frame (0: at rest there) */
     lvec_real sun_nu_tol;   /* [rad] */
     lvec_real sun_unit_tol; /* [-] */
     /* anchor: l at epoch t0, as l(phi) = cA + cB cos(phi) + cC sin(phi) in (tau, n, e_r) */
@@ -153,6 +136,7 @@ typedef struct {
     lvec_real cA[3];        /* [-] */
     lvec_real cB[3];        /* [-] */
     lvec_real cC[3];        /* [-] */
+    lvec_a1 sol_a1;         /* the a1 solution through the anchor (LVEC_FLAG_A1) */
 } lvec_state;
 
 /** One prediction. */
@@ -214,7 +198,8 @@ lvec_status lvec_predict_sun(const lvec_state *st, const lvec_real s_O[3], int32
 lvec_status lvec_sun_check(const lvec_state *st, const lvec_real s_O[3], lvec_time_t t,
                            lvec_sun_chk *chk);
 
-/** Move the anchor to epoch t (l propagated there); the averages are kept. */
+/** Move the anchor to epoch t (l propagated there); the averages are kept.
+ *  With a1 the roots of the quartic are found again for the new anchor. */
 lvec_status lvec_reanchor_epoch(lvec_state *st, lvec_time_t t);
 
 /**

@@ -14,7 +14,8 @@
 #ifndef LVEC_A1_H
 #define LVEC_A1_H
 
-#include "lvec.h"
+#include "lvec_config.h"
+#include "lvec_status.h"
 #include "lvec_jacobi.h"
 
 /* Bisection steps per root of P and of its derivatives (fixed): enough to

@@ -10,6 +10,11 @@
  *   c(phi) = cA + cB cos(phi) + cC sin(phi),
  *   cA = w_hat (w_hat . c0), cB = c0 - cA, cC = w_hat x c0,
  * so a prediction costs one sincos and six multiply-adds.
+ *
+ * With kappa1 != 0 (the a1 cos(eps) term) Omega depends on l and the motion
+ * is the elliptic-function solution of lvec_a1.c, set up here through the
+ * anchor; the rotation constants are still kept (they are the kappa1 -> 0
+ * limit and cost nothing).
  */
 #include "lvec_internal.h"
 #include "lvec_math.h"
@@ -17,13 +22,20 @@
 lvec_status lvec_kappa_set(lvec_state *st)
 {
     lvec_real k0 = st->a0 * st->F * st->kscale / st->L;
+    lvec_real k1 = st->a1 * st->G * st->kscale / st->L;
     lvec_real w;
-    if (!lvec_finite(k0) || lvec_abs(k0) > LVEC_KAPPA_MAX) {
+    if (!lvec_finite(k0) || lvec_abs(k0) > LVEC_KAPPA_MAX || !lvec_finite(k1) ||
+        lvec_abs(k1) > LVEC_A1_KMAX) {
         return LVEC_E_RANGE;
     }
     w = lvec_sqrt(LVEC_R(1.0) + k0 * k0);
     st->kappa0 = k0;
-    st->kappa1 = LVEC_R(0.0);
+    st->kappa1 = k1;
+    st->flags &= ~(LVEC_FLAG_A1 | LVEC_FLAG_A1_ROOTS4 | LVEC_FLAG_A1_EQUILIBRIUM | LVEC_FLAG_A1_NEAR_SEP);
+    if (k1 != LVEC_R(0.0)) {
+        st->flags |= LVEC_FLAG_A1;
+    }
+    st->period_nu = LVEC_2PI / w;
     st->w_mag = w;
     st->w_m1 = k0 * k0 / (LVEC_R(1.0) + w);
     st->w_hat[0] = LVEC_R(0.0);
@@ -32,7 +44,8 @@ lvec_status lvec_kappa_set(lvec_state *st)
     return LVEC_OK;
 }
 
-void lvec_anchor(lvec_state *st, const lvec_anomaly *an, lvec_time_t t0, const lvec_real l_O[3])
+lvec_status lvec_anchor(lvec_state *st, const lvec_anomaly *an, lvec_time_t t0,
+                        const lvec_real l_O[3])
 {
     const lvec_real *w = st->w_hat;
     lvec_real c0[3], d;
@@ -49,7 +62,19 @@ void lvec_anchor(lvec_state *st, const lvec_anomaly *an, lvec_time_t t0, const l
     st->cC[0] = w[1] * c0[2] - w[2] * c0[1];
     st->cC[1] = w[2] * c0[0] - w[0] * c0[2];
     st->cC[2] = w[0] * c0[1] - w[1] * c0[0];
+    if ((st->flags & LVEC_FLAG_A1) != 0u) {
+        lvec_status rc = lvec_a1_setup(st->kappa0, st->kappa1, c0, &st->sol_a1);
+        if (rc != LVEC_OK) {
+            return rc;
+        }
+        st->flags &= ~(LVEC_FLAG_A1_ROOTS4 | LVEC_FLAG_A1_EQUILIBRIUM | LVEC_FLAG_A1_NEAR_SEP);
+        st->flags |= (((st->sol_a1.flags & LVEC_A1_F_ROOTS4) != 0u) ? LVEC_FLAG_A1_ROOTS4 : 0u) |
+                     (((st->sol_a1.flags & LVEC_A1_F_FIXED) != 0u) ? LVEC_FLAG_A1_EQUILIBRIUM : 0u) |
+                     (((st->sol_a1.flags & LVEC_A1_F_NEAR_SEP) != 0u) ? LVEC_FLAG_A1_NEAR_SEP : 0u);
+        st->period_nu = st->sol_a1.period_nu;
+    }
     st->t0 = t0;
     st->rev0 = an->rev;
     st->nu0 = an->nu;
+    return LVEC_OK;
 }

@@ -72,9 +72,6 @@ lvec_status lvec_cfg_check(const lvec_cfg *cfg)
         !(cfg->quat_unit_tol >= LVEC_R(0.0)) || !(cfg->quat_unit_tol < LVEC_R(0.5))) {
         return LVEC_E_TOL;
     }
-    if (cfg->a1 != LVEC_R(0.0)) {
-        return LVEC_E_UNSUPPORTED;
-    }
     return LVEC_OK;
 }
 

@@ -24,14 +24,21 @@ lvec_status lvec_eval(const lvec_state *st, const lvec_anomaly *an, lvec_out *ou
         return LVEC_E_TIME;
     }
     dN = an->rev - st->rev0;
-    x = st->w_m1 * (lvec_real)dN; /* |x| <= 1e9 */
-    k = (int32_t)(x + ((x < LVEC_R(0.0)) ? LVEC_R(-0.5) : LVEC_R(0.5)));
-    f = x - (lvec_real)k;
-    phi = st->w_mag * (an->nu - st->nu0) + LVEC_2PI * f;
-    lvec_sincos(phi, &sp, &cp);
-    c[0] = st->cA[0] + st->cB[0] * cp + st->cC[0] * sp;
-    c[1] = st->cA[1] + st->cB[1] * cp + st->cC[1] * sp;
-    c[2] = st->cA[2] + st->cB[2] * cp + st->cC[2] * sp;
+    if ((st->flags & LVEC_FLAG_A1) != 0u) {
+        lvec_status rc = lvec_a1_eval(&st->sol_a1, dN, an->nu - st->nu0, c);
+        if (rc != LVEC_OK) {
+            return rc;
+        }
+    } else {
+        x = st->w_m1 * (lvec_real)dN; /* |x| <= 1e9 */
+        k = (int32_t)(x + ((x < LVEC_R(0.0)) ? LVEC_R(-0.5) : LVEC_R(0.5)));
+        f = x - (lvec_real)k;
+        phi = st->w_mag * (an->nu - st->nu0) + LVEC_2PI * f;
+        lvec_sincos(phi, &sp, &cp);
+        c[0] = st->cA[0] + st->cB[0] * cp + st->cC[0] * sp;
+        c[1] = st->cA[1] + st->cB[1] * cp + st->cC[1] * sp;
+        c[2] = st->cA[2] + st->cB[2] * cp + st->cC[2] * sp;
+    }
     out->l_O[0] = c[0] * an->cos_nu + c[2] * an->sin_nu;
     out->l_O[1] = c[1];
     out->l_O[2] = c[2] * an->cos_nu - c[0] * an->sin_nu;

@@ -93,7 +93,10 @@ static lvec_status init_common(lvec_state *st, const lvec_cfg *cfg, const lvec_r
     l_O[0] = L_O[0] / L;
     l_O[1] = L_O[1] / L;
     l_O[2] = L_O[2] / L;
-    lvec_anchor(&s, &an, t0, l_O);
+    rc = lvec_anchor(&s, &an, t0, l_O);
+    if (rc != LVEC_OK) {
+        return rc;
+    }
     s.magic = LVEC_MAGIC;
     *st = s;
     return LVEC_OK;

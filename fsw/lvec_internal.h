@@ -46,11 +46,14 @@ lvec_status lvec_vec_check(const lvec_real *v, int n);
 /** Kepler at mission time t. LVEC_E_TIME on time overflow. */
 lvec_status lvec_anomaly_at(const lvec_state *st, lvec_time_t t, lvec_anomaly *an);
 
-/** kappa0, |Omega|, Omega-hat from a0, F, kscale and L already in st. */
+/** kappa0, kappa1, |Omega|, Omega-hat from a0, a1, F, G, kscale and L in st. */
 lvec_status lvec_kappa_set(lvec_state *st);
 
-/** Anchor st at anomaly an with direction l_O (unit). Uses w_hat. */
-void lvec_anchor(lvec_state *st, const lvec_anomaly *an, lvec_time_t t0, const lvec_real l_O[3]);
+/** Anchor st at anomaly an with direction l_O (unit): the rotation constants,
+ *  and the a1 solution when LVEC_FLAG_A1. On error st is partly written: call
+ *  it on a copy. */
+lvec_status lvec_anchor(lvec_state *st, const lvec_anomaly *an, lvec_time_t t0,
+                        const lvec_real l_O[3]);
 
 /** Prediction at anomaly an. LVEC_E_TIME if an->rev is too far from rev0. */
 lvec_status lvec_eval(const lvec_state *st, const lvec_anomaly *an, lvec_out *out);

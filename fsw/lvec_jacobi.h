@@ -15,7 +15,8 @@
 #ifndef LVEC_JACOBI_H
 #define LVEC_JACOBI_H
 
-#include "lvec.h"
+#include "lvec_config.h"
+#include "lvec_status.h"
 
 /*
  * Number of Landen steps; fixed, never convergence-tested. After n steps the

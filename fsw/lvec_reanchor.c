@@ -3,8 +3,9 @@
  *
  * The polhode averages (F, G, the regime) depend only on the body and on
  * D = |L|^2 / (2T), which the torque does not change to first order; they
- * are kept. Only the anchor (and, for a new |L|, kappa0) is redone: one
- * Kepler solve and a few multiply-adds.
+ * are kept. Only the anchor (and, for a new |L|, kappa0 and kappa1) is
+ * redone: one Kepler solve and a few multiply-adds, plus the roots of the
+ * quartic when the a1 term is in use.
  */
 #include "lvec_internal.h"
 #include "lvec_math.h"
@@ -28,7 +29,10 @@ lvec_status lvec_reanchor_epoch(lvec_state *st, lvec_time_t t)
         return rc;
     }
     s = *st;
-    lvec_anchor(&s, &an, t, out.l_O);
+    rc = lvec_anchor(&s, &an, t, out.l_O);
+    if (rc != LVEC_OK) {
+        return rc;
+    }
     *st = s;
     return LVEC_OK;
 }
@@ -69,7 +73,10 @@ lvec_status lvec_reanchor_l(lvec_state *st, const lvec_real L_O[3], lvec_time_t 
     l_O[0] = L_O[0] / L;
     l_O[1] = L_O[1] / L;
     l_O[2] = L_O[2] / L;
-    lvec_anchor(&s, &an, t, l_O);
+    rc = lvec_anchor(&s, &an, t, l_O);
+    if (rc != LVEC_OK) {
+        return rc;
+    }
     *st = s;
     return LVEC_OK;
 }

@@ -29,9 +29,8 @@ static const char *status_key(lvec_status s)
     case LVEC_E_MU: return "mu: must be > 0";
     case LVEC_E_R0: return "r0: must be > 0";
     case LVEC_E_TIME: return "t_start: time out of the module's range";
-    case LVEC_E_UNSUPPORTED: return "a1: a1 != 0 is not supported by this build";
     case LVEC_E_QUAT: return "q_BO: not a unit quaternion";
-    case LVEC_E_RANGE: return "a0: derived quantity (kappa0 or mean motion) out of range";
+    case LVEC_E_RANGE: return "a0: derived quantity (kappa0, kappa1 or mean motion) out of range";
     case LVEC_E_PERIOD: return "p: orbital period out of the module's range (1 ms .. 146 years)";
     case LVEC_E_NONFINITE: return "scenario: value not representable in this precision";
     default: return "scenario: rejected by the flight module";

@@ -458,7 +458,11 @@ static void test_bad_input(void **unused)
     BADCFG(p, LVEC_R(0.0), LVEC_E_P);
     BADCFG(mu, LVEC_R(-1.0), LVEC_E_MU);
     BADCFG(r0, LVEC_R(0.0), LVEC_E_R0);
-    BADCFG(a1, LVEC_R(1e-6), LVEC_E_UNSUPPORTED);
+    BADCFG(a1, nan, LVEC_E_NONFINITE);
+    bad = c.cfg;
+    bad.a1 = LVEC_R(1.0e30); /* |kappa1| > 1000 */
+    assert_int_equal(lvec_init_omega(&s, &bad, w, q, c.t0), LVEC_E_RANGE);
+    UNCHANGED();
     BADCFG(sep_tol, LVEC_R(-1.0), LVEC_E_TOL);
     BADCFG(sun_unit_tol, LVEC_R(0.7), LVEC_E_TOL);
     /* omega, q, L, T */

@@ -37,6 +37,13 @@ awk -F, -v OFS=, 'NR==1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
   { if ($(c["angle"]) > 1e-3 || $(c["eps_torque"]) <= 0 || $(c["eps_orbit"]) <= 0) bad++ } END { exit bad>0 }' "$tmp/cmp.csv" && ok || ko "compare: angle > 1e-3 or eps not positive"
 paste -d, "$tmp/full.csv" "$tmp/cmp.csv" | awk -F, 'NR>1 { d = ($3-$(11+12))^2 + ($4-$(11+13))^2 + ($5-$(11+14))^2; if (d > 1e-24) bad++ } END { exit bad>0 }' && ok || ko "compare full columns differ from --model full"
 
+# --- the a1 term -------------------------------------------------------------------
+sed -e 's/^a1 .*/a1 = 4.6e-5/' "$DEMO" >"$tmp/a1.scn"
+"$SIM" "$tmp/a1.scn" >"$tmp/a1.csv" 2>/dev/null && ok || ko "a1 scenario rejected"
+cmp -s "$tmp/a1.csv" "$tmp/d.csv" && ko "a1 = 4.6e-5 gives the a1 = 0 track" || ok
+"$SIM" --precision float "$tmp/a1.scn" >"$tmp/a1f.csv" 2>/dev/null && ok || ko "a1 float run"
+paste -d, "$tmp/a1.csv" "$tmp/a1f.csv" | awk -F, -v n=11 'NR>1 { d = 0; for (i = 3; i <= 5; i++) d += ($i - $(i+n))^2; if (sqrt(d) > 1e-4) bad++ } END { exit bad>0 }' && ok || ko "a1: float vs double > 1e-4"
+
 # --- bad scenarios ---------------------------------------------------------------
 bad() { # name, expected key, sed expression applied to the demo
   local name=$1 key=$2 expr=$3
@@ -56,6 +63,7 @@ bad unknown_key colour '$a colour = 3'
 bad malformed_a0 a0 's/^a0 .*/a0 = 2.3e-5x/'
 bad malformed_inertia inertia 's/^inertia .*/inertia = 1 2/'
 bad nan_e e 's/^e .*/e = nan/'
+bad inf_a1 a1 's/^a1 .*/a1 = inf/'
 bad ecc_1 e 's/^e .*/e = 1.0/'
 bad ecc_neg e 's/^e .*/e = -0.1/'
 bad p_zero p 's/^p .*/p = 0/'

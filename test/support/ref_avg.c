@@ -75,16 +75,24 @@ void ref_closed(const long double l0[3], long double nu0, long double nu1, long 
     mat_vec(R, c1, l1);
 }
 
-static void rhs(long double nu, const long double l[3], long double kappa0, long double d[3])
+static void rhs(long double nu, const long double l[3], long double kappa0, long double kappa1,
+                long double d[3])
 {
     long double er[3] = {sinl(nu), 0.0L, cosl(nu)};
-    d[0] = kappa0 * (er[1] * l[2] - er[2] * l[1]);
-    d[1] = kappa0 * (er[2] * l[0] - er[0] * l[2]);
-    d[2] = kappa0 * (er[0] * l[1] - er[1] * l[0]);
+    long double k = kappa0 + kappa1 * (er[0] * l[0] + er[2] * l[2]);
+    d[0] = k * (er[1] * l[2] - er[2] * l[1]);
+    d[1] = k * (er[2] * l[0] - er[0] * l[2]);
+    d[2] = k * (er[0] * l[1] - er[1] * l[0]);
 }
 
 void ref_rk4(const long double l0[3], long double nu0, long double nu1, long double kappa0,
              long double h, long double l1[3])
+{
+    ref_rk4_a1(l0, nu0, nu1, kappa0, 0.0L, h, l1);
+}
+
+void ref_rk4_a1(const long double l0[3], long double nu0, long double nu1, long double kappa0,
+                long double kappa1, long double h, long double l1[3])
 {
     long double span = nu1 - nu0;
     long nstep = (long)ceill(fabsl(span) / h);
@@ -99,13 +107,13 @@ void ref_rk4(const long double l0[3], long double nu0, long double nu1, long dou
         l[i] = l0[i];
     }
     for (k = 0; k < nstep; k++) {
-        rhs(nu, l, kappa0, k1);
+        rhs(nu, l, kappa0, kappa1, k1);
         for (i = 0; i < 3; i++) y[i] = l[i] + 0.5L * dh * k1[i];
-        rhs(nu + 0.5L * dh, y, kappa0, k2);
+        rhs(nu + 0.5L * dh, y, kappa0, kappa1, k2);
         for (i = 0; i < 3; i++) y[i] = l[i] + 0.5L * dh * k2[i];
-        rhs(nu + 0.5L * dh, y, kappa0, k3);
+        rhs(nu + 0.5L * dh, y, kappa0, kappa1, k3);
         for (i = 0; i < 3; i++) y[i] = l[i] + dh * k3[i];
-        rhs(nu + dh, y, kappa0, k4);
+        rhs(nu + dh, y, kappa0, kappa1, k4);
         for (i = 0; i < 3; i++) {
             l[i] += dh / 6.0L * (k1[i] + 2.0L * k2[i] + 2.0L * k3[i] + k4[i]);
         }

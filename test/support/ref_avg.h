@@ -24,6 +24,10 @@ void ref_closed(const long double l0[3], long double nu0, long double nu1, long 
 void ref_rk4(const long double l0[3], long double nu0, long double nu1, long double kappa0,
              long double h, long double l1[3]);
 
+/* The same with the a1 term: dl/dnu = [kappa0 + kappa1 (l.e_r)] (e_r x l). */
+void ref_rk4_a1(const long double l0[3], long double nu0, long double nu1, long double kappa0,
+                long double kappa1, long double h, long double l1[3]);
+
 /* Angle [rad] between two directions (need not be unit). */
 double ref_angle(const double a[3], const double b[3]);
 
