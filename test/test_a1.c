@@ -27,7 +27,12 @@
 #define PI_D 3.14159265358979323846
 #define NSTEP 1024 /* truth steps per orbit (the truth runs at half this step) */
 
-#if LVEC_DOUBLE
+#if defined(__SANITIZE_ADDRESS__)
+/* Under ASan+UBSan the long-double truth is ~4x slower: the sanitizer runs
+ * check memory and UB on a shorter horizon; the bars' horizons run in the
+ * plain f32/f64 builds. */
+#define ORBITS 10
+#elif LVEC_DOUBLE
 #define ORBITS 100
 #else
 #define ORBITS 10
