@@ -10,6 +10,7 @@
 
 #include <math.h>
 
+#include "avg_ode.h"
 #include "avg_run.h"
 #include "full_run.h"
 #include "scenario.h"
@@ -18,7 +19,7 @@
 
 static void usage(void)
 {
-    fprintf(stderr, "usage: lvec-sim [--model averaged|full|compare] [--precision double|float] "
+    fprintf(stderr, "usage: lvec-sim [--model averaged|full|compare|avgode] [--precision double|float] "
                     "[--csv FILE] [--rtol R] SCENARIO\n");
 }
 
@@ -176,8 +177,9 @@ int main(int argc, char **argv)
         fprintf(stderr, "lvec-sim: --precision must be double or float\n");
         return 2;
     }
-    if (strcmp(model, "averaged") != 0 && strcmp(model, "full") != 0 && strcmp(model, "compare") != 0) {
-        fprintf(stderr, "lvec-sim: --model must be averaged, full or compare\n");
+    if (strcmp(model, "averaged") != 0 && strcmp(model, "full") != 0 && strcmp(model, "compare") != 0 &&
+        strcmp(model, "avgode") != 0) {
+        fprintf(stderr, "lvec-sim: --model must be averaged, full, compare or avgode\n");
         return 2;
     }
     if (scenario_load(path, &sc, err, sizeof err) != 0) {
@@ -195,6 +197,13 @@ int main(int argc, char **argv)
         } else if (strcmp(model, "full") == 0) {
             memset(&info, 0, sizeof info);
             rc = full_run(&sc, rtol, full_row, &ctx, err, sizeof err);
+        } else if (strcmp(model, "avgode") == 0) {
+            double kap[4];
+            memset(&info, 0, sizeof info);
+            rc = avgode_run(&sc, fmax(rtol, 1e-13), NULL, full_row, &ctx, kap, err, sizeof err);
+            info.F = kap[0];
+            info.G = kap[1];
+            info.kappa0 = kap[2];
         } else {
             ctx.n_avg = scenario_rows(&sc);
             ctx.avg = malloc((size_t)ctx.n_avg * sizeof *ctx.avg);

@@ -44,6 +44,10 @@ cmp -s "$tmp/a1.csv" "$tmp/d.csv" && ko "a1 = 4.6e-5 gives the a1 = 0 track" || 
 "$SIM" --precision float "$tmp/a1.scn" >"$tmp/a1f.csv" 2>/dev/null && ok || ko "a1 float run"
 paste -d, "$tmp/a1.csv" "$tmp/a1f.csv" | awk -F, -v n=11 'NR>1 { d = 0; for (i = 3; i <= 5; i++) d += ($i - $(i+n))^2; if (sqrt(d) > 1e-4) bad++ } END { exit bad>0 }' && ok || ko "a1: float vs double > 1e-4"
 
+# --- the averaged ODE reference agrees with the flight module (double) --------------
+"$SIM" --model avgode "$tmp/a1.scn" >"$tmp/ode.csv" 2>/dev/null && ok || ko "avgode run"
+paste -d, "$tmp/a1.csv" "$tmp/ode.csv" | awk -F, -v n=11 'NR>1 { d = 0; for (i = 3; i <= 5; i++) d += ($i - $(i+n))^2; if (sqrt(d) > 1e-9) bad++ } END { exit bad>0 }' && ok || ko "avgode vs averaged > 1e-9"
+
 # --- bad scenarios ---------------------------------------------------------------
 bad() { # name, expected key, sed expression applied to the demo
   local name=$1 key=$2 expr=$3
