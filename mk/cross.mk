@@ -132,6 +132,12 @@ target-run:
 	@$(MAKE) --no-print-directory $(call cross_elf,$(T),$(P),$(MAIN))
 	@bash tools/qemu-run.sh $(T) $(call cross_elf,$(T),$(P),$(MAIN)) $(TIMEOUT)
 
+# The example firmware main (port/example/firmware_main.c), both targets, both precisions.
+EXAMPLE_LOGS := $(foreach t,$(CROSS_TARGETS),$(foreach p,$(PRECISIONS),$(call cross_log,$(t),$(p),port/example/firmware_main.c)))
+.PHONY: target-example
+target-example: $(EXAMPLE_LOGS)
+test: target-example
+
 # `make test` also runs the target smoke test (TEST_EXTRA is expanded in the
 # top Makefile before this file is read, so the prerequisite is added here).
 test: target-smoke
