@@ -12,7 +12,7 @@ CC ?= gcc
 PRECISIONS := f32 f64
 
 WARN := -std=c99 -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Wdouble-promotion -Werror
-FSW_FLAGS := $(WARN) -ffreestanding -fno-common -fno-math-errno -O2 -g -Ifsw -Ihal
+FSW_FLAGS := $(WARN) -ffreestanding -fno-common -fno-math-errno -ffp-contract=off -O2 -g -Ifsw -Ihal
 HOST_FLAGS := $(WARN) -O2 -g -Ifsw -Ihal -Iport/host -Isim_host -Itest/support -Itest -D_DEFAULT_SOURCE
 SAN_FLAGS := -O1 -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 
@@ -72,9 +72,9 @@ ACC_OBJ := $(HOST)/f64/obj/sim_host/accuracy.o \
            $(HOST)/f32/obj/sim_host/avg_run.o $(HOST)/f64/obj/sim_host/avg_run.o
 $(HOST)/lvec-accuracy: $(ACC_OBJ) $(HOST)/f64/libtsup.a $(HOST)/f64/libsim.a $(HOST)/f32/liblvec.a $(HOST)/f64/liblvec.a
 	$(CC) -Wl,--start-group $^ -Wl,--end-group -lm -lpthread -o $@
-.PHONY: accuracy
+.PHONY: accuracy accuracy-check
 accuracy: $(HOST)/lvec-accuracy
-	$(HOST)/lvec-accuracy --md docs/accuracy_table.md
+	$(HOST)/lvec-accuracy --md docs/accuracy.md
 
 # ---- tests -------------------------------------------------------------------
 TEST_BINS := $(foreach v,$(VARIANTS),$(addprefix $(HOST)/$(v)/,$(TESTS)))
@@ -82,12 +82,18 @@ TEST_EXTRA ?=
 host-tests: $(TEST_BINS) $(HOST)/lvec-sim
 	@bash tools/run-tests.sh $(TEST_BINS)
 	@bash test/cli/test_cli.sh $(HOST)/lvec-sim
-test: host-tests $(TEST_EXTRA)
+accuracy-check: $(HOST)/lvec-accuracy
+	@set -o pipefail; $(HOST)/lvec-accuracy --check | tail -1
+test: host-tests accuracy-check $(TEST_EXTRA)
+	@echo "suites: $(words $(TEST_BINS) cli accuracy $(filter-out test,$(TEST_SUITES))) passed, 0 failed"
 
 demo: $(HOST)/lvec-sim
 	@bash tools/demo.sh $(HOST)/lvec-sim
 
 clean:
 	rm -rf $(BUILD)
+
+# keep objects between runs
+.SECONDARY:
 
 -include $(sort $(wildcard mk/*.mk))

@@ -32,8 +32,10 @@ XSTART_rv32 := port/rv32imf/start.S
 XPKGS := gcc-arm-none-eabi gcc-riscv64-unknown-elf qemu-system-arm qemu-system-misc
 
 # Flight code: the host's warning flags and -ffreestanding; -fno-math-errno so
-# that __builtin_sqrtf is the FPU instruction, not an errno-setting sqrtf call.
-XFSW_FLAGS := $(WARN) -ffreestanding -fno-common -fno-math-errno -ffunction-sections \
+# that __builtin_sqrtf is the FPU instruction, not an errno-setting sqrtf call;
+# -ffp-contract=off (implied by -std=c99, stated so that it stays): no fused
+# multiply-add, so targets and host round alike (make target-test checks it).
+XFSW_FLAGS := $(WARN) -ffreestanding -fno-common -fno-math-errno -ffp-contract=off -ffunction-sections \
               -fdata-sections -g -Ifsw -Ihal -fstack-usage -fcallgraph-info=su
 # Port and test programs: same warnings; no loop -> memset/memcpy rewriting
 # (port/common/tgt_libc.c implements those functions).
@@ -113,6 +115,7 @@ cross: $(X_LIBS) $(X_OS)
 
 size: $(X_LIBS) $(X_OS) $(foreach t,$(CROSS_TARGETS),$(foreach p,$(PRECISIONS),$(BUILD)/$(t)/$(p)/libport.a))
 	@bash tools/size-report.sh $(BUILD)
+	$(SIZE_AFTER)
 
 SMOKE := test/target/smoke.c test/target/smoke_fail.c test/target/smoke_trap.c
 SMOKE_ELFS := $(foreach t,$(CROSS_TARGETS),$(foreach p,$(PRECISIONS),$(foreach s,$(SMOKE),$(call cross_elf,$(t),$(p),$(s)))))
@@ -128,6 +131,12 @@ target-run:
 	  { echo "usage: make target-run T=m4f|rv32 P=f32|f64 MAIN=file.c [TIMEOUT=s]" >&2; exit 2; }
 	@$(MAKE) --no-print-directory $(call cross_elf,$(T),$(P),$(MAIN))
 	@bash tools/qemu-run.sh $(T) $(call cross_elf,$(T),$(P),$(MAIN)) $(TIMEOUT)
+
+# The example firmware main (port/example/firmware_main.c), both targets, both precisions.
+EXAMPLE_LOGS := $(foreach t,$(CROSS_TARGETS),$(foreach p,$(PRECISIONS),$(call cross_log,$(t),$(p),port/example/firmware_main.c)))
+.PHONY: target-example
+target-example: $(EXAMPLE_LOGS)
+test: target-example
 
 # `make test` also runs the target smoke test (TEST_EXTRA is expanded in the
 # top Makefile before this file is read, so the prerequisite is added here).

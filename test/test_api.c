@@ -41,6 +41,10 @@ static void cfg_std(lvec_cfg *c, double I0, double I1, double I2, double a0, dou
     c->p = (lvec_real)(AU * (1.0 - e * e));
     c->e = (lvec_real)e;
     c->t_peri = -20 * YEAR_MS;
+    /* the period from ground, in ns (exact mean motion in the float build) */
+    c->period_ns = (uint64_t)llroundl(2.0L * 3.141592653589793238L /
+                                      (sqrtl((long double)MU_SUN / powl((long double)AU * (1.0L - (long double)e * e), 3.0L)) *
+                                       powl(1.0L - (long double)e * e, 1.5L)) * 1e9L);
 }
 
 /* v_O = q v_B q*, long double */
@@ -169,9 +173,12 @@ static void run_vs_rk(double a0, double e, double bar_rk, double bar_cf)
 static void test_closed_vs_rk(void **unused)
 {
     (void)unused;
+    /* kappa0 = 0.125, 2.2, -1.26. In float the rotation phase after N orbits
+     * carries 2 pi N (kappa0^2/|Omega|) d, d ~ 2e-7 the relative rounding of
+     * kappa0 (docs/accuracy.md): ~6e-4 rad at kappa0 = 2.2 over 100 orbits. */
     run_vs_rk(2.3e-5, 0.3, BAR(1e-10, 1e-4), BAR(1e-10, 1e-4));
-    run_vs_rk(4.0e-4, 0.0167, BAR(1e-10, 1e-4), BAR(1e-10, 1e-4));
-    run_vs_rk(-1.0e-4, 0.9, BAR(1e-10, 2e-4), BAR(1e-10, 2e-4));
+    run_vs_rk(4.0e-4, 0.0167, BAR(1e-10, 2e-3), BAR(1e-10, 2e-3));
+    run_vs_rk(-1.0e-4, 0.9, BAR(1e-10, 5e-4), BAR(1e-10, 5e-4));
 }
 
 /* cos(rho) - kappa0 sin(rho) cos(chi) is conserved */
@@ -451,7 +458,11 @@ static void test_bad_input(void **unused)
     BADCFG(p, LVEC_R(0.0), LVEC_E_P);
     BADCFG(mu, LVEC_R(-1.0), LVEC_E_MU);
     BADCFG(r0, LVEC_R(0.0), LVEC_E_R0);
-    BADCFG(a1, LVEC_R(1e-6), LVEC_E_UNSUPPORTED);
+    BADCFG(a1, nan, LVEC_E_NONFINITE);
+    bad = c.cfg;
+    bad.a1 = LVEC_R(1.0e30); /* |kappa1| > 1000 */
+    assert_int_equal(lvec_init_omega(&s, &bad, w, q, c.t0), LVEC_E_RANGE);
+    UNCHANGED();
     BADCFG(sep_tol, LVEC_R(-1.0), LVEC_E_TOL);
     BADCFG(sun_unit_tol, LVEC_R(0.7), LVEC_E_TOL);
     /* omega, q, L, T */
