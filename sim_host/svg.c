@@ -185,7 +185,7 @@ void svg_line(svg_doc *d, const svg_panel *p, const double *x, const double *y, 
             open = 1;
             lx = X;
             ly = Y;
-        } else if (fabs(X - lx) + fabs(Y - ly) > 0.4 || i == n - 1) {
+        } else if (fabs(X - lx) + fabs(Y - ly) > 0.8 || i == n - 1) {
             put(d, " %.1f,%.1f", X, Y);
             lx = X;
             ly = Y;

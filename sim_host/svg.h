@@ -39,7 +39,7 @@ void svg_axes(svg_doc *d, const svg_panel *p, const char *title, const char *xla
 void svg_frame(svg_doc *d, const svg_panel *p, const char *title);
 
 /* Polyline through (x[i], y[i]), clipped to the panel; points closer than
- * ~0.4 px to the last one drawn are dropped. dash: SVG dash array or NULL. */
+ * ~0.8 px to the last one drawn are dropped. dash: SVG dash array or NULL. */
 void svg_line(svg_doc *d, const svg_panel *p, const double *x, const double *y, long n,
               const char *color, double width, const char *dash);
 /* Band between lo[i] and hi[i] over x[i] (x ascending), filled with colour

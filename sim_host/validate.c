@@ -228,7 +228,7 @@ static int fig_order(const char *path, const case_t *cs, int nc)
     A.x1 = pow(10.0, ceil(log10(hi)));
     A.y0 = pow(10.0, floor(log10(elo)));
     A.y1 = pow(10.0, ceil(log10(ehi)));
-    if (svg_begin(&d, path, 960, 540) != 0) return -1;
+    if (svg_begin(&d, path, 960, 570) != 0) return -1;
     svg_text(&d, 480, 26, 15, "middle", "#000", "Largest angle averaged vs full against eps, every scenario");
     svg_axes(&d, &A, NULL, "eps = max(eps_torque, eps_orbit) at perihelion", "max angle averaged vs full [rad]");
     for (i = 0; i < nc && n < 10; i++) {
@@ -251,8 +251,11 @@ static int fig_order(const char *path, const case_t *cs, int nc)
             char b[32];
             svg_line(&d, &A, x, y, 2, "#999", 0.8, "2,4");
             snprintf(b, sizeof b, "%g eps", Cg[i]);
-            if (Cg[i] * A.x1 < A.y1 && Cg[i] * A.x1 > A.y0)
+            if (Cg[i] * A.x1 <= A.y1 && Cg[i] * A.x1 > A.y0) {
                 svg_text(&d, svg_px(&A, A.x1) + 4, svg_py(&A, Cg[i] * A.x1) + 4, 10, "start", "#777", b);
+            } else if (Cg[i] * A.x1 > A.y1 && A.y1 / Cg[i] > A.x0) {
+                svg_text(&d, svg_px(&A, A.y1 / Cg[i]), svg_py(&A, A.y1) - 4, 10, "middle", "#777", b);
+            }
         }
     }
     {
@@ -261,7 +264,7 @@ static int fig_order(const char *path, const case_t *cs, int nc)
         L.w = 1;
         svg_legend(&d, &L, 0, n, labs, cols, dash, NULL);
     }
-    svg_text(&d, 90, 520, 12, "start", "#000",
+    svg_text(&d, 90, 555, 12, "start", "#000",
              "Dotted grey: slope 1 (error proportional to eps). Dashed: flagged near the separatrix, where the averaging does not hold.");
     return svg_end(&d);
 }
