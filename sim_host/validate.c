@@ -613,7 +613,7 @@ int main(int argc, char **argv)
                     "anomaly from Kepler's equation at every stage instead of integrated, classical RK4 at a fixed step. "
                     "The reference's own error is bounded by `|ref(h) - ref(2h)|` (about 15 times the error of ref(h), RK4 being "
                     "fourth order). Largest angle over the grid (the first 4 hours at most), base eps:\n\n"
-                    "| scenario | span [s] | RK4 step h [s] | steps | |ref(h) - ref(2h)| [rad] | full rtol 1e-8 | 1e-10 | 1e-12 (lvec-sim) | 1e-13 |\n"
+                    "| scenario | span [s] | RK4 step h [s] | steps | ref(h) vs ref(2h) [rad] | full rtol 1e-8 | 1e-10 | 1e-12 (lvec-sim) | 1e-13 |\n"
                     "|---|---|---|---|---|---|---|---|---|\n");
         for (j = 0; j < nref; j++) {
             fprintf(md, "| %s | %.0f | %.1e | %ld | %.2e | %.2e | %.2e | %.2e | %.2e |\n", ref[j].name, ref[j].span, ref[j].h, ref[j].steps,
