@@ -125,6 +125,7 @@ static void scale(scenario_t *sc, double s)
     int i;
     for (i = 0; i < 3; i++) sc->omega_B[i] *= s;
     sc->a0 *= s;
+    sc->a1 *= s; /* kappa1 = a1 G r0^2 / (|L| sqrt(mu p)) unchanged too */
 }
 
 /* time one averaged run (repeated to at least 50 ms) */
@@ -333,7 +334,11 @@ static int run_case(case_t *c, const char *figdir)
         snprintf(title, sizeof title, "%s: track of l, averaged vs full, at eps = %.2e (kappa0 = %.3f, F = %.3f, e = %.1f)%s",
                  c->name, c->eps, k0, c->info.F, c->sc.e, c->sep_flag ? " - near the separatrix" : "");
         tp.title = title;
-        snprintf(note, sizeof note, "Cone axis from the module's kappa0: Omega = kappa0 e_r - n = (0, -1, %.4f) in (tau, n, e_r).", k0);
+        if (c->sc.a1 != 0.0) {
+            snprintf(note, sizeof note, "a1 != 0: l does not move on a cone; the dashed cone is the a1 = 0 motion about Omega = (0, -1, %.4f).", k0);
+        } else {
+            snprintf(note, sizeof note, "Cone axis from the module's kappa0: Omega = kappa0 e_r - n = (0, -1, %.4f) in (tau, n, e_r).", k0);
+        }
         snprintf(p, sizeof p, "%s/track_%s.svg", figdir, c->name);
         if (track_plot_svg(p, &tp) != 0) return -1;
         snprintf(p, sizeof p, "%s/err_%s.svg", figdir, c->name);
