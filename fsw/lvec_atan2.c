@@ -1,5 +1,6 @@
 /*
- * lvec_atan2.c - atan2(y, x), the angle of the point (x, y), in [-pi, pi].
+ * lvec_atan2.c - atan2(y, x), the angle of the point (x, y), in [-pi, pi],
+ * and its half-plane variant lvec_atan2_hp(y >= 0, x), in [0, pi].
  *
  * Method
  *   1. Octant: mx = max(|x|, |y|), mn = min(|x|, |y|), t = mn / mx in [0, 1].
@@ -13,11 +14,14 @@
  *   4. Undo the octant: pi/2 - a if |y| > |x|, pi - a if x < 0, -a if y < 0.
  *      pi/4, pi/2 and pi are split hi + lo.
  * Both divisions have a denominator >= the numerator's magnitude and >= 1 or
- * > 0, so huge, tiny, subnormal and zero inputs of either sign give a finite
- * result: no overflow, no 0/0, no NaN for finite inputs.
+ * > 0. In lvec_atan2 the second fraction is formed from the inputs halved
+ * when mx > 1, so huge, tiny, subnormal and zero inputs of either sign give
+ * a finite result: no overflow, no 0/0, no NaN for finite inputs.
+ * lvec_atan2_hp skips the sign of y and the halving: its domain is y >= 0
+ * and |x|, y <= LVEC_ATAN2_HP_MAX (mn + mx stays finite).
  *
  * Signed zeros (documented difference to C's atan2): -0 is treated as +0.
- *   atan2(+-0, +-0) = y (a zero, never +-pi);
+ *   atan2(+-0, +-0) = +0 (never +-pi);
  *   atan2(+-0, x < 0) = +pi (rounded pi of the build, LVEC_PI);
  *   atan2(y, +-0) = +-pi/2 for y != 0.
  *
@@ -65,23 +69,26 @@
 #define APOLY(z) (A0 + (z) * (A1 + (z) * (A2 + (z) * (A3 + (z) * A4))))
 #endif
 
-lvec_real lvec_atan2(lvec_real y, lvec_real x)
+/* atan2(ay, x) for ay >= 0; halve: form the half-octant fraction from
+   halved inputs when they exceed 1 (needed only near LVEC_REAL_MAX). */
+static inline lvec_real atan2_upper(lvec_real ay, lvec_real x, bool halve)
 {
     const lvec_real ax = lvec_abs(x);
-    const lvec_real ay = lvec_abs(y);
     const bool steep = ay > ax;
     const lvec_real mx = steep ? ay : ax;
     const lvec_real mn = steep ? ax : ay;
     if (mx == LVEC_R(0.0)) {
-        return y; /* atan2(+-0, +-0) */
+        return LVEC_R(0.0); /* atan2(+-0, +-0) */
     }
     lvec_real t = mn / mx;
     lvec_real a;
     if (t > TAN_PI_8) {
-        /* (t - 1)/(t + 1) from the inputs, not from the rounded t; halving
-           (exact: here mn > 0.41 mx > 0.41) keeps mn + mx finite */
-        const lvec_real h = (mx > LVEC_R(1.0)) ? LVEC_R(0.5) : LVEC_R(1.0);
-        t = (h * mn - h * mx) / (h * mn + h * mx);
+        /* (t - 1)/(t + 1) from the inputs, not from the rounded t */
+        if (halve && mx > LVEC_R(1.0)) { /* exact: mn > 0.41 mx > 0.41 */
+            t = (LVEC_R(0.5) * mn - LVEC_R(0.5) * mx) / (LVEC_R(0.5) * mn + LVEC_R(0.5) * mx);
+        } else {
+            t = (mn - mx) / (mn + mx);
+        }
         const lvec_real z = t * t;
         a = PIO4_HI + (t + (t * z * APOLY(z) + PIO4_LO));
     } else {
@@ -94,5 +101,13 @@ lvec_real lvec_atan2(lvec_real y, lvec_real x)
     if (x < LVEC_R(0.0)) {
         a = PI_HI - (a - PI_LO);
     }
+    return a;
+}
+
+lvec_real lvec_atan2(lvec_real y, lvec_real x)
+{
+    const lvec_real a = atan2_upper(lvec_abs(y), x, true);
     return (y < LVEC_R(0.0)) ? -a : a;
 }
+
+lvec_real lvec_atan2_hp(lvec_real y, lvec_real x) { return atan2_upper(y, x, false); }

@@ -58,12 +58,12 @@ typedef float lvec_real;
 #endif
 
 #ifndef LVEC_KEPLER_ITER
-/* Measured (test/test_kepler.c, docs/math.md): float converges to its floor
-   in 2, double needs 3 (2 leave 7e-9 rad in nu at e = 0.99). */
+/* Measured (test/test_kepler.c, docs/math.md): from Mikkola's starter float
+   reaches its floor in 1, double needs 2. */
 #if LVEC_DOUBLE
-#define LVEC_KEPLER_ITER 3
-#else
 #define LVEC_KEPLER_ITER 2
+#else
+#define LVEC_KEPLER_ITER 1
 #endif
 #endif
 

@@ -17,6 +17,7 @@
 
 #define lvec_sincos LVEC_SYM(lvec_sincos)
 #define lvec_atan2 LVEC_SYM(lvec_atan2)
+#define lvec_atan2_hp LVEC_SYM(lvec_atan2_hp)
 #define lvec_asin LVEC_SYM(lvec_asin)
 #define lvec_acos LVEC_SYM(lvec_acos)
 #define lvec_wrap_pi LVEC_SYM(lvec_wrap_pi)
@@ -32,6 +33,12 @@ void lvec_sincos(lvec_real x, lvec_real *s, lvec_real *c);
 /** atan2(y, x) in [-pi, pi]; atan2(0, 0) = 0. Finite for finite inputs. */
 lvec_real lvec_atan2(lvec_real y, lvec_real x);
 
+/** atan2(y, x) for the upper half plane, in [0, pi]: y >= 0 (not -0 with x < 0
+    intended as -pi), |x|, y <= LVEC_ATAN2_HP_MAX. Same accuracy as lvec_atan2,
+    a few instructions less (no sign of y, no overflow guard). */
+lvec_real lvec_atan2_hp(lvec_real y, lvec_real x);
+#define LVEC_ATAN2_HP_MAX (LVEC_REAL_MAX * LVEC_R(0.25))
+
 /** asin(x), acos(x) for x in [-1, 1]; x outside is clamped. */
 lvec_real lvec_asin(lvec_real x);
 lvec_real lvec_acos(lvec_real x);
@@ -39,17 +46,18 @@ lvec_real lvec_acos(lvec_real x);
 /** x wrapped to [-pi, pi), for |x| <= LVEC_SINCOS_XMAX. */
 lvec_real lvec_wrap_pi(lvec_real x);
 
+/** GCC builtin of the build's precision: __builtin_sqrt or __builtin_sqrtf
+    (inline instructions, never a libm call with -fno-math-errno). */
+#if LVEC_DOUBLE
+#define LVEC_BUILTIN(f) __builtin_##f
+#else
+#define LVEC_BUILTIN(f) __builtin_##f##f
+#endif
+
 /** Square root: the hardware instruction where there is one. Build with
     -fno-math-errno: otherwise GCC adds, for negative arguments, a call to
     libm's sqrtf/sqrt (to set errno) next to the instruction. */
-static inline lvec_real lvec_sqrt(lvec_real x)
-{
-#if LVEC_DOUBLE
-    return __builtin_sqrt(x);
-#else
-    return __builtin_sqrtf(x);
-#endif
-}
+static inline lvec_real lvec_sqrt(lvec_real x) { return LVEC_BUILTIN(sqrt)(x); }
 
 /** True when x is neither NaN nor +-Inf (no libm, no bit tricks). */
 static inline bool lvec_finite(lvec_real x)
@@ -58,6 +66,7 @@ static inline bool lvec_finite(lvec_real x)
     return d == d;
 }
 
-static inline lvec_real lvec_abs(lvec_real x) { return (x < LVEC_R(0.0)) ? -x : x; }
+/** |x| (the sign bit cleared: one instruction with an FPU; |-0| = +0). */
+static inline lvec_real lvec_abs(lvec_real x) { return LVEC_BUILTIN(fabs)(x); }
 
 #endif /* LVEC_MATH_H */
