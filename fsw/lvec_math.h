@@ -49,9 +49,9 @@ lvec_real lvec_wrap_pi(lvec_real x);
 /** GCC builtin of the build's precision: __builtin_sqrt or __builtin_sqrtf
     (inline instructions, never a libm call with -fno-math-errno). */
 #if LVEC_DOUBLE
-#define LVEC_BUILTIN(f) __builtin_##f
+#define LVEC_BUILTIN(fn) __builtin_##fn
 #else
-#define LVEC_BUILTIN(f) __builtin_##f##f
+#define LVEC_BUILTIN(fn) __builtin_##fn##f
 #endif
 
 /** Square root: the hardware instruction where there is one. Build with
