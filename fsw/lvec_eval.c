@@ -42,9 +42,12 @@ lvec_status lvec_eval(const lvec_state *st, const lvec_anomaly *an, lvec_out *ou
     out->l_O[0] = c[0] * an->cos_nu + c[2] * an->sin_nu;
     out->l_O[1] = c[1];
     out->l_O[2] = c[2] * an->cos_nu - c[0] * an->sin_nu;
-    out->chi = lvec_atan2(c[0], c[2]);
-    out->rho = lvec_atan2(lvec_sqrt(c[0] * c[0] + c[2] * c[2]), c[1]);
-    out->eps_L = lvec_atan2(lvec_sqrt(c[0] * c[0] + c[1] * c[1]), c[2]);
+    {
+        const lvec_real t2 = c[0] * c[0]; /* the sines are >= 0: half-plane atan2 */
+        out->chi = lvec_atan2(c[0], c[2]);
+        out->rho = lvec_atan2_hp(lvec_sqrt(t2 + c[2] * c[2]), c[1]);
+        out->eps_L = lvec_atan2_hp(lvec_sqrt(t2 + c[1] * c[1]), c[2]);
+    }
     sig = out->chi + an->nu;
     if (sig >= LVEC_PI) {
         sig -= LVEC_2PI;

@@ -9,7 +9,11 @@
  * exact up to the truncation of (u * rate_lo) >> 64 (< 2^-64 rev).
  * The error of the phase is therefore that of the rate itself (one rounding
  * of the build's precision, relative), times the number of revolutions.
- * Cost: 6 32x32->64 multiplies, no loops, no division.
+ * Cost: 8 32x32->64 multiplies (UMULL / MUL+MULHU), no loops, no division.
+ *
+ * The rate from an integer period (lvec_phase_rate_period) is the exact
+ * floor(1e6 2^128 / P): two 128/64 schoolbook divisions in base 2^32 of
+ * the normalised divisor (four 64/32 libgcc divisions in all).
  */
 #include "lvec_phase.h"
 
@@ -19,15 +23,59 @@
 #define TWOM32 LVEC_R(2.3283064365386962890625e-10)
 #define TWOM64 LVEC_R(5.42101086242752217003726400434970855712890625e-20)
 
+/* 32 x 32 -> 64 bit product (one UMULL on ARMv7-M, MUL + MULHU on RV32). */
+static inline uint64_t mul32(uint32_t a, uint32_t b) { return (uint64_t)a * (uint64_t)b; }
+
 /* 64 x 64 -> 128 bit unsigned product, *hi:*lo. */
-static void mul64(uint64_t a, uint64_t b, uint64_t *hi, uint64_t *lo)
+static inline void mul64(uint64_t a, uint64_t b, uint64_t *hi, uint64_t *lo)
 {
-    uint64_t a0 = a & 0xffffffffu, a1 = a >> 32;
-    uint64_t b0 = b & 0xffffffffu, b1 = b >> 32;
-    uint64_t p00 = a0 * b0, p01 = a0 * b1, p10 = a1 * b0, p11 = a1 * b1;
-    uint64_t mid = (p00 >> 32) + (p01 & 0xffffffffu) + (p10 & 0xffffffffu);
-    *lo = (mid << 32) | (p00 & 0xffffffffu);
-    *hi = p11 + (p01 >> 32) + (p10 >> 32) + (mid >> 32);
+    const uint32_t a0 = (uint32_t)a, a1 = (uint32_t)(a >> 32);
+    const uint32_t b0 = (uint32_t)b, b1 = (uint32_t)(b >> 32);
+    const uint64_t p00 = mul32(a0, b0), p01 = mul32(a0, b1), p10 = mul32(a1, b0);
+    const uint64_t mid = (p00 >> 32) + (uint32_t)p01 + (uint32_t)p10;
+    *lo = (mid << 32) | (uint32_t)p00;
+    *hi = mul32(a1, b1) + (p01 >> 32) + (p10 >> 32) + (mid >> 32);
+}
+
+/* High 64 bits of the 128-bit product a b (the low word's carries included). */
+static inline uint64_t mul64_hi(uint64_t a, uint64_t b)
+{
+    uint64_t hi, lo;
+    mul64(a, b, &hi, &lo);
+    (void)lo;
+    return hi;
+}
+
+/* (u1 2^64 + u0) / v for a normalised v (bit 63 set) and u1 < v: the 64-bit
+ * quotient, and the remainder in *rem. Schoolbook division in base 2^32
+ * (Knuth's algorithm D with two quotient digits): each digit is estimated
+ * from the top digit of v by one 64/32 division (libgcc) and corrected at
+ * most twice. Differences are formed modulo 2^64: the true values are
+ * below v < 2^64. */
+static uint64_t div128_64(uint64_t u1, uint64_t u0, uint64_t v, uint64_t *rem)
+{
+    const uint64_t base = (uint64_t)1u << 32;
+    const uint64_t v1 = v >> 32, v0 = (uint32_t)v;
+    const uint64_t ud[2] = {u0 >> 32, (uint32_t)u0}; /* next digits of the dividend */
+    uint64_t r = u1, q = 0u;
+    int d, k;
+    for (d = 0; d < 2; d++) { /* bound: two quotient digits */
+        uint64_t qh = r / v1, rh = r - qh * v1;
+        for (k = 0; k < 2; k++) { /* bound: Knuth D needs at most two corrections */
+            if (qh >= base || qh * v0 > ((rh << 32) | ud[d])) {
+                qh -= 1u;
+                rh += v1;
+                if (rh < base) {
+                    continue;
+                }
+            }
+            break;
+        }
+        r = ((r << 32) | ud[d]) - qh * v;
+        q = (q << 32) | qh;
+    }
+    *rem = r;
+    return q;
 }
 
 bool lvec_phase_rate(lvec_real n_rev_ms, uint64_t *rate_hi, uint64_t *rate_lo)
@@ -56,23 +104,17 @@ bool lvec_phase_rate(lvec_real n_rev_ms, uint64_t *rate_hi, uint64_t *rate_lo)
 
 bool lvec_phase_rate_period(uint64_t period_ns, uint64_t *rate_hi, uint64_t *rate_lo)
 {
-    uint64_t r = 1000000u, hi = 0u, lo = 0u; /* 1 ms in ns over the period */
-    int i;
+    uint64_t v, n, r;
+    int sh;
     if (period_ns <= 1000000u || period_ns > ((uint64_t)1u << 62)) {
         return false;
     }
-    for (i = 0; i < 128; i++) { /* bound: 128 quotient bits */
-        uint64_t bit;
-        r <<= 1; /* r < 2 period_ns <= 2^63 */
-        bit = (r >= period_ns) ? 1u : 0u;
-        if (bit != 0u) {
-            r -= period_ns;
-        }
-        hi = (hi << 1) | (lo >> 63);
-        lo = (lo << 1) | bit;
-    }
-    *rate_hi = hi;
-    *rate_lo = lo;
+    /* 1e6 2^128 / P = (1e6 2^sh) 2^128 / (P 2^sh), the divisor normalised */
+    sh = __builtin_clzll(period_ns); /* 1..43 */
+    v = period_ns << sh;
+    n = (uint64_t)1000000u << sh; /* < v: 1 ms over the period < 1 */
+    *rate_hi = div128_64(n, 0u, v, &r);
+    *rate_lo = div128_64(r, 0u, v, &r);
     return true;
 }
 
@@ -80,10 +122,9 @@ void lvec_phase_at(uint64_t rate_hi, uint64_t rate_lo, int64_t dt, int64_t *rev,
                    uint64_t *frac_q64)
 {
     uint64_t u = (dt < 0) ? (uint64_t)(-dt) : (uint64_t)dt;
-    uint64_t ph, pl, qh, ql, whole, frac;
+    uint64_t ph, pl, qh, whole, frac;
     mul64(u, rate_hi, &ph, &pl);
-    mul64(u, rate_lo, &qh, &ql);
-    (void)ql;
+    qh = mul64_hi(u, rate_lo);
     frac = pl + qh;
     whole = ph + ((frac < pl) ? 1u : 0u);
     if (dt < 0) {

@@ -23,7 +23,7 @@ bool lvec_phase_rate(lvec_real n_rev_ms, uint64_t *rate_hi, uint64_t *rate_lo);
 
 /**
  * Fixed-point rate 1e6 / period_ns [rev/ms] for 1e6 < period_ns <= 2^62,
- * exact to 2^-128 (restoring division, 128 fixed steps). False if outside.
+ * exact to 2^-128 (the floor; schoolbook division). False if outside.
  */
 #define lvec_phase_rate_period LVEC_SYM(lvec_phase_rate_period)
 bool lvec_phase_rate_period(uint64_t period_ns, uint64_t *rate_hi, uint64_t *rate_lo);

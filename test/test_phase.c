@@ -56,6 +56,59 @@ static void test_rate_from_period(void **unused)
     }
 }
 
+/* floor(1e6 2^128 / P) bit by bit (restoring division): the reference */
+static void rate_bitwise(uint64_t period_ns, uint64_t *hi, uint64_t *lo)
+{
+    uint64_t r = 1000000u;
+    int i;
+    *hi = *lo = 0u;
+    for (i = 0; i < 128; i++) {
+        uint64_t bit;
+        r <<= 1;
+        bit = (r >= period_ns) ? 1u : 0u;
+        if (bit != 0u) {
+            r -= period_ns;
+        }
+        *hi = (*hi << 1) | (*lo >> 63);
+        *lo = (*lo << 1) | bit;
+    }
+}
+
+static void test_rate_period_exact(void **unused)
+{
+    /* the fast division must give exactly the 128-bit floor: edge periods
+     * (every normalisation shift, digits near 2^32 multiples, the limits)
+     * and 200000 random ones of every magnitude */
+    static const uint64_t edge[] = {1000001ull, 1000002ull, 1999999ull, 2000000ull,
+                                    4294967295ull, 4294967296ull, 4294967297ull,
+                                    0xffffffff00000000ull >> 2, 0x3fffffffffffffffull,
+                                    (uint64_t)1 << 62, 0x2000000080000001ull,
+                                    0x20000000ffffffffull, 31558149764000000ull};
+    uint64_t x = 0x9E3779B97F4A7C15ull;
+    size_t i;
+    int k;
+    (void)unused;
+    for (i = 0; i < sizeof edge / sizeof edge[0]; i++) {
+        uint64_t hi, lo, rh, rl;
+        assert_true(lvec_phase_rate_period(edge[i], &hi, &lo));
+        rate_bitwise(edge[i], &rh, &rl);
+        assert_true(hi == rh && lo == rl);
+    }
+    for (k = 0; k < 200000; k++) {
+        uint64_t p, hi, lo, rh, rl;
+        x ^= x << 13;
+        x ^= x >> 7;
+        x ^= x << 17;
+        p = x >> (1 + (k % 43)); /* 2^21 .. 2^63 */
+        if (p <= 1000000u || p > ((uint64_t)1 << 62)) {
+            continue;
+        }
+        assert_true(lvec_phase_rate_period(p, &hi, &lo));
+        rate_bitwise(p, &rh, &rl);
+        assert_true(hi == rh && lo == rl);
+    }
+}
+
 static void test_phase_vs_long_double(void **unused)
 {
     uint64_t hi, lo;
@@ -115,6 +168,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_rate_from_period),
+        cmocka_unit_test(test_rate_period_exact),
         cmocka_unit_test(test_phase_vs_long_double),
         cmocka_unit_test(test_phase_angle),
         cmocka_unit_test(test_time_diff_edges),

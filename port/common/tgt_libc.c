@@ -1,21 +1,45 @@
 /*
  * tgt_libc.c - the four memory functions a freestanding C compiler may call
  * even when the source never does (structure copies, large initialisers).
- * Byte loops: size over speed. This file must be compiled with
+ * memcpy and memset move 32-bit words when both pointers (and for memset
+ * the destination) are word-aligned, four words per loop turn, then the
+ * tail bytes; otherwise bytes. memmove and memcmp are byte loops (size over
+ * speed: the flight module never calls them). This file must be compiled with
  * -fno-tree-loop-distribute-patterns, or gcc turns the loops back into
  * calls of the very functions they implement.
  */
 #include <stddef.h>
+#include <stdint.h>
 
 void *memcpy(void *restrict dst, const void *restrict src, size_t n);
 void *memmove(void *dst, const void *src, size_t n);
 void *memset(void *dst, int c, size_t n);
 int memcmp(const void *a, const void *b, size_t n);
 
+/* Word access through a may_alias type: memcpy may copy objects of any type. */
+typedef uint32_t __attribute__((__may_alias__)) tgt_word;
+
 void *memcpy(void *restrict dst, const void *restrict src, size_t n)
 {
     unsigned char *d = dst;
     const unsigned char *s = src;
+    if ((((uintptr_t)d | (uintptr_t)s) & 3u) == 0u) {
+        tgt_word *dw = (tgt_word *)(void *)d;
+        const tgt_word *sw = (const tgt_word *)(const void *)s;
+        for (; n >= 16u; n -= 16u) {
+            dw[0] = sw[0];
+            dw[1] = sw[1];
+            dw[2] = sw[2];
+            dw[3] = sw[3];
+            dw += 4;
+            sw += 4;
+        }
+        for (; n >= 4u; n -= 4u) {
+            *dw++ = *sw++;
+        }
+        d = (unsigned char *)dw;
+        s = (const unsigned char *)sw;
+    }
     while (n-- > 0u) {
         *d++ = *s++;
     }
@@ -41,6 +65,21 @@ void *memmove(void *dst, const void *src, size_t n)
 void *memset(void *dst, int c, size_t n)
 {
     unsigned char *d = dst;
+    if (((uintptr_t)d & 3u) == 0u) {
+        const tgt_word w = 0x01010101u * (uint32_t)(unsigned char)c;
+        tgt_word *dw = (tgt_word *)(void *)d;
+        for (; n >= 16u; n -= 16u) {
+            dw[0] = w;
+            dw[1] = w;
+            dw[2] = w;
+            dw[3] = w;
+            dw += 4;
+        }
+        for (; n >= 4u; n -= 4u) {
+            *dw++ = w;
+        }
+        d = (unsigned char *)dw;
+    }
     while (n-- > 0u) {
         *d++ = (unsigned char)c;
     }
