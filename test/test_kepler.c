@@ -27,15 +27,15 @@
 #define PI_L 3.14159265358979323846264338327950288L
 
 #if LVEC_DOUBLE
-#define RESID_MAX 1.5e-15L  /* |E - e sin E - M|, e <= 0.99 (measured 8.0e-16) */
-#define NU_MAX 1.5e-14L     /* |nu - nu_ref| [rad], e <= 0.99 (7.6e-15) */
-#define NU_MAX_E09 3.0e-15L /* e <= 0.9 (1.7e-15) */
-#define CS_MAX 1.2e-14L     /* |cos_nu - cos nu_ref|, |sin_nu - sin nu_ref| (5.9e-15) */
+#define RESID_MAX 1.5e-15L  /* |E - e sin E - M|, e <= 0.99 (measured 7.8e-16) */
+#define NU_MAX 1.5e-14L     /* |nu - nu_ref| [rad], e <= 0.99 (9.7e-15) */
+#define NU_MAX_E09 3.0e-15L /* e <= 0.9 (1.4e-15) */
+#define CS_MAX 1.2e-14L     /* |cos_nu - cos nu_ref|, |sin_nu - sin nu_ref| (7.5e-15) */
 #else
-#define RESID_MAX 6.0e-7L   /* measured 4.2e-7 */
-#define NU_MAX 1.0e-5L      /* 5.5e-6 */
-#define NU_MAX_E09 1.5e-6L  /* 8.5e-7 */
-#define CS_MAX 1.0e-5L      /* 5.5e-6 */
+#define RESID_MAX 6.0e-7L   /* measured 4.9e-7 */
+#define NU_MAX 1.0e-5L      /* 5.9e-6 */
+#define NU_MAX_E09 1.5e-6L  /* 8.2e-7 */
+#define CS_MAX 1.0e-5L      /* 5.6e-6 */
 #endif
 
 static long double kepler_E_ref(long double M, long double e)
