@@ -567,16 +567,16 @@ int main(int argc, char **argv)
                     "fictitious orbit of hours (p = r0 = 1e7 m) and a spin of ~0.3 rad/s, so that eps is 1e-2 .. 1e-3.\n\n", RTOL_FULL);
         fprintf(md, "**Small parameters.** `eps_torque = |a0| (r0/R)^2 / (|L|^2/I_max)` and `eps_orbit = (dnu/dt) / (|L|/I_max)`, "
                     "both at perihelion (their largest values); `eps = max` of the two. **Halving eps:** the body rate and `a0` are "
-                    "doubled together. Then `kappa0 = a0 F r0^2 / (|L| sqrt(mu p))` is unchanged, the orbit is unchanged, so the "
+                    "doubled together (and `a1`). Then `kappa0 = a0 F r0^2 / (|L| sqrt(mu p))` (and `kappa1`, with `a1 G`) is unchanged, the orbit is unchanged, so the "
                     "averaged solution as a function of `nu` (and of time) is the same, while `eps_torque ~ a0/|L|^2` and "
                     "`eps_orbit ~ 1/|L|` both halve. The error is the largest angle between the two `l` over the scenario's output "
                     "grid. First order means each halving halves it: the ratio of successive errors is about 2.\n\n");
-        fprintf(md, "## Scenarios\n\n| scenario | body | e | a0 [N m] | F | kappa0 | sep | eps_torque | eps_orbit | horizon [orbits] | rows |\n"
-                    "|---|---|---|---|---|---|---|---|---|---|---|\n");
+        fprintf(md, "## Scenarios\n\n| scenario | body | e | a0 [N m] | a1 [N m] | F | G | kappa0 | sep | eps_torque | eps_orbit | horizon [orbits] | rows |\n"
+                    "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
         for (i = 0; i < nc; i++) {
             case_t *c = &cs[i];
-            fprintf(md, "| %s%s | %s | %.1f | %.2e | %.4f | %.4f | %.2e | %.2e | %.2e | %.2f | %ld |\n", c->name,
-                    c->sep_flag ? " (flagged)" : "", regime_name(c), c->sc.e, c->sc.a0, c->info.F, c->info.kappa0,
+            fprintf(md, "| %s%s | %s | %.1f | %.2e | %.2e | %.4f | %.4f | %.4f | %.2e | %.2e | %.2e | %.2f | %ld |\n", c->name,
+                    c->sep_flag ? " (flagged)" : "", regime_name(c), c->sc.e, c->sc.a0, c->sc.a1, c->info.F, c->info.G, c->info.kappa0,
                     c->info.sep, c->eps_t, c->eps_o, (c->sc.t_end - c->sc.t_start) / period_of(&c->sc), c->rows);
         }
         fprintf(md, "\n`sep = (D - I2)/(Imax - Imin)`, `D = |L|^2/2T`, from the module's state; the module flags "
