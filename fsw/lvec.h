@@ -51,6 +51,8 @@ typedef int64_t lvec_time_t;
 #define lvec_out LVEC_SYM(lvec_out)
 #define lvec_sun_chk LVEC_SYM(lvec_sun_chk)
 #define lvec_status_name LVEC_SYM(lvec_status_name)
+#define lvec_checkpoint LVEC_SYM(lvec_checkpoint)
+#define lvec_restore LVEC_SYM(lvec_restore)
 
 /** Status codes. Each bad-input class has its own code. */
 typedef enum {
@@ -69,12 +71,13 @@ typedef enum {
     LVEC_E_TIME = 12,         /**< time arithmetic would overflow */
     LVEC_E_UNSUPPORTED = 13,  /**< a1 != 0: not supported by this build */
     LVEC_E_QUAT = 14,         /**< quaternion zero or not unit */
-    LVEC_E_STATE = 15,        /**< state not initialised (or corrupt) */
+    LVEC_E_STATE = 15,        /**< state not initialised, other precision or other version */
     LVEC_E_AMBIGUOUS = 16,    /**< averages need the body attitude: use lvec_init_omega */
     LVEC_E_RANGE = 17,        /**< a derived quantity outside the module's range */
     LVEC_E_TOL = 18,          /**< a tolerance in lvec_cfg is negative or too large */
     LVEC_E_COSZ = 19,         /**< cos(L, body z) outside [-1, 1] */
-    LVEC_E_PERIOD = 20        /**< period_ns outside (1 ms, 2^62 ns) or inconsistent with mu, p, e */
+    LVEC_E_PERIOD = 20,       /**< period_ns outside (1 ms, 2^62 ns) or inconsistent with mu, p, e */
+    LVEC_E_CORRUPT = 21       /**< state integrity check failed, or checkpoint buffer corrupt or truncated */
 } lvec_status;
 
 /** Regime of the torque-free motion (which principal axis the polhode circulates about). */
@@ -111,14 +114,26 @@ typedef struct {
                                Must agree with mu, p, e to 1e-3 (relative). */
 } lvec_cfg;
 
+/** Layout version of lvec_state (and of its checkpoint). */
+#define LVEC_STATE_VERSION 2u
+
 /**
  * Module state, owned by the caller. Read-only for the caller: fields are
  * public so that telemetry can report them; change them only through the API.
+ * The layout has no padding (checked at compile time in lvec_state.c), so the
+ * integrity check covers every byte and two equal states compare equal with
+ * memcmp. Every function that reads a state verifies it (LVEC_E_STATE,
+ * LVEC_E_CORRUPT); every function that writes one re-seals it.
  */
 typedef struct {
-    uint32_t magic;         /* LVEC_MAGIC ^ precision when initialised, else anything */
+    /* header: identity and integrity (see docs/robustness.md) */
+    uint32_t magic;         /* LVEC_STATE_MAGIC when initialised, else anything */
+    uint16_t version;       /* LVEC_STATE_VERSION: layout of this struct */
+    uint16_t precision;     /* LVEC_PRECISION_ID of the build that wrote it: 32 or 64 */
+    uint32_t check;         /* integrity check over every other byte (lvec_state.c) */
     uint32_t regime;        /* lvec_regime */
     uint32_t flags;         /* LVEC_FLAG_* */
+    int32_t rev0;           /* [rev] revolution number at t0 (anchor) */
     /* orbit */
     lvec_time_t t_peri;     /* [ms] */
     uint64_t rate_hi;       /* [rev/ms] mean motion, fixed point: rate_hi 2^-64 ... */
@@ -148,7 +163,6 @@ typedef struct {
     lvec_real sun_unit_tol; /* [-] */
     /* anchor: l at epoch t0, as l(phi) = cA + cB cos(phi) + cC sin(phi) in (tau, n, e_r) */
     lvec_time_t t0;         /* [ms] epoch */
-    int32_t rev0;           /* [rev] revolution number at t0 */
     lvec_real nu0;          /* [rad] true anomaly at t0, in [-pi, pi) */
     lvec_real cA[3];        /* [-] */
     lvec_real cB[3];        /* [-] */
@@ -222,6 +236,30 @@ lvec_status lvec_reanchor_epoch(lvec_state *st, lvec_time_t t);
  * kept; kappa0 is rescaled to the new |L|.
  */
 lvec_status lvec_reanchor_l(lvec_state *st, const lvec_real L_O[3], lvec_time_t t);
+
+/** Bytes of a checkpoint of this build: 12-byte header, the fields, 4-byte CRC-32. */
+#if LVEC_DOUBLE
+#define LVEC_CKPT_SIZE 348u
+#else
+#define LVEC_CKPT_SIZE 204u
+#endif
+
+/**
+ * Serialise st into buf[0..len-1] in the endian-independent layout of
+ * docs/interface.md (little-endian fields, magic, version, precision, length,
+ * CRC-32). *used is set to LVEC_CKPT_SIZE. LVEC_E_RANGE if len is smaller
+ * (buf and *used untouched).
+ */
+lvec_status lvec_checkpoint(const lvec_state *st, uint8_t *buf, size_t len, size_t *used);
+
+/**
+ * Rebuild st from a checkpoint. The buffer is refused, and st left as it
+ * was, if it is truncated or corrupt (LVEC_E_CORRUPT: length, magic or CRC),
+ * of another precision or version (LVEC_E_STATE), or if its contents are
+ * not a state this module could have written (LVEC_E_CORRUPT). A restored
+ * state predicts bit-identically to the one checkpointed.
+ */
+lvec_status lvec_restore(lvec_state *st, const uint8_t *buf, size_t len);
 
 /** Short constant name of a status, e.g. "LVEC_E_NULL". Never NULL. */
 const char *lvec_status_name(lvec_status s);

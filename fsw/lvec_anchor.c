@@ -16,11 +16,14 @@
 
 lvec_status lvec_kappa_set(lvec_state *st)
 {
-    lvec_real k0 = st->a0 * st->F * st->kscale / st->L;
-    lvec_real w;
-    if (!lvec_finite(k0) || lvec_abs(k0) > LVEC_KAPPA_MAX) {
+    /* |a0 F kscale| <= KAPPA_MAX L is tested before the division, which then
+     * cannot overflow (L > 0 always; a restored state is checked first) */
+    const lvec_real num = st->a0 * st->F * st->kscale;
+    lvec_real k0, w;
+    if (!(lvec_abs(num) <= LVEC_KAPPA_MAX * st->L) || !(st->L > LVEC_R(0.0))) {
         return LVEC_E_RANGE;
     }
+    k0 = num / st->L;
     w = lvec_sqrt(LVEC_R(1.0) + k0 * k0);
     st->kappa0 = k0;
     st->kappa1 = LVEC_R(0.0);

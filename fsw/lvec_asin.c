@@ -81,6 +81,9 @@ static inline lvec_real two_asin_half(lvec_real ax, lvec_real *lo)
 
 lvec_real lvec_asin(lvec_real x)
 {
+    if (x != x) { /* NaN, by a quiet comparison: no FP exception */
+        return x;
+    }
     lvec_real ax = lvec_abs(x);
     if (ax <= LVEC_R(0.5)) {
         return x + asin_tail(x, x * x);
@@ -97,6 +100,9 @@ lvec_real lvec_asin(lvec_real x)
 
 lvec_real lvec_acos(lvec_real x)
 {
+    if (x != x) { /* NaN, by a quiet comparison: no FP exception */
+        return x;
+    }
     const lvec_real ax = lvec_abs(x);
     if (ax <= LVEC_R(0.5)) {
         return PIO2_HI - (x - (PIO2_LO - asin_tail(x, x * x)));
@@ -106,8 +112,5 @@ lvec_real lvec_acos(lvec_real x)
     if (x > LVEC_R(0.0)) {
         return hi + lo;
     }
-    if (x < LVEC_R(0.0)) {
-        return PI_HI - ((hi - PI_LO) + lo);
-    }
-    return x; /* NaN */
+    return PI_HI - ((hi - PI_LO) + lo); /* x < 0 */
 }

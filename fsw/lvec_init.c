@@ -18,21 +18,25 @@ static lvec_status init_common(lvec_state *st, const lvec_cfg *cfg, const lvec_r
     lvec_state s = {0};
     lvec_polhode ph;
     lvec_anomaly an;
-    lvec_real L, l_O[3], n, e2c, sp, sm;
+    lvec_real L, l_O[3], n, e2c, sp, sm, imax;
     lvec_status rc;
 
     rc = lvec_cfg_check(cfg);
     if (rc != LVEC_OK) {
         return rc;
     }
-    L = lvec_sqrt(L_O[0] * L_O[0] + L_O[1] * L_O[1] + L_O[2] * L_O[2]);
-    if (!lvec_finite(L)) {
+    if (!lvec_vec_within(L_O, 3, LVEC_LCOMP_MAX)) {
         return LVEC_E_RANGE;
     }
-    if (!(L > LVEC_R(0.0))) {
+    L = lvec_sqrt(L_O[0] * L_O[0] + L_O[1] * L_O[1] + L_O[2] * L_O[2]);
+    if (!(L >= LVEC_L_MIN)) {
         return LVEC_E_L_ZERO;
     }
-    if (!(T > LVEC_R(0.0))) {
+    /* T >= L^2/(2 Imax) is required (lvec_polhode_avg checks it to rounding);
+     * refusing T < L^2/(4 Imax) here keeps L/T, D finite */
+    imax = (cfg->inertia_B[0] > cfg->inertia_B[1]) ? cfg->inertia_B[0] : cfg->inertia_B[1];
+    imax = (cfg->inertia_B[2] > imax) ? cfg->inertia_B[2] : imax;
+    if (!(T > LVEC_R(0.0)) || !(T >= L * (L / (LVEC_R(4.0) * imax)))) {
         return LVEC_E_ENERGY;
     }
     rc = lvec_polhode_avg(cfg->inertia_B, L, T, cos_lz, cfg->sep_tol, &ph);
@@ -57,10 +61,8 @@ static lvec_status init_common(lvec_state *st, const lvec_cfg *cfg, const lvec_r
     }
     sp = lvec_sqrt(cfg->p);
     sm = lvec_sqrt(cfg->mu);
+    /* in [1e-20, 1e33] over the domain of r0, p, mu (lvec_internal.h) */
     s.kscale = (cfg->r0 / sp) * (cfg->r0 / sm);
-    if (!lvec_finite(s.kscale)) {
-        return LVEC_E_RANGE;
-    }
     s.t_peri = cfg->t_peri;
     s.e = cfg->e;
     s.p = cfg->p;
@@ -94,7 +96,7 @@ static lvec_status init_common(lvec_state *st, const lvec_cfg *cfg, const lvec_r
     l_O[1] = L_O[1] / L;
     l_O[2] = L_O[2] / L;
     lvec_anchor(&s, &an, t0, l_O);
-    s.magic = LVEC_MAGIC;
+    lvec_state_seal(&s);
     *st = s;
     return LVEC_OK;
 }
@@ -136,6 +138,12 @@ lvec_status lvec_init_omega(lvec_state *st, const lvec_cfg *cfg, const lvec_real
     if (rc != LVEC_OK) {
         return rc;
     }
+    if (!lvec_vec_within(omega_B, 3, LVEC_OMEGA_MAX)) {
+        return LVEC_E_RANGE;
+    }
+    if (!lvec_vec_within(q_BO, 4, LVEC_UNIT_MAX)) {
+        return LVEC_E_QUAT;
+    }
     qn = lvec_sqrt(q_BO[0] * q_BO[0] + q_BO[1] * q_BO[1] + q_BO[2] * q_BO[2] + q_BO[3] * q_BO[3]);
     if (!(lvec_abs(qn - LVEC_R(1.0)) <= cfg->quat_unit_tol)) {
         return LVEC_E_QUAT;
@@ -148,10 +156,7 @@ lvec_status lvec_init_omega(lvec_state *st, const lvec_cfg *cfg, const lvec_real
     }
     T = LVEC_R(0.5) * (L_B[0] * omega_B[0] + L_B[1] * omega_B[1] + L_B[2] * omega_B[2]);
     L = lvec_sqrt(L_B[0] * L_B[0] + L_B[1] * L_B[1] + L_B[2] * L_B[2]);
-    if (!lvec_finite(L) || !lvec_finite(T)) {
-        return LVEC_E_RANGE;
-    }
-    if (!(L > LVEC_R(0.0))) {
+    if (!(L >= LVEC_L_MIN)) {
         return LVEC_E_L_ZERO;
     }
     /* v_O = q v_B q*, q = (w, x, y, z) scalar first */

@@ -51,11 +51,12 @@ static inline lvec_real lvec_sqrt(lvec_real x)
 #endif
 }
 
-/** True when x is neither NaN nor +-Inf (no libm, no bit tricks). */
+/** True when x is neither NaN nor +-Inf (no libm, no bit tricks). Raises no
+    floating-point exception for any input: the quiet x == x rules out NaN
+    first, then the ordered comparisons only meet non-NaN values. */
 static inline bool lvec_finite(lvec_real x)
 {
-    lvec_real d = x - x; /* 0 for finite x, NaN otherwise */
-    return d == d;
+    return (x == x) && (x <= LVEC_REAL_MAX) && (x >= -LVEC_REAL_MAX);
 }
 
 static inline lvec_real lvec_abs(lvec_real x) { return (x < LVEC_R(0.0)) ? -x : x; }

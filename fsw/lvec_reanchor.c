@@ -29,6 +29,7 @@ lvec_status lvec_reanchor_epoch(lvec_state *st, lvec_time_t t)
     }
     s = *st;
     lvec_anchor(&s, &an, t, out.l_O);
+    lvec_state_seal(&s);
     *st = s;
     return LVEC_OK;
 }
@@ -49,11 +50,11 @@ lvec_status lvec_reanchor_l(lvec_state *st, const lvec_real L_O[3], lvec_time_t 
     if (lvec_vec_check(L_O, 3) != LVEC_OK) {
         return LVEC_E_NONFINITE;
     }
-    L = lvec_sqrt(L_O[0] * L_O[0] + L_O[1] * L_O[1] + L_O[2] * L_O[2]);
-    if (!lvec_finite(L)) {
+    if (!lvec_vec_within(L_O, 3, LVEC_LCOMP_MAX)) {
         return LVEC_E_RANGE;
     }
-    if (!(L > LVEC_R(0.0))) {
+    L = lvec_sqrt(L_O[0] * L_O[0] + L_O[1] * L_O[1] + L_O[2] * L_O[2]);
+    if (!(L >= LVEC_L_MIN)) {
         return LVEC_E_L_ZERO;
     }
     s = *st;
@@ -70,6 +71,7 @@ lvec_status lvec_reanchor_l(lvec_state *st, const lvec_real L_O[3], lvec_time_t 
     l_O[1] = L_O[1] / L;
     l_O[2] = L_O[2] / L;
     lvec_anchor(&s, &an, t, l_O);
+    lvec_state_seal(&s);
     *st = s;
     return LVEC_OK;
 }

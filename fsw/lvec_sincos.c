@@ -74,16 +74,13 @@
 
 void lvec_sincos(lvec_real x, lvec_real *s, lvec_real *c)
 {
+    if (x != x) { /* NaN, by a quiet comparison: no FP exception */
+        *s = x;
+        *c = x;
+        return;
+    }
     if (!(lvec_abs(x) <= LVEC_SINCOS_XMAX)) {
-        if (x > LVEC_R(0.0)) {
-            x = LVEC_SINCOS_XMAX;
-        } else if (x < LVEC_R(0.0)) {
-            x = -LVEC_SINCOS_XMAX;
-        } else { /* NaN */
-            *s = x;
-            *c = x;
-            return;
-        }
+        x = (x > LVEC_R(0.0)) ? LVEC_SINCOS_XMAX : -LVEC_SINCOS_XMAX;
     }
     const lvec_real kf = (x * TWO_OVER_PI + RND_MAGIC) - RND_MAGIC;
     const int32_t q = (int32_t)kf;

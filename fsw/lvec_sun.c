@@ -20,6 +20,9 @@ static lvec_status sun_anomaly(const lvec_state *st, const lvec_real s_O[3], lve
     if (lvec_vec_check(s_O, 3) != LVEC_OK) {
         return LVEC_E_NONFINITE;
     }
+    if (!lvec_vec_within(s_O, 3, LVEC_UNIT_MAX)) {
+        return LVEC_E_SUN;
+    }
     n2 = s_O[0] * s_O[0] + s_O[1] * s_O[1] + s_O[2] * s_O[2];
     n = lvec_sqrt(n2);
     if (!(lvec_abs(n - LVEC_R(1.0)) <= st->sun_unit_tol)) {

@@ -289,8 +289,12 @@ static lvec_real asin_w, acos_w;
 
 static void as_check(lvec_real x)
 {
-    const long double ea = ulp_err(lvec_asin(x), asinl((long double)x));
-    const long double ec = ulp_err(lvec_acos(x), acosl((long double)x));
+    /* outside [-1, 1] the kernels clamp (lvec_math.h): compare with the end
+       point, and make no NaN in the reference (the fpe variants trap it) */
+    const long double xr = fabsl((long double)x) > 1.0L ? copysignl(1.0L, (long double)x)
+                                                         : (long double)x;
+    const long double ea = ulp_err(lvec_asin(x), asinl(xr));
+    const long double ec = ulp_err(lvec_acos(x), acosl(xr));
     if (ea > asin_max) {
         asin_max = ea;
         asin_w = x;

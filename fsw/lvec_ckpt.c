@@ -1,0 +1,250 @@
+/*
+ * lvec_ckpt.c - checkpoint and restore of a state in an endian-independent
+ * byte layout (docs/interface.md, "Checkpoint layout").
+ *
+ *   offset  size  field
+ *   0       4     magic 0x4B43564C, bytes "LVCK"
+ *   4       2     LVEC_STATE_VERSION
+ *   6       2     precision: 32 (float build) or 64 (double build)
+ *   8       4     total length n in bytes, CRC included (LVEC_CKPT_SIZE)
+ *   12      n-16  the state's fields from regime on, in declaration order,
+ *                 each little-endian (reals as their IEEE-754 bit pattern)
+ *   n-4     4     CRC-32 (IEEE 802.3, reflected 0xEDB88320, init and final
+ *                 xor 0xFFFFFFFF) of bytes 0 .. n-5
+ * All multi-byte fields little-endian. magic, version, precision and the
+ * state's own check are not in the payload: restore re-derives them.
+ *
+ * The state is a few runs of equal scalars without gaps (asserted in
+ * lvec_state.c), so the payload is written run by run. Reals are assumed to
+ * have the byte order of the integers (true on every target of this module).
+ *
+ * Restore refuses (state untouched): short or long length field, wrong
+ * magic or CRC (LVEC_E_CORRUPT); other version or precision with a valid
+ * CRC (LVEC_E_STATE); contents no init could have produced (LVEC_E_CORRUPT):
+ * a non-finite real, e outside [0, 1), sqrt(1 +- e) not the stored value,
+ * kappa0 and its derived fields not those lvec_kappa_set computes, an anchor
+ * whose l(phi) is not unit for every phi, tolerances out of range.
+ *
+ * CRC: bitwise, 8 fixed steps per byte, no table; at most LVEC_CKPT_MAX
+ * bytes. Loop bounds: runs 5, scalars per run <= 26, bytes per scalar <= 8,
+ * CRC bytes <= LVEC_CKPT_MAX - 4, 8 steps per byte.
+ */
+#include "lvec_internal.h"
+#include "lvec_math.h"
+
+#define CKPT_MAGIC 0x4B43564Cu
+#define CKPT_HDR 12u
+#define CKPT_MAX 348u /* largest checkpoint of either build */
+#define CKPT_PAYLOAD (LVEC_CKPT_SIZE - CKPT_HDR - 4u)
+/* Tolerance of the anchor relations (unit l for every phi). */
+#define ANCHOR_TOL (LVEC_R(32.0) * LVEC_EPS)
+
+typedef struct {
+    uint16_t off;  /* offset in lvec_state */
+    uint8_t size;  /* bytes per scalar: 4 or 8 */
+    uint8_t count; /* scalars in the run */
+} ckpt_run;
+
+#define NRUNS 5u
+static const ckpt_run runs[NRUNS] = {
+    {(uint16_t)offsetof(lvec_state, regime), 4u, 3u},
+    {(uint16_t)offsetof(lvec_state, t_peri), 8u, 3u},
+    {(uint16_t)offsetof(lvec_state, e), (uint8_t)sizeof(lvec_real), 26u},
+    {(uint16_t)offsetof(lvec_state, t0), 8u, 1u},
+    {(uint16_t)offsetof(lvec_state, nu0), (uint8_t)sizeof(lvec_real), 10u},
+};
+
+/* Payload size from the runs, checked against LVEC_CKPT_SIZE at compile time. */
+typedef char lvec_assert_ckpt_size[(CKPT_PAYLOAD == 12u + 24u + 8u + 36u * sizeof(lvec_real))
+                                       ? 1
+                                       : -1];
+typedef char lvec_assert_ckpt_max[(LVEC_CKPT_SIZE <= CKPT_MAX) ? 1 : -1];
+
+uint32_t lvec_crc32(const uint8_t *buf, uint32_t n)
+{
+    uint32_t crc = 0xFFFFFFFFu;
+    uint32_t i, k;
+    for (i = 0u; i < n; i++) { /* bound: n <= CKPT_MAX - 4 at every call site */
+        crc ^= (uint32_t)buf[i];
+        for (k = 0u; k < 8u; k++) { /* bound: 8 */
+            uint32_t mask = (uint32_t)0u - (crc & 1u);
+            crc = (crc >> 1) ^ (0xEDB88320u & mask);
+        }
+    }
+    return crc ^ 0xFFFFFFFFu;
+}
+
+static void put_le(uint8_t *b, uint32_t v, uint32_t n)
+{
+    uint32_t k;
+    for (k = 0u; k < n; k++) { /* bound: n <= 4 */
+        b[k] = (uint8_t)(v >> (8u * k));
+    }
+}
+
+static uint32_t get_le(const uint8_t *b, uint32_t n)
+{
+    uint32_t v = 0u, k;
+    for (k = 0u; k < n; k++) { /* bound: n <= 4 */
+        v |= (uint32_t)b[k] << (8u * k);
+    }
+    return v;
+}
+
+/* 1 on a little-endian machine (the first byte of a 1 is 1). */
+static bool host_le(void)
+{
+    const uint32_t one = 1u;
+    return *(const uint8_t *)&one == 1u;
+}
+
+/* Copy the runs between the state's native bytes and the little-endian
+ * payload: to_buf, src is the state and dst the payload; else the reverse. */
+static void ckpt_copy(const uint8_t *src, uint8_t *dst, bool to_buf)
+{
+    const bool le = host_le();
+    uint32_t r, j, k, o = 0u;
+    for (r = 0u; r < NRUNS; r++) { /* bound: NRUNS = 5 */
+        const uint32_t sz = runs[r].size;
+        for (j = 0u; j < runs[r].count; j++) { /* bound: count <= 26 */
+            const uint32_t base = (uint32_t)runs[r].off + (j * sz);
+            for (k = 0u; k < sz; k++) { /* bound: sz <= 8 */
+                const uint32_t si = base + (le ? k : (sz - 1u - k));
+                if (to_buf) {
+                    dst[o + k] = src[si];
+                } else {
+                    dst[si] = src[o + k];
+                }
+            }
+            o += sz;
+        }
+    }
+}
+
+lvec_status lvec_checkpoint(const lvec_state *st, uint8_t *buf, size_t len, size_t *used)
+{
+    lvec_status rc;
+    if (buf == NULL || used == NULL) {
+        return LVEC_E_NULL;
+    }
+    rc = lvec_state_check(st);
+    if (rc != LVEC_OK) {
+        return rc;
+    }
+    if (len < (size_t)LVEC_CKPT_SIZE) {
+        return LVEC_E_RANGE;
+    }
+    put_le(&buf[0], CKPT_MAGIC, 4u);
+    put_le(&buf[4], LVEC_STATE_VERSION, 2u);
+    put_le(&buf[6], LVEC_PRECISION_ID, 2u);
+    put_le(&buf[8], LVEC_CKPT_SIZE, 4u);
+    ckpt_copy((const uint8_t *)st, &buf[CKPT_HDR], true);
+    put_le(&buf[LVEC_CKPT_SIZE - 4u], lvec_crc32(buf, LVEC_CKPT_SIZE - 4u), 4u);
+    *used = (size_t)LVEC_CKPT_SIZE;
+    return LVEC_OK;
+}
+
+static lvec_real dot3(const lvec_real a[3], const lvec_real b[3])
+{
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+static bool near0(lvec_real x) { return lvec_abs(x) <= ANCHOR_TOL; }
+
+/* Could an init or re-anchor of this build have written s? */
+static bool ckpt_sane(const lvec_state *s)
+{
+    const lvec_real *r = &s->e; /* first real of run 3: e .. sun_unit_tol */
+    lvec_state k = *s;
+    lvec_real c0[3], x[3];
+    uint32_t i;
+    for (i = 0u; i < 26u; i++) { /* bound: 26 */
+        if (!lvec_finite(r[i])) {
+            return false;
+        }
+    }
+    if (!lvec_finite(s->nu0)) {
+        return false;
+    }
+    for (i = 0u; i < 3u; i++) { /* bound: 3 */
+        if (!lvec_finite(s->cA[i]) || !lvec_finite(s->cB[i]) || !lvec_finite(s->cC[i])) {
+            return false;
+        }
+    }
+    if (s->regime > (uint32_t)LVEC_REGIME_SPHERE || (s->flags & ~0x0Fu) != 0u ||
+        (s->rate_hi == 0u && s->rate_lo == 0u)) {
+        return false;
+    }
+    /* orbit: as lvec_cfg_check and init leave it; R = p/(1 + e cos nu) finite */
+    if (!(s->e >= LVEC_R(0.0)) || !(s->e < LVEC_R(1.0)) || !(s->p > LVEC_R(0.0)) ||
+        !(s->p <= LVEC_REAL_MAX * (LVEC_R(1.0) - s->e)) ||
+        s->sq1pe != lvec_sqrt(LVEC_R(1.0) + s->e) || s->sq1me != lvec_sqrt(LVEC_R(1.0) - s->e)) {
+        return false;
+    }
+    if (!(s->inertia_B[0] > LVEC_R(0.0)) || !(s->inertia_B[1] > LVEC_R(0.0)) ||
+        !(s->inertia_B[2] > LVEC_R(0.0)) || !(s->L > LVEC_R(0.0)) || !(s->D > LVEC_R(0.0)) ||
+        !(s->kscale > LVEC_R(0.0)) || !(s->t_nut >= LVEC_R(0.0)) ||
+        !(lvec_abs(s->F) <= LVEC_R(1.0)) || !(s->G >= LVEC_R(-0.5)) || !(s->G <= LVEC_R(1.0)) ||
+        !(s->k2 >= LVEC_R(0.0)) || !(s->k2 <= LVEC_R(1.0)) ||
+        !(s->sun_nu_tol >= LVEC_R(0.0)) || !(s->sun_nu_tol <= LVEC_PI) ||
+        !(s->sun_unit_tol >= LVEC_R(0.0)) || !(s->sun_unit_tol < LVEC_R(0.5)) ||
+        !(lvec_abs(s->nu0) <= LVEC_PI)) {
+        return false;
+    }
+    /* domain of what lvec_kappa_set and the anchor checks multiply */
+    if (!(lvec_abs(s->a0) <= LVEC_TORQUE_MAX) || !(s->kscale <= LVEC_KSCALE_MAX) ||
+        !(s->L >= LVEC_L_MIN) || !(s->L <= LVEC_R(2.0) * LVEC_LCOMP_MAX) ||
+        !lvec_vec_within(s->cA, 3, LVEC_UNIT_MAX) || !lvec_vec_within(s->cB, 3, LVEC_UNIT_MAX) ||
+        !lvec_vec_within(s->cC, 3, LVEC_UNIT_MAX)) {
+        return false;
+    }
+    /* kappa0 and everything derived from it: exactly what lvec_kappa_set gives */
+    if (lvec_kappa_set(&k) != LVEC_OK || k.kappa0 != s->kappa0 || k.kappa1 != s->kappa1 ||
+        k.w_mag != s->w_mag || k.w_m1 != s->w_m1 || k.w_hat[0] != s->w_hat[0] ||
+        k.w_hat[1] != s->w_hat[1] || k.w_hat[2] != s->w_hat[2]) {
+        return false;
+    }
+    /* anchor: l(phi) = cA + cB cos + cC sin is unit for all phi and turns
+     * about w_hat: |cA + cB| = 1, cA, cB, cC orthogonal, |cB| = |cC|,
+     * cA parallel to w_hat. */
+    for (i = 0u; i < 3u; i++) { /* bound: 3 */
+        c0[i] = s->cA[i] + s->cB[i];
+    }
+    x[0] = s->cA[1] * s->w_hat[2] - s->cA[2] * s->w_hat[1];
+    x[1] = s->cA[2] * s->w_hat[0] - s->cA[0] * s->w_hat[2];
+    x[2] = s->cA[0] * s->w_hat[1] - s->cA[1] * s->w_hat[0];
+    return near0(dot3(c0, c0) - LVEC_R(1.0)) && near0(dot3(s->cA, s->cB)) &&
+           near0(dot3(s->cA, s->cC)) && near0(dot3(s->cB, s->cC)) &&
+           near0(dot3(s->cB, s->cB) - dot3(s->cC, s->cC)) && near0(x[0]) && near0(x[1]) &&
+           near0(x[2]);
+}
+
+lvec_status lvec_restore(lvec_state *st, const uint8_t *buf, size_t len)
+{
+    lvec_state s = {0};
+    uint32_t n;
+    if (st == NULL || buf == NULL) {
+        return LVEC_E_NULL;
+    }
+    if (len < (size_t)16u || get_le(&buf[0], 4u) != CKPT_MAGIC) {
+        return LVEC_E_CORRUPT;
+    }
+    n = get_le(&buf[8], 4u);
+    if (n < 16u || n > CKPT_MAX || (size_t)n > len ||
+        lvec_crc32(buf, n - 4u) != get_le(&buf[n - 4u], 4u)) {
+        return LVEC_E_CORRUPT;
+    }
+    if (get_le(&buf[4], 2u) != LVEC_STATE_VERSION || get_le(&buf[6], 2u) != LVEC_PRECISION_ID) {
+        return LVEC_E_STATE;
+    }
+    if (n != LVEC_CKPT_SIZE) {
+        return LVEC_E_CORRUPT;
+    }
+    ckpt_copy(&buf[CKPT_HDR], (uint8_t *)&s, false);
+    if (!ckpt_sane(&s)) {
+        return LVEC_E_CORRUPT;
+    }
+    lvec_state_seal(&s);
+    *st = s;
+    return LVEC_OK;
+}
