@@ -165,6 +165,15 @@ static bool all_finite(const lvec_real *v, int n)
     return true;
 }
 
+/* num / den for num >= 0, den >= 0, or 2 when the quotient would be 2 or more
+ * (also for den = 0 after underflow at S = REAL_MIN): no division by zero,
+ * no overflow. Either value > 1 leads to the same outcome below (m > 1 gives
+ * m1 < 0, LVEC_E_RANGE; m1 > 1 is replaced by 1 - m). */
+static lvec_real ratio_cap2(lvec_real num, lvec_real den)
+{
+    return (num < LVEC_R(2.0) * den) ? num / den : LVEC_R(2.0);
+}
+
 lvec_status lvec_a1_setup(lvec_real k0, lvec_real k1, const lvec_real c0[3], lvec_a1 *sol)
 {
     lvec_a1 s;
@@ -256,12 +265,12 @@ lvec_status lvec_a1_setup(lvec_real k0, lvec_real k1, const lvec_real c0[3], lve
     }
     if (dl <= LVEC_R(0.0)) {
         m1 = S / (LVEC_R(2.0) * AB);
-        m = -ba * ba * dl / (LVEC_R(8.0) * AB * S);
+        m = ratio_cap2(-ba * ba * dl, LVEC_R(8.0) * AB * S);
         rho = lvec_sqrt(AB);
     } else {
         s.flags |= LVEC_A1_F_ROOTS4;
-        m1 = LVEC_R(2.0) * AB / S;
-        m = ba * ba * dl / (LVEC_R(4.0) * S * S);
+        m1 = ratio_cap2(LVEC_R(2.0) * AB, S);
+        m = ratio_cap2(ba * ba * dl, LVEC_R(4.0) * S * S);
         rho = lvec_sqrt(LVEC_R(0.5) * S);
     }
     /* the smaller one by its own formula, the other as its complement */

@@ -30,14 +30,11 @@
 
 lvec_real lvec_wrap_pi(lvec_real x)
 {
+    if (x != x) { /* NaN, by a quiet comparison: no FP exception */
+        return x;
+    }
     if (!(lvec_abs(x) <= LVEC_SINCOS_XMAX)) {
-        if (x > LVEC_R(0.0)) {
-            x = LVEC_SINCOS_XMAX;
-        } else if (x < LVEC_R(0.0)) {
-            x = -LVEC_SINCOS_XMAX;
-        } else {
-            return x; /* NaN */
-        }
+        x = (x > LVEC_R(0.0)) ? LVEC_SINCOS_XMAX : -LVEC_SINCOS_XMAX;
     }
     const lvec_real kf = (x * INV_TWOPI + RND_MAGIC) - RND_MAGIC;
     lvec_real r = (x - kf * TWOPI_1) - kf * TWOPI_2;
