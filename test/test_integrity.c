@@ -1,0 +1,236 @@
+/*
+ * test_integrity.c - state integrity and checkpoint/restore.
+ *   - every single-bit flip of a valid state, one at a time, is refused by
+ *     every function that reads a state, and the state is left as it was;
+ *   - the state has no padding: two inits with the same inputs into buffers
+ *     pre-filled with different bytes are byte-identical;
+ *   - checkpoint layout against the documented byte offsets, CRC-32 against
+ *     an independent table CRC and the standard check value;
+ *   - restore of a checkpoint is byte-identical and predicts bit-identically;
+ *   - every truncation and every single-bit flip of a checkpoint is refused
+ *     with the state untouched.
+ */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <cmocka.h>
+
+#include <stdio.h>
+#include <string.h>
+
+#include "lvec_internal.h"
+
+#define T_DAY 86400000LL
+
+static void make_state(lvec_state *st, lvec_cfg *cfg)
+{
+    const lvec_real w[3] = {LVEC_R(0.02), LVEC_R(-0.01), LVEC_R(0.4)};
+    const lvec_real q[4] = {LVEC_R(0.6), LVEC_R(0.0), LVEC_R(0.0), LVEC_R(0.8)};
+    assert_int_equal(lvec_cfg_defaults(cfg), LVEC_OK);
+    cfg->inertia_B[0] = LVEC_R(1200.0);
+    cfg->inertia_B[1] = LVEC_R(1700.0);
+    cfg->inertia_B[2] = LVEC_R(2100.0);
+    cfg->a0 = LVEC_R(3.0e-4);
+    cfg->r0 = LVEC_R(1.495978707e11);
+    cfg->mu = LVEC_R(1.32712440018e20);
+    cfg->p = LVEC_R(1.3e11);
+    cfg->e = LVEC_R(0.3);
+    cfg->t_peri = 77 * T_DAY;
+    assert_int_equal(lvec_init_omega(st, cfg, w, q, 3 * T_DAY), LVEC_OK);
+}
+
+static void test_no_padding(void **unused)
+{
+    lvec_state a, b;
+    lvec_cfg cfg;
+    (void)unused;
+    memset(&a, 0x00, sizeof a);
+    memset(&b, 0xFF, sizeof b);
+    make_state(&a, &cfg);
+    make_state(&b, &cfg);
+    assert_memory_equal(&a, &b, sizeof a);
+    assert_int_equal(a.magic, 0x4C564543u);
+    assert_int_equal(a.version, LVEC_STATE_VERSION);
+    assert_int_equal(a.precision, LVEC_PRECISION_ID);
+    assert_int_equal(sizeof a, LVEC_DOUBLE ? 344u : 200u);
+    /* re-anchoring writes a sealed state too */
+    assert_int_equal(lvec_reanchor_epoch(&a, 900 * T_DAY), LVEC_OK);
+    assert_int_equal(lvec_predict(&a, 1000 * T_DAY, &(lvec_out){0}), LVEC_OK);
+}
+
+/* Every single-bit flip, caught by every reader; the state stays as flipped. */
+static void test_bit_flips(void **unused)
+{
+    lvec_state good, s, copy;
+    lvec_cfg cfg;
+    const lvec_real sun[3] = {LVEC_R(0.0), LVEC_R(0.0), LVEC_R(-1.0)};
+    const lvec_real L[3] = {LVEC_R(100.0), LVEC_R(200.0), LVEC_R(700.0)};
+    uint8_t buf[LVEC_CKPT_SIZE];
+    size_t used = 0, bit, nbits = 8u * sizeof(lvec_state);
+    unsigned missed[7] = {0}, corrupt = 0, state = 0;
+    (void)unused;
+    make_state(&good, &cfg);
+    for (bit = 0; bit < nbits; bit++) {
+        lvec_out o;
+        lvec_sun_chk chk;
+        lvec_status r[7];
+        int k;
+        s = good;
+        ((uint8_t *)&s)[bit / 8u] ^= (uint8_t)(1u << (bit % 8u));
+        copy = s;
+        r[0] = lvec_predict(&s, 100 * T_DAY, &o);
+        r[1] = lvec_predict_sun(&s, sun, 0, &o);
+        r[2] = lvec_sun_check(&s, sun, 100 * T_DAY, &chk);
+        r[3] = lvec_reanchor_epoch(&s, 100 * T_DAY);
+        r[4] = lvec_reanchor_l(&s, L, 100 * T_DAY);
+        r[5] = lvec_checkpoint(&s, buf, sizeof buf, &used);
+        r[6] = lvec_state_check(&s);
+        for (k = 0; k < 7; k++) {
+            if (r[k] != LVEC_E_CORRUPT && r[k] != LVEC_E_STATE) {
+                missed[k]++;
+            }
+        }
+        corrupt += (r[0] == LVEC_E_CORRUPT);
+        state += (r[0] == LVEC_E_STATE);
+        assert_memory_equal(&s, &copy, sizeof s);
+    }
+    printf("    %u bit flips: predict %u LVEC_E_CORRUPT + %u LVEC_E_STATE (header); missed by "
+           "predict/predict_sun/sun_check/reanchor_epoch/reanchor_l/checkpoint/state_check: "
+           "%u/%u/%u/%u/%u/%u/%u\n",
+           (unsigned)nbits, corrupt, state, missed[0], missed[1], missed[2], missed[3], missed[4],
+           missed[5], missed[6]);
+    assert_int_equal(corrupt + state, nbits);
+    for (bit = 0; bit < 7; bit++) {
+        assert_int_equal(missed[bit], 0);
+    }
+    assert_int_equal(used, 0);
+}
+
+/* independent CRC-32 (table made from the polynomial here) */
+static uint32_t crc32_ref(const uint8_t *p, size_t n)
+{
+    uint32_t tab[256], c = 0xFFFFFFFFu;
+    size_t i;
+    for (i = 0; i < 256; i++) {
+        uint32_t r = (uint32_t)i;
+        int k;
+        for (k = 0; k < 8; k++) {
+            r = (r & 1u) ? (r >> 1) ^ 0xEDB88320u : r >> 1;
+        }
+        tab[i] = r;
+    }
+    for (i = 0; i < n; i++) {
+        c = tab[(c ^ p[i]) & 0xFFu] ^ (c >> 8);
+    }
+    return ~c;
+}
+
+static uint64_t le(const uint8_t *b, int n)
+{
+    uint64_t v = 0;
+    int k;
+    for (k = n - 1; k >= 0; k--) {
+        v = (v << 8) | b[k];
+    }
+    return v;
+}
+
+static void test_checkpoint_layout(void **unused)
+{
+    lvec_state st;
+    lvec_cfg cfg;
+    uint8_t buf[LVEC_CKPT_SIZE + 16];
+    size_t used = 0;
+    const size_t R = sizeof(lvec_real);
+    uint64_t eb;
+    lvec_real e;
+    (void)unused;
+    assert_int_equal(lvec_crc32((const uint8_t *)"123456789", 9u), 0xCBF43926u);
+    make_state(&st, &cfg);
+    memset(buf, 0xEE, sizeof buf);
+    assert_int_equal(lvec_checkpoint(&st, buf, sizeof buf, &used), LVEC_OK);
+    assert_int_equal(used, LVEC_CKPT_SIZE);
+    assert_int_equal(used, 12u + 44u + 36u * R + 4u);
+    assert_memory_equal(buf, "LVCK", 4);
+    assert_int_equal(le(&buf[4], 2), LVEC_STATE_VERSION);
+    assert_int_equal(le(&buf[6], 2), LVEC_PRECISION_ID);
+    assert_int_equal(le(&buf[8], 4), LVEC_CKPT_SIZE);
+    assert_int_equal(le(&buf[12], 4), st.regime);
+    assert_int_equal(le(&buf[16], 4), st.flags);
+    assert_int_equal((int32_t)le(&buf[20], 4), st.rev0);
+    assert_int_equal((int64_t)le(&buf[24], 8), st.t_peri);
+    assert_int_equal(le(&buf[32], 8), st.rate_hi);
+    assert_int_equal(le(&buf[40], 8), st.rate_lo);
+    eb = le(&buf[48], (int)R);
+    memcpy(&e, &eb, R); /* little-endian host */
+    assert_true(e == st.e);
+    assert_int_equal((int64_t)le(&buf[48 + 26 * R], 8), st.t0);
+    assert_int_equal(le(&buf[LVEC_CKPT_SIZE - 4], 4), crc32_ref(buf, LVEC_CKPT_SIZE - 4));
+    assert_int_equal(buf[LVEC_CKPT_SIZE], 0xEE); /* nothing written beyond */
+}
+
+static void test_restore_roundtrip(void **unused)
+{
+    lvec_state st, back;
+    lvec_cfg cfg;
+    uint8_t buf[LVEC_CKPT_SIZE + 3];
+    size_t used;
+    int k;
+    (void)unused;
+    make_state(&st, &cfg);
+    assert_int_equal(lvec_reanchor_epoch(&st, 5000 * T_DAY + 17), LVEC_OK);
+    assert_int_equal(lvec_checkpoint(&st, buf, sizeof buf, &used), LVEC_OK);
+    memset(&back, 0x3C, sizeof back);
+    assert_int_equal(lvec_restore(&back, buf, sizeof buf), LVEC_OK); /* longer buffer is fine */
+    assert_memory_equal(&back, &st, sizeof st);
+    for (k = 0; k < 200; k++) {
+        lvec_out a, b;
+        lvec_time_t t = 5000 * T_DAY + (lvec_time_t)k * 37 * T_DAY + 1234567 * k;
+        memset(&a, 0, sizeof a); /* lvec_out has padding in the double build */
+        memset(&b, 0, sizeof b);
+        assert_int_equal(lvec_predict(&st, t, &a), LVEC_OK);
+        assert_int_equal(lvec_predict(&back, t, &b), LVEC_OK);
+        assert_memory_equal(&a, &b, sizeof a);
+    }
+}
+
+/* Every truncation and every single-bit flip of a checkpoint is refused. */
+static void test_restore_refuses(void **unused)
+{
+    lvec_state st, tgt, before;
+    lvec_cfg cfg;
+    uint8_t buf[LVEC_CKPT_SIZE], bad[LVEC_CKPT_SIZE];
+    size_t used, n, bit;
+    unsigned flips = 0;
+    (void)unused;
+    make_state(&st, &cfg);
+    assert_int_equal(lvec_checkpoint(&st, buf, sizeof buf, &used), LVEC_OK);
+    make_state(&tgt, &cfg);
+    assert_int_equal(lvec_reanchor_epoch(&tgt, 42 * T_DAY), LVEC_OK);
+    before = tgt;
+    for (n = 0; n < LVEC_CKPT_SIZE; n++) {
+        assert_int_equal(lvec_restore(&tgt, buf, n), LVEC_E_CORRUPT);
+    }
+    for (bit = 0; bit < 8u * LVEC_CKPT_SIZE; bit++) {
+        lvec_status r;
+        memcpy(bad, buf, sizeof bad);
+        bad[bit / 8u] ^= (uint8_t)(1u << (bit % 8u));
+        r = lvec_restore(&tgt, bad, sizeof bad);
+        assert_true(r == LVEC_E_CORRUPT || r == LVEC_E_STATE);
+        flips++;
+    }
+    assert_memory_equal(&tgt, &before, sizeof tgt);
+    printf("    %u truncations and %u single-bit flips of a checkpoint refused\n",
+           (unsigned)LVEC_CKPT_SIZE, flips);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_no_padding),        cmocka_unit_test(test_bit_flips),
+        cmocka_unit_test(test_checkpoint_layout), cmocka_unit_test(test_restore_roundtrip),
+        cmocka_unit_test(test_restore_refuses),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
