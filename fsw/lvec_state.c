@@ -6,20 +6,22 @@
  * layout, is refused with LVEC_E_STATE before anything else is read, so a
  * shorter foreign state is never read past its header).
  *
- * Integrity: check = 2 S - A over the N = sizeof(lvec_state)/4 - 1 words
- * w_j of the state other than check itself (little-endian assembly of the
- * bytes), with A = A0 + sum w_j and S = S0 + sum of the running A, i.e.
- * check = const + sum (2 (N - j) - 1) w_j  (mod 2^32).
- * Every weight is odd, so changing any one word by any d != 0 (mod 2^32)
- * changes check: every single-bit flip, and every corruption confined to one
- * 32-bit word, is detected; the weights depend on the position, so most
- * swaps of unequal words are too. It is a Fletcher-style sum with plain
- * 32-bit wrap-around: two adds per word, no table, no multiply.
+ * Integrity: check = 2 S - A over the words w_j of the state other than
+ * check itself (32-bit, little-endian assembly of the bytes): A = A0 +
+ * sum w_j, and S = S0 + the running A sampled after every group of (up to)
+ * four words, so check = const + sum (2 k_j - 1) w_j (mod 2^32) where k_j
+ * counts the groups from w_j's to the last. Every weight is odd, so changing
+ * any one word by any d != 0 (mod 2^32) changes check: every single-bit
+ * flip, and every corruption confined to one 32-bit word, is detected; the
+ * weights fall with the group, so swaps of unequal words across groups are
+ * too. A Fletcher-style sum with plain 32-bit wrap-around: 1.25 adds per
+ * word, no table, no multiply.
  * Why not CRC-32 here: lvec_predict verifies the state on every call, and a
  * CRC-32 of the 200-byte float state costs ~10x the whole prediction on
  * Cortex-M4F (measured: docs/robustness.md); the checkpoint, which leaves the
  * processor, carries a real CRC-32 (lvec_ckpt.c).
- * Loop bound: LVEC_STATE_WORDS (50 in the float build, 86 in double), fixed.
+ * Loop bounds: (LVEC_STATE_WORDS - 3) / 4 groups (11 float, 20 double) and
+ * a tail of at most 3 words; LVEC_STATE_WORDS = 50 (float), 86 (double).
  *
  * The layout must be padding-free for the check (and byte comparison) to
  * be meaningful: the compile-time assertions below fail the build if a field
@@ -55,15 +57,25 @@ static uint32_t word_le(const uint8_t *b)
 
 uint32_t lvec_state_sum(const lvec_state *st)
 {
-    const uint8_t *b = (const uint8_t *)st;
-    uint32_t a = 0x4C564543u; /* A0, S0: any constants; non-zero so an all-zero */
-    uint32_t s = 0x53544154u; /* state does not have check 0 */
-    uint32_t i;
-    a += word_le(&b[0]);
-    s += a;
-    a += word_le(&b[4]);
-    s += a;
-    for (i = CHECK_WORD + 1u; i < LVEC_STATE_WORDS; i++) { /* bound: LVEC_STATE_WORDS - 3 */
+    /* the state is 8-byte aligned (int64 members): saying so lets GCC read
+     * each little-endian group of four bytes with one word load on targets
+     * without misaligned loads (RV32) */
+    const uint8_t *b = (const uint8_t *)__builtin_assume_aligned(st, 4);
+    /* A0, S0: any constants; non-zero so an all-zero state does not have check 0 */
+    uint32_t a = 0x4C564543u + word_le(&b[0]) + word_le(&b[4]);
+    uint32_t s = 0x53544154u + a;
+    uint32_t i = CHECK_WORD + 1u;
+    /* four words per step, then the rest; fully unrolled where the compiler
+     * knows the pragma (the count is a constant): ~1/3 fewer instructions */
+#pragma GCC unroll 32
+    for (; (i + 4u) <= LVEC_STATE_WORDS; i += 4u) { /* bound: (LVEC_STATE_WORDS - 3) / 4 */
+        a += word_le(&b[4u * i]);
+        a += word_le(&b[4u * (i + 1u)]);
+        a += word_le(&b[4u * (i + 2u)]);
+        a += word_le(&b[4u * (i + 3u)]);
+        s += a;
+    }
+    for (; i < LVEC_STATE_WORDS; i++) { /* bound: 3 */
         a += word_le(&b[4u * i]);
         s += a;
     }
