@@ -51,12 +51,20 @@ static inline lvec_real lvec_sqrt(lvec_real x)
 #endif
 }
 
-/** True when x is neither NaN nor +-Inf (no libm, no bit tricks). Raises no
-    floating-point exception for any input: the quiet x == x rules out NaN
-    first, then the ordered comparisons only meet non-NaN values. */
+/** True when x is neither NaN nor +-Inf. By the exponent bits, so that no
+    input raises a floating-point exception (a comparison would, for a
+    signalling NaN, even x == x). */
 static inline bool lvec_finite(lvec_real x)
 {
-    return (x == x) && (x <= LVEC_REAL_MAX) && (x >= -LVEC_REAL_MAX);
+#if LVEC_DOUBLE
+    uint64_t u;
+    __builtin_memcpy(&u, &x, sizeof u);
+    return ((u >> 52) & 0x7FFu) != 0x7FFu;
+#else
+    uint32_t u;
+    __builtin_memcpy(&u, &x, sizeof u);
+    return ((u >> 23) & 0xFFu) != 0xFFu;
+#endif
 }
 
 static inline lvec_real lvec_abs(lvec_real x) { return (x < LVEC_R(0.0)) ? -x : x; }

@@ -29,3 +29,31 @@ fpe-tests: $(FPE_BINS)
 	@bash tools/run-tests.sh $(FPE_BINS)
 
 test: fpe-tests
+
+# ---- fuzzing (libFuzzer) -----------------------------------------------------
+FUZZ_CC := clang
+FUZZ_FLAGS := -std=c99 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all \
+              -fno-math-errno -ffp-exception-behavior=strict -Ifsw -Ihal
+FUZZ_TIME ?= 600
+FUZZ_SHORT ?= 28
+FUZZ_DEPS := $(BUILD)/.fuzz-deps
+$(FUZZ_DEPS):
+	@command -v $(FUZZ_CC) >/dev/null || bash tools/need-pkgs.sh clang
+	@bash tools/need-pkgs.sh libclang-rt-14-dev 2>/dev/null || bash tools/need-pkgs.sh libclang-rt-dev
+	@mkdir -p $(BUILD) && touch $@
+$(BUILD)/fuzz/fuzz_%: test/fuzz/fuzz_lvec.c $(FSW_SRC) $(wildcard fsw/*.h) | $(FUZZ_DEPS)
+	@mkdir -p $(@D)
+	$(FUZZ_CC) $(FUZZ_FLAGS) $(def_$*) $< $(FSW_SRC) -o $@
+FUZZ_BINS := $(foreach p,$(PRECISIONS),$(BUILD)/fuzz/fuzz_$(p))
+# run(binary, seconds): a scratch corpus seeded from test/fuzz/corpus
+fuzz_run = rm -rf $(BUILD)/fuzz/corpus-$(notdir $(1)) && mkdir -p $(BUILD)/fuzz/corpus-$(notdir $(1)) && \
+  $(1) -max_total_time=$(2) -print_final_stats=1 -jobs=1 -workers=1 \
+    $(BUILD)/fuzz/corpus-$(notdir $(1)) test/fuzz/corpus 2>&1 | \
+    grep -E "stat::number_of_executed_units|ERROR|SUMMARY|crash-" ; \
+  test $${PIPESTATUS[0]} -eq 0
+.PHONY: fuzz fuzz-short
+fuzz: $(FUZZ_BINS)
+	@for b in $(FUZZ_BINS); do echo "fuzz: $$b, $(FUZZ_TIME) s"; $(call fuzz_run,$$b,$(FUZZ_TIME)) || exit 1; done
+fuzz-short: $(FUZZ_BINS)
+	@for b in $(FUZZ_BINS); do echo "fuzz: $$b, $(FUZZ_SHORT) s"; $(call fuzz_run,$$b,$(FUZZ_SHORT)) || exit 1; done
+test: fuzz-short
