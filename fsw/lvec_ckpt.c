@@ -36,7 +36,7 @@
 #define CKPT_HDR 12u
 #define CKPT_MAX 348u /* largest checkpoint of either build */
 #define CKPT_PAYLOAD (LVEC_CKPT_SIZE - CKPT_HDR - 4u)
-/* Tolerance of the anchor relations (unit l for every phi). */
+/* Tolerance of the summed anchor residuals (unit l for every phi). */
 #define ANCHOR_TOL (LVEC_R(32.0) * LVEC_EPS)
 
 typedef struct {
@@ -149,74 +149,97 @@ static lvec_real dot3(const lvec_real a[3], const lvec_real b[3])
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
-static bool near0(lvec_real x) { return lvec_abs(x) <= ANCHOR_TOL; }
+typedef struct {
+    lvec_real v, lo, hi;
+} ckpt_range;
+
+#define NRANGE 30u
 
 /* Could an init or re-anchor of this build have written s? */
 static bool ckpt_sane(const lvec_state *s)
 {
-    const lvec_real *r = &s->e; /* first real of run 3: e .. sun_unit_tol */
+    const lvec_real *r = &s->e; /* run 3: e .. sun_unit_tol */
+    const lvec_real *r2 = &s->nu0; /* run 5: nu0, cA, cB, cC */
+    const lvec_real BIG = LVEC_REAL_MAX;
     lvec_state k = *s;
-    lvec_real c0[3], x[3];
-    uint32_t i;
+    const uint8_t *kb = (const uint8_t *)&k, *sb = (const uint8_t *)s;
+    lvec_real c0[3], x[3], res;
+    uint32_t i, diff = 0u;
+    bool ok = true;
     for (i = 0u; i < 26u; i++) { /* bound: 26 */
-        if (!lvec_finite(r[i])) {
-            return false;
+        ok = ok && lvec_finite(r[i]);
+    }
+    for (i = 0u; i < 10u; i++) { /* bound: 10 */
+        ok = ok && lvec_finite(r2[i]);
+    }
+    if (!ok || s->regime > (uint32_t)LVEC_REGIME_SPHERE || (s->flags & ~0x0Fu) != 0u ||
+        (s->rate_hi | s->rate_lo) == 0u) {
+        return false;
+    }
+    {
+        /* every real within what lvec_cfg_check, init and the anchor produce */
+        const ckpt_range rg[NRANGE] = {
+            {s->e, LVEC_R(0.0), LVEC_R(1.0) - LVEC_R(0.5) * LVEC_EPS},
+            {s->p, LVEC_DIST_MIN, LVEC_DIST_MAX},
+            {s->inertia_B[0], LVEC_INERTIA_MIN, LVEC_INERTIA_MAX},
+            {s->inertia_B[1], LVEC_INERTIA_MIN, LVEC_INERTIA_MAX},
+            {s->inertia_B[2], LVEC_INERTIA_MIN, LVEC_INERTIA_MAX},
+            {s->a0, -LVEC_TORQUE_MAX, LVEC_TORQUE_MAX},
+            {s->a1, -LVEC_TORQUE_MAX, LVEC_TORQUE_MAX},
+            {s->kscale, LVEC_REAL_MIN, LVEC_KSCALE_MAX},
+            {s->L, LVEC_L_MIN, LVEC_R(2.0) * LVEC_LCOMP_MAX},
+            {s->D, LVEC_REAL_MIN, BIG},
+            {s->F, LVEC_R(-1.0), LVEC_R(1.0)},
+            {s->G, LVEC_R(-0.5), LVEC_R(1.0)},
+            {s->k2, LVEC_R(0.0), LVEC_R(1.0)},
+            {s->t_nut, LVEC_R(0.0), BIG},
+            {s->sun_nu_tol, LVEC_R(0.0), LVEC_PI},
+            {s->sun_unit_tol, LVEC_R(0.0), LVEC_R(0.5) - LVEC_EPS},
+            {s->nu0, -LVEC_PI, LVEC_PI},
+            {s->sq1pe, LVEC_R(1.0), LVEC_R(1.5)},
+            {s->sq1me, LVEC_R(0.0), LVEC_R(1.0)},
+            {s->cA[0], -LVEC_UNIT_MAX, LVEC_UNIT_MAX},
+            {s->cA[1], -LVEC_UNIT_MAX, LVEC_UNIT_MAX},
+            {s->cA[2], -LVEC_UNIT_MAX, LVEC_UNIT_MAX},
+            {s->cB[0], -LVEC_UNIT_MAX, LVEC_UNIT_MAX},
+            {s->cB[1], -LVEC_UNIT_MAX, LVEC_UNIT_MAX},
+            {s->cB[2], -LVEC_UNIT_MAX, LVEC_UNIT_MAX},
+            {s->cC[0], -LVEC_UNIT_MAX, LVEC_UNIT_MAX},
+            {s->cC[1], -LVEC_UNIT_MAX, LVEC_UNIT_MAX},
+            {s->cC[2], -LVEC_UNIT_MAX, LVEC_UNIT_MAX},
+            {s->sep, -BIG, BIG},
+            {s->w_m1, -BIG, BIG},
+        };
+        for (i = 0u; i < NRANGE; i++) { /* bound: NRANGE */
+            ok = ok && (rg[i].v >= rg[i].lo) && (rg[i].v <= rg[i].hi);
         }
     }
-    if (!lvec_finite(s->nu0)) {
+    if (!ok || s->sq1pe != lvec_sqrt(LVEC_R(1.0) + s->e) ||
+        s->sq1me != lvec_sqrt(LVEC_R(1.0) - s->e)) {
         return false;
     }
-    for (i = 0u; i < 3u; i++) { /* bound: 3 */
-        if (!lvec_finite(s->cA[i]) || !lvec_finite(s->cB[i]) || !lvec_finite(s->cC[i])) {
-            return false;
-        }
-    }
-    if (s->regime > (uint32_t)LVEC_REGIME_SPHERE || (s->flags & ~0x0Fu) != 0u ||
-        (s->rate_hi == 0u && s->rate_lo == 0u)) {
+    /* kappa0 and everything derived from it: exactly what lvec_kappa_set
+     * gives (it changes nothing else, so the whole state must compare equal) */
+    if (lvec_kappa_set(&k) != LVEC_OK) {
         return false;
     }
-    /* orbit: as lvec_cfg_check and init leave it; R = p/(1 + e cos nu) finite */
-    if (!(s->e >= LVEC_R(0.0)) || !(s->e < LVEC_R(1.0)) || !(s->p > LVEC_R(0.0)) ||
-        !(s->p <= LVEC_REAL_MAX * (LVEC_R(1.0) - s->e)) ||
-        s->sq1pe != lvec_sqrt(LVEC_R(1.0) + s->e) || s->sq1me != lvec_sqrt(LVEC_R(1.0) - s->e)) {
-        return false;
-    }
-    if (!(s->inertia_B[0] > LVEC_R(0.0)) || !(s->inertia_B[1] > LVEC_R(0.0)) ||
-        !(s->inertia_B[2] > LVEC_R(0.0)) || !(s->L > LVEC_R(0.0)) || !(s->D > LVEC_R(0.0)) ||
-        !(s->kscale > LVEC_R(0.0)) || !(s->t_nut >= LVEC_R(0.0)) ||
-        !(lvec_abs(s->F) <= LVEC_R(1.0)) || !(s->G >= LVEC_R(-0.5)) || !(s->G <= LVEC_R(1.0)) ||
-        !(s->k2 >= LVEC_R(0.0)) || !(s->k2 <= LVEC_R(1.0)) ||
-        !(s->sun_nu_tol >= LVEC_R(0.0)) || !(s->sun_nu_tol <= LVEC_PI) ||
-        !(s->sun_unit_tol >= LVEC_R(0.0)) || !(s->sun_unit_tol < LVEC_R(0.5)) ||
-        !(lvec_abs(s->nu0) <= LVEC_PI)) {
-        return false;
-    }
-    /* domain of what lvec_kappa_set and the anchor checks multiply */
-    if (!(lvec_abs(s->a0) <= LVEC_TORQUE_MAX) || !(s->kscale <= LVEC_KSCALE_MAX) ||
-        !(s->L >= LVEC_L_MIN) || !(s->L <= LVEC_R(2.0) * LVEC_LCOMP_MAX) ||
-        !lvec_vec_within(s->cA, 3, LVEC_UNIT_MAX) || !lvec_vec_within(s->cB, 3, LVEC_UNIT_MAX) ||
-        !lvec_vec_within(s->cC, 3, LVEC_UNIT_MAX)) {
-        return false;
-    }
-    /* kappa0 and everything derived from it: exactly what lvec_kappa_set gives */
-    if (lvec_kappa_set(&k) != LVEC_OK || k.kappa0 != s->kappa0 || k.kappa1 != s->kappa1 ||
-        k.w_mag != s->w_mag || k.w_m1 != s->w_m1 || k.w_hat[0] != s->w_hat[0] ||
-        k.w_hat[1] != s->w_hat[1] || k.w_hat[2] != s->w_hat[2]) {
-        return false;
+    for (i = 0u; i < (uint32_t)sizeof k; i++) { /* bound: sizeof(lvec_state) */
+        diff |= (uint32_t)kb[i] ^ (uint32_t)sb[i];
     }
     /* anchor: l(phi) = cA + cB cos + cC sin is unit for all phi and turns
      * about w_hat: |cA + cB| = 1, cA, cB, cC orthogonal, |cB| = |cC|,
-     * cA parallel to w_hat. */
+     * cA parallel to w_hat; the residuals are summed */
     for (i = 0u; i < 3u; i++) { /* bound: 3 */
         c0[i] = s->cA[i] + s->cB[i];
     }
     x[0] = s->cA[1] * s->w_hat[2] - s->cA[2] * s->w_hat[1];
     x[1] = s->cA[2] * s->w_hat[0] - s->cA[0] * s->w_hat[2];
     x[2] = s->cA[0] * s->w_hat[1] - s->cA[1] * s->w_hat[0];
-    return near0(dot3(c0, c0) - LVEC_R(1.0)) && near0(dot3(s->cA, s->cB)) &&
-           near0(dot3(s->cA, s->cC)) && near0(dot3(s->cB, s->cC)) &&
-           near0(dot3(s->cB, s->cB) - dot3(s->cC, s->cC)) && near0(x[0]) && near0(x[1]) &&
-           near0(x[2]);
+    res = lvec_abs(dot3(c0, c0) - LVEC_R(1.0)) + lvec_abs(dot3(s->cA, s->cB)) +
+          lvec_abs(dot3(s->cA, s->cC)) + lvec_abs(dot3(s->cB, s->cC)) +
+          lvec_abs(dot3(s->cB, s->cB) - dot3(s->cC, s->cC)) + lvec_abs(x[0]) + lvec_abs(x[1]) +
+          lvec_abs(x[2]);
+    return (diff == 0u) && (res <= ANCHOR_TOL);
 }
 
 lvec_status lvec_restore(lvec_state *st, const uint8_t *buf, size_t len)

@@ -96,6 +96,9 @@ lvec_status lvec_polhode_avg(const lvec_real inertia_B[3], lvec_real L, lvec_rea
         D = I[2];
     }
 
+    if (!(D >= I[0]) || !(D <= I[2])) {
+        return LVEC_E_ENERGY; /* every ratio below assumes I1 <= D <= I3 */
+    }
     const lvec_real e21 = I[1] - I[0];
     const lvec_real e32 = I[2] - I[1];
     const lvec_real e31 = I[2] - I[0];

@@ -47,7 +47,7 @@ LVEC_STATIC_ASSERT(size, sizeof(lvec_state) == 56u + 36u * RS);
 LVEC_STATIC_ASSERT(words, (sizeof(lvec_state) % 4u) == 0u);
 
 #define LVEC_STATE_WORDS (sizeof(lvec_state) / 4u)
-#define CHECK_WORD 2u /* offsetof(check) / 4 */
+#define CHECK_WORD ((size_t)2u) /* offsetof(check) / 4 */
 
 static uint32_t word_le(const uint8_t *b)
 {
@@ -64,7 +64,7 @@ uint32_t lvec_state_sum(const lvec_state *st)
     /* A0, S0: any constants; non-zero so an all-zero state does not have check 0 */
     uint32_t a = 0x4C564543u + word_le(&b[0]) + word_le(&b[4]);
     uint32_t s = 0x53544154u + a;
-    uint32_t i = CHECK_WORD + 1u;
+    size_t i = CHECK_WORD + 1u;
     /* four words per step, then the rest; fully unrolled where the compiler
      * knows the pragma (the count is a constant): ~1/3 fewer instructions */
 #pragma GCC unroll 32

@@ -57,3 +57,55 @@ fuzz: $(FUZZ_BINS)
 fuzz-short: $(FUZZ_BINS)
 	@for b in $(FUZZ_BINS); do echo "fuzz: $$b, $(FUZZ_SHORT) s"; $(call fuzz_run,$$b,$(FUZZ_SHORT)) || exit 1; done
 test: fuzz-short
+
+# ---- static analysis ---------------------------------------------------------
+LINT_SRC := $(sort $(wildcard fsw/*.c hal/*.c))
+TIDY_CHECKS := -*,bugprone-*,clang-analyzer-*,cert-*,misc-*,performance-*,portability-*,$\
+  -bugprone-easily-swappable-parameters,-misc-unused-parameters,-bugprone-macro-parentheses
+LINT_DEPS := $(BUILD)/.lint-deps
+$(LINT_DEPS):
+	@bash tools/need-pkgs.sh cppcheck clang-tidy
+	@mkdir -p $(BUILD) && touch $@
+.PHONY: lint
+lint: | $(LINT_DEPS)
+	@mkdir -p $(BUILD)/lint; rc=0; for d in 0 1; do \
+	  cppcheck --quiet --std=c99 --enable=warning,style,performance,portability --addon=misra \
+	    --error-exitcode=1 --inline-suppr --suppressions-list=tools/misra.supp \
+	    --cppcheck-build-dir=$(BUILD)/lint -DLVEC_DOUBLE=$$d -Ifsw -Ihal $(LINT_SRC) || rc=1; \
+	  clang-tidy --quiet --warnings-as-errors='*' -checks='$(TIDY_CHECKS)' $(LINT_SRC) -- \
+	    -std=c99 -ffreestanding -fno-math-errno -Ifsw -Ihal -DLVEC_DOUBLE=$$d 2>/dev/null | \
+	    grep -E "warning|error" && rc=1; \
+	  for f in $(LINT_SRC); do $(CC) -std=c99 -O0 -fanalyzer -Werror -ffreestanding -fno-math-errno \
+	    -Ifsw -Ihal -DLVEC_DOUBLE=$$d -c $$f -o /dev/null || rc=1; done; \
+	done; [ $$rc -eq 0 ] && echo "lint: cppcheck+MISRA, clang-tidy, gcc -fanalyzer: 0 findings (f32, f64)"; exit $$rc
+test: lint
+
+# ---- coverage (gcov/lcov) ----------------------------------------------------
+COV_BRANCH_MIN ?= 95
+COV_FUNC_MIN ?= 100
+COV_VARIANTS := $(addsuffix -cov,$(PRECISIONS))
+$(foreach v,$(COV_VARIANTS),$(eval $(call VARIANT_RULES,$(v))))
+# fsw at -O0 with coverage; the rest as usual, linked with the gcov runtime
+$(foreach v,$(COV_VARIANTS),$(HOST)/$(v)/%): FSW_FLAGS := $(filter-out -O2,$(FSW_FLAGS)) -O0 --coverage
+$(foreach v,$(COV_VARIANTS),$(HOST)/$(v)/%): CC := $(CC) --coverage
+COV_BINS := $(foreach v,$(COV_VARIANTS),$(addprefix $(HOST)/$(v)/,$(TESTS)))
+COV_DEPS := $(BUILD)/.cov-deps
+$(COV_DEPS):
+	@bash tools/need-pkgs.sh lcov
+	@mkdir -p $(BUILD) && touch $@
+LCOV := lcov --quiet --rc lcov_branch_coverage=1
+.PHONY: coverage
+coverage: $(COV_BINS) | $(COV_DEPS)
+	@find $(HOST)/f32-cov $(HOST)/f64-cov -name '*.gcda' -delete
+	@bash tools/run-tests.sh $(COV_BINS) >$(BUILD)/coverage-tests.log || { cat $(BUILD)/coverage-tests.log; exit 1; }
+	@$(LCOV) --capture $(foreach v,$(COV_VARIANTS),--directory $(HOST)/$(v)/fsw) \
+	  --output-file $(BUILD)/coverage.info 2>/dev/null
+	@$(LCOV) --extract $(BUILD)/coverage.info '*/fsw/*' --output-file $(BUILD)/coverage-fsw.info
+	@lcov --rc lcov_branch_coverage=1 --summary $(BUILD)/coverage-fsw.info 2>&1 | \
+	  grep -E "lines|functions|branches" | sed 's/^ */coverage (fsw, f32+f64): /' | tee $(BUILD)/coverage.txt
+	@b=$$(grep branches $(BUILD)/coverage.txt | grep -oE '[0-9.]+%' | tr -d %); \
+	 f=$$(grep functions $(BUILD)/coverage.txt | grep -oE '[0-9.]+%' | tr -d %); \
+	 awk -v b=$$b -v f=$$f -v bm=$(COV_BRANCH_MIN) -v fm=$(COV_FUNC_MIN) 'BEGIN { \
+	   if (b < bm || f < fm) { printf "coverage: below the bar (branches %s%% < %s%% or functions %s%% < %s%%)\n", b, bm, f, fm; exit 1 } \
+	   printf "coverage: bar met (branches >= %s%%, functions >= %s%%)\n", bm, fm }'
+test: coverage

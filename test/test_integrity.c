@@ -225,12 +225,118 @@ static void test_restore_refuses(void **unused)
            (unsigned)LVEC_CKPT_SIZE, flips);
 }
 
+/* ---- restore's content checks: a sealed checkpoint with one field spoiled */
+static void put_le(uint8_t *b, uint64_t v, size_t n)
+{
+    size_t k;
+    for (k = 0; k < n; k++) {
+        b[k] = (uint8_t)(v >> (8u * k));
+    }
+}
+
+static void reseal(uint8_t *buf)
+{
+    put_le(&buf[LVEC_CKPT_SIZE - 4], crc32_ref(buf, LVEC_CKPT_SIZE - 4), 4);
+}
+
+/* payload offsets: run 3 reals from 48, run 5 reals after t0 */
+#define R3(j) (48u + (j) * sizeof(lvec_real))
+#define R5(j) (48u + 26u * sizeof(lvec_real) + 8u + (j) * sizeof(lvec_real))
+
+static void poke_real(uint8_t *buf, size_t off, lvec_real v)
+{
+    memcpy(&buf[off], &v, sizeof v); /* little-endian host */
+}
+
+static lvec_real peek_real(const uint8_t *buf, size_t off)
+{
+    lvec_real v;
+    memcpy(&v, &buf[off], sizeof v);
+    return v;
+}
+
+typedef struct {
+    const char *what;
+    size_t off;
+    int how; /* 0: set to v, 1: multiply by (1 + v), 2: u32 set, 3: zero 16 bytes */
+    double v;
+} sane_row;
+
+static void test_restore_content(void **unused)
+{
+    static const sane_row rows[] = {
+        {"regime 4", 12, 2, 4}, {"flags 0x10", 16, 2, 16}, {"rate 0", 32, 3, 0},
+        {"e < 0", R3(0), 0, -0.1}, {"e = 1", R3(0), 0, 1.0}, {"p < 1", R3(1), 0, 0.5},
+        {"p > 1e15", R3(1), 0, 2e15}, {"sq1pe", R3(2), 1, 1e-6}, {"sq1me", R3(3), 1, 1e-6},
+        {"sq1pe < 1", R3(2), 0, 0.9}, {"sq1me > 1", R3(3), 0, 1.1},
+        {"I0 tiny", R3(4), 0, 1e-7}, {"I1 huge", R3(5), 0, 2e9}, {"I2 < 0", R3(6), 0, -1.0},
+        {"a0 > 1e3", R3(7), 0, 2e3}, {"a1 < -1e3", R3(8), 0, -2e3}, {"kscale 0", R3(9), 0, 0.0},
+        {"kscale > max", R3(9), 0, 1e35}, {"L tiny", R3(10), 0, 1e-10}, {"L huge", R3(10), 0, 1e13},
+        {"L small: kappa0 > 1000", R3(10), 0, 2e-9}, {"D 0", R3(11), 0, 0.0},
+        {"F > 1", R3(12), 0, 1.5}, {"F < -1", R3(12), 0, -1.5}, {"G < -0.5", R3(13), 0, -0.6},
+        {"G > 1", R3(13), 0, 1.1}, {"k2 < 0", R3(14), 0, -0.1}, {"k2 > 1", R3(14), 0, 1.1},
+        {"t_nut < 0", R3(16), 0, -1.0}, {"kappa0 changed", R3(17), 1, 1e-5},
+        {"kappa1 != 0", R3(18), 0, 1e-9}, {"w_mag changed", R3(19), 1, 1e-5},
+        {"w_m1 changed", R3(20), 1, 1e-3}, {"w_hat[2] changed", R3(23), 1, 1e-5},
+        {"sun_nu_tol < 0", R3(24), 0, -0.1}, {"sun_nu_tol > pi", R3(24), 0, 4.0},
+        {"sun_unit_tol < 0", R3(25), 0, -0.1}, {"sun_unit_tol 0.5", R3(25), 0, 0.5},
+        {"nu0 > pi", R5(0), 0, 3.2}, {"nu0 < -pi", R5(0), 0, -3.2}, {"cA[1] > 2", R5(2), 0, 3.0},
+        {"cB[0] < -2", R5(4), 0, -3.0}, {"cC[2] > 2", R5(9), 0, 3.0},
+        {"cB[1] off", R5(5), 0, 0.5}, {"cC[0] off", R5(7), 1, 1e-3},
+        {"inertia NaN", R3(5), 4, 0}, {"cB[2] NaN", R5(6), 4, 0},
+    };
+    lvec_state st, tgt, before;
+    lvec_cfg cfg;
+    uint8_t buf[LVEC_CKPT_SIZE], bad[LVEC_CKPT_SIZE];
+    size_t used, i;
+    int wrong = 0;
+    (void)unused;
+    make_state(&st, &cfg);
+    assert_int_equal(lvec_checkpoint(&st, buf, sizeof buf, &used), LVEC_OK);
+    make_state(&tgt, &cfg);
+    before = tgt;
+    for (i = 0; i < sizeof rows / sizeof rows[0]; i++) {
+        const sane_row *r = &rows[i];
+        lvec_status rc;
+        memcpy(bad, buf, sizeof bad);
+        switch (r->how) {
+        case 0: poke_real(bad, r->off, (lvec_real)r->v); break;
+        case 1: poke_real(bad, r->off, peek_real(bad, r->off) * (lvec_real)(1.0 + r->v)); break;
+        case 2: put_le(&bad[r->off], (uint64_t)r->v, 4); break;
+        case 3: memset(&bad[r->off], 0, 16); break;
+        default: {
+            const uint64_t nan64 = 0x7ff8000000000000ull;
+            const uint32_t nan32 = 0x7fc00000u;
+            if (sizeof(lvec_real) == 8u) {
+                memcpy(&bad[r->off], &nan64, 8);
+            } else {
+                memcpy(&bad[r->off], &nan32, 4);
+            }
+        }
+        }
+        reseal(bad);
+        rc = lvec_restore(&tgt, bad, sizeof bad);
+        if (rc != LVEC_E_CORRUPT) {
+            printf("    restore %-24s: %s\n", r->what, lvec_status_name(rc));
+            wrong++;
+        }
+    }
+    assert_memory_equal(&tgt, &before, sizeof tgt);
+    printf("    %u spoiled-content checkpoints, %d accepted\n",
+           (unsigned)(sizeof rows / sizeof rows[0]), wrong);
+    assert_int_equal(wrong, 0);
+    /* and the unspoiled one, resealed, is accepted */
+    memcpy(bad, buf, sizeof bad);
+    reseal(bad);
+    assert_int_equal(lvec_restore(&tgt, bad, sizeof bad), LVEC_OK);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_no_padding),        cmocka_unit_test(test_bit_flips),
         cmocka_unit_test(test_checkpoint_layout), cmocka_unit_test(test_restore_roundtrip),
-        cmocka_unit_test(test_restore_refuses),
+        cmocka_unit_test(test_restore_refuses), cmocka_unit_test(test_restore_content),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
