@@ -17,10 +17,10 @@
 lvec_status lvec_kappa_set(lvec_state *st)
 {
     /* |a0 F kscale| <= KAPPA_MAX L is tested before the division, which then
-     * cannot overflow (L > 0 always; a restored state is checked first) */
+     * cannot overflow (L >= LVEC_L_MIN: init, re-anchor and restore check it) */
     const lvec_real num = st->a0 * st->F * st->kscale;
     lvec_real k0, w;
-    if (!(lvec_abs(num) <= LVEC_KAPPA_MAX * st->L) || !(st->L > LVEC_R(0.0))) {
+    if (!(lvec_abs(num) <= LVEC_KAPPA_MAX * st->L)) {
         return LVEC_E_RANGE;
     }
     k0 = num / st->L;

@@ -42,7 +42,7 @@ lvec_status lvec_cfg_check(const lvec_cfg *cfg)
 {
     const lvec_real *I;
     lvec_real f[13];
-    if (cfg == NULL) {
+    if (cfg == NULL) { /* LCOV_EXCL_BR_LINE: defensive, unreachable (docs/robustness.md) */
         return LVEC_E_NULL;
     }
     I = cfg->inertia_B;

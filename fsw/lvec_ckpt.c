@@ -109,7 +109,7 @@ static void ckpt_copy(const uint8_t *src, uint8_t *dst, bool to_buf)
         for (j = 0u; j < runs[r].count; j++) { /* bound: count <= 26 */
             const uint32_t base = (uint32_t)runs[r].off + (j * sz);
             for (k = 0u; k < sz; k++) { /* bound: sz <= 8 */
-                const uint32_t si = base + (le ? k : (sz - 1u - k));
+                const uint32_t si = base + (le ? k : (sz - 1u - k)); /* LCOV_EXCL_BR_LINE: big-endian hosts only */
                 if (to_buf) {
                     dst[o + k] = src[si];
                 } else {

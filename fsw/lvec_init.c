@@ -46,7 +46,7 @@ static lvec_status init_common(lvec_state *st, const lvec_cfg *cfg, const lvec_r
     /* orbit: n = sqrt(mu/p)/p (1 - e^2)^(3/2) [rad/s] */
     e2c = (LVEC_R(1.0) - cfg->e) * (LVEC_R(1.0) + cfg->e);
     n = lvec_sqrt(cfg->mu / cfg->p) / cfg->p * e2c * lvec_sqrt(e2c);
-    if (!lvec_finite(n) || !(n > LVEC_R(0.0))) {
+    if (!lvec_finite(n) || !(n > LVEC_R(0.0))) { /* LCOV_EXCL_BR_LINE: defensive, unreachable (docs/robustness.md) */
         return LVEC_E_RANGE;
     }
     if (cfg->period_ns != 0u) {

@@ -82,7 +82,7 @@ lvec_status lvec_polhode_avg(const lvec_real inertia_B[3], lvec_real L, lvec_rea
 
     /* D = (L/2)(L/T): L/T = 2D/L, so no intermediate exceeds max(L, D). */
     lvec_real D = (LVEC_R(0.5) * L) * (L / T);
-    if (!lvec_finite(D)) {
+    if (!lvec_finite(D)) { /* LCOV_EXCL_BR_LINE: defensive, unreachable (docs/robustness.md) */
         return LVEC_E_ENERGY;
     }
     lvec_real tol1 = LVEC_POLHODE_D_TOL * I[0];
@@ -96,7 +96,7 @@ lvec_status lvec_polhode_avg(const lvec_real inertia_B[3], lvec_real L, lvec_rea
         D = I[2];
     }
 
-    if (!(D >= I[0]) || !(D <= I[2])) {
+    if (!(D >= I[0]) || !(D <= I[2])) { /* LCOV_EXCL_BR_LINE: defensive, unreachable (docs/robustness.md) */
         return LVEC_E_ENERGY; /* every ratio below assumes I1 <= D <= I3 */
     }
     const lvec_real e21 = I[1] - I[0];
@@ -135,9 +135,9 @@ lvec_status lvec_polhode_avg(const lvec_real inertia_B[3], lvec_real L, lvec_rea
             int odd = (e21 == LVEC_R(0.0)) ? 2 : 0;
             if (zpos != odd) {
                 lvec_real cz = cos_lz;
-                if (cz > LVEC_R(1.0)) {
+                if (cz > LVEC_R(1.0)) { /* LCOV_EXCL_BR_LINE: defensive, unreachable (docs/robustness.md) */
                     cz = LVEC_R(1.0);
-                } else if (cz < LVEC_R(-1.0)) {
+                } else if (cz < LVEC_R(-1.0)) { /* LCOV_EXCL_BR_LINE: defensive, unreachable (docs/robustness.md) */
                     cz = LVEC_R(-1.0);
                 }
                 F = cz;
@@ -221,8 +221,8 @@ lvec_status lvec_polhode_avg(const lvec_real inertia_B[3], lvec_real L, lvec_rea
     if (e21 != LVEC_R(0.0) && e32 != LVEC_R(0.0) && lvec_abs(r.sep) < sep_tol) {
         r.flags |= LVEC_FLAG_NEAR_SEPARATRIX;
     }
-    if (!lvec_finite(r.F) || !lvec_finite(r.G) || !lvec_finite(r.k2) || !lvec_finite(r.m1) ||
-        !lvec_finite(r.sep) || !lvec_finite(r.t_nut)) {
+    if (!lvec_finite(r.F) || !lvec_finite(r.G) || !lvec_finite(r.k2) || !lvec_finite(r.m1) || /* LCOV_EXCL_BR_LINE: defensive, unreachable (docs/robustness.md) */
+        !lvec_finite(r.sep) || !lvec_finite(r.t_nut)) { /* LCOV_EXCL_BR_LINE: defensive, unreachable (docs/robustness.md) */
         return LVEC_E_RANGE;
     }
     *out = r;

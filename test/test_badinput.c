@@ -16,6 +16,7 @@
 #include <stdint.h>
 #include <cmocka.h>
 
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -209,6 +210,41 @@ static void spoil_a0_big(args *a) { a->cfg.a0 = LVEC_R(-2.0e3); }
 static void spoil_w_big(args *a) { a->w[1] = LVEC_R(1001.0); }
 static void spoil_L_tiny(args *a) { a->L[0] = LVEC_R(5.0e-10); a->L[1] = LVEC_R(0.0); a->L[2] = LVEC_R(0.0); }
 static void spoil_T_tiny(args *a) { a->T = LVEC_R(1.0e-20); }
+static void spoil_I1_big(args *a) { a->cfg.inertia_B[1] = LVEC_R(2.0e9); }
+static void spoil_I2_big(args *a) { a->cfg.inertia_B[2] = LVEC_R(2.0e9); }
+static void spoil_tri_y(args *a) { a->cfg.inertia_B[1] = LVEC_R(3001.0); }
+static void spoil_tri_z(args *a) { a->cfg.inertia_B[2] = LVEC_R(3501.0); }
+static void spoil_p_big(args *a) { a->cfg.p = LVEC_R(2.0e15); }
+static void spoil_a1_big(args *a) { a->cfg.a1 = LVEC_R(2.0e3); }
+static void spoil_nutol_big(args *a) { a->cfg.sun_nu_tol = LVEC_R(3.5); }
+static void spoil_unittol_neg(args *a) { a->cfg.sun_unit_tol = LVEC_R(-0.1); }
+static void spoil_unittol_big(args *a) { a->cfg.sun_unit_tol = LVEC_R(0.5); }
+static void spoil_quattol_neg(args *a) { a->cfg.quat_unit_tol = LVEC_R(-0.1); }
+static void spoil_septol_neg(args *a) { a->cfg.sep_tol = LVEC_R(-0.1); }
+static void spoil_L_kappa(args *a) { a->L[0] = LVEC_R(2.0e-9); a->L[1] = LVEC_R(0.0); a->L[2] = LVEC_R(0.0); }
+static void spoil_fast_far(args *a)
+{
+    /* a fast orbit (p = 1e6 m, mu = 1e25): 2^31 revolutions in ~4e9 ms */
+    a->cfg.p = LVEC_R(1.0e6);
+    a->cfg.mu = LVEC_R(1.0e25);
+    a->cfg.r0 = LVEC_R(1.0e6);
+    a->cfg.a0 = LVEC_R(0.0);
+    a->cfg.t_peri = 0;
+    a->t0 = 0;
+    assert_int_equal(lvec_init_omega(&a->st, &a->cfg, a->w, a->q, a->t0), LVEC_OK);
+    a->t = 4000000000000000000LL;
+}
+static void spoil_fast_far_neg(args *a)
+{
+    spoil_fast_far(a);
+    a->t = -4000000000000000000LL;
+}
+static void spoil_ckpt_len(args *a)
+{
+    /* a valid-CRC checkpoint of this build but 8 bytes shorter than the layout */
+    put_le32(&a->buf[8], LVEC_CKPT_SIZE - 8u);
+    put_le32(&a->buf[LVEC_CKPT_SIZE - 12u], crc32_ref(a->buf, LVEC_CKPT_SIZE - 12u));
+}
 static void spoil_I_zero(args *a) { a->cfg.inertia_B[1] = LVEC_R(0.0); }
 static void spoil_I_neg(args *a) { a->cfg.inertia_B[2] = LVEC_R(-1000.0); }
 static void spoil_I_negzero(args *a) { a->cfg.inertia_B[0] = -LVEC_R(0.0); }
@@ -388,6 +424,21 @@ static const bad_row rows[] = {
     {"moments REAL_MAX/2", FN_INIT_OMEGA, spoil_I_huge, LVEC_E_INERTIA},
     {"moments REAL_MAX/2", FN_INIT_LT, spoil_I_huge, LVEC_E_INERTIA},
     {"I > 1e9 (domain)", FN_INIT_OMEGA, spoil_I_big, LVEC_E_INERTIA},
+    {"Iy > 1e9 (domain)", FN_INIT_OMEGA, spoil_I1_big, LVEC_E_INERTIA},
+    {"Iz > 1e9 (domain)", FN_INIT_LT, spoil_I2_big, LVEC_E_INERTIA},
+    {"Iy > Ix + Iz", FN_INIT_OMEGA, spoil_tri_y, LVEC_E_TRIANGLE},
+    {"Iz > Ix + Iy", FN_INIT_OMEGA, spoil_tri_z, LVEC_E_TRIANGLE},
+    {"p > 1e15 (domain)", FN_INIT_OMEGA, spoil_p_big, LVEC_E_P},
+    {"|a1| > 1e3 (domain)", FN_INIT_OMEGA, spoil_a1_big, LVEC_E_RANGE},
+    {"sun_nu_tol > pi", FN_INIT_OMEGA, spoil_nutol_big, LVEC_E_TOL},
+    {"sun_unit_tol < 0", FN_INIT_OMEGA, spoil_unittol_neg, LVEC_E_TOL},
+    {"sun_unit_tol = 0.5", FN_INIT_OMEGA, spoil_unittol_big, LVEC_E_TOL},
+    {"quat_unit_tol < 0", FN_INIT_OMEGA, spoil_quattol_neg, LVEC_E_TOL},
+    {"sep_tol < 0", FN_INIT_OMEGA, spoil_septol_neg, LVEC_E_TOL},
+    {"|L| 2e-9: |kappa0| > 1000", FN_REANCHOR_L, spoil_L_kappa, LVEC_E_RANGE},
+    {"2^31 revolutions ahead", FN_SUN_CHECK, spoil_fast_far, LVEC_E_TIME},
+    {"2^31 revolutions back", FN_SUN_CHECK, spoil_fast_far_neg, LVEC_E_TIME},
+    {"length 8 short (CRC valid)", FN_RESTORE, spoil_ckpt_len, LVEC_E_CORRUPT},
     {"p < 1 m (domain)", FN_INIT_OMEGA, spoil_p_small, LVEC_E_P},
     {"mu > 1e25 (domain)", FN_INIT_LT, spoil_mu_big, LVEC_E_MU},
     {"r0 > 1e15 (domain)", FN_INIT_OMEGA, spoil_r0_big, LVEC_E_R0},
@@ -561,6 +612,38 @@ static void test_field_sweep(void **unused)
     assert_int_equal(bad, 0);
 }
 
+/* ---- sun check across nu = +-pi: the revolution number of the sun's nu --- */
+static void test_sun_wrap(void **unused)
+{
+    static args a;
+    lvec_out o;
+    int k, seen_up = 0, seen_down = 0;
+    (void)unused;
+    good_args(&a);
+    /* times around an aphelion (nu = +-pi), sun vectors slightly ahead and behind */
+    for (k = -40; k <= 40; k++) {
+        lvec_time_t t = a.cfg.t_peri + 182 * T_DAY + 15 * T_DAY / 24 + (lvec_time_t)k * 3600000LL;
+        int sgn;
+        assert_int_equal(lvec_predict(&a.st, t, &o), LVEC_OK);
+        for (sgn = -1; sgn <= 1; sgn += 2) {
+            lvec_real nu = o.nu_frac + (lvec_real)sgn * LVEC_R(0.02);
+            lvec_sun_chk chk;
+            lvec_real s[3];
+            s[0] = (lvec_real)-sin((double)nu);
+            s[1] = LVEC_R(0.0);
+            s[2] = (lvec_real)-cos((double)nu);
+            assert_int_equal(lvec_sun_check(&a.st, s, t, &chk), LVEC_OK);
+            assert_true(chk.mismatch);
+            assert_true(chk.rev >= o.rev - 1 && chk.rev <= o.rev + 1);
+            seen_up += (chk.rev == o.rev + 1);
+            seen_down += (chk.rev == o.rev - 1);
+        }
+    }
+    printf("    sun check across aphelion: rev + 1 %d times, rev - 1 %d times\n", seen_up,
+           seen_down);
+    assert_true(seen_up > 0 && seen_down > 0);
+}
+
 /* ---- status names -------------------------------------------------------- */
 static void test_status_names(void **unused)
 {
@@ -582,6 +665,7 @@ int main(void)
         cmocka_unit_test(test_catalogue),
         cmocka_unit_test(test_field_sweep),
         cmocka_unit_test(test_status_names),
+        cmocka_unit_test(test_sun_wrap),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
