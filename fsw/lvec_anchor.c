@@ -10,23 +10,36 @@
  *   c(phi) = cA + cB cos(phi) + cC sin(phi),
  *   cA = w_hat (w_hat . c0), cB = c0 - cA, cC = w_hat x c0,
  * so a prediction costs one sincos and six multiply-adds.
+ *
+ * With kappa1 != 0 (the a1 cos(eps) term) Omega depends on l and the motion
+ * is the elliptic-function solution of lvec_a1.c, set up here through the
+ * anchor; the rotation constants are still kept (they are the kappa1 -> 0
+ * limit and cost nothing).
  */
 #include "lvec_internal.h"
 #include "lvec_math.h"
 
 lvec_status lvec_kappa_set(lvec_state *st)
 {
-    /* |a0 F kscale| <= KAPPA_MAX L is tested before the division, which then
-     * cannot overflow (L >= LVEC_L_MIN: init, re-anchor and restore check it) */
-    const lvec_real num = st->a0 * st->F * st->kscale;
-    lvec_real k0, w;
-    if (!(lvec_abs(num) <= LVEC_KAPPA_MAX * st->L)) {
+    /* |a0 F kscale| <= KAPPA_MAX L and |a1 G kscale| <= A1_KMAX L are tested
+     * before the divisions, which then cannot overflow (L >= LVEC_L_MIN:
+     * init, re-anchor and restore check it) */
+    const lvec_real num0 = st->a0 * st->F * st->kscale;
+    const lvec_real num1 = st->a1 * st->G * st->kscale;
+    lvec_real k0, k1, w;
+    if (!(lvec_abs(num0) <= LVEC_KAPPA_MAX * st->L) || !(lvec_abs(num1) <= LVEC_A1_KMAX * st->L)) {
         return LVEC_E_RANGE;
     }
-    k0 = num / st->L;
+    k0 = num0 / st->L;
+    k1 = num1 / st->L;
     w = lvec_sqrt(LVEC_R(1.0) + k0 * k0);
     st->kappa0 = k0;
-    st->kappa1 = LVEC_R(0.0);
+    st->kappa1 = k1;
+    st->flags &= ~(LVEC_FLAG_A1 | LVEC_FLAG_A1_ROOTS4 | LVEC_FLAG_A1_EQUILIBRIUM | LVEC_FLAG_A1_NEAR_SEP);
+    if (k1 != LVEC_R(0.0)) {
+        st->flags |= LVEC_FLAG_A1;
+    }
+    st->period_nu = LVEC_2PI / w;
     st->w_mag = w;
     st->w_m1 = k0 * k0 / (LVEC_R(1.0) + w);
     st->w_hat[0] = LVEC_R(0.0);
@@ -35,7 +48,22 @@ lvec_status lvec_kappa_set(lvec_state *st)
     return LVEC_OK;
 }
 
-void lvec_anchor(lvec_state *st, const lvec_anomaly *an, lvec_time_t t0, const lvec_real l_O[3])
+lvec_status lvec_anchor_a1(lvec_state *st, const lvec_real c0[3])
+{
+    lvec_status rc = lvec_a1_setup(st->kappa0, st->kappa1, c0, &st->sol_a1);
+    if (rc != LVEC_OK) {
+        return rc;
+    }
+    st->flags &= ~(LVEC_FLAG_A1_ROOTS4 | LVEC_FLAG_A1_EQUILIBRIUM | LVEC_FLAG_A1_NEAR_SEP);
+    st->flags |= (((st->sol_a1.flags & LVEC_A1_F_ROOTS4) != 0u) ? LVEC_FLAG_A1_ROOTS4 : 0u) |
+                 (((st->sol_a1.flags & LVEC_A1_F_FIXED) != 0u) ? LVEC_FLAG_A1_EQUILIBRIUM : 0u) |
+                 (((st->sol_a1.flags & LVEC_A1_F_NEAR_SEP) != 0u) ? LVEC_FLAG_A1_NEAR_SEP : 0u);
+    st->period_nu = st->sol_a1.period_nu;
+    return LVEC_OK;
+}
+
+lvec_status lvec_anchor(lvec_state *st, const lvec_anomaly *an, lvec_time_t t0,
+                        const lvec_real l_O[3])
 {
     const lvec_real *w = st->w_hat;
     lvec_real c0[3], d;
@@ -52,7 +80,14 @@ void lvec_anchor(lvec_state *st, const lvec_anomaly *an, lvec_time_t t0, const l
     st->cC[0] = w[1] * c0[2] - w[2] * c0[1];
     st->cC[1] = w[2] * c0[0] - w[0] * c0[2];
     st->cC[2] = w[0] * c0[1] - w[1] * c0[0];
+    if ((st->flags & LVEC_FLAG_A1) != 0u) {
+        lvec_status rc = lvec_anchor_a1(st, c0);
+        if (rc != LVEC_OK) {
+            return rc;
+        }
+    }
     st->t0 = t0;
     st->rev0 = an->rev;
     st->nu0 = an->nu;
+    return LVEC_OK;
 }

@@ -26,7 +26,7 @@
  * whose l(phi) is not unit for every phi, tolerances out of range.
  *
  * CRC: bitwise, 8 fixed steps per byte, no table; at most LVEC_CKPT_MAX
- * bytes. Loop bounds: runs 5, scalars per run <= 26, bytes per scalar <= 8,
+ * bytes. Loop bounds: runs 9, scalars per run <= 38, bytes per scalar <= 8,
  * CRC bytes <= LVEC_CKPT_MAX - 4, 8 steps per byte.
  */
 #include "lvec_internal.h"
@@ -34,7 +34,7 @@
 
 #define CKPT_MAGIC 0x4B43564Cu
 #define CKPT_HDR 12u
-#define CKPT_MAX 348u /* largest checkpoint of either build */
+#define CKPT_MAX 828u /* largest checkpoint of either build */
 #define CKPT_PAYLOAD (LVEC_CKPT_SIZE - CKPT_HDR - 4u)
 /* Tolerance of the summed anchor residuals (unit l for every phi). */
 #define ANCHOR_TOL (LVEC_R(32.0) * LVEC_EPS)
@@ -45,17 +45,24 @@ typedef struct {
     uint8_t count; /* scalars in the run */
 } ckpt_run;
 
-#define NRUNS 5u
+#define NJP (3u * LVEC_JACOBI_ITER + 2u)
+#define NRUNS 9u
 static const ckpt_run runs[NRUNS] = {
     {(uint16_t)offsetof(lvec_state, regime), 4u, 3u},
     {(uint16_t)offsetof(lvec_state, t_peri), 8u, 3u},
-    {(uint16_t)offsetof(lvec_state, e), (uint8_t)sizeof(lvec_real), 26u},
+    {(uint16_t)offsetof(lvec_state, e), (uint8_t)sizeof(lvec_real), 28u},
     {(uint16_t)offsetof(lvec_state, t0), 8u, 1u},
     {(uint16_t)offsetof(lvec_state, nu0), (uint8_t)sizeof(lvec_real), 10u},
+    {(uint16_t)offsetof(lvec_state, sol_a1.magic), 4u, 2u},
+    {(uint16_t)offsetof(lvec_state, sol_a1.k0), (uint8_t)sizeof(lvec_real), 18u},
+    {(uint16_t)offsetof(lvec_state, sol_a1.frac_orbit), 8u, 1u},
+    {(uint16_t)offsetof(lvec_state, sol_a1.jp), (uint8_t)sizeof(lvec_real), (uint8_t)NJP},
 };
 
-/* Payload size from the runs, checked against LVEC_CKPT_SIZE at compile time. */
-typedef char lvec_assert_ckpt_size[(CKPT_PAYLOAD == 12u + 24u + 8u + 36u * sizeof(lvec_real))
+/* Payload size from the runs, checked against LVEC_CKPT_SIZE at compile time
+ * (the runs' contiguity is asserted in lvec_state.c). */
+typedef char lvec_assert_ckpt_size[(CKPT_PAYLOAD == 12u + 24u + 8u + 8u + 8u +
+                                                    (38u + 18u + NJP) * sizeof(lvec_real))
                                        ? 1
                                        : -1];
 typedef char lvec_assert_ckpt_max[(LVEC_CKPT_SIZE <= CKPT_MAX) ? 1 : -1];
@@ -104,9 +111,9 @@ static void ckpt_copy(const uint8_t *src, uint8_t *dst, bool to_buf)
 {
     const bool le = host_le();
     uint32_t r, j, k, o = 0u;
-    for (r = 0u; r < NRUNS; r++) { /* bound: NRUNS = 5 */
+    for (r = 0u; r < NRUNS; r++) { /* bound: NRUNS = 9 */
         const uint32_t sz = runs[r].size;
-        for (j = 0u; j < runs[r].count; j++) { /* bound: count <= 26 */
+        for (j = 0u; j < runs[r].count; j++) { /* bound: count <= 38 */
             const uint32_t base = (uint32_t)runs[r].off + (j * sz);
             for (k = 0u; k < sz; k++) { /* bound: sz <= 8 */
                 const uint32_t si = base + (le ? k : (sz - 1u - k)); /* LCOV_EXCL_BR_LINE: big-endian hosts only */
@@ -153,7 +160,28 @@ typedef struct {
     lvec_real v, lo, hi;
 } ckpt_range;
 
-#define NRANGE 30u
+/* Recomputed a1 solution k->sol_a1 close to the stored s->sol_a1: equal
+ * identity and flags, every real within A1_TOL (1 + |x|), the orbit phase
+ * step within 2^-20 turn. */
+#define A1_TOL (LVEC_R(1024.0) * LVEC_EPS)
+#define NA1 (18u + NJP)
+static bool a1_close(const lvec_state *k, const lvec_state *s)
+{
+    const lvec_real *x = &k->sol_a1.k0, *y = &s->sol_a1.k0;
+    const lvec_real *xj = k->sol_a1.jp.kc, *yj = s->sol_a1.jp.kc;
+    const uint64_t d = k->sol_a1.frac_orbit - s->sol_a1.frac_orbit;
+    bool ok = (k->sol_a1.magic == s->sol_a1.magic) && (k->sol_a1.flags == s->sol_a1.flags) &&
+              ((d < ((uint64_t)1u << 44)) || (d > (0u - ((uint64_t)1u << 44))));
+    uint32_t i;
+    for (i = 0u; i < NA1; i++) { /* bound: NA1 = 18 + NJP */
+        const lvec_real a = (i < 18u) ? x[i] : xj[i - 18u];
+        const lvec_real b = (i < 18u) ? y[i] : yj[i - 18u];
+        ok = ok && lvec_finite(b) && (lvec_abs(a - b) <= A1_TOL * (LVEC_R(1.0) + lvec_abs(a)));
+    }
+    return ok && (lvec_abs(k->period_nu - s->period_nu) <= A1_TOL * (LVEC_R(1.0) + k->period_nu));
+}
+
+#define NRANGE 31u
 
 /* Could an init or re-anchor of this build have written s? */
 static bool ckpt_sane(const lvec_state *s)
@@ -166,13 +194,13 @@ static bool ckpt_sane(const lvec_state *s)
     lvec_real c0[3], x[3], res;
     uint32_t i, diff = 0u;
     bool ok = true;
-    for (i = 0u; i < 26u; i++) { /* bound: 26 */
+    for (i = 0u; i < 28u; i++) { /* bound: 28 */
         ok = ok && lvec_finite(r[i]);
     }
     for (i = 0u; i < 10u; i++) { /* bound: 10 */
         ok = ok && lvec_finite(r2[i]);
     }
-    if (!ok || s->regime > (uint32_t)LVEC_REGIME_SPHERE || (s->flags & ~0x0Fu) != 0u ||
+    if (!ok || s->regime > (uint32_t)LVEC_REGIME_SPHERE || (s->flags & ~0xFFu) != 0u ||
         (s->rate_hi | s->rate_lo) == 0u) {
         return false;
     }
@@ -209,6 +237,7 @@ static bool ckpt_sane(const lvec_state *s)
             {s->cC[2], -LVEC_UNIT_MAX, LVEC_UNIT_MAX},
             {s->sep, -BIG, BIG},
             {s->w_m1, -BIG, BIG},
+            {s->spare, LVEC_R(0.0), LVEC_R(0.0)},
         };
         for (i = 0u; i < NRANGE; i++) { /* bound: NRANGE */
             ok = ok && (rg[i].v >= rg[i].lo) && (rg[i].v <= rg[i].hi);
@@ -218,10 +247,25 @@ static bool ckpt_sane(const lvec_state *s)
         s->sq1me != lvec_sqrt(LVEC_R(1.0) - s->e)) {
         return false;
     }
-    /* kappa0 and everything derived from it: exactly what lvec_kappa_set
-     * gives (it changes nothing else, so the whole state must compare equal) */
+    /* kappa0, kappa1 and everything derived from them: exactly what
+     * lvec_kappa_set gives (it changes nothing else, so the whole state must
+     * compare equal). With a1, lvec_anchor_a1 from the stored unit l0 must
+     * reproduce sol_a1 and period_nu to A1_TOL (l0 was normalised from the
+     * unnormalised c0, so not to the bit); the stored values are kept.
+     * Without a1, sol_a1 is all zero, as init leaves it. */
     if (lvec_kappa_set(&k) != LVEC_OK) {
         return false;
+    }
+    if ((k.flags & LVEC_FLAG_A1) != 0u) {
+        if (lvec_vec_check(s->sol_a1.l0, 3) != LVEC_OK ||
+            !lvec_vec_within(s->sol_a1.l0, 3, LVEC_UNIT_MAX) ||
+            lvec_anchor_a1(&k, s->sol_a1.l0) != LVEC_OK || !a1_close(&k, s)) {
+            return false;
+        }
+        k.sol_a1 = s->sol_a1;
+        k.period_nu = s->period_nu;
+    } else {
+        k.sol_a1 = (lvec_a1){0};
     }
     for (i = 0u; i < (uint32_t)sizeof k; i++) { /* bound: sizeof(lvec_state) */
         diff |= (uint32_t)kb[i] ^ (uint32_t)sb[i];

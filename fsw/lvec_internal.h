@@ -42,6 +42,7 @@
 #define lvec_crc32 LVEC_SYM(lvec_crc32)
 #define lvec_anomaly_at LVEC_SYM(lvec_anomaly_at)
 #define lvec_anchor LVEC_SYM(lvec_anchor)
+#define lvec_anchor_a1 LVEC_SYM(lvec_anchor_a1)
 #define lvec_kappa_set LVEC_SYM(lvec_kappa_set)
 #define lvec_eval LVEC_SYM(lvec_eval)
 #define lvec_vec_check LVEC_SYM(lvec_vec_check)
@@ -80,11 +81,18 @@ bool lvec_vec_within(const lvec_real *v, int n, lvec_real m);
 /** Kepler at mission time t. LVEC_E_TIME on time overflow. */
 lvec_status lvec_anomaly_at(const lvec_state *st, lvec_time_t t, lvec_anomaly *an);
 
-/** kappa0, |Omega|, Omega-hat from a0, F, kscale and L already in st. */
+/** kappa0, kappa1, |Omega|, Omega-hat from a0, a1, F, G, kscale and L in st. */
 lvec_status lvec_kappa_set(lvec_state *st);
 
-/** Anchor st at anomaly an with direction l_O (unit). Uses w_hat. */
-void lvec_anchor(lvec_state *st, const lvec_anomaly *an, lvec_time_t t0, const lvec_real l_O[3]);
+/** The a1 part of an anchor: sol_a1, its flags and period_nu from kappa0,
+ *  kappa1 and c0 (l at the anchor in (tau, n, e_r)). Also used by restore. */
+lvec_status lvec_anchor_a1(lvec_state *st, const lvec_real c0[3]);
+
+/** Anchor st at anomaly an with direction l_O (unit): the rotation constants,
+ *  and the a1 solution when LVEC_FLAG_A1. On error st is partly written: call
+ *  it on a copy. */
+lvec_status lvec_anchor(lvec_state *st, const lvec_anomaly *an, lvec_time_t t0,
+                        const lvec_real l_O[3]);
 
 /** Prediction at anomaly an. LVEC_E_TIME if an->rev is too far from rev0. */
 lvec_status lvec_eval(const lvec_state *st, const lvec_anomaly *an, lvec_out *out);

@@ -20,8 +20,8 @@
  * CRC-32 of the 200-byte float state costs ~10x the whole prediction on
  * Cortex-M4F (measured: docs/robustness.md); the checkpoint, which leaves the
  * processor, carries a real CRC-32 (lvec_ckpt.c).
- * Loop bounds: (LVEC_STATE_WORDS - 3) / 4 groups (11 float, 20 double) and
- * a tail of at most 3 words; LVEC_STATE_WORDS = 50 (float), 86 (double).
+ * Loop bounds: (LVEC_STATE_WORDS - 3) / 4 groups (24 float, 51 double) and
+ * a tail of at most 3 words; LVEC_STATE_WORDS = 100 (float), 206 (double).
  *
  * The layout must be padding-free for the check (and byte comparison) to
  * be meaningful: the compile-time assertions below fail the build if a field
@@ -33,17 +33,26 @@
 #define LVEC_STATIC_ASSERT(name, cond) typedef char lvec_assert_##name[(cond) ? 1 : -1]
 
 /* The state is a sequence of runs of equal scalars with no gaps:
- * header (7 x 32-bit), t_peri .. rate_lo (3 x 64-bit), e .. sun_unit_tol
- * (26 reals), t0 (64-bit), nu0 .. cC (10 reals). lvec_ckpt.c relies on it. */
+ * header (6 x 32-bit), t_peri .. rate_lo (3 x 64-bit), e .. spare
+ * (28 reals), t0 (64-bit), nu0 .. cC (10 reals), then sol_a1: magic, flags
+ * (2 x 32-bit), k0 .. turn_per_nu (18 reals), frac_orbit (64-bit), jp
+ * (3 LVEC_JACOBI_ITER + 2 reals). lvec_ckpt.c relies on it. */
 #define OFF(f) offsetof(lvec_state, f)
 #define RS sizeof(lvec_real)
 LVEC_STATIC_ASSERT(hdr, OFF(version) == 4u && OFF(precision) == 6u && OFF(check) == 8u &&
                             OFF(regime) == 12u && OFF(flags) == 16u && OFF(rev0) == 20u);
 LVEC_STATIC_ASSERT(i64, OFF(t_peri) == 24u && OFF(rate_hi) == 32u && OFF(rate_lo) == 40u);
-LVEC_STATIC_ASSERT(run1, OFF(e) == 48u && OFF(sun_unit_tol) == 48u + 25u * RS);
-LVEC_STATIC_ASSERT(t0, OFF(t0) == 48u + 26u * RS);
-LVEC_STATIC_ASSERT(run2, OFF(nu0) == 56u + 26u * RS && OFF(cC) == 56u + 33u * RS);
-LVEC_STATIC_ASSERT(size, sizeof(lvec_state) == 56u + 36u * RS);
+LVEC_STATIC_ASSERT(run1, OFF(e) == 48u && OFF(spare) == 48u + 27u * RS);
+LVEC_STATIC_ASSERT(t0, OFF(t0) == 48u + 28u * RS);
+LVEC_STATIC_ASSERT(run2, OFF(nu0) == 56u + 28u * RS && OFF(cC) == 56u + 35u * RS);
+#define A1 (56u + 38u * RS) /* offset of sol_a1 */
+#define NJP (3u * LVEC_JACOBI_ITER + 2u)
+LVEC_STATIC_ASSERT(a1, OFF(sol_a1) == A1 && OFF(sol_a1.k0) == A1 + 8u &&
+                           OFF(sol_a1.turn_per_nu) == A1 + 8u + 17u * RS &&
+                           OFF(sol_a1.frac_orbit) == A1 + 8u + 18u * RS &&
+                           OFF(sol_a1.jp) == A1 + 16u + 18u * RS &&
+                           sizeof(lvec_jacobi_prep) == NJP * RS);
+LVEC_STATIC_ASSERT(size, sizeof(lvec_state) == A1 + 16u + (18u + NJP) * RS);
 LVEC_STATIC_ASSERT(words, (sizeof(lvec_state) % 4u) == 0u);
 
 #define LVEC_STATE_WORDS (sizeof(lvec_state) / 4u)

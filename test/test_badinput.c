@@ -256,7 +256,6 @@ static void spoil_p_zero(args *a) { a->cfg.p = LVEC_R(0.0); }
 static void spoil_p_neg(args *a) { a->cfg.p = LVEC_R(-1.0); }
 static void spoil_mu_zero(args *a) { a->cfg.mu = LVEC_R(0.0); }
 static void spoil_r0_neg(args *a) { a->cfg.r0 = LVEC_R(-1.0); }
-static void spoil_a1(args *a) { a->cfg.a1 = LVEC_R(1.0e-6); }
 static void spoil_tol_neg(args *a) { a->cfg.sun_nu_tol = LVEC_R(-0.01); }
 static void spoil_tol_big(args *a) { a->cfg.quat_unit_tol = LVEC_R(0.5); }
 static void spoil_sep_tol(args *a) { a->cfg.sep_tol = LVEC_R(1.0); }
@@ -325,7 +324,7 @@ static void spoil_buf_nan(args *a)
 /* an anchor that is not unit: cA[1] (payload: t0, nu0, cA[0], cA[1]) */
 static void spoil_buf_anchor(args *a)
 {
-    a->buf[12u + 36u + 26u * sizeof(lvec_real) + 8u + 2u * sizeof(lvec_real) + 2u] ^= 0x40u;
+    a->buf[12u + 36u + 28u * sizeof(lvec_real) + 8u + 2u * sizeof(lvec_real) + 2u] ^= 0x40u;
     reseal_buf(a);
 }
 static void null1(args *a) { a->null_arg = 1u; }
@@ -379,7 +378,6 @@ static const bad_row rows[] = {
     {"p < 0", FN_INIT_LT, spoil_p_neg, LVEC_E_P},
     {"mu = 0", FN_INIT_OMEGA, spoil_mu_zero, LVEC_E_MU},
     {"r0 < 0", FN_INIT_OMEGA, spoil_r0_neg, LVEC_E_R0},
-    {"a1 != 0", FN_INIT_OMEGA, spoil_a1, LVEC_E_UNSUPPORTED},
     {"sun_nu_tol < 0", FN_INIT_OMEGA, spoil_tol_neg, LVEC_E_TOL},
     {"quat_unit_tol = 0.5", FN_INIT_LT, spoil_tol_big, LVEC_E_TOL},
     {"sep_tol = 1", FN_INIT_OMEGA, spoil_sep_tol, LVEC_E_TOL},
@@ -538,7 +536,7 @@ static const field_row fields[] = {
     {"cfg.inertia_B[1]", FN_INIT_LT, A(cfg.inertia_B[1]), LVEC_E_INERTIA},
     {"cfg.inertia_B[2]", FN_INIT_OMEGA, A(cfg.inertia_B[2]), LVEC_E_INERTIA},
     {"cfg.a0", FN_INIT_OMEGA, A(cfg.a0), LVEC_OK},
-    {"cfg.a1", FN_INIT_LT, A(cfg.a1), LVEC_E_UNSUPPORTED},
+    {"cfg.a1", FN_INIT_LT, A(cfg.a1), LVEC_OK},
     {"cfg.r0", FN_INIT_OMEGA, A(cfg.r0), LVEC_E_R0},
     {"cfg.mu", FN_INIT_LT, A(cfg.mu), LVEC_E_MU},
     {"cfg.p", FN_INIT_OMEGA, A(cfg.p), LVEC_E_P},

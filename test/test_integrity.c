@@ -23,6 +23,8 @@
 
 #define T_DAY 86400000LL
 
+static lvec_real g_a1; /* a1 of the next make_state */
+
 static void make_state(lvec_state *st, lvec_cfg *cfg)
 {
     const lvec_real w[3] = {LVEC_R(0.02), LVEC_R(-0.01), LVEC_R(0.4)};
@@ -32,6 +34,7 @@ static void make_state(lvec_state *st, lvec_cfg *cfg)
     cfg->inertia_B[1] = LVEC_R(1700.0);
     cfg->inertia_B[2] = LVEC_R(2100.0);
     cfg->a0 = LVEC_R(3.0e-4);
+    cfg->a1 = g_a1;
     cfg->r0 = LVEC_R(1.495978707e11);
     cfg->mu = LVEC_R(1.32712440018e20);
     cfg->p = LVEC_R(1.3e11);
@@ -53,7 +56,7 @@ static void test_no_padding(void **unused)
     assert_int_equal(a.magic, 0x4C564543u);
     assert_int_equal(a.version, LVEC_STATE_VERSION);
     assert_int_equal(a.precision, LVEC_PRECISION_ID);
-    assert_int_equal(sizeof a, LVEC_DOUBLE ? 344u : 200u);
+    assert_int_equal(sizeof a, LVEC_DOUBLE ? 824u : 400u);
     /* re-anchoring writes a sealed state too */
     assert_int_equal(lvec_reanchor_epoch(&a, 900 * T_DAY), LVEC_OK);
     assert_int_equal(lvec_predict(&a, 1000 * T_DAY, &(lvec_out){0}), LVEC_OK);
@@ -151,7 +154,8 @@ static void test_checkpoint_layout(void **unused)
     memset(buf, 0xEE, sizeof buf);
     assert_int_equal(lvec_checkpoint(&st, buf, sizeof buf, &used), LVEC_OK);
     assert_int_equal(used, LVEC_CKPT_SIZE);
-    assert_int_equal(used, 12u + 44u + 36u * R + 4u);
+    assert_int_equal(used, sizeof(lvec_state) + 4u);
+    assert_int_equal(used, LVEC_DOUBLE ? 828u : 404u);
     assert_memory_equal(buf, "LVCK", 4);
     assert_int_equal(le(&buf[4], 2), LVEC_STATE_VERSION);
     assert_int_equal(le(&buf[6], 2), LVEC_PRECISION_ID);
@@ -165,20 +169,22 @@ static void test_checkpoint_layout(void **unused)
     eb = le(&buf[48], (int)R);
     memcpy(&e, &eb, R); /* little-endian host */
     assert_true(e == st.e);
-    assert_int_equal((int64_t)le(&buf[48 + 26 * R], 8), st.t0);
+    assert_int_equal((int64_t)le(&buf[48 + 28 * R], 8), st.t0);
     assert_int_equal(le(&buf[LVEC_CKPT_SIZE - 4], 4), crc32_ref(buf, LVEC_CKPT_SIZE - 4));
     assert_int_equal(buf[LVEC_CKPT_SIZE], 0xEE); /* nothing written beyond */
 }
 
-static void test_restore_roundtrip(void **unused)
+static void roundtrip(lvec_real a1)
 {
     lvec_state st, back;
     lvec_cfg cfg;
     uint8_t buf[LVEC_CKPT_SIZE + 3];
     size_t used;
     int k;
-    (void)unused;
+    g_a1 = a1;
     make_state(&st, &cfg);
+    g_a1 = LVEC_R(0.0);
+    assert_true(((st.flags & LVEC_FLAG_A1) != 0u) == (a1 != LVEC_R(0.0)));
     assert_int_equal(lvec_reanchor_epoch(&st, 5000 * T_DAY + 17), LVEC_OK);
     assert_int_equal(lvec_checkpoint(&st, buf, sizeof buf, &used), LVEC_OK);
     memset(&back, 0x3C, sizeof back);
@@ -193,6 +199,15 @@ static void test_restore_roundtrip(void **unused)
         assert_int_equal(lvec_predict(&back, t, &b), LVEC_OK);
         assert_memory_equal(&a, &b, sizeof a);
     }
+}
+
+/* with and without the a1 solution in the state */
+static void test_restore_roundtrip(void **unused)
+{
+    (void)unused;
+    roundtrip(LVEC_R(0.0));
+    roundtrip(LVEC_R(2.0e-4));
+    roundtrip(LVEC_R(-5.0e-5));
 }
 
 /* Every truncation and every single-bit flip of a checkpoint is refused. */
@@ -241,7 +256,7 @@ static void reseal(uint8_t *buf)
 
 /* payload offsets: run 3 reals from 48, run 5 reals after t0 */
 #define R3(j) (48u + (j) * sizeof(lvec_real))
-#define R5(j) (48u + 26u * sizeof(lvec_real) + 8u + (j) * sizeof(lvec_real))
+#define R5(j) (48u + 28u * sizeof(lvec_real) + 8u + (j) * sizeof(lvec_real))
 
 static void poke_real(uint8_t *buf, size_t off, lvec_real v)
 {
@@ -265,7 +280,7 @@ typedef struct {
 static void test_restore_content(void **unused)
 {
     static const sane_row rows[] = {
-        {"regime 4", 12, 2, 4}, {"flags 0x10", 16, 2, 16}, {"rate 0", 32, 3, 0},
+        {"regime 4", 12, 2, 4}, {"flags 0x100", 16, 2, 256}, {"rate 0", 32, 3, 0},
         {"e < 0", R3(0), 0, -0.1}, {"e = 1", R3(0), 0, 1.0}, {"p < 1", R3(1), 0, 0.5},
         {"p > 1e15", R3(1), 0, 2e15}, {"sq1pe", R3(2), 1, 1e-6}, {"sq1me", R3(3), 1, 1e-6},
         {"sq1pe < 1", R3(2), 0, 0.9}, {"sq1me > 1", R3(3), 0, 1.1},
@@ -276,10 +291,11 @@ static void test_restore_content(void **unused)
         {"F > 1", R3(12), 0, 1.5}, {"F < -1", R3(12), 0, -1.5}, {"G < -0.5", R3(13), 0, -0.6},
         {"G > 1", R3(13), 0, 1.1}, {"k2 < 0", R3(14), 0, -0.1}, {"k2 > 1", R3(14), 0, 1.1},
         {"t_nut < 0", R3(16), 0, -1.0}, {"kappa0 changed", R3(17), 1, 1e-5},
-        {"kappa1 != 0", R3(18), 0, 1e-9}, {"w_mag changed", R3(19), 1, 1e-5},
+        {"kappa1 != 0", R3(18), 0, 1e-9}, {"sol_a1.k0 set", R5(10) + 8u, 0, 0.5}, {"w_mag changed", R3(19), 1, 1e-5},
         {"w_m1 changed", R3(20), 1, 1e-3}, {"w_hat[2] changed", R3(23), 1, 1e-5},
-        {"sun_nu_tol < 0", R3(24), 0, -0.1}, {"sun_nu_tol > pi", R3(24), 0, 4.0},
-        {"sun_unit_tol < 0", R3(25), 0, -0.1}, {"sun_unit_tol 0.5", R3(25), 0, 0.5},
+        {"period_nu changed", R3(24), 1, 1e-5}, {"spare != 0", R3(27), 0, 1e-3},
+        {"sun_nu_tol < 0", R3(25), 0, -0.1}, {"sun_nu_tol > pi", R3(25), 0, 4.0},
+        {"sun_unit_tol < 0", R3(26), 0, -0.1}, {"sun_unit_tol 0.5", R3(26), 0, 0.5},
         {"nu0 > pi", R5(0), 0, 3.2}, {"nu0 < -pi", R5(0), 0, -3.2}, {"cA[1] > 2", R5(2), 0, 3.0},
         {"cB[0] < -2", R5(4), 0, -3.0}, {"cC[2] > 2", R5(9), 0, 3.0},
         {"cB[1] off", R5(5), 0, 0.5}, {"cC[0] off", R5(7), 1, 1e-3},
