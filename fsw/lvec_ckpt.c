@@ -45,7 +45,7 @@ typedef struct {
     uint8_t count; /* scalars in the run */
 } ckpt_run;
 
-#define NJP (3u * LVEC_JACOBI_ITER + 2u)
+#define NJP (3u * (uint32_t)LVEC_JACOBI_ITER + 2u)
 #define NRUNS 9u
 static const ckpt_run runs[NRUNS] = {
     {(uint16_t)offsetof(lvec_state, regime), 4u, 3u},
@@ -160,25 +160,30 @@ typedef struct {
     lvec_real v, lo, hi;
 } ckpt_range;
 
-/* Recomputed a1 solution k->sol_a1 close to the stored s->sol_a1: equal
- * identity and flags, every real within A1_TOL (1 + |x|), the orbit phase
- * step within 2^-20 turn. */
-#define A1_TOL (LVEC_R(1024.0) * LVEC_EPS)
+/* The stored a1 solution is one the anchor could have written for s:
+ * identity, kappa0 and kappa1 copied from the state, every real finite,
+ * |l0| = 1, period_nu and the state's a1 flags as the anchor derives them.
+ * (Its internal values are not re-derived: recomputing from the stored unit
+ * l0 is not bit-exact, and near a separatrix not even close; the CRC covers
+ * them.) */
 #define NA1 (18u + NJP)
-static bool a1_close(const lvec_state *k, const lvec_state *s)
+static bool a1_plausible(const lvec_state *s)
 {
-    const lvec_real *x = &k->sol_a1.k0, *y = &s->sol_a1.k0;
-    const lvec_real *xj = k->sol_a1.jp.kc, *yj = s->sol_a1.jp.kc;
-    const uint64_t d = k->sol_a1.frac_orbit - s->sol_a1.frac_orbit;
-    bool ok = (k->sol_a1.magic == s->sol_a1.magic) && (k->sol_a1.flags == s->sol_a1.flags) &&
-              ((d < ((uint64_t)1u << 44)) || (d > (0u - ((uint64_t)1u << 44))));
+    const lvec_a1 *a = &s->sol_a1;
+    const lvec_real *x = &a->k0, *xj = a->jp.kc;
+    const uint32_t f = (((a->flags & LVEC_A1_F_ROOTS4) != 0u) ? LVEC_FLAG_A1_ROOTS4 : 0u) |
+                       (((a->flags & LVEC_A1_F_FIXED) != 0u) ? LVEC_FLAG_A1_EQUILIBRIUM : 0u) |
+                       (((a->flags & LVEC_A1_F_NEAR_SEP) != 0u) ? LVEC_FLAG_A1_NEAR_SEP : 0u);
+    bool ok = (a->magic == (LVEC_A1_MAGIC ^ LVEC_PRECISION_ID)) && (a->k0 == s->kappa0) &&
+              (a->k1 == s->kappa1) && (a->period_nu == s->period_nu) &&
+              ((s->flags & (LVEC_FLAG_A1_ROOTS4 | LVEC_FLAG_A1_EQUILIBRIUM |
+                            LVEC_FLAG_A1_NEAR_SEP)) == f);
     uint32_t i;
     for (i = 0u; i < NA1; i++) { /* bound: NA1 = 18 + NJP */
-        const lvec_real a = (i < 18u) ? x[i] : xj[i - 18u];
-        const lvec_real b = (i < 18u) ? y[i] : yj[i - 18u];
-        ok = ok && lvec_finite(b) && (lvec_abs(a - b) <= A1_TOL * (LVEC_R(1.0) + lvec_abs(a)));
+        ok = ok && lvec_finite((i < 18u) ? x[i] : xj[i - 18u]);
     }
-    return ok && (lvec_abs(k->period_nu - s->period_nu) <= A1_TOL * (LVEC_R(1.0) + k->period_nu));
+    return ok && (lvec_abs(a->l0[0] * a->l0[0] + a->l0[1] * a->l0[1] + a->l0[2] * a->l0[2] -
+                           LVEC_R(1.0)) <= ANCHOR_TOL);
 }
 
 #define NRANGE 31u
@@ -249,21 +254,19 @@ static bool ckpt_sane(const lvec_state *s)
     }
     /* kappa0, kappa1 and everything derived from them: exactly what
      * lvec_kappa_set gives (it changes nothing else, so the whole state must
-     * compare equal). With a1, lvec_anchor_a1 from the stored unit l0 must
-     * reproduce sol_a1 and period_nu to A1_TOL (l0 was normalised from the
-     * unnormalised c0, so not to the bit); the stored values are kept.
-     * Without a1, sol_a1 is all zero, as init leaves it. */
+     * compare equal, but for what the a1 anchor sets: period_nu, the a1 flags
+     * and sol_a1, checked by a1_plausible). Without a1, sol_a1 is all zero,
+     * as init leaves it. */
     if (lvec_kappa_set(&k) != LVEC_OK) {
         return false;
     }
     if ((k.flags & LVEC_FLAG_A1) != 0u) {
-        if (lvec_vec_check(s->sol_a1.l0, 3) != LVEC_OK ||
-            !lvec_vec_within(s->sol_a1.l0, 3, LVEC_UNIT_MAX) ||
-            lvec_anchor_a1(&k, s->sol_a1.l0) != LVEC_OK || !a1_close(&k, s)) {
+        if (!a1_plausible(s)) {
             return false;
         }
         k.sol_a1 = s->sol_a1;
         k.period_nu = s->period_nu;
+        k.flags = s->flags;
     } else {
         k.sol_a1 = (lvec_a1){0};
     }

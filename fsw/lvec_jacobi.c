@@ -114,9 +114,17 @@ void lvec_jacobi_u(const lvec_jacobi_prep *jp, lvec_real u, lvec_real *sn, lvec_
 
 lvec_real lvec_jacobi_theta_inv(const lvec_jacobi_prep *jp, lvec_real s, lvec_real c)
 {
-    lvec_real r = lvec_sqrt(s * s + c * c);
-    lvec_real theta, w = LVEC_R(1.0);
+    lvec_real r, theta, w = LVEC_R(1.0);
     int n;
+    /* only the direction of (s, c) matters: bring huge values (near a
+     * separatrix s ~ 1/sqrt(m1) reaches 1e23) into range so that s*s + c*c
+     * cannot overflow; values below 1e18 are left exactly as they were */
+    const lvec_real mx = (lvec_abs(s) > lvec_abs(c)) ? lvec_abs(s) : lvec_abs(c);
+    if (mx > LVEC_R(1.0e18)) {
+        s /= mx;
+        c /= mx;
+    }
+    r = lvec_sqrt(s * s + c * c);
 
     if (!(r > LVEC_R(0.0))) {
         return LVEC_R(0.0);

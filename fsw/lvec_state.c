@@ -46,7 +46,7 @@ LVEC_STATIC_ASSERT(run1, OFF(e) == 48u && OFF(spare) == 48u + 27u * RS);
 LVEC_STATIC_ASSERT(t0, OFF(t0) == 48u + 28u * RS);
 LVEC_STATIC_ASSERT(run2, OFF(nu0) == 56u + 28u * RS && OFF(cC) == 56u + 35u * RS);
 #define A1 (56u + 38u * RS) /* offset of sol_a1 */
-#define NJP (3u * LVEC_JACOBI_ITER + 2u)
+#define NJP (3u * (uint32_t)LVEC_JACOBI_ITER + 2u)
 LVEC_STATIC_ASSERT(a1, OFF(sol_a1) == A1 && OFF(sol_a1.k0) == A1 + 8u &&
                            OFF(sol_a1.turn_per_nu) == A1 + 8u + 17u * RS &&
                            OFF(sol_a1.frac_orbit) == A1 + 8u + 18u * RS &&
