@@ -51,7 +51,7 @@ lvec_status lvec_kappa_set(lvec_state *st)
 lvec_status lvec_anchor_a1(lvec_state *st, const lvec_real c0[3])
 {
     lvec_status rc = lvec_a1_setup(st->kappa0, st->kappa1, c0, &st->sol_a1);
-    if (rc != LVEC_OK) {
+    if (rc != LVEC_OK) { /* LCOV_EXCL_BR_LINE: a1 setup cannot fail after kappa_set (docs/robustness.md) */
         return rc;
     }
     st->flags &= ~(LVEC_FLAG_A1_ROOTS4 | LVEC_FLAG_A1_EQUILIBRIUM | LVEC_FLAG_A1_NEAR_SEP);
@@ -82,7 +82,7 @@ lvec_status lvec_anchor(lvec_state *st, const lvec_anomaly *an, lvec_time_t t0,
     st->cC[2] = w[0] * c0[1] - w[1] * c0[0];
     if ((st->flags & LVEC_FLAG_A1) != 0u) {
         lvec_status rc = lvec_anchor_a1(st, c0);
-        if (rc != LVEC_OK) {
+        if (rc != LVEC_OK) { /* LCOV_EXCL_BR_LINE: a1 setup cannot fail after kappa_set (docs/robustness.md) */
             return rc;
         }
     }

@@ -255,8 +255,7 @@ static bool ckpt_sane(const lvec_state *s)
     /* kappa0, kappa1 and everything derived from them: exactly what
      * lvec_kappa_set gives (it changes nothing else, so the whole state must
      * compare equal, but for what the a1 anchor sets: period_nu, the a1 flags
-     * and sol_a1, checked by a1_plausible). Without a1, sol_a1 is all zero,
-     * as init leaves it. */
+     * and sol_a1, checked by a1_plausible). Without a1, sol_a1 is not read. */
     if (lvec_kappa_set(&k) != LVEC_OK) {
         return false;
     }
@@ -268,7 +267,8 @@ static bool ckpt_sane(const lvec_state *s)
         k.period_nu = s->period_nu;
         k.flags = s->flags;
     } else {
-        k.sol_a1 = (lvec_a1){0};
+        k.sol_a1 = s->sol_a1; /* unused without LVEC_FLAG_A1 (a re-anchor that
+                                 makes kappa1 underflow leaves the old one) */
     }
     for (i = 0u; i < (uint32_t)sizeof k; i++) { /* bound: sizeof(lvec_state) */
         diff |= (uint32_t)kb[i] ^ (uint32_t)sb[i];

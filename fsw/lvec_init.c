@@ -96,7 +96,7 @@ static lvec_status init_common(lvec_state *st, const lvec_cfg *cfg, const lvec_r
     l_O[1] = L_O[1] / L;
     l_O[2] = L_O[2] / L;
     rc = lvec_anchor(&s, &an, t0, l_O);
-    if (rc != LVEC_OK) {
+    if (rc != LVEC_OK) { /* LCOV_EXCL_BR_LINE: a1 setup cannot fail after kappa_set (docs/robustness.md) */
         return rc;
     }
     lvec_state_seal(&s);

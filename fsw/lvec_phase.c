@@ -88,12 +88,12 @@ bool lvec_phase_rate(lvec_real n_rev_ms, uint64_t *rate_hi, uint64_t *rate_lo)
     x = n_rev_ms * TWO64;             /* in (0, 2^64), exact scaling */
     hi = (uint64_t)x;                 /* floor: x > 0 */
     r = x - (lvec_real)hi;            /* exact: hi is x truncated, representable */
-    if (r < LVEC_R(0.0)) {            /* (lvec_real)hi rounded up past x */
+    if (r < LVEC_R(0.0)) {            /* LCOV_EXCL_BR_LINE: defensive, unreachable; (lvec_real)hi rounded up past x */
         hi -= 1u;
         r = x - (lvec_real)hi;
     }
     r = r * TWO64;
-    lo = (r >= TWO64) ? UINT64_MAX : (uint64_t)r;
+    lo = (r >= TWO64) ? UINT64_MAX : (uint64_t)r; /* LCOV_EXCL_BR_LINE: defensive, unreachable (docs/robustness.md) */
     if (hi == 0u && lo == 0u) {
         return false;
     }

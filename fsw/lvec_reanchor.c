@@ -30,7 +30,7 @@ lvec_status lvec_reanchor_epoch(lvec_state *st, lvec_time_t t)
     }
     s = *st;
     rc = lvec_anchor(&s, &an, t, out.l_O);
-    if (rc != LVEC_OK) {
+    if (rc != LVEC_OK) { /* LCOV_EXCL_BR_LINE: a1 setup cannot fail after kappa_set (docs/robustness.md) */
         return rc;
     }
     lvec_state_seal(&s);
@@ -75,7 +75,7 @@ lvec_status lvec_reanchor_l(lvec_state *st, const lvec_real L_O[3], lvec_time_t 
     l_O[1] = L_O[1] / L;
     l_O[2] = L_O[2] / L;
     rc = lvec_anchor(&s, &an, t, l_O);
-    if (rc != LVEC_OK) {
+    if (rc != LVEC_OK) { /* LCOV_EXCL_BR_LINE: a1 setup cannot fail after kappa_set (docs/robustness.md) */
         return rc;
     }
     lvec_state_seal(&s);

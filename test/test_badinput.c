@@ -245,6 +245,8 @@ static void spoil_ckpt_len(args *a)
     put_le32(&a->buf[8], LVEC_CKPT_SIZE - 8u);
     put_le32(&a->buf[LVEC_CKPT_SIZE - 12u], crc32_ref(a->buf, LVEC_CKPT_SIZE - 12u));
 }
+static void spoil_orbit_fast(args *a) { a->cfg.p = LVEC_R(1.0); a->cfg.mu = LVEC_R(1.0e25); a->cfg.r0 = LVEC_R(1.0); }
+static void spoil_kappa1(args *a) { a->cfg.a0 = LVEC_R(0.0); a->cfg.a1 = LVEC_R(1.0e3); }
 static void spoil_I_zero(args *a) { a->cfg.inertia_B[1] = LVEC_R(0.0); }
 static void spoil_I_neg(args *a) { a->cfg.inertia_B[2] = LVEC_R(-1000.0); }
 static void spoil_I_negzero(args *a) { a->cfg.inertia_B[0] = -LVEC_R(0.0); }
@@ -384,6 +386,8 @@ static const bad_row rows[] = {
     {"period_ns = 1 us", FN_INIT_OMEGA, spoil_period, LVEC_E_PERIOD},
     {"period_ns 1000 y", FN_INIT_LT, spoil_period_off, LVEC_E_PERIOD},
     {"|kappa0| > 1000", FN_INIT_OMEGA, spoil_kappa, LVEC_E_RANGE},
+    {"|kappa1| > 1000", FN_INIT_OMEGA, spoil_kappa1, LVEC_E_RANGE},
+    {"mean motion > 1 rev/ms", FN_INIT_OMEGA, spoil_orbit_fast, LVEC_E_RANGE},
     {"omega = 0", FN_INIT_OMEGA, spoil_w_zero, LVEC_E_L_ZERO},
     {"omega_z = REAL_MAX", FN_INIT_OMEGA, spoil_w_huge, LVEC_E_RANGE},
     {"q = 0", FN_INIT_OMEGA, spoil_q_zero, LVEC_E_QUAT},

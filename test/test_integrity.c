@@ -20,6 +20,7 @@
 #include <string.h>
 
 #include "lvec_internal.h"
+#include "lvec_jacobi.h"
 
 #define T_DAY 86400000LL
 
@@ -341,10 +342,73 @@ static void test_restore_content(void **unused)
     printf("    %u spoiled-content checkpoints, %d accepted\n",
            (unsigned)(sizeof rows / sizeof rows[0]), wrong);
     assert_int_equal(wrong, 0);
+    /* an a1 state: its solution checked for identity, copies, flags, finiteness, |l0| */
+    {
+        static const sane_row a1rows[] = {
+            {"sol_a1.magic", R5(10), 2, 0x12345678}, {"sol_a1.flags", R5(10) + 4u, 2, 1},
+            {"sol_a1.k0 != kappa0", R5(10) + 8u, 1, 1e-5},
+            {"sol_a1.k1 != kappa1", R5(10) + 8u + sizeof(lvec_real), 1, 1e-5},
+            {"sol_a1.l0 not unit", R5(10) + 8u + 3u * sizeof(lvec_real), 0, 0.9},
+            {"sol_a1.period_nu", R5(10) + 8u + 15u * sizeof(lvec_real), 1, 1e-5},
+            {"sol_a1.A NaN", R5(10) + 8u + 9u * sizeof(lvec_real), 4, 0},
+            {"sol_a1.jp.K NaN", R5(10) + 16u + (18u + 3u * LVEC_JACOBI_ITER) * sizeof(lvec_real), 4, 0},
+        };
+        uint8_t b1[LVEC_CKPT_SIZE];
+        g_a1 = LVEC_R(2.0e-4);
+        make_state(&st, &cfg);
+        g_a1 = LVEC_R(0.0);
+        assert_true((st.flags & LVEC_FLAG_A1) != 0u);
+        assert_int_equal(lvec_checkpoint(&st, b1, sizeof b1, &used), LVEC_OK);
+        for (i = 0; i < sizeof a1rows / sizeof a1rows[0]; i++) {
+            const sane_row *r = &a1rows[i];
+            lvec_status rc;
+            memcpy(bad, b1, sizeof bad);
+            switch (r->how) {
+            case 0: poke_real(bad, r->off, (lvec_real)r->v); break;
+            case 1: poke_real(bad, r->off, peek_real(bad, r->off) * (lvec_real)(1.0 + r->v)); break;
+            case 2: put_le(&bad[r->off], (uint64_t)r->v, 4); break;
+            default: {
+                const uint64_t nan64 = 0x7ff8000000000000ull;
+                const uint32_t nan32 = 0x7fc00000u;
+                if (sizeof(lvec_real) == 8u) {
+                    memcpy(&bad[r->off], &nan64, 8);
+                } else {
+                    memcpy(&bad[r->off], &nan32, 4);
+                }
+            }
+            }
+            reseal(bad);
+            rc = lvec_restore(&tgt, bad, sizeof bad);
+            if (rc != LVEC_E_CORRUPT) {
+                printf("    restore a1 %-21s: %s\n", r->what, lvec_status_name(rc));
+                wrong++;
+            }
+        }
+        assert_memory_equal(&tgt, &before, sizeof tgt);
+        assert_int_equal(wrong, 0);
+        assert_int_equal(lvec_restore(&tgt, b1, sizeof b1), LVEC_OK);
+        make_state(&tgt, &cfg);
+    }
     /* and the unspoiled one, resealed, is accepted */
     memcpy(bad, buf, sizeof bad);
     reseal(bad);
     assert_int_equal(lvec_restore(&tgt, bad, sizeof bad), LVEC_OK);
+}
+
+/* jacobi_theta_inv depends only on the direction of (s, c): huge values
+ * (near a separatrix) give the angle of the scaled-down vector, no overflow */
+static void test_theta_inv_huge(void **unused)
+{
+    lvec_jacobi_prep jp;
+    lvec_real a, b;
+    (void)unused;
+    assert_int_equal(lvec_jacobi_init(LVEC_R(0.3), LVEC_R(0.7), &jp, NULL), LVEC_OK);
+    a = lvec_jacobi_theta_inv(&jp, LVEC_R(-3.0e23), LVEC_R(1.0));
+    b = lvec_jacobi_theta_inv(&jp, LVEC_R(-1.0), LVEC_R(1.0) / LVEC_R(3.0e23));
+    assert_true(a == b);
+    a = lvec_jacobi_theta_inv(&jp, LVEC_R(2.0), LVEC_R(4.0e20));
+    b = lvec_jacobi_theta_inv(&jp, LVEC_R(2.0) / LVEC_R(4.0e20), LVEC_R(1.0));
+    assert_true(a == b);
 }
 
 int main(void)
@@ -353,6 +417,7 @@ int main(void)
         cmocka_unit_test(test_no_padding),        cmocka_unit_test(test_bit_flips),
         cmocka_unit_test(test_checkpoint_layout), cmocka_unit_test(test_restore_roundtrip),
         cmocka_unit_test(test_restore_refuses), cmocka_unit_test(test_restore_content),
+        cmocka_unit_test(test_theta_inv_huge),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
