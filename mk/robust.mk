@@ -47,7 +47,7 @@ $(BUILD)/fuzz/fuzz_%: test/fuzz/fuzz_lvec.c $(FSW_SRC) $(wildcard fsw/*.h) | $(F
 FUZZ_BINS := $(foreach p,$(PRECISIONS),$(BUILD)/fuzz/fuzz_$(p))
 # run(binary, seconds): a scratch corpus seeded from test/fuzz/corpus
 fuzz_run = rm -rf $(BUILD)/fuzz/corpus-$(notdir $(1)) && mkdir -p $(BUILD)/fuzz/corpus-$(notdir $(1)) && \
-  $(1) -max_total_time=$(2) -print_final_stats=1 -jobs=1 -workers=1 \
+  $(1) -max_total_time=$(2) -print_final_stats=1 \
     $(BUILD)/fuzz/corpus-$(notdir $(1)) test/fuzz/corpus 2>&1 | \
     grep -E "stat::number_of_executed_units|ERROR|SUMMARY|crash-" ; \
   test $${PIPESTATUS[0]} -eq 0

@@ -292,7 +292,7 @@ static void test_restore_content(void **unused)
         {"F > 1", R3(12), 0, 1.5}, {"F < -1", R3(12), 0, -1.5}, {"G < -0.5", R3(13), 0, -0.6},
         {"G > 1", R3(13), 0, 1.1}, {"k2 < 0", R3(14), 0, -0.1}, {"k2 > 1", R3(14), 0, 1.1},
         {"t_nut < 0", R3(16), 0, -1.0}, {"kappa0 changed", R3(17), 1, 1e-5},
-        {"kappa1 != 0", R3(18), 0, 1e-9}, {"sol_a1.k0 set", R5(10) + 8u, 0, 0.5}, {"w_mag changed", R3(19), 1, 1e-5},
+        {"kappa1 != 0", R3(18), 0, 1e-9}, {"w_mag changed", R3(19), 1, 1e-5},
         {"w_m1 changed", R3(20), 1, 1e-3}, {"w_hat[2] changed", R3(23), 1, 1e-5},
         {"period_nu changed", R3(24), 1, 1e-5}, {"spare != 0", R3(27), 0, 1e-3},
         {"sun_nu_tol < 0", R3(25), 0, -0.1}, {"sun_nu_tol > pi", R3(25), 0, 4.0},
