@@ -21,13 +21,17 @@
 
 lvec_status lvec_kappa_set(lvec_state *st)
 {
-    lvec_real k0 = st->a0 * st->F * st->kscale / st->L;
-    lvec_real k1 = st->a1 * st->G * st->kscale / st->L;
-    lvec_real w;
-    if (!lvec_finite(k0) || lvec_abs(k0) > LVEC_KAPPA_MAX || !lvec_finite(k1) ||
-        lvec_abs(k1) > LVEC_A1_KMAX) {
+    /* |a0 F kscale| <= KAPPA_MAX L and |a1 G kscale| <= A1_KMAX L are tested
+     * before the divisions, which then cannot overflow (L >= LVEC_L_MIN:
+     * init, re-anchor and restore check it) */
+    const lvec_real num0 = st->a0 * st->F * st->kscale;
+    const lvec_real num1 = st->a1 * st->G * st->kscale;
+    lvec_real k0, k1, w;
+    if (!(lvec_abs(num0) <= LVEC_KAPPA_MAX * st->L) || !(lvec_abs(num1) <= LVEC_A1_KMAX * st->L)) {
         return LVEC_E_RANGE;
     }
+    k0 = num0 / st->L;
+    k1 = num1 / st->L;
     w = lvec_sqrt(LVEC_R(1.0) + k0 * k0);
     st->kappa0 = k0;
     st->kappa1 = k1;
@@ -41,6 +45,20 @@ lvec_status lvec_kappa_set(lvec_state *st)
     st->w_hat[0] = LVEC_R(0.0);
     st->w_hat[1] = LVEC_R(-1.0) / w;
     st->w_hat[2] = k0 / w;
+    return LVEC_OK;
+}
+
+lvec_status lvec_anchor_a1(lvec_state *st, const lvec_real c0[3])
+{
+    lvec_status rc = lvec_a1_setup(st->kappa0, st->kappa1, c0, &st->sol_a1);
+    if (rc != LVEC_OK) { /* LCOV_EXCL_BR_LINE: a1 setup cannot fail after kappa_set (docs/robustness.md) */
+        return rc;
+    }
+    st->flags &= ~(LVEC_FLAG_A1_ROOTS4 | LVEC_FLAG_A1_EQUILIBRIUM | LVEC_FLAG_A1_NEAR_SEP);
+    st->flags |= (((st->sol_a1.flags & LVEC_A1_F_ROOTS4) != 0u) ? LVEC_FLAG_A1_ROOTS4 : 0u) |
+                 (((st->sol_a1.flags & LVEC_A1_F_FIXED) != 0u) ? LVEC_FLAG_A1_EQUILIBRIUM : 0u) |
+                 (((st->sol_a1.flags & LVEC_A1_F_NEAR_SEP) != 0u) ? LVEC_FLAG_A1_NEAR_SEP : 0u);
+    st->period_nu = st->sol_a1.period_nu;
     return LVEC_OK;
 }
 
@@ -63,15 +81,10 @@ lvec_status lvec_anchor(lvec_state *st, const lvec_anomaly *an, lvec_time_t t0,
     st->cC[1] = w[2] * c0[0] - w[0] * c0[2];
     st->cC[2] = w[0] * c0[1] - w[1] * c0[0];
     if ((st->flags & LVEC_FLAG_A1) != 0u) {
-        lvec_status rc = lvec_a1_setup(st->kappa0, st->kappa1, c0, &st->sol_a1);
-        if (rc != LVEC_OK) {
+        lvec_status rc = lvec_anchor_a1(st, c0);
+        if (rc != LVEC_OK) { /* LCOV_EXCL_BR_LINE: a1 setup cannot fail after kappa_set (docs/robustness.md) */
             return rc;
         }
-        st->flags &= ~(LVEC_FLAG_A1_ROOTS4 | LVEC_FLAG_A1_EQUILIBRIUM | LVEC_FLAG_A1_NEAR_SEP);
-        st->flags |= (((st->sol_a1.flags & LVEC_A1_F_ROOTS4) != 0u) ? LVEC_FLAG_A1_ROOTS4 : 0u) |
-                     (((st->sol_a1.flags & LVEC_A1_F_FIXED) != 0u) ? LVEC_FLAG_A1_EQUILIBRIUM : 0u) |
-                     (((st->sol_a1.flags & LVEC_A1_F_NEAR_SEP) != 0u) ? LVEC_FLAG_A1_NEAR_SEP : 0u);
-        st->period_nu = st->sol_a1.period_nu;
     }
     st->t0 = t0;
     st->rev0 = an->rev;

@@ -59,11 +59,20 @@ lvec_real lvec_wrap_pi(lvec_real x);
     libm's sqrtf/sqrt (to set errno) next to the instruction. */
 static inline lvec_real lvec_sqrt(lvec_real x) { return LVEC_BUILTIN(sqrt)(x); }
 
-/** True when x is neither NaN nor +-Inf (no libm, no bit tricks). */
+/** True when x is neither NaN nor +-Inf. By the exponent bits, so that no
+    input raises a floating-point exception (a comparison would, for a
+    signalling NaN, even x == x). */
 static inline bool lvec_finite(lvec_real x)
 {
-    lvec_real d = x - x; /* 0 for finite x, NaN otherwise */
-    return d == d;
+#if LVEC_DOUBLE
+    uint64_t u;
+    __builtin_memcpy(&u, &x, sizeof u);
+    return ((u >> 52) & 0x7FFu) != 0x7FFu;
+#else
+    uint32_t u;
+    __builtin_memcpy(&u, &x, sizeof u);
+    return ((u >> 23) & 0xFFu) != 0xFFu;
+#endif
 }
 
 /** |x| (the sign bit cleared: one instruction with an FPU; |-0| = +0). */

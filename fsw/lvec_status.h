@@ -23,12 +23,13 @@ typedef enum {
     LVEC_E_TIME = 12,         /**< time arithmetic would overflow */
     LVEC_E_UNSUPPORTED = 13,  /**< reserved (was: a1 != 0 before the a1 solution) */
     LVEC_E_QUAT = 14,         /**< quaternion zero or not unit */
-    LVEC_E_STATE = 15,        /**< state not initialised (or corrupt) */
+    LVEC_E_STATE = 15,        /**< state not initialised, other precision or other version */
     LVEC_E_AMBIGUOUS = 16,    /**< averages need the body attitude: use lvec_init_omega */
     LVEC_E_RANGE = 17,        /**< a derived quantity outside the module's range */
     LVEC_E_TOL = 18,          /**< a tolerance in lvec_cfg is negative or too large */
     LVEC_E_COSZ = 19,         /**< cos(L, body z) outside [-1, 1] */
-    LVEC_E_PERIOD = 20        /**< period_ns outside (1 ms, 2^62 ns) or inconsistent with mu, p, e */
+    LVEC_E_PERIOD = 20,       /**< period_ns outside (1 ms, 2^62 ns) or inconsistent with mu, p, e */
+    LVEC_E_CORRUPT = 21       /**< state integrity check failed, or checkpoint buffer corrupt or truncated */
 } lvec_status;
 
 #endif /* LVEC_STATUS_H */
