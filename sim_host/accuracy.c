@@ -66,7 +66,7 @@ static void qrot(const double q[4], const double vB[3], long double vO[3])
     vO[2] = 2 * (x * z - w * y) * vB[0] + 2 * (y * z + w * x) * vB[1] + (1 - 2 * (x * x + y * y)) * vB[2];
 }
 
-/* Build a scenario whose |L| gives the wanted kappa0 (scaling the body rate). */
+/* Build a scenario with the wanted kappa0 (|L| = 100, a0 scaled). */
 static void make_scn(scenario_t *sc, const body_t *b, double kappa0, double e, double t0_years,
                      double orbits, long double *kappa_exact, long double l0[3])
 {
@@ -87,7 +87,10 @@ static void make_scn(scenario_t *sc, const body_t *b, double kappa0, double e, d
     sc->e = e;
     sc->p = AU * (1.0 - e * e);
     /* kappa0 = a0 F r0^2 / (|L| sqrt(mu p)): choose the scale s of L */
-    s = fabs(sc->a0 * F * AU * AU / (L * sqrt(MU_SUN * sc->p)) / kappa0); /* kappa0 takes the sign of F */
+    /* the body's own rate (scaled to |L| = 100 kg m^2/s); a0 chosen for the wanted
+     * |kappa0| = |a0 F| r0^2 / (|L| sqrt(mu p)) (kappa0 takes the sign of F) */
+    s = 100.0 / L;
+    sc->a0 = fabs(kappa0 * 100.0 * sqrt(MU_SUN * sc->p) / (F * AU * AU));
     for (i = 0; i < 3; i++) {
         sc->inertia_B[i] = b->I[i];
         sc->omega_B[i] = s * b->LB[i] / b->I[i];
