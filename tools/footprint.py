@@ -93,7 +93,7 @@ def main(argv):
 
     # ---- profile
     w("## Profile (instructions per call, mean of the nominal case; max over the sweep)\n")
-    rows = ["lvec_predict", "lvec_predict:max", "lvec_predict_sun", "lvec_predict_sun:max",
+    rows = ["lvec_predict", "lvec_predict:max", "lvec_predict_a1", "lvec_init_omega_a1", "lvec_predict_sun", "lvec_predict_sun:max",
             "lvec_sun_check", "lvec_sun_check:max", "lvec_init_omega", "lvec_init_omega:max",
             "lvec_init_lt", "lvec_init_lt:max", "lvec_reanchor_epoch", "lvec_reanchor_epoch:max",
             "lvec_kepler_nu", "lvec_kepler_nu:max", "lvec_sincos", "lvec_atan2",
@@ -103,10 +103,10 @@ def main(argv):
     w("|---|" + "---|" * len(TP))
     for r in rows:
         w("| `%s` | " % r + " | ".join(str(g(t_, p_, r)) for t_, p_ in TP) + " |")
-    w("\n`port_memcpy_state` is one copy of an `lvec_state` by the port's byte-loop `memcpy` "
-      "(port/common/tgt_libc.c); init and re-anchor copy or clear the state twice. "
-      "`lvec_phase_rate_period` is the 128-step exact division of the integer period (init only, "
-      "when `period_ns` is set).\n")
+    w("\n`port_memcpy_state` is one copy of an `lvec_state` by the port's `memcpy` "
+      "(port/common/tgt_libc.c, word-wise when aligned); init and re-anchor copy or clear the state "
+      "about twice. `lvec_phase_rate_period` is the exact base-2^32 long division of the integer "
+      "period (init only, when `period_ns` is set).\n")
     kp = g(t, p, "lvec_kepler_nu") or 0
     sc = g(t, p, "lvec_sincos") or 0
     at = g(t, p, "lvec_atan2") or 0
@@ -114,36 +114,33 @@ def main(argv):
     pr = g(t, p, "lvec_predict") or 0
     ps = g(t, p, "lvec_predict_sun") or 0
     w("### Where the M4F float prediction goes\n")
-    w("- `lvec_predict` (mean %d) = phase %d + `lvec_kepler_nu` %d + the closed form "
-      "(`lvec_eval`: 1 `lvec_sincos` %d, 3 `lvec_atan2` %d each, 2 sqrt) ~%d + checks and calls."
-      % (pr, ph, kp, sc, at, pr - ph - kp))
-    w("- `lvec_predict_sun` (mean %d) = 4 `lvec_atan2` (one for nu, three in `lvec_eval`) "
-      "~%d + `lvec_sincos` %d + the sun-vector checks (2 sqrt, 2 divisions)." % (ps, 4 * at, sc))
+    w("- `lvec_predict` (mean %d) = the state's integrity check (a weighted sum over all ~100 words of "
+      "the 400-byte state, ~240, docs/robustness.md) + phase %d + `lvec_kepler_nu` %d (one "
+      "correction in float, its own half-angle sin/cos, a half-plane atan for nu) + the closed form "
+      "(`lvec_eval`: 1 `lvec_sincos` %d, `lvec_atan2` %d for chi and two half-plane atans for rho "
+      "and eps_L, 2 sqrt, the rotation) and the calls." % (pr, ph, kp, sc, at))
+    w("- `lvec_predict_sun` (mean %d) = the integrity check ~240 + the sun-vector checks (2 sqrt, "
+      "2 divisions) + `lvec_atan2` for nu + the same closed form; no Kepler." % ps)
     init_o = g(t, p, "lvec_init_omega") or 0
     w("- `lvec_init_omega` (mean %d) includes `lvec_phase_rate_period` %s, `lvec_polhode_avg` %s "
-      "(with the AGM %s), one Kepler solve, and about two whole-state copies/clears through the "
-      "port's byte loops (~%s each)." % (init_o, g(t, p, "lvec_phase_rate_period"),
-                                          g(t, p, "lvec_polhode_avg"), g(t, p, "lvec_ellip_agm"),
-                                          g(t, p, "port_memcpy_state")))
+      "(with the AGM %s), one Kepler solve, the integrity seal, and about two whole-state "
+      "copies/clears (~%s each)." % (init_o, g(t, p, "lvec_phase_rate_period"),
+                                     g(t, p, "lvec_polhode_avg"), g(t, p, "lvec_ellip_agm"),
+                                     g(t, p, "port_memcpy_state")))
     w("")
-    w("### Suggestions for the bars that are missed (for the owners; nothing here changes fsw/)\n")
-    w("- Kepler: it is about half of `lvec_predict`. The float build reaches its floor with 2 "
-      "iterations (the kernels branch sets `LVEC_KEPLER_ITER` 2 for float); each iteration is one "
-      "`lvec_sincos` plus ~%d instructions of correction. A table-driven starter (E0 from a "
-      "16-entry table in M and e) could make one iteration enough." % max(0, (kp - sc) // 3))
-    w("- `lvec_eval`: three `lvec_atan2` for chi, rho and eps_L (~%d). rho and eps_L could share "
-      "one reduction (both are angles of a unit vector from its components), or be offered as an "
-      "option: a caller that only needs `l_O` would save ~%d." % (3 * at, 2 * at))
-    w("- `lvec_predict_sun` misses 250 mainly by the four `lvec_atan2`; without the rho/eps_L "
-      "angles it would be ~%d." % (ps - 2 * at))
-    w("- Init: `lvec_phase_rate_period` (the exact 128-step division, %s) could use two 64-by-64 "
-      "divisions of libgcc (`__udivdi3`), and the port's `memcpy`/`memset` could copy words "
-      "instead of bytes (saves most of the ~%s per state copy)." % (g(t, p, "lvec_phase_rate_period"),
-                                                                     g(t, p, "port_memcpy_state")))
-    w("- Stack: init and re-anchor keep a whole `lvec_state` (%s B) on the stack as the "
-      "all-or-nothing copy (the state is written only on success). Validating first and then "
-      "writing the caller's state in place would remove it; so would the caller passing a "
-      "scratch state.\n" % g(t, p, "sizeof_lvec_state"))
+    w("### Why the missed bars are missed, and what would close them\n")
+    w("- Predict (time and sun): the integrity check alone costs about half the 500-instruction bar "
+      "on a 400-byte state. Checking only the words a prediction reads would halve it, at the price "
+      "of not catching, in predict, flips in fields that only re-anchoring reads. The remaining "
+      "cost is Kepler (~%d) and the three output angles (~%d together): a caller that needs only "
+      "`l_O` could skip the angles (not offered today)." % (kp, at + 100))
+    w("- `.text` at -Os: the a1 (cos eps) solution, `lvec_a1.c` and `lvec_jacobi.c`, is about 3.1 KiB "
+      "of the total; without it the module fits in 8 KiB. A build option to leave it out is not "
+      "offered today.")
+    w("- Stack: init and re-anchor build the new state (%s B) in a local copy, so that a failure "
+      "leaves the caller's state untouched, and the a1 root finder (`lvec_a1_setup`) keeps its own "
+      "solution copy (~380 B). `lvec_predict`, `lvec_predict_sun` and `lvec_sun_check` are within "
+      "256 B in float.\n" % g(t, p, "sizeof_lvec_state"))
 
     # ---- comparisons
     w("## Comparisons\n")

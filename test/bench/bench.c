@@ -281,6 +281,14 @@ int main(void)
         }
         MEAN("lvec_ellip_agm", f_ellip, C.x = LVEC_R(0.9) * urand());
         MEAN("lvec_phase_rate_period", f_period, (void)0);
+        /* the a1 (cos eps) term, a1 = 2 a0: the elliptic-function solution */
+        C.cfg.a1 = LVEC_R(2.0) * C.cfg.a0;
+        C.t = BENCH_T0;
+        MEAN("lvec_init_omega_a1", f_init_omega, C.v[0] = bench_w[0] + LVEC_R(0.01) * urand());
+        bad |= lvec_init_omega(&C.st, &C.cfg, bench_w, bench_q, BENCH_T0) != LVEC_OK;
+        bad |= (C.st.flags & LVEC_FLAG_A1) == 0u;
+        MEAN("lvec_predict_a1", f_predict, C.t = ts[i]);
+        C.cfg.a1 = LVEC_R(0.0);
     }
 
     /* ---- RK4 of the averaged equation: a + b n ---- */
