@@ -48,7 +48,9 @@ lvec_status lvec_kappa_set(lvec_state *st)
     return LVEC_OK;
 }
 
-lvec_status lvec_anchor_a1(lvec_state *st, const lvec_real c0[3])
+/* The a1 part of an anchor: sol_a1, its flags and period_nu from kappa0,
+ * kappa1 and c0 (l at the anchor in (tau, n, e_r)). */
+static lvec_status lvec_anchor_a1(lvec_state *st, const lvec_real c0[3])
 {
     lvec_status rc = lvec_a1_setup(st->kappa0, st->kappa1, c0, &st->sol_a1);
     if (rc != LVEC_OK) { /* LCOV_EXCL_BR_LINE: a1 setup cannot fail after kappa_set (docs/robustness.md) */

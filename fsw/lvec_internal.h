@@ -42,7 +42,6 @@
 #define lvec_crc32 LVEC_SYM(lvec_crc32)
 #define lvec_anomaly_at LVEC_SYM(lvec_anomaly_at)
 #define lvec_anchor LVEC_SYM(lvec_anchor)
-#define lvec_anchor_a1 LVEC_SYM(lvec_anchor_a1)
 #define lvec_kappa_set LVEC_SYM(lvec_kappa_set)
 #define lvec_eval LVEC_SYM(lvec_eval)
 #define lvec_vec_check LVEC_SYM(lvec_vec_check)
@@ -83,10 +82,6 @@ lvec_status lvec_anomaly_at(const lvec_state *st, lvec_time_t t, lvec_anomaly *a
 
 /** kappa0, kappa1, |Omega|, Omega-hat from a0, a1, F, G, kscale and L in st. */
 lvec_status lvec_kappa_set(lvec_state *st);
-
-/** The a1 part of an anchor: sol_a1, its flags and period_nu from kappa0,
- *  kappa1 and c0 (l at the anchor in (tau, n, e_r)). Also used by restore. */
-lvec_status lvec_anchor_a1(lvec_state *st, const lvec_real c0[3]);
 
 /** Anchor st at anomaly an with direction l_O (unit): the rotation constants,
  *  and the a1 solution when LVEC_FLAG_A1. On error st is partly written: call

@@ -71,7 +71,9 @@ lint: | $(LINT_DEPS)
 	@mkdir -p $(BUILD)/lint; rc=0; for d in 0 1; do \
 	  cppcheck --quiet --std=c99 --enable=warning,style,performance,portability --addon=misra \
 	    --error-exitcode=1 --inline-suppr --suppressions-list=tools/misra.supp \
-	    --cppcheck-build-dir=$(BUILD)/lint -DLVEC_DOUBLE=$$d -Ifsw -Ihal $(LINT_SRC) || rc=1; \
+	    --cppcheck-build-dir=$(BUILD)/lint -DLVEC_DOUBLE=$$d -Ifsw -Ihal $(LINT_SRC) \
+	    > $(BUILD)/lint/cppcheck.out 2>&1 || rc=1; \
+	  if [ -s $(BUILD)/lint/cppcheck.out ]; then cat $(BUILD)/lint/cppcheck.out; rc=1; fi; \
 	  clang-tidy --quiet --warnings-as-errors='*' -checks='$(TIDY_CHECKS)' $(LINT_SRC) -- \
 	    -std=c99 -ffreestanding -fno-math-errno -Ifsw -Ihal -DLVEC_DOUBLE=$$d 2>/dev/null | \
 	    grep -E "warning|error" && rc=1; \
