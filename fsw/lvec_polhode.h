@@ -1,5 +1,5 @@
 /*
- * lvec_polhode.h - averages of body z over torque-free (Euler-Poinsot) motion.
+ * lvec_polhode.h - averages of body z over the torque-free motion (Euler-Poinsot).
  * Internal. Implements THEORY.md "The averages F and G for any ordering".
  */
 #ifndef LVEC_POLHODE_H
