@@ -93,3 +93,41 @@ lvec_status lvec_anchor(lvec_state *st, const lvec_anomaly *an, lvec_time_t t0,
     st->nu0 = an->nu;
     return LVEC_OK;
 }
+
+lvec_status lvec_l_norm(const lvec_real L_O[3], lvec_real *L)
+{
+    if (!lvec_vec_within(L_O, 3, LVEC_LCOMP_MAX)) {
+        return LVEC_E_RANGE;
+    }
+    *L = lvec_sqrt(L_O[0] * L_O[0] + L_O[1] * L_O[1] + L_O[2] * L_O[2]);
+    if (!(*L >= LVEC_L_MIN)) {
+        return LVEC_E_L_ZERO;
+    }
+    return LVEC_OK;
+}
+
+lvec_status lvec_restart(lvec_state *s, lvec_state *st, const lvec_real L_O[3], lvec_real L,
+                         lvec_time_t t)
+{
+    lvec_anomaly an;
+    lvec_real l_O[3];
+    lvec_status rc;
+    rc = lvec_kappa_set(s);
+    if (rc != LVEC_OK) {
+        return rc;
+    }
+    rc = lvec_anomaly_at(s, t, &an);
+    if (rc != LVEC_OK) {
+        return rc;
+    }
+    l_O[0] = L_O[0] / L;
+    l_O[1] = L_O[1] / L;
+    l_O[2] = L_O[2] / L;
+    rc = lvec_anchor(s, &an, t, l_O);
+    if (rc != LVEC_OK) { /* LCOV_EXCL_BR_LINE: a1 setup cannot fail after kappa_set (docs/robustness.md) */
+        return rc;
+    }
+    lvec_state_seal(s);
+    *st = *s;
+    return LVEC_OK;
+}

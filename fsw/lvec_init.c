@@ -17,20 +17,16 @@ static lvec_status init_common(lvec_state *st, const lvec_cfg *cfg, const lvec_r
 {
     lvec_state s = {0};
     lvec_polhode ph;
-    lvec_anomaly an;
-    lvec_real L, l_O[3], n, e2c, sp, sm, imax;
+    lvec_real L, n, e2c, sp, sm, imax;
     lvec_status rc;
 
     rc = lvec_cfg_check(cfg);
     if (rc != LVEC_OK) {
         return rc;
     }
-    if (!lvec_vec_within(L_O, 3, LVEC_LCOMP_MAX)) {
-        return LVEC_E_RANGE;
-    }
-    L = lvec_sqrt(L_O[0] * L_O[0] + L_O[1] * L_O[1] + L_O[2] * L_O[2]);
-    if (!(L >= LVEC_L_MIN)) {
-        return LVEC_E_L_ZERO;
+    rc = lvec_l_norm(L_O, &L);
+    if (rc != LVEC_OK) {
+        return rc;
     }
     /* T >= L^2/(2 Imax) is required (lvec_polhode_avg checks it to rounding);
      * refusing T < L^2/(4 Imax) here keeps L/T, D finite */
@@ -84,24 +80,7 @@ static lvec_status init_common(lvec_state *st, const lvec_cfg *cfg, const lvec_r
     s.flags = ph.flags;
     s.sun_nu_tol = cfg->sun_nu_tol;
     s.sun_unit_tol = cfg->sun_unit_tol;
-    rc = lvec_kappa_set(&s);
-    if (rc != LVEC_OK) {
-        return rc;
-    }
-    rc = lvec_anomaly_at(&s, t0, &an);
-    if (rc != LVEC_OK) {
-        return rc;
-    }
-    l_O[0] = L_O[0] / L;
-    l_O[1] = L_O[1] / L;
-    l_O[2] = L_O[2] / L;
-    rc = lvec_anchor(&s, &an, t0, l_O);
-    if (rc != LVEC_OK) { /* LCOV_EXCL_BR_LINE: a1 setup cannot fail after kappa_set (docs/robustness.md) */
-        return rc;
-    }
-    lvec_state_seal(&s);
-    *st = s;
-    return LVEC_OK;
+    return lvec_restart(&s, st, L_O, L, t0);
 }
 
 lvec_status lvec_init_lt(lvec_state *st, const lvec_cfg *cfg, const lvec_real L_O[3],

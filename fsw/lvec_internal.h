@@ -83,6 +83,18 @@ lvec_status lvec_anomaly_at(const lvec_state *st, lvec_time_t t, lvec_anomaly *a
 /** kappa0, kappa1, |Omega|, Omega-hat from a0, a1, F, G, kscale and L in st. */
 lvec_status lvec_kappa_set(lvec_state *st);
 
+/** |L_O| into *L: LVEC_E_RANGE if a component exceeds LVEC_LCOMP_MAX,
+ *  LVEC_E_L_ZERO if |L_O| < LVEC_L_MIN (L_O finite, checked by the caller). */
+#define lvec_l_norm LVEC_SYM(lvec_l_norm)
+lvec_status lvec_l_norm(const lvec_real L_O[3], lvec_real *L);
+
+/** The shared end of init and re-anchoring: kappa from s's torque, F, G, L;
+ *  the anomaly at t; the anchor through L_O/L; seal; then *st = *s.
+ *  On error *st is untouched (*s is scratch). */
+#define lvec_restart LVEC_SYM(lvec_restart)
+lvec_status lvec_restart(lvec_state *s, lvec_state *st, const lvec_real L_O[3], lvec_real L,
+                         lvec_time_t t);
+
 /** Anchor st at anomaly an with direction l_O (unit): the rotation constants,
  *  and the a1 solution when LVEC_FLAG_A1. On error st is partly written: call
  *  it on a copy. */

@@ -41,8 +41,7 @@ lvec_status lvec_reanchor_epoch(lvec_state *st, lvec_time_t t)
 lvec_status lvec_reanchor_l(lvec_state *st, const lvec_real L_O[3], lvec_time_t t)
 {
     lvec_state s;
-    lvec_anomaly an;
-    lvec_real L, l_O[3];
+    lvec_real L;
     lvec_status rc;
     rc = lvec_state_check(st);
     if (rc != LVEC_OK) {
@@ -54,31 +53,11 @@ lvec_status lvec_reanchor_l(lvec_state *st, const lvec_real L_O[3], lvec_time_t 
     if (lvec_vec_check(L_O, 3) != LVEC_OK) {
         return LVEC_E_NONFINITE;
     }
-    if (!lvec_vec_within(L_O, 3, LVEC_LCOMP_MAX)) {
-        return LVEC_E_RANGE;
-    }
-    L = lvec_sqrt(L_O[0] * L_O[0] + L_O[1] * L_O[1] + L_O[2] * L_O[2]);
-    if (!(L >= LVEC_L_MIN)) {
-        return LVEC_E_L_ZERO;
+    rc = lvec_l_norm(L_O, &L);
+    if (rc != LVEC_OK) {
+        return rc;
     }
     s = *st;
     s.L = L;
-    rc = lvec_kappa_set(&s);
-    if (rc != LVEC_OK) {
-        return rc;
-    }
-    rc = lvec_anomaly_at(&s, t, &an);
-    if (rc != LVEC_OK) {
-        return rc;
-    }
-    l_O[0] = L_O[0] / L;
-    l_O[1] = L_O[1] / L;
-    l_O[2] = L_O[2] / L;
-    rc = lvec_anchor(&s, &an, t, l_O);
-    if (rc != LVEC_OK) { /* LCOV_EXCL_BR_LINE: a1 setup cannot fail after kappa_set (docs/robustness.md) */
-        return rc;
-    }
-    lvec_state_seal(&s);
-    *st = s;
-    return LVEC_OK;
+    return lvec_restart(&s, st, L_O, L, t);
 }
