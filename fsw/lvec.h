@@ -2,10 +2,10 @@
  * lvec.h - public interface of the lvec flight module.
  *
  * lvec predicts where a spacecraft's angular-momentum direction l = L/|L|
- * points, as solar-radiation-pressure torque turns it slowly, from the
- * first-order averaged theory (see docs/theory.md). The fast torque-free
- * tumbling of the triaxial body is averaged out; l then turns in closed form
- * about a fixed axis of the frame that turns with the Sun line.
+ * points as solar-radiation-pressure torque turns it slowly, from the
+ * first-order averaged theory (docs/theory.md): the fast torque-free tumbling
+ * of the body is averaged out and l follows a closed-form solution in the
+ * frame that turns with the Sun line.
  *
  * Conventions
  *   OXYZ   orbit frame, inertially fixed: Z to perihelion, X along the
@@ -13,24 +13,41 @@
  *   e_r    Sun -> spacecraft unit vector = (sin nu, 0, cos nu) in OXYZ.
  *   q_BO   attitude quaternion, scalar first, body -> OXYZ: v_O = q v_B q*.
  *   Time   lvec_time_t, integer milliseconds of mission time.
- *   Units  SI throughout.
+ *   Units  SI throughout; every field's unit is in lvec_fields.h.
  *
- * Usage: the caller owns every object. lvec_cfg_defaults(), fill the body,
- * torque and orbit fields, then one of the lvec_init_* functions, then
- * lvec_predict() (or lvec_predict_sun()) as often as needed. Every function
- * returns an lvec_status; on any status other than LVEC_OK the objects the
- * caller passed in are left exactly as they were.
+ * Precision and names. The module is built in float (fsw/lvec_f32.c) and in
+ * double (fsw/lvec_f64.c); every name says which: lvec_f32_predict,
+ * lvec_f64_predict, lvec_f32_state, ... Both can be linked into one program.
+ * What has no precision has one name: lvec_time_t, lvec_status,
+ * lvec_status_name, lvec_crc32 (fsw/lvec_common.c) and the HAL (hal/).
+ * lvec_short.h optionally maps short names (lvec_predict, lvec_state, ...)
+ * onto one precision.
  *
- * Both precisions can be linked into one program: every name below is a
- * macro for the precision-suffixed symbol (lvec_predict -> lvec_predict_f32
- * when LVEC_DOUBLE is 0, lvec_predict_f64 when it is 1).
+ * Objects. The caller owns every object; the module keeps no static state.
+ * A state is opaque storage of a public size: only the calls below read or
+ * write it, and lvec_*_diag reports its contents for telemetry. Every call
+ * returns a status; on any status but LVEC_OK every object the caller passed
+ * is left byte-for-byte as it was, and no output with NaN or Inf is ever
+ * returned with LVEC_OK.
+ *
+ * Model assumptions (docs/theory.md, docs/interface.md): a rigid body whose
+ * inertia_B are the principal moments and whose body z is the symmetry axis of
+ * the sunlit surface; torque (a0 + a1 cos eps) (r0/R)^2 e_r x k with k = body
+ * z and cos eps = e_r . k; torque and orbit rate small against the spin; a
+ * Kepler orbit about the Sun.
+ *
+ * This header includes lvec_config.h, lvec_fields.h, <stdint.h>, <stddef.h>
+ * and <stdbool.h>, nothing else.
  */
 #ifndef LVEC_H
 #define LVEC_H
 
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+
 #include "lvec_config.h"
-#include "lvec_status.h"
-#include "lvec_a1.h"
+#include "lvec_fields.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -39,215 +56,214 @@ extern "C" {
 /** Mission time [ms]. int64 ms covers +-2.9e8 years at 1 ms resolution. */
 typedef int64_t lvec_time_t;
 
-/* Precision-suffixed names (see LVEC_SYM in lvec_config.h). */
-#define lvec_cfg_defaults LVEC_SYM(lvec_cfg_defaults)
-#define lvec_init_lt LVEC_SYM(lvec_init_lt)
-#define lvec_init_omega LVEC_SYM(lvec_init_omega)
-#define lvec_predict LVEC_SYM(lvec_predict)
-#define lvec_predict_sun LVEC_SYM(lvec_predict_sun)
-#define lvec_sun_check LVEC_SYM(lvec_sun_check)
-#define lvec_reanchor_epoch LVEC_SYM(lvec_reanchor_epoch)
-#define lvec_reanchor_l LVEC_SYM(lvec_reanchor_l)
-#define lvec_cfg LVEC_SYM(lvec_cfg)
-#define lvec_state LVEC_SYM(lvec_state)
-#define lvec_out LVEC_SYM(lvec_out)
-#define lvec_sun_chk LVEC_SYM(lvec_sun_chk)
-#define lvec_status_name LVEC_SYM(lvec_status_name)
-#define lvec_checkpoint LVEC_SYM(lvec_checkpoint)
-#define lvec_restore LVEC_SYM(lvec_restore)
-
+/** Status of every call (lvec_fields.h lists the meaning of each). */
+#define LVEC_STATUS_ENUM_ITEM(name, doc) name,
+typedef enum lvec_status { LVEC_STATUS_LIST(LVEC_STATUS_ENUM_ITEM) LVEC_STATUS_COUNT } lvec_status;
 
 /** Regime of the torque-free motion (which principal axis the polhode circulates about). */
-typedef enum {
-    LVEC_REGIME_AXIS_MAX = 0, /**< circulation about the axis of largest moment (D > I2) */
-    LVEC_REGIME_AXIS_MIN = 1, /**< circulation about the axis of smallest moment (D < I2) */
+typedef enum lvec_regime {
+    LVEC_REGIME_AXIS_MAX = 0,   /**< circulation about the axis of largest moment (D > I2) */
+    LVEC_REGIME_AXIS_MIN = 1,   /**< circulation about the axis of smallest moment (D < I2) */
     LVEC_REGIME_SEPARATRIX = 2, /**< D == I2: outside the theory, averages are the limits */
-    LVEC_REGIME_SPHERE = 3    /**< all moments equal: rigid spin about l, F = cos(l, z) */
+    LVEC_REGIME_SPHERE = 3      /**< all moments equal: rigid spin about l, F = cos(l, z) */
 } lvec_regime;
 
-/** Flag bits of lvec_state.flags. */
+/** Flag bits (lvec_*_diagnostics.flags). */
 #define LVEC_FLAG_NEAR_SEPARATRIX 0x01u /**< |sep| < cfg.sep_tol: averaging unreliable */
 #define LVEC_FLAG_EQUAL_MOMENTS 0x02u   /**< two moments equal (axisymmetric inertia) */
-#define LVEC_FLAG_PURE_SPIN 0x04u       /**< L along a principal axis: no nutation */
-#define LVEC_FLAG_Z_CIRCULATES 0x08u    /**< body z is the circulation axis: F != 0 */
+#define LVEC_FLAG_PURE_SPIN 0x04u       /**< l fixed in the body: no nutation */
+#define LVEC_FLAG_Z_CIRCULATES 0x08u    /**< body z is the circulation axis: F may be != 0 */
 #define LVEC_FLAG_A1 0x10u              /**< kappa1 != 0: the a1 (cos eps) solution is in use */
 #define LVEC_FLAG_A1_ROOTS4 0x20u       /**< a1: the quartic has four real roots */
 #define LVEC_FLAG_A1_EQUILIBRIUM 0x40u  /**< a1: l sits at a relative equilibrium */
 #define LVEC_FLAG_A1_NEAR_SEP 0x80u     /**< a1: near a separatrix of the averaged motion */
 
-/** Module configuration. Fill it after lvec_cfg_defaults(). */
-typedef struct {
-    lvec_real inertia_B[3]; /* [kg m^2] principal moments about body x, y, z, any order */
-    lvec_real a0;           /* [N m] SRP torque coefficient at r0, constant term */
-    lvec_real a1;           /* [N m] SRP torque coefficient at r0, cos(eps) term */
-    lvec_real r0;           /* [m] reference Sun distance of a0, a1 */
-    lvec_real mu;           /* [m^3/s^2] Sun's gravitational parameter */
-    lvec_real p;            /* [m] semi-latus rectum of the heliocentric orbit */
-    lvec_real e;            /* [-] eccentricity, 0 <= e < 1 */
-    lvec_time_t t_peri;     /* [ms] mission time of a perihelion passage */
-    lvec_real sep_tol;      /* [-] near-separatrix flag threshold on |sep| (default 1e-3) */
-    lvec_real sun_nu_tol;   /* [rad] sun-vs-Kepler consistency threshold (default 0.01) */
-    lvec_real sun_unit_tol; /* [-] accepted | |s| - 1 | of a sun vector (default 1e-3) */
-    lvec_real quat_unit_tol; /* [-] accepted | |q| - 1 | of a quaternion (default 1e-3) */
-    uint64_t period_ns;     /* [ns] anomalistic period, optional (0: from mu, p, e). Exact
-                               integer timing: the float build then keeps the orbit phase
-                               to 1e-16 instead of the ~1e-7 of a float mean motion.
-                               Must agree with mu, p, e to 1e-3 (relative). */
-} lvec_cfg;
+/* ---- the records of each precision, from the tables of lvec_fields.h ---- */
 
-/** Layout version of lvec_state (and of its checkpoint). */
-#define LVEC_STATE_VERSION 2u
+/** Module configuration. Fill it after lvec_f32_cfg_defaults(). */
+typedef struct lvec_f32_cfg {
+    LVEC_CFG_INT_FIELDS(LVEC_DECLARE_FIELD)
+    LVEC_CFG_REAL_FIELDS(LVEC_DECLARE_FIELD, float)
+} lvec_f32_cfg;
+typedef struct lvec_f64_cfg {
+    LVEC_CFG_INT_FIELDS(LVEC_DECLARE_FIELD)
+    LVEC_CFG_REAL_FIELDS(LVEC_DECLARE_FIELD, double)
+} lvec_f64_cfg;
 
-/**
- * Module state, owned by the caller. Read-only for the caller: fields are
- * public so that telemetry can report them; change them only through the API.
- * The layout has no padding (checked at compile time in lvec_state.c), so the
- * integrity check covers every byte and two equal states compare equal with
- * memcmp. Every function that reads a state verifies it (LVEC_E_STATE,
- * LVEC_E_CORRUPT); every function that writes one re-seals it.
- */
-typedef struct {
-    /* header: identity and integrity (see docs/robustness.md) */
-    uint32_t magic;         /* LVEC_STATE_MAGIC when initialised, else anything */
-    uint16_t version;       /* LVEC_STATE_VERSION: layout of this struct */
-    uint16_t precision;     /* LVEC_PRECISION_ID of the build that wrote it: 32 or 64 */
-    uint32_t check;         /* integrity check over every other byte (lvec_state.c) */
-    uint32_t regime;        /* lvec_regime */
-    uint32_t flags;         /* LVEC_FLAG_* */
-    int32_t rev0;           /* [rev] revolution number at t0 (anchor) */
-    /* orbit */
-    lvec_time_t t_peri;     /* [ms] */
-    uint64_t rate_hi;       /* [rev/ms] mean motion, fixed point: rate_hi 2^-64 ... */
-    uint64_t rate_lo;       /* [rev/ms] ... + rate_lo 2^-128 */
-    lvec_real e;            /* [-] */
-    lvec_real p;            /* [m] */
-    lvec_real sq1pe;        /* [-] sqrt(1 + e) */
-    lvec_real sq1me;        /* [-] sqrt(1 - e) */
-    /* body and torque */
-    lvec_real inertia_B[3]; /* [kg m^2] */
-    lvec_real a0;           /* [N m] */
-    lvec_real a1;           /* [N m] */
-    lvec_real kscale;       /* [s m^0 / (kg m^2)]: r0^2 / sqrt(mu p); kappa = a F kscale / |L| */
-    lvec_real L;            /* [kg m^2/s] |L| */
-    lvec_real D;            /* [kg m^2] |L|^2 / (2 T) */
-    lvec_real F;            /* [-] <l.k> over the polhode, signed */
-    lvec_real G;            /* [-] (3 <(l.k)^2> - 1) / 2 */
-    lvec_real k2;           /* [-] elliptic parameter of the polhode */
-    lvec_real sep;          /* [-] (D - I2) / (Imax - Imin), signed distance to the separatrix */
-    lvec_real t_nut;        /* [s] nutation period of l in the body frame (0 if none) */
-    lvec_real kappa0;       /* [-] a0 F kscale / |L| */
-    lvec_real kappa1;       /* [-] a1 G kscale / |L| */
-    lvec_real w_mag;        /* [-] |Omega| = sqrt(1 + kappa0^2), rate per radian of nu */
-    lvec_real w_m1;         /* [-] |Omega| - 1, without cancellation */
-    lvec_real w_hat[3];     /* [-] Omega/|Omega| in the turning frame (tau, n, e_r) */
-    lvec_real period_nu;    /* [rad] period of l in the turning frame (0: at rest there) */
-    lvec_real sun_nu_tol;   /* [rad] */
-    lvec_real sun_unit_tol; /* [-] */
-    lvec_real spare;        /* [-] 0: keeps the float layout free of padding */
-    /* anchor: l at epoch t0, as l(phi) = cA + cB cos(phi) + cC sin(phi) in (tau, n, e_r) */
-    lvec_time_t t0;         /* [ms] epoch */
-    lvec_real nu0;          /* [rad] true anomaly at t0, in [-pi, pi) */
-    lvec_real cA[3];        /* [-] */
-    lvec_real cB[3];        /* [-] */
-    lvec_real cC[3];        /* [-] */
-    lvec_a1 sol_a1;         /* the a1 solution through the anchor (LVEC_FLAG_A1) */
-} lvec_state;
+/** One prediction: l_O, nu, rev, R. */
+typedef struct lvec_f32_out { LVEC_OUT_FIELDS(LVEC_DECLARE_FIELD, float) } lvec_f32_out;
+typedef struct lvec_f64_out { LVEC_OUT_FIELDS(LVEC_DECLARE_FIELD, double) } lvec_f64_out;
 
-/** One prediction. */
-typedef struct {
-    lvec_real l_O[3];       /* [-] unit angular-momentum direction in OXYZ */
-    lvec_real rho;          /* [rad] angle of l from Y, [0, pi] */
-    lvec_real sigma;        /* [rad] azimuth of l from Z towards X, [-pi, pi) */
-    lvec_real chi;          /* [rad] sigma - nu, [-pi, pi) */
-    lvec_real eps_L;        /* [rad] angle between l and e_r (Sun -> spacecraft), [0, pi] */
-    lvec_real nu;           /* [rad] true anomaly, continuous: 2 pi rev + nu_frac */
-    lvec_real nu_frac;      /* [rad] true anomaly in [-pi, pi) */
-    int32_t rev;            /* [rev] revolution number: nu = 2 pi rev + nu_frac */
-    lvec_real R;            /* [m] Sun distance */
-} lvec_out;
+/** The angles of a prediction (on request: lvec_*_predict_angles). */
+typedef struct lvec_f32_angles { LVEC_ANGLES_FIELDS(LVEC_DECLARE_FIELD, float) } lvec_f32_angles;
+typedef struct lvec_f64_angles { LVEC_ANGLES_FIELDS(LVEC_DECLARE_FIELD, double) } lvec_f64_angles;
 
 /** Result of a sun-vector consistency check. */
-typedef struct {
-    lvec_real nu_sun;       /* [rad] true anomaly from the sun vector, [-pi, pi) */
-    lvec_real nu_kepler;    /* [rad] true anomaly from Kepler at t, [-pi, pi) */
-    lvec_real dnu;          /* [rad] nu_sun - nu_kepler wrapped to [-pi, pi) */
-    int32_t rev;            /* [rev] revolution number that goes with nu_sun at t */
-    bool mismatch;          /* |dnu| > cfg.sun_nu_tol */
-} lvec_sun_chk;
+typedef struct lvec_f32_sun_chk { LVEC_SUNCHK_FIELDS(LVEC_DECLARE_FIELD, float) } lvec_f32_sun_chk;
+typedef struct lvec_f64_sun_chk { LVEC_SUNCHK_FIELDS(LVEC_DECLARE_FIELD, double) } lvec_f64_sun_chk;
 
+/** Telemetry: what the state knows, for ground (lvec_*_diag). */
+typedef struct lvec_f32_diagnostics { LVEC_DIAG_FIELDS(LVEC_DECLARE_FIELD, float) } lvec_f32_diagnostics;
+typedef struct lvec_f64_diagnostics { LVEC_DIAG_FIELDS(LVEC_DECLARE_FIELD, double) } lvec_f64_diagnostics;
 
-/** Fill cfg with zeros and the default tolerances. */
-lvec_status lvec_cfg_defaults(lvec_cfg *cfg);
-
-/**
- * Initialise from the angular momentum L_O in OXYZ [kg m^2/s] and the
- * rotational kinetic energy T [J] at epoch t0.
- * cos_lz is l.k at t0 (cosine of the angle between L and body z): its sign
- * sets the sign of F; its value is used only where the averages depend on
- * it (a pure spin about an axis in a plane of equal moments).
+/*
+ * Module state: caller-owned storage of a fixed size, 8-byte aligned, plain
+ * data (put it anywhere, copy it with memcpy). Its contents are private
+ * (fsw/state/layout.h): read them through lvec_*_diag, never edit them - the
+ * next call would return LVEC_E_CORRUPT. Sizes in bytes (checked against the
+ * layout at compile time in fsw/state/state.c):
  */
-lvec_status lvec_init_lt(lvec_state *st, const lvec_cfg *cfg, const lvec_real L_O[3],
-                         lvec_real T, lvec_real cos_lz, lvec_time_t t0);
-
-/**
- * Initialise from the body rate omega_B [rad/s] and the attitude q_BO
- * (scalar first, body -> OXYZ) at epoch t0. q_BO must be unit within
- * cfg.quat_unit_tol; it is normalised.
- */
-lvec_status lvec_init_omega(lvec_state *st, const lvec_cfg *cfg, const lvec_real omega_B[3],
-                            const lvec_real q_BO[4], lvec_time_t t0);
-
-/** Predict at mission time t (the true anomaly comes from Kepler's equation). */
-lvec_status lvec_predict(const lvec_state *st, lvec_time_t t, lvec_out *out);
-
-/**
- * Predict from a measured unit vector s_O from the spacecraft to the Sun, in
- * OXYZ. rev is the revolution number (out.rev of a time prediction, or
- * st->rev0): nu = 2 pi rev + atan2(-s_x, -s_z). No Kepler solve.
- */
-lvec_status lvec_predict_sun(const lvec_state *st, const lvec_real s_O[3], int32_t rev,
-                             lvec_out *out);
-
-/** Compare the sun vector's true anomaly with Kepler's at t. */
-lvec_status lvec_sun_check(const lvec_state *st, const lvec_real s_O[3], lvec_time_t t,
-                           lvec_sun_chk *chk);
-
-/** Move the anchor to epoch t (l propagated there); the averages are kept.
- *  With a1 the roots of the quartic are found again for the new anchor. */
-lvec_status lvec_reanchor_epoch(lvec_state *st, lvec_time_t t);
-
-/**
- * Re-anchor to a newly measured L_O [kg m^2/s] at t. The polhode (D, F, G) is
- * kept; kappa0 is rescaled to the new |L|.
- */
-lvec_status lvec_reanchor_l(lvec_state *st, const lvec_real L_O[3], lvec_time_t t);
-
-/** Bytes of a checkpoint of this build: 12-byte header, the fields, 4-byte CRC-32. */
-#if LVEC_DOUBLE
-#define LVEC_CKPT_SIZE 828u
+#if LVEC_WITH_A1
+#define LVEC_F32_STATE_SIZE 464u
+#define LVEC_F64_STATE_SIZE 912u
 #else
-#define LVEC_CKPT_SIZE 404u
+#define LVEC_F32_STATE_SIZE 280u
+#define LVEC_F64_STATE_SIZE 472u
 #endif
+typedef struct lvec_f32_state { uint64_t opaque[LVEC_F32_STATE_SIZE / 8u]; } lvec_f32_state;
+typedef struct lvec_f64_state { uint64_t opaque[LVEC_F64_STATE_SIZE / 8u]; } lvec_f64_state;
 
-/**
- * Serialise st into buf[0..len-1] in the endian-independent layout of
- * docs/interface.md (little-endian fields, magic, version, precision, length,
- * CRC-32). *used is set to LVEC_CKPT_SIZE. LVEC_E_RANGE if len is smaller
- * (buf and *used untouched).
- */
-lvec_status lvec_checkpoint(const lvec_state *st, uint8_t *buf, size_t len, size_t *used);
+/** Bytes of a checkpoint: 12-byte header, configuration, anchor, CRC-32 (docs/interface.md). */
+#define LVEC_F32_CKPT_SIZE 116u
+#define LVEC_F64_CKPT_SIZE 192u
 
-/**
- * Rebuild st from a checkpoint. The buffer is refused, and st left as it
- * was, if it is truncated or corrupt (LVEC_E_CORRUPT: length, magic or CRC),
- * of another precision or version (LVEC_E_STATE), or if its contents are
- * not a state this module could have written (LVEC_E_CORRUPT). A restored
- * state predicts bit-identically to the one checkpointed.
- */
-lvec_status lvec_restore(lvec_state *st, const uint8_t *buf, size_t len);
+/* ---- calls without a precision (fsw/lvec_common.c) ---------------------- */
 
-/** Short constant name of a status, e.g. "LVEC_E_NULL". Never NULL. */
+/** Constant name of a status, e.g. "LVEC_E_NULL"; "LVEC_E_UNKNOWN" for other values. Never NULL. */
 const char *lvec_status_name(lvec_status s);
+
+/** CRC-32 of buf[0..n-1] (IEEE 802.3, reflected 0xEDB88320, as zlib's crc32): the checkpoint's CRC. */
+uint32_t lvec_crc32(const uint8_t *buf, size_t n);
+
+/* ---- the float module (fsw/lvec_f32.c) ----------------------------------- */
+
+/**
+ * Fill cfg with zeros and the default tolerances.
+ * @retval LVEC_OK
+ * @retval LVEC_E_NULL cfg is NULL
+ */
+lvec_status lvec_f32_cfg_defaults(lvec_f32_cfg *cfg);
+
+/**
+ * Initialise from the angular momentum L_O [kg m^2/s] in OXYZ and the
+ * rotational kinetic energy T [J] at epoch t0 [ms]. cos_lz is l.k at t0
+ * (cosine of the angle between L and body z): its sign sets the sign of F;
+ * its value is used only where the averages depend on it (a pure spin about an
+ * axis in a plane of equal moments, a sphere).
+ * @retval LVEC_OK
+ * @retval LVEC_E_NULL, LVEC_E_NONFINITE, LVEC_E_COSZ, LVEC_E_RANGE (|L_O[i]| > 1e12),
+ *         LVEC_E_L_ZERO, LVEC_E_ENERGY, LVEC_E_TIME, LVEC_E_PERIOD, LVEC_E_UNSUPPORTED,
+ *         and the configuration's statuses (lvec_fields.h): LVEC_E_INERTIA, LVEC_E_TRIANGLE,
+ *         LVEC_E_ECC, LVEC_E_P, LVEC_E_MU, LVEC_E_R0, LVEC_E_TOL
+ */
+lvec_status lvec_f32_init_lt(lvec_f32_state *st, const lvec_f32_cfg *cfg, const float L_O[3],
+                             float T, float cos_lz, lvec_time_t t0);
+
+/**
+ * Initialise from the body rate omega_B [rad/s] and the attitude q_BO (scalar
+ * first, body -> OXYZ, unit within cfg.quat_unit_tol; it is normalised) at t0.
+ * @retval LVEC_OK
+ * @retval as lvec_f32_init_lt, and LVEC_E_QUAT; LVEC_E_RANGE for |omega_B[i]| > 1e3
+ */
+lvec_status lvec_f32_init_omega(lvec_f32_state *st, const lvec_f32_cfg *cfg,
+                                const float omega_B[3], const float q_BO[4], lvec_time_t t0);
+
+/**
+ * Predict at mission time t [ms] (true anomaly from Kepler's equation).
+ * @retval LVEC_OK
+ * @retval LVEC_E_NULL, LVEC_E_STATE, LVEC_E_CORRUPT (the state's integrity),
+ *         LVEC_E_TIME (time overflow, or more than 1e6 revolutions from the anchor)
+ */
+lvec_status lvec_f32_predict(const lvec_f32_state *st, lvec_time_t t, lvec_f32_out *out);
+
+/** lvec_f32_predict and the angles rho, sigma, chi, eps_L. @retval as lvec_f32_predict */
+lvec_status lvec_f32_predict_angles(const lvec_f32_state *st, lvec_time_t t, lvec_f32_out *out,
+                                    lvec_f32_angles *ang);
+
+/**
+ * Predict from a measured unit vector s_O from the spacecraft to the Sun in
+ * OXYZ. rev is the revolution number (out.rev of a time prediction, or
+ * chk.rev of lvec_f32_sun_check): nu = 2 pi rev + atan2(-s_x, -s_z). No Kepler.
+ * @retval LVEC_OK
+ * @retval LVEC_E_NULL, LVEC_E_STATE, LVEC_E_CORRUPT, LVEC_E_NONFINITE, LVEC_E_SUN, LVEC_E_TIME
+ */
+lvec_status lvec_f32_predict_sun(const lvec_f32_state *st, const float s_O[3], int32_t rev,
+                                 lvec_f32_out *out);
+
+/**
+ * Compare the sun vector's true anomaly with Kepler's at t.
+ * @retval LVEC_OK (chk->mismatch tells the verdict)
+ * @retval LVEC_E_NULL, LVEC_E_STATE, LVEC_E_CORRUPT, LVEC_E_NONFINITE, LVEC_E_SUN, LVEC_E_TIME
+ */
+lvec_status lvec_f32_sun_check(const lvec_f32_state *st, const float s_O[3], lvec_time_t t,
+                               lvec_f32_sun_chk *chk);
+
+/**
+ * Move the anchor to epoch t: l propagated there and renormalised; |L|, the
+ * polhode (D, F, G) and the configuration are kept. The state is rebuilt
+ * through the same path as init.
+ * @retval LVEC_OK
+ * @retval LVEC_E_STATE, LVEC_E_CORRUPT, LVEC_E_NULL, LVEC_E_TIME
+ */
+lvec_status lvec_f32_reanchor_epoch(lvec_f32_state *st, lvec_time_t t);
+
+/**
+ * Re-anchor to a newly measured L_O [kg m^2/s] at t: the polhode (D, F, G) is
+ * kept, kappa0 and kappa1 follow the new |L|.
+ * @retval LVEC_OK
+ * @retval LVEC_E_STATE, LVEC_E_CORRUPT, LVEC_E_NULL, LVEC_E_NONFINITE, LVEC_E_RANGE,
+ *         LVEC_E_L_ZERO, LVEC_E_TIME
+ */
+lvec_status lvec_f32_reanchor_l(lvec_f32_state *st, const float L_O[3], lvec_time_t t);
+
+/**
+ * Telemetry: the state's anchor, polhode averages, kappa, regime and flags.
+ * @retval LVEC_OK
+ * @retval LVEC_E_NULL, LVEC_E_STATE, LVEC_E_CORRUPT
+ */
+lvec_status lvec_f32_diag(const lvec_f32_state *st, lvec_f32_diagnostics *diag);
+
+/**
+ * Serialise st into buf[0..LVEC_F32_CKPT_SIZE-1]: the configuration and the
+ * anchor's primary quantities (epoch, l, |L|, D, cos_lz), little-endian, with a
+ * CRC-32 (docs/interface.md, "Checkpoint layout"). *used = LVEC_F32_CKPT_SIZE.
+ * @retval LVEC_OK
+ * @retval LVEC_E_NULL, LVEC_E_STATE, LVEC_E_CORRUPT (any block of the state),
+ *         LVEC_E_RANGE (len < LVEC_F32_CKPT_SIZE; buf and *used untouched)
+ */
+lvec_status lvec_f32_checkpoint(const lvec_f32_state *st, uint8_t *buf, size_t len, size_t *used);
+
+/**
+ * Rebuild st from a checkpoint, through the same path as init: a restored
+ * state is one the module writes from the stored configuration and anchor,
+ * and predicts bit-identically to the state that was checkpointed.
+ * @retval LVEC_OK
+ * @retval LVEC_E_NULL
+ * @retval LVEC_E_CORRUPT buffer truncated, wrong magic, length or CRC, or
+ *         contents that init refuses
+ * @retval LVEC_E_STATE   a checkpoint of the other precision or another version
+ */
+lvec_status lvec_f32_restore(lvec_f32_state *st, const uint8_t *buf, size_t len);
+
+/* ---- the double module (fsw/lvec_f64.c): the same calls in double ------- */
+
+lvec_status lvec_f64_cfg_defaults(lvec_f64_cfg *cfg);
+lvec_status lvec_f64_init_lt(lvec_f64_state *st, const lvec_f64_cfg *cfg, const double L_O[3],
+                             double T, double cos_lz, lvec_time_t t0);
+lvec_status lvec_f64_init_omega(lvec_f64_state *st, const lvec_f64_cfg *cfg,
+                                const double omega_B[3], const double q_BO[4], lvec_time_t t0);
+lvec_status lvec_f64_predict(const lvec_f64_state *st, lvec_time_t t, lvec_f64_out *out);
+lvec_status lvec_f64_predict_angles(const lvec_f64_state *st, lvec_time_t t, lvec_f64_out *out,
+                                    lvec_f64_angles *ang);
+lvec_status lvec_f64_predict_sun(const lvec_f64_state *st, const double s_O[3], int32_t rev,
+                                 lvec_f64_out *out);
+lvec_status lvec_f64_sun_check(const lvec_f64_state *st, const double s_O[3], lvec_time_t t,
+                               lvec_f64_sun_chk *chk);
+lvec_status lvec_f64_reanchor_epoch(lvec_f64_state *st, lvec_time_t t);
+lvec_status lvec_f64_reanchor_l(lvec_f64_state *st, const double L_O[3], lvec_time_t t);
+lvec_status lvec_f64_diag(const lvec_f64_state *st, lvec_f64_diagnostics *diag);
+lvec_status lvec_f64_checkpoint(const lvec_f64_state *st, uint8_t *buf, size_t len, size_t *used);
+lvec_status lvec_f64_restore(lvec_f64_state *st, const uint8_t *buf, size_t len);
 
 #ifdef __cplusplus
 }

@@ -1,80 +1,45 @@
 /*
  * lvec_config.h - every build option of the lvec flight module, in one place.
+ * Define an option on the compiler command line (-DLVEC_WITH_A1=0) for every
+ * file that includes lvec.h, the module's files included: the public sizes
+ * depend on it.
  *
- * Options (define on the compiler command line, e.g. -DLVEC_DOUBLE=1):
+ *   LVEC_WITH_A1       1 (default): the exact solution with the torque's
+ *                      a1 cos(eps) term is built in (fsw/model/a1.c, the
+ *                      Jacobi kernels, its state block).
+ *                      0: neither its code nor its bytes are built; a
+ *                      configuration with a1 != 0 is refused with
+ *                      LVEC_E_UNSUPPORTED. Saves about 3 KiB of .text and
+ *                      the a1 block of the state (docs/footprint.md).
  *
- *   LVEC_DOUBLE        0 (default): the module computes in IEEE-754 binary32
- *                      (float). This is the flight configuration for FPUs with
- *                      single precision only (Cortex-M4F, RV32IMF).
- *                      1: the module computes in binary64 (double). Use it on
- *                      targets with a double FPU, or as the host reference.
- *                      The two builds export different symbol names (suffix
- *                      _f32 / _f64, see LVEC_SYM), so both can be linked into
- *                      one program, as the host CLI does.
+ * Precision is not an option: fsw/lvec_f32.c builds the float module
+ * (lvec_f32_*), fsw/lvec_f64.c the double one (lvec_f64_*); compile either or
+ * both (docs/interface.md, "Precision and names").
  *
- *   LVEC_KEPLER_ITER   Number of Kepler-equation iterations; fixed, not
- *                      convergence-tested. Default chosen from the measured
- *                      worst case over 0 <= e <= 0.99 (see lvec_kepler.c).
+ * Fixed iteration counts (measured, not tuning knobs: each is the smallest
+ * count that reaches the precision's floor over the module's domain; changing
+ * one needs the measurement in the named file repeated):
+ *   LVEC_KEPLER_ITER_F32/_F64   Kepler corrections      (fsw/orbit/kepler.c)
+ *   LVEC_AGM_ITER_F32/_F64      AGM steps of K, E       (fsw/math/ellip.c)
+ *   LVEC_JACOBI_ITER_F32/_F64   Landen steps of sn, cn  (fsw/math/jacobi.c)
+ *   LVEC_A1_BISECT_F32/_F64     bisection steps a root  (fsw/model/a1.c)
  *
- *   LVEC_AGM_ITER      Number of arithmetic-geometric-mean steps for the
- *                      complete elliptic integrals; fixed. Default covers
- *                      1 - m down to the smallest normal number of the build.
- *
- * Nothing else is configurable at compile time. Run-time settings (tolerances)
- * live in lvec_config_t (lvec.h).
- *
- * This header includes only <stdint.h>, <stddef.h>, <stdbool.h>, <float.h>.
+ * This header includes nothing.
  */
 #ifndef LVEC_CONFIG_H
 #define LVEC_CONFIG_H
 
-#include <float.h>
-#include <stdbool.h>
-#include <stddef.h>
-#include <stdint.h>
-
-#ifndef LVEC_DOUBLE
-#define LVEC_DOUBLE 0
+#ifndef LVEC_WITH_A1
+#define LVEC_WITH_A1 1
 #endif
 
-#if LVEC_DOUBLE
-typedef double lvec_real;
-/** Literal of the build's precision: LVEC_R(0.5) is 0.5 or 0.5f. */
-#define LVEC_R(x) (x)
-/** Symbol of the build's precision: LVEC_SYM(lvec_init) is lvec_init_f64. */
-#define LVEC_SYM(name) name##_f64
-#define LVEC_EPS DBL_EPSILON
-#define LVEC_REAL_MAX DBL_MAX
-#define LVEC_REAL_MIN DBL_MIN
-#define LVEC_PRECISION_ID 64u
-#else
-typedef float lvec_real;
-#define LVEC_R(x) (x##f)
-#define LVEC_SYM(name) name##_f32
-#define LVEC_EPS FLT_EPSILON
-#define LVEC_REAL_MAX FLT_MAX
-#define LVEC_REAL_MIN FLT_MIN
-#define LVEC_PRECISION_ID 32u
-#endif
-
-#ifndef LVEC_KEPLER_ITER
-/* Measured (test/test_kepler.c, docs/math.md): from Mikkola's starter float
-   reaches its floor in 1, double needs 2. */
-#if LVEC_DOUBLE
-#define LVEC_KEPLER_ITER 2
-#else
-#define LVEC_KEPLER_ITER 1
-#endif
-#endif
-
-#ifndef LVEC_AGM_ITER
-/* Measured need down to 1 - m = smallest normal: 8 (binary32), 12 (binary64);
- * one spare step each (tools/agm_iter.sh, fsw/lvec_ellip.c). */
-#if LVEC_DOUBLE
-#define LVEC_AGM_ITER 13
-#else
-#define LVEC_AGM_ITER 9
-#endif
-#endif
+#define LVEC_KEPLER_ITER_F32 1
+#define LVEC_KEPLER_ITER_F64 2
+#define LVEC_AGM_ITER_F32 9
+#define LVEC_AGM_ITER_F64 13
+#define LVEC_JACOBI_ITER_F32 8
+#define LVEC_JACOBI_ITER_F64 12
+#define LVEC_A1_BISECT_F32 27
+#define LVEC_A1_BISECT_F64 56
 
 #endif /* LVEC_CONFIG_H */

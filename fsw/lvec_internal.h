@@ -1,107 +1,162 @@
 /*
- * lvec_internal.h - what the API files share. Internal.
+ * lvec_internal.h - what every file of the module shares: the precision's
+ * constants, the public names of this build, the domain as reals, and the
+ * small inline helpers (finite, abs, sqrt, wrap). Internal.
+ *
+ * The module is one translation unit per precision (fsw/lvec_module.c,
+ * included by fsw/lvec_f32.c and fsw/lvec_f64.c): every function below and
+ * in the concept files is static, so each keeps its own name in a debugger
+ * and in the map file, and only the lvec_f32_* / lvec_f64_* calls of lvec.h
+ * are exported.
  */
 #ifndef LVEC_INTERNAL_H
 #define LVEC_INTERNAL_H
 
-#include "lvec.h"
+#ifndef LVEC_MODULE
+#error "lvec: compile fsw/lvec_f32.c or fsw/lvec_f64.c (the module's files are parts of those)"
+#endif
 
-/** magic of an initialised state ('LVEC'); version and precision are
- *  separate fields, so a state of the other build is refused. */
-#define LVEC_STATE_MAGIC 0x4C564543u
+#include <float.h>
+#include <limits.h>
 
-/** Largest |kappa0| accepted: keeps the phase of the rotation within the
- *  accurate range of lvec_sincos after one revolution. */
-#define LVEC_KAPPA_MAX LVEC_R(1000.0)
+#include "lvec_short.h"
 
-/* The physical domain of the inputs (both builds), checked before any
- * arithmetic, so that no operation inside the module can overflow or divide
- * by zero for any finite input (docs/robustness.md, "Domain"):
- * every product and quotient below then stays far inside the float range. */
-#define LVEC_INERTIA_MIN LVEC_R(1.0e-6) /* [kg m^2] */
-#define LVEC_INERTIA_MAX LVEC_R(1.0e9)  /* [kg m^2] */
-#define LVEC_OMEGA_MAX LVEC_R(1.0e3)    /* [rad/s] per component */
-#define LVEC_LCOMP_MAX LVEC_R(1.0e12)   /* [kg m^2/s] per component of L_O */
-#define LVEC_L_MIN LVEC_R(1.0e-9)       /* [kg m^2/s] smaller |L| is LVEC_E_L_ZERO */
-#define LVEC_MU_MIN LVEC_R(1.0e-6)      /* [m^3/s^2] */
-#define LVEC_MU_MAX LVEC_R(1.0e25)      /* [m^3/s^2] */
-#define LVEC_DIST_MIN LVEC_R(1.0)       /* [m] p and r0 */
-#define LVEC_DIST_MAX LVEC_R(1.0e15)    /* [m] p and r0 */
-#define LVEC_TORQUE_MAX LVEC_R(1.0e3)   /* [N m] |a0|, |a1| */
-#define LVEC_UNIT_MAX LVEC_R(2.0)       /* [-] per component of q_BO and s_O */
-#define LVEC_KSCALE_MAX LVEC_R(1.0e34)  /* [s/(kg m^2)] > DIST_MAX^2 / sqrt(MU_MIN DIST_MIN) */
+/* ---- the precision ------------------------------------------------------- */
+#if LVEC_DOUBLE
+/** Literal of the build's precision: LVEC_R(0.5) is 0.5 or 0.5f. */
+#define LVEC_R(x) (x)
+#define LVEC_EPS DBL_EPSILON
+#define LVEC_REAL_MAX DBL_MAX
+#define LVEC_REAL_MIN DBL_MIN
+#define LVEC_PRECISION_ID 64u
+#define LVEC_KEPLER_ITER LVEC_KEPLER_ITER_F64
+#define LVEC_AGM_ITER LVEC_AGM_ITER_F64
+#define LVEC_JACOBI_ITER LVEC_JACOBI_ITER_F64
+#define LVEC_A1_BISECT LVEC_A1_BISECT_F64
+#else
+#define LVEC_R(x) (x##f)
+#define LVEC_EPS FLT_EPSILON
+#define LVEC_REAL_MAX FLT_MAX
+#define LVEC_REAL_MIN FLT_MIN
+#define LVEC_PRECISION_ID 32u
+#define LVEC_KEPLER_ITER LVEC_KEPLER_ITER_F32
+#define LVEC_AGM_ITER LVEC_AGM_ITER_F32
+#define LVEC_JACOBI_ITER LVEC_JACOBI_ITER_F32
+#define LVEC_A1_BISECT LVEC_A1_BISECT_F32
+#endif
 
-/** Largest |rev - rev0| a prediction accepts (re-anchor beyond). With
- *  |kappa0| <= LVEC_KAPPA_MAX this keeps frac(w_m1 * drev) in int32. */
-#define LVEC_DREV_MAX 1000000
+/** The definition of a public call of this precision: LVEC_API(predict) is
+ *  lvec_f32_predict in fsw/lvec_f32.c and lvec_f64_predict in lvec_f64.c
+ *  (declared, with that name, in lvec.h). */
+#define LVEC_API(name) LVEC_PREC_(name)
 
-#define lvec_cfg_check LVEC_SYM(lvec_cfg_check)
-#define lvec_state_check LVEC_SYM(lvec_state_check)
-#define lvec_state_seal LVEC_SYM(lvec_state_seal)
-#define lvec_state_sum LVEC_SYM(lvec_state_sum)
-#define lvec_crc32 LVEC_SYM(lvec_crc32)
-#define lvec_anomaly_at LVEC_SYM(lvec_anomaly_at)
-#define lvec_anchor LVEC_SYM(lvec_anchor)
-#define lvec_kappa_set LVEC_SYM(lvec_kappa_set)
-#define lvec_eval LVEC_SYM(lvec_eval)
-#define lvec_vec_check LVEC_SYM(lvec_vec_check)
-#define lvec_vec_within LVEC_SYM(lvec_vec_within)
+/** A domain limit of lvec_fields.h (a double literal) in this precision. */
+#define LVEC_DOM(x) ((lvec_real)(x))
+/** The largest real below x (x a power of two): the upper end of [0, x). */
+#define LVEC_BELOW(x) ((x) - (x) * ((double)LVEC_EPS / 2.0))
 
-/** True anomaly at a time: revolution number and nu in [-pi, pi]. */
-typedef struct {
-    int32_t rev;      /* [rev] */
-    lvec_real nu;     /* [rad] */
-    lvec_real cos_nu; /* [-] */
-    lvec_real sin_nu; /* [-] */
-} lvec_anomaly;
+#define LVEC_PI LVEC_R(3.14159265358979323846)
+#define LVEC_2PI LVEC_R(6.28318530717958647693)
+#define LVEC_PI_2 LVEC_R(1.57079632679489661923)
 
-/** Validate every field of a configuration. */
-lvec_status lvec_cfg_check(const lvec_cfg *cfg);
+/** Compile-time assertion (C99): a negative array size fails the build. */
+#ifndef LVEC_STATIC_ASSERT
+#define LVEC_STATIC_ASSERT(name, cond) typedef char lvec_assert_##name[(cond) ? 1 : -1]
+#endif
 
-/** LVEC_OK if st is an initialised state of this build (E_NULL, E_STATE:
- *  magic, version or precision, E_CORRUPT: integrity check). */
-lvec_status lvec_state_check(const lvec_state *st);
+/** A state block is reached through a cast of the caller's storage
+ *  (docs/misra-deviations.md, rule 11.3): may_alias tells the compiler that
+ *  this type may alias the storage's type. */
+#define LVEC_MAY_ALIAS __attribute__((__may_alias__))
 
-/** Set the identity fields and the integrity check of st (after a write). */
-void lvec_state_seal(lvec_state *st);
+/** GCC builtin of the build's precision (__builtin_sqrt or __builtin_sqrtf):
+ *  inline instructions, never a libm call, with -fno-math-errno. */
+#if LVEC_DOUBLE
+#define LVEC_BUILTIN(fn) __builtin_##fn
+#else
+#define LVEC_BUILTIN(fn) __builtin_##fn##f
+#endif
 
-/** The integrity check of st's bytes (every 32-bit word except check). */
-uint32_t lvec_state_sum(const lvec_state *st);
+/** Square root: the hardware instruction where there is one. Build with
+ *  -fno-math-errno: otherwise GCC adds, for negative arguments, a call to
+ *  libm's sqrtf/sqrt (to set errno) next to the instruction. */
+static inline lvec_real lvec_sqrt(lvec_real x) { return LVEC_BUILTIN(sqrt)(x); }
 
-/** CRC-32 (IEEE 802.3, reflected, as zlib's crc32) of buf[0..n-1]; bitwise. */
-uint32_t lvec_crc32(const uint8_t *buf, uint32_t n);
+/** |x| (the sign bit cleared; |-0| = +0). */
+static inline lvec_real lvec_abs(lvec_real x) { return LVEC_BUILTIN(fabs)(x); }
 
-/** LVEC_E_NONFINITE if any of v[0..n-1] is NaN or Inf. */
-lvec_status lvec_vec_check(const lvec_real *v, int n);
+/** True when x is neither NaN nor +-Inf, from the exponent bits, so that no
+ *  input raises a floating-point exception (a comparison would, for a
+ *  signalling NaN, even x == x). */
+static inline bool lvec_finite(lvec_real x)
+{
+#if LVEC_DOUBLE
+    uint64_t u;
+    __builtin_memcpy(&u, &x, sizeof u);
+    return ((u >> 52) & 0x7FFu) != 0x7FFu;
+#else
+    uint32_t u;
+    __builtin_memcpy(&u, &x, sizeof u);
+    return ((u >> 23) & 0xFFu) != 0xFFu;
+#endif
+}
 
-/** True if |v[i]| <= m for i < n (v already finite). */
-bool lvec_vec_within(const lvec_real *v, int n, lvec_real m);
+/** The one angle wrap of the module: x in [-3 pi, 3 pi) to [-pi, pi). */
+static inline lvec_real lvec_wrap_pi(lvec_real x)
+{
+    if (x >= LVEC_PI) {
+        return x - LVEC_2PI;
+    }
+    if (x < -LVEC_PI) {
+        return x + LVEC_2PI;
+    }
+    return x;
+}
 
-/** Kepler at mission time t. LVEC_E_TIME on time overflow. */
-lvec_status lvec_anomaly_at(const lvec_state *st, lvec_time_t t, lvec_anomaly *an);
+/** True if v[0..n-1] are all finite (n <= 13 at every call site). */
+static inline bool lvec_all_finite(const lvec_real *v, int n)
+{
+    int i;
+    for (i = 0; i < n; i++) { /* bound: n <= 13 */
+        if (!lvec_finite(v[i])) {
+            return false;
+        }
+    }
+    return true;
+}
 
-/** kappa0, kappa1, |Omega|, Omega-hat from a0, a1, F, G, kscale and L in st. */
-lvec_status lvec_kappa_set(lvec_state *st);
+/** True if |v[i]| <= m for i < n (v already finite; n <= 4 at every call site). */
+static inline bool lvec_all_within(const lvec_real *v, int n, lvec_real m)
+{
+    int i;
+    for (i = 0; i < n; i++) { /* bound: n <= 4 */
+        if (!(lvec_abs(v[i]) <= m)) {
+            return false;
+        }
+    }
+    return true;
+}
 
-/** |L_O| into *L: LVEC_E_RANGE if a component exceeds LVEC_LCOMP_MAX,
- *  LVEC_E_L_ZERO if |L_O| < LVEC_L_MIN (L_O finite, checked by the caller). */
-#define lvec_l_norm LVEC_SYM(lvec_l_norm)
-lvec_status lvec_l_norm(const lvec_real L_O[3], lvec_real *L);
+/* Pointer to the first element of a field: &cfg->a0, or cfg->inertia_B. */
+#define LVEC_FIRST_1(x) (&(x))
+#define LVEC_FIRST_3(x) (&(x)[0])
+#define LVEC_FIRST(x, count) LVEC_FIRST_##count(x)
 
-/** The shared end of init and re-anchoring: kappa from s's torque, F, G, L;
- *  the anomaly at t; the anchor through L_O/L; seal; then *st = *s.
- *  On error *st is untouched (*s is scratch). */
-#define lvec_restart LVEC_SYM(lvec_restart)
-lvec_status lvec_restart(lvec_state *s, lvec_state *st, const lvec_real L_O[3], lvec_real L,
-                         lvec_time_t t);
+/* True if v[0..n-1] all lie in [lo, hi] (v finite). */
+static inline bool lvec_in_range(const lvec_real *v, int n, lvec_real lo, lvec_real hi)
+{
+    int i;
+    for (i = 0; i < n; i++) { /* bound: n <= 3 */
+        if (!(v[i] >= lo) || !(v[i] <= hi)) {
+            return false;
+        }
+    }
+    return true;
+}
 
-/** Anchor st at anomaly an with direction l_O (unit): the rotation constants,
- *  and the a1 solution when LVEC_FLAG_A1. On error st is partly written: call
- *  it on a copy. */
-lvec_status lvec_anchor(lvec_state *st, const lvec_anomaly *an, lvec_time_t t0,
-                        const lvec_real l_O[3]);
-
-/** Prediction at anomaly an. LVEC_E_TIME if an->rev is too far from rev0. */
-lvec_status lvec_eval(const lvec_state *st, const lvec_anomaly *an, lvec_out *out);
+static inline lvec_real lvec_dot3(const lvec_real a[3], const lvec_real b[3])
+{
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
 
 #endif /* LVEC_INTERNAL_H */

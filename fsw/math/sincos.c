@@ -28,7 +28,13 @@
  * Outside |x| <= LVEC_SINCOS_XMAX the result is that of +-LVEC_SINCOS_XMAX
  * (finite, not accurate); NaN gives NaN. No undefined conversions either way.
  */
-#include "lvec_math.h"
+
+/* Documented accuracy for |x| <= LVEC_SINCOS_XMAX. */
+#if LVEC_DOUBLE
+#define LVEC_SINCOS_XMAX LVEC_R(1.0e6)
+#else
+#define LVEC_SINCOS_XMAX LVEC_R(1.0e4)
+#endif
 
 #if LVEC_DOUBLE
 /* pi/2 split 33 + 20 + 53 bits; tail 1.5e-33 */
@@ -72,7 +78,7 @@
 #define CPOLY(z) (C0 + (z) * (C1 + (z) * C2))
 #endif
 
-void lvec_sincos(lvec_real x, lvec_real *s, lvec_real *c)
+static void lvec_sincos(lvec_real x, lvec_real *s, lvec_real *c)
 {
     if (x != x) { /* NaN, by a quiet comparison: no FP exception */
         *s = x;
@@ -100,3 +106,24 @@ void lvec_sincos(lvec_real x, lvec_real *s, lvec_real *c)
     *s = (q & 2) ? -a : a;
     *c = ((q + 1) & 2) ? -b : b;
 }
+
+/* this file's constants end here (one translation unit per precision) */
+#undef PIO2_1
+#undef PIO2_2
+#undef PIO2_3
+#undef TWO_OVER_PI
+#undef RND_MAGIC
+#undef S0
+#undef S1
+#undef S2
+#undef S3
+#undef S4
+#undef S5
+#undef C0
+#undef C1
+#undef C2
+#undef C3
+#undef C4
+#undef C5
+#undef SPOLY
+#undef CPOLY

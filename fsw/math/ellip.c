@@ -34,10 +34,8 @@
  * error of E/K, which is what the polhode averages use, stays ~1 ulp.
  * See docs/polhode.md.
  */
-#include "lvec_ellip.h"
-#include "lvec_math.h"
 
-void lvec_ellip_agm(lvec_real m, lvec_real m1, lvec_real *agm, lvec_real *s)
+static void lvec_ellip_agm(lvec_real m, lvec_real m1, lvec_real *agm, lvec_real *s)
 {
     if (m1 <= LVEC_R(0.0)) {
         /* k^2 = 1: K is infinite, pi/(2K) = 0, (K - E)/(m K) = 1. */
@@ -63,21 +61,4 @@ void lvec_ellip_agm(lvec_real m, lvec_real m1, lvec_real *agm, lvec_real *s)
     }
     *agm = a;
     *s = sum;
-}
-
-bool lvec_ellip_ke(lvec_real m, lvec_real m1, lvec_real *K, lvec_real *E)
-{
-    if (!(m1 > LVEC_R(0.0))) {
-        return false;
-    }
-    lvec_real agm, s;
-    lvec_ellip_agm(m, m1, &agm, &s);
-    lvec_real k = LVEC_PI_2 / agm;
-    lvec_real e = k * (LVEC_R(1.0) - m * s);
-    if (!lvec_finite(k) || !lvec_finite(e)) {
-        return false;
-    }
-    *K = k;
-    *E = e;
-    return true;
 }

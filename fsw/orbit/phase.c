@@ -11,11 +11,18 @@
  * of the build's precision, relative), times the number of revolutions.
  * Cost: 8 32x32->64 multiplies (UMULL / MUL+MULHU), no loops, no division.
  *
+ * Turns (lvec_turn_q64, lvec_turn_frac): the one way the module accumulates
+ * a phase over whole orbits. A rate of turns per orbit f (the rotation of l
+ * in the Sun-line frame, the a1 solution's period) is held as its fractional
+ * part in Q0.64; over dN orbits the phase gained is frac(dN f), formed as
+ * the exact product dN * f mod 2^64. So a prediction N orbits from the anchor
+ * carries no rounding that grows with N, and l is continuous across
+ * aphelion, where dN steps by one and the in-orbit phase by -2 pi.
+ *
  * The rate from an integer period (lvec_phase_rate_period) is the exact
  * floor(1e6 2^128 / P): two 128/64 schoolbook divisions in base 2^32 of
  * the normalised divisor (four 64/32 libgcc divisions in all).
  */
-#include "lvec_phase.h"
 
 /* 2^64 as a real, exact in both precisions. */
 #define TWO64 LVEC_R(18446744073709551616.0)
@@ -78,7 +85,7 @@ static uint64_t div128_64(uint64_t u1, uint64_t u0, uint64_t v, uint64_t *rem)
     return q;
 }
 
-bool lvec_phase_rate(lvec_real n_rev_ms, uint64_t *rate_hi, uint64_t *rate_lo)
+static bool lvec_phase_rate(lvec_real n_rev_ms, uint64_t *rate_hi, uint64_t *rate_lo)
 {
     lvec_real x, r;
     uint64_t hi, lo;
@@ -102,7 +109,7 @@ bool lvec_phase_rate(lvec_real n_rev_ms, uint64_t *rate_hi, uint64_t *rate_lo)
     return true;
 }
 
-bool lvec_phase_rate_period(uint64_t period_ns, uint64_t *rate_hi, uint64_t *rate_lo)
+static bool lvec_phase_rate_period(uint64_t period_ns, uint64_t *rate_hi, uint64_t *rate_lo)
 {
     uint64_t v, n, r;
     int sh;
@@ -118,7 +125,7 @@ bool lvec_phase_rate_period(uint64_t period_ns, uint64_t *rate_hi, uint64_t *rat
     return true;
 }
 
-void lvec_phase_at(uint64_t rate_hi, uint64_t rate_lo, int64_t dt, int64_t *rev,
+static void lvec_phase_at(uint64_t rate_hi, uint64_t rate_lo, int64_t dt, int64_t *rev,
                    uint64_t *frac_q64)
 {
     uint64_t u = (dt < 0) ? (uint64_t)(-dt) : (uint64_t)dt;
@@ -144,19 +151,25 @@ void lvec_phase_at(uint64_t rate_hi, uint64_t rate_lo, int64_t dt, int64_t *rev,
     *frac_q64 = frac;
 }
 
-lvec_real lvec_phase_angle(uint64_t frac_q64)
+/* The signed Q0.64 fraction q as turns in [-1/2, 1/2), full relative
+ * precision near 0 in both precisions (both words: near perihelion, small
+ * M, the low word carries the relative precision high eccentricity needs). */
+static lvec_real lvec_q64_turns(uint64_t q)
 {
-    bool neg = frac_q64 >= ((uint64_t)1u << 63);
-    uint64_t m = neg ? ((uint64_t)0u - frac_q64) : frac_q64; /* |frac| in Q0.64, <= 2^63 */
-    /* both words in both precisions: near perihelion (small M) the low word
-     * carries the relative precision that high eccentricity needs */
-    lvec_real f = (lvec_real)(uint32_t)(m >> 32) * TWOM32 +
-                  (lvec_real)(uint32_t)(m & 0xffffffffu) * TWOM64;
-    f *= LVEC_R(6.28318530717958647692528676655900577);
+    const bool neg = q >= ((uint64_t)1u << 63);
+    const uint64_t m = neg ? ((uint64_t)0u - q) : q; /* |q| in Q0.64, <= 2^63 */
+    const lvec_real f = (lvec_real)(uint32_t)(m >> 32) * TWOM32 +
+                        (lvec_real)(uint32_t)(m & 0xffffffffu) * TWOM64;
     return neg ? -f : f;
 }
 
-bool lvec_time_diff(int64_t a, int64_t b, int64_t *d)
+/* 2 pi frac [rad] in [-pi, pi] of a Q0.64 fraction. */
+static lvec_real lvec_phase_angle(uint64_t frac_q64)
+{
+    return lvec_q64_turns(frac_q64) * LVEC_R(6.28318530717958647692528676655900577);
+}
+
+static bool lvec_time_diff(int64_t a, int64_t b, int64_t *d)
 {
     if ((b > 0 && a < INT64_MIN + b) || (b < 0 && a > INT64_MAX + b)) {
         return false;
@@ -166,4 +179,22 @@ bool lvec_time_diff(int64_t a, int64_t b, int64_t *d)
     }
     *d = a - b;
     return true;
+}
+
+/* Q0.64 fraction of f turns (f >= 0 finite, f < 2^31): frac(f) exactly to
+ * 2^-64 (f - trunc f is exact; the two 32-bit words are exact products). */
+static uint64_t lvec_turn_q64(lvec_real f)
+{
+    const lvec_real fr = f - (lvec_real)(int32_t)f; /* exact, in [0, 1) */
+    const lvec_real hi_r = fr * LVEC_R(4294967296.0);
+    const uint32_t hi = (uint32_t)hi_r;
+    const uint32_t lo = (uint32_t)((hi_r - (lvec_real)hi) * LVEC_R(4294967296.0));
+    return ((uint64_t)hi << 32) | (uint64_t)lo;
+}
+
+/* frac(dN f) in turns, in [-1/2, 1/2], for f given as lvec_turn_q64(f):
+ * the product is exact modulo whole turns. */
+static lvec_real lvec_turn_frac(int32_t dN, uint64_t f_q64)
+{
+    return lvec_q64_turns((uint64_t)(int64_t)dN * f_q64); /* mod 2^64: whole turns drop out */
 }

@@ -40,9 +40,7 @@
  * M in [-pi, pi), residual and nu in long double): see docs/math.md and
  * LVEC_KEPLER_ITER in lvec_config.h.
  */
-#include "lvec_kepler.h"
 
-#include "lvec_math.h"
 
 #if LVEC_DOUBLE
 /* sin x = x + x^3 (S0 + z S1 + ... + z^7 S7), x in [0, 1.5708], fit rel err 2.8e-19 */
@@ -107,7 +105,7 @@ static inline lvec_real cbrt_pos(lvec_real w)
     return y * (y3 + (w + w)) / ((y3 + y3) + w); /* Halley */
 }
 
-lvec_real lvec_kepler_nu(lvec_real M, lvec_real e, lvec_real sq1pe, lvec_real sq1me,
+static lvec_real lvec_kepler_nu(lvec_real M, lvec_real e, lvec_real sq1pe, lvec_real sq1me,
                          lvec_real *cos_nu, lvec_real *sin_nu)
 {
     const lvec_real m = lvec_abs(M);
@@ -178,3 +176,24 @@ lvec_real lvec_kepler_nu(lvec_real M, lvec_real e, lvec_real sq1pe, lvec_real sq
     }
     return nu;
 }
+
+/* this file's constants end here (one translation unit per precision) */
+#undef S0
+#undef S1
+#undef S2
+#undef S3
+#undef S4
+#undef S5
+#undef S6
+#undef S7
+#undef C0
+#undef C1
+#undef C2
+#undef C3
+#undef C4
+#undef C5
+#undef C6
+#undef C7
+#undef SPOLY
+#undef CPOLY
+#undef W_MIN

@@ -35,55 +35,40 @@
  *   binary32: sn, cn, dn <= 1.4e-7 (1 + |u|); K <= 1.0e-7; inverse <= 3.1e-7.
  * Constants: pi/2 = 0x1.921fb54442d18p+0 (1.5707963267948966).
  */
-#include "lvec_jacobi.h"
-#include "lvec_ellip.h"
-#include "lvec_math.h"
 
-lvec_status lvec_jacobi_init(lvec_real m, lvec_real m1, lvec_jacobi_prep *jp, bool *clamped)
+/** Landen moduli of one parameter m; filled by lvec_jacobi_init. */
+typedef struct {
+    lvec_real kc[LVEC_JACOBI_ITER];  /* [-] k'_n, complementary modulus at step n */
+    lvec_real k[LVEC_JACOBI_ITER];   /* [-] k_{n+1} = (1 - k'_n) / (1 + k'_n) */
+    lvec_real k1m[LVEC_JACOBI_ITER]; /* [-] 1 - k_{n+1} = 2 k'_n / (1 + k'_n) */
+    lvec_real K;                     /* [-] quarter period K(m) */
+    lvec_real th_per_u;              /* [-] pi / (2 K) */
+} lvec_jacobi_prep;
+
+/* The Landen moduli of m (complement m1 >= LVEC_REAL_MIN, m + m1 = 1 to
+ * rounding, both in [0, 1]; the caller checks) and K = pi / (2 agm), agm the
+ * AGM of 1 and sqrt(m1) (lvec_ellip_agm: K from it rounds less than
+ * prod (1 + k_n)). Written into *jp directly; cannot fail. */
+static void lvec_jacobi_init(lvec_real m, lvec_real m1, lvec_real agm, lvec_jacobi_prep *jp)
 {
-    lvec_jacobi_prep p;
-    lvec_real kk, kc, agm, s_unused;
-    bool cl = false;
+    lvec_real kk = lvec_sqrt(m);
+    lvec_real kc = lvec_sqrt(m1);
     int n;
-
-    if (jp == NULL) {
-        return LVEC_E_NULL;
-    }
-    if (!lvec_finite(m) || !lvec_finite(m1)) {
-        return LVEC_E_RANGE;
-    }
-    if (m < LVEC_R(0.0) || m > LVEC_R(1.0) || m1 < LVEC_R(0.0) || m1 > LVEC_R(1.0) ||
-        lvec_abs(m + m1 - LVEC_R(1.0)) > LVEC_R(16.0) * LVEC_EPS) {
-        return LVEC_E_RANGE;
-    }
-    if (m1 < LVEC_REAL_MIN) {
-        m1 = LVEC_REAL_MIN;
-        cl = true;
-    }
-    kk = lvec_sqrt(m);
-    kc = lvec_sqrt(m1);
     for (n = 0; n < LVEC_JACOBI_ITER; n++) { /* bound: LVEC_JACOBI_ITER */
         /* k_{n+1}: from k'_n while k'_n < 1/2 (a squaring would double the
          * relative error of k_n ~ 1 at every step), else from k_n */
-        lvec_real t = kk / (LVEC_R(1.0) + kc);
+        const lvec_real t = kk / (LVEC_R(1.0) + kc);
         kk = (kc < LVEC_R(0.5)) ? (LVEC_R(1.0) - kc) / (LVEC_R(1.0) + kc) : t * t;
-        p.kc[n] = kc;
-        p.k[n] = kk;
-        p.k1m[n] = LVEC_R(2.0) * kc / (LVEC_R(1.0) + kc);
+        jp->kc[n] = kc;
+        jp->k[n] = kk;
+        jp->k1m[n] = LVEC_R(2.0) * kc / (LVEC_R(1.0) + kc);
         kc = LVEC_R(2.0) * lvec_sqrt(kc) / (LVEC_R(1.0) + kc);
     }
-    /* K from the AGM kernel: prod (1 + k_n) would carry one rounding per step */
-    lvec_ellip_agm(LVEC_R(1.0) - m1, m1, &agm, &s_unused);
-    p.th_per_u = agm;
-    p.K = LVEC_PI_2 / agm;
-    *jp = p;
-    if (clamped != NULL) {
-        *clamped = cl;
-    }
-    return LVEC_OK;
+    jp->th_per_u = agm;
+    jp->K = LVEC_PI_2 / agm;
 }
 
-void lvec_jacobi_theta(const lvec_jacobi_prep *jp, lvec_real theta, lvec_real *sn,
+static void lvec_jacobi_theta(const lvec_jacobi_prep *jp, lvec_real theta, lvec_real *sn,
                        lvec_real *cn, lvec_real *dn)
 {
     lvec_real s, c, d = LVEC_R(1.0);
@@ -106,13 +91,7 @@ void lvec_jacobi_theta(const lvec_jacobi_prep *jp, lvec_real theta, lvec_real *s
     *dn = d;
 }
 
-void lvec_jacobi_u(const lvec_jacobi_prep *jp, lvec_real u, lvec_real *sn, lvec_real *cn,
-                   lvec_real *dn)
-{
-    lvec_jacobi_theta(jp, u * jp->th_per_u, sn, cn, dn);
-}
-
-lvec_real lvec_jacobi_theta_inv(const lvec_jacobi_prep *jp, lvec_real s, lvec_real c)
+static lvec_real lvec_jacobi_theta_inv(const lvec_jacobi_prep *jp, lvec_real s, lvec_real c)
 {
     lvec_real r, theta, w = LVEC_R(1.0);
     int n;

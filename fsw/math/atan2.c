@@ -27,7 +27,6 @@
  *
  * Error (measured by test/test_math.c against host atan2l): see docs/math.md.
  */
-#include "lvec_math.h"
 
 #if LVEC_DOUBLE
 #define PI_HI 0x1.921fb54442d18p+1     /* 3.14159265358979312e+00 */
@@ -104,10 +103,31 @@ static inline lvec_real atan2_upper(lvec_real ay, lvec_real x, bool halve)
     return a;
 }
 
-lvec_real lvec_atan2(lvec_real y, lvec_real x)
+static lvec_real lvec_atan2(lvec_real y, lvec_real x)
 {
     const lvec_real a = atan2_upper(lvec_abs(y), x, true);
     return (y < LVEC_R(0.0)) ? -a : a;
 }
 
-lvec_real lvec_atan2_hp(lvec_real y, lvec_real x) { return atan2_upper(y, x, false); }
+static lvec_real lvec_atan2_hp(lvec_real y, lvec_real x) { return atan2_upper(y, x, false); }
+
+/* this file's constants end here (one translation unit per precision) */
+#undef PI_HI
+#undef PI_LO
+#undef PIO2_HI
+#undef PIO2_LO
+#undef PIO4_HI
+#undef PIO4_LO
+#undef TAN_PI_8
+#undef A0
+#undef A1
+#undef A2
+#undef A3
+#undef A4
+#undef A5
+#undef A6
+#undef A7
+#undef A8
+#undef A9
+#undef A10
+#undef APOLY

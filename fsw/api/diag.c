@@ -1,0 +1,39 @@
+/*
+ * api/diag.c - telemetry: what the state knows, for ground.
+ */
+
+lvec_status LVEC_API(diag)(const lvec_state *st, lvec_diagnostics *diag)
+{
+    const lvec_state_impl *s;
+    const lvec_model *m;
+    lvec_status rc;
+    if (st == NULL || diag == NULL) {
+        return LVEC_E_NULL;
+    }
+    s = lvec_cimpl(st);
+    rc = lvec_check_all(s);
+    if (rc != LVEC_OK) {
+        return rc;
+    }
+    m = &s->model;
+    diag->t0 = m->prim.t0;
+    diag->rev0 = s->core.rev0;
+    diag->regime = m->regime;
+    diag->flags = s->core.flags;
+    diag->nu0 = s->core.nu0;
+    diag->l0_O[0] = m->l0_O[0];
+    diag->l0_O[1] = m->l0_O[1];
+    diag->l0_O[2] = m->l0_O[2];
+    diag->L = m->prim.L;
+    diag->D = m->prim.D;
+    diag->cos_lz = m->prim.cos_lz;
+    diag->F = m->F;
+    diag->G = m->G;
+    diag->k2 = m->k2;
+    diag->sep = m->sep;
+    diag->t_nut = m->t_nut;
+    diag->kappa0 = m->kappa0;
+    diag->kappa1 = m->kappa1;
+    diag->period_nu = m->period_nu;
+    return LVEC_OK;
+}

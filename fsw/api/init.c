@@ -1,0 +1,120 @@
+/*
+ * api/init.c - the two ways to initialise a state. Both reduce their inputs
+ * to the primary quantities of an anchor (state/layout.h) and build the state
+ * from them (state/build.c), so init, re-anchoring and restore share one path.
+ */
+
+/* L_O, T and cos_lz (all finite, cos_lz in [-1, 1]) to the primary
+ * quantities, then the build. */
+static lvec_status lvec_init_from(lvec_state *st, const lvec_cfg *cfg, const lvec_real L_O[3],
+                                  lvec_real T, lvec_real cos_lz, lvec_time_t t0)
+{
+    lvec_prim pr;
+    lvec_real imax;
+    lvec_status rc;
+    if (!lvec_all_within(L_O, 3, LVEC_DOM(LVEC_LCOMP_MAX))) {
+        return LVEC_E_RANGE;
+    }
+    pr.L = lvec_sqrt(lvec_dot3(L_O, L_O));
+    if (!(pr.L >= LVEC_DOM(LVEC_L_MIN))) {
+        return LVEC_E_L_ZERO;
+    }
+    /* T >= L^2/(2 Imax) is required (the polhode checks it to rounding);
+     * refusing T < L^2/(4 Imax) here keeps D finite. cfg is checked, so the
+     * moments are in their domain. */
+    imax = (cfg->inertia_B[0] > cfg->inertia_B[1]) ? cfg->inertia_B[0] : cfg->inertia_B[1];
+    imax = (cfg->inertia_B[2] > imax) ? cfg->inertia_B[2] : imax;
+    if (!(T > LVEC_R(0.0)) || !(T >= pr.L * (pr.L / (LVEC_R(4.0) * imax)))) {
+        return LVEC_E_ENERGY;
+    }
+    pr.t0 = t0;
+    pr.l_in[0] = L_O[0];
+    pr.l_in[1] = L_O[1];
+    pr.l_in[2] = L_O[2];
+    pr.D = (LVEC_R(0.5) * pr.L) * (pr.L / T); /* L/T = 2D/L: no intermediate exceeds max(L, D) */
+    pr.cos_lz = cos_lz;
+    rc = lvec_build(lvec_impl(st), cfg, &pr);
+    return rc;
+}
+
+lvec_status LVEC_API(init_lt)(lvec_state *st, const lvec_cfg *cfg, const lvec_real L_O[3],
+                              lvec_real T, lvec_real cos_lz, lvec_time_t t0)
+{
+    lvec_real v[5];
+    lvec_status rc;
+    if (st == NULL || cfg == NULL || L_O == NULL) {
+        return LVEC_E_NULL;
+    }
+    v[0] = L_O[0];
+    v[1] = L_O[1];
+    v[2] = L_O[2];
+    v[3] = T;
+    v[4] = cos_lz;
+    if (!lvec_all_finite(v, 5)) {
+        return LVEC_E_NONFINITE;
+    }
+    if (!(cos_lz >= LVEC_R(-1.0)) || !(cos_lz <= LVEC_R(1.0))) {
+        return LVEC_E_COSZ;
+    }
+    rc = lvec_cfg_check(cfg);
+    if (rc != LVEC_OK) {
+        return rc;
+    }
+    return lvec_init_from(st, cfg, L_O, T, cos_lz, t0);
+}
+
+/* v_O = q v_B q*, q = (w, x, y, z) unit, scalar first. */
+static void lvec_quat_rotate(const lvec_real q[4], const lvec_real v_B[3], lvec_real v_O[3])
+{
+    const lvec_real w = q[0], x = q[1], y = q[2], z = q[3];
+    v_O[0] = (LVEC_R(1.0) - LVEC_R(2.0) * (y * y + z * z)) * v_B[0] +
+             LVEC_R(2.0) * (x * y - w * z) * v_B[1] + LVEC_R(2.0) * (x * z + w * y) * v_B[2];
+    v_O[1] = LVEC_R(2.0) * (x * y + w * z) * v_B[0] +
+             (LVEC_R(1.0) - LVEC_R(2.0) * (x * x + z * z)) * v_B[1] +
+             LVEC_R(2.0) * (y * z - w * x) * v_B[2];
+    v_O[2] = LVEC_R(2.0) * (x * z - w * y) * v_B[0] + LVEC_R(2.0) * (y * z + w * x) * v_B[1] +
+             (LVEC_R(1.0) - LVEC_R(2.0) * (x * x + y * y)) * v_B[2];
+}
+
+lvec_status LVEC_API(init_omega)(lvec_state *st, const lvec_cfg *cfg, const lvec_real omega_B[3],
+                                 const lvec_real q_BO[4], lvec_time_t t0)
+{
+    lvec_real q[4], qn, L_B[3], L_O[3], T, L, cz;
+    lvec_status rc;
+    int i;
+    if (st == NULL || cfg == NULL || omega_B == NULL || q_BO == NULL) {
+        return LVEC_E_NULL;
+    }
+    if (!lvec_all_finite(omega_B, 3) || !lvec_all_finite(q_BO, 4)) {
+        return LVEC_E_NONFINITE;
+    }
+    rc = lvec_cfg_check(cfg);
+    if (rc != LVEC_OK) {
+        return rc;
+    }
+    if (!lvec_all_within(omega_B, 3, LVEC_DOM(LVEC_OMEGA_MAX))) {
+        return LVEC_E_RANGE;
+    }
+    if (!lvec_all_within(q_BO, 4, LVEC_DOM(LVEC_UNIT_MAX))) {
+        return LVEC_E_QUAT;
+    }
+    qn = lvec_sqrt(q_BO[0] * q_BO[0] + q_BO[1] * q_BO[1] + q_BO[2] * q_BO[2] + q_BO[3] * q_BO[3]);
+    if (!(lvec_abs(qn - LVEC_R(1.0)) <= cfg->quat_unit_tol)) {
+        return LVEC_E_QUAT;
+    }
+    for (i = 0; i < 4; i++) { /* bound: 4 */
+        q[i] = q_BO[i] / qn;
+    }
+    for (i = 0; i < 3; i++) { /* bound: 3 */
+        L_B[i] = cfg->inertia_B[i] * omega_B[i];
+    }
+    T = LVEC_R(0.5) * lvec_dot3(L_B, omega_B);
+    L = lvec_sqrt(lvec_dot3(L_B, L_B));
+    if (!(L >= LVEC_DOM(LVEC_L_MIN))) {
+        return LVEC_E_L_ZERO;
+    }
+    lvec_quat_rotate(q, L_B, L_O);
+    cz = L_B[2] / L; /* |L_B[2]| <= L but for rounding */
+    cz = (cz > LVEC_R(1.0)) ? LVEC_R(1.0) : ((cz < LVEC_R(-1.0)) ? LVEC_R(-1.0) : cz);
+    return lvec_init_from(st, cfg, L_O, T, cz, t0);
+}

@@ -1,0 +1,103 @@
+/*
+ * api/predict.c - prediction at a mission time, with or without the angles.
+ *
+ * A prediction reads the core (and, with LVEC_FLAG_A1, the a1 block) and
+ * checks their integrity first. From the anomaly at t (revolution rev, nu in
+ * [-pi, pi)) it takes dN = rev - rev0 whole orbits and d = nu - nu0 from the
+ * anchor, evaluates the solution in the frame turning with the Sun line
+ * (model/rotation.c, model/a1.c) and turns the result back into OXYZ:
+ *   l_O = (c_tau cos nu + c_r sin nu, c_n, c_r cos nu - c_tau sin nu).
+ * The angles, on request:
+ *   chi = atan2(l.tau, l.e_r), rho = atan2(|l x n|, l.n),
+ *   eps_L = atan2(|l x e_r|, l.e_r), sigma = chi + nu, each wrapped to
+ *   [-pi, pi) where it is an azimuth.
+ */
+
+/** Largest |rev - rev0| a prediction accepts (re-anchor beyond). The phase
+ *  of the solution is exact for any count (orbit/phase.c); this bounds the
+ *  growth of the error that comes from kappa's own rounding, 2 pi |dN|
+ *  |d|Omega|/d kappa0| eps |kappa0| (docs/accuracy.md). */
+#define LVEC_DREV_MAX 1000000
+
+/* l at anomaly an: the solution in the turning frame (c) and out.
+ * LVEC_E_TIME if an->rev is too far from rev0; out untouched then. */
+static lvec_status lvec_eval(const lvec_state_impl *s, const lvec_anomaly *an, lvec_out *out,
+                             lvec_real c[3])
+{
+    const lvec_core *core = &s->core;
+    const int64_t dn64 = (int64_t)an->rev - (int64_t)core->rev0;
+    const lvec_real d = an->nu - core->nu0;
+    int32_t dN;
+    if (dn64 > LVEC_DREV_MAX || dn64 < -LVEC_DREV_MAX) {
+        return LVEC_E_TIME;
+    }
+    dN = (int32_t)dn64;
+#if LVEC_WITH_A1
+    if ((core->flags & LVEC_FLAG_A1) != 0u) {
+        lvec_a1_eval(&s->a1, dN, d, c);
+    } else
+#endif
+    {
+        lvec_rot_eval(core, dN, d, c);
+    }
+    lvec_from_turning(c, an->cos_nu, an->sin_nu, out->l_O);
+    out->nu_frac = an->nu;
+    out->rev = an->rev;
+    out->nu = LVEC_2PI * (lvec_real)an->rev + an->nu;
+    out->R = core->orb.p / (LVEC_R(1.0) + core->orb.e * an->cos_nu);
+    return LVEC_OK;
+}
+
+/* The angles of c = l in (tau, n, e_r) at anomaly nu. The sines are >= 0
+ * where the half-plane atan2 is used. */
+static void lvec_angles_of(const lvec_real c[3], lvec_real nu, lvec_angles *ang)
+{
+    const lvec_real t2 = c[0] * c[0];
+    ang->chi = lvec_wrap_pi(lvec_atan2(c[0], c[2]));
+    ang->rho = lvec_atan2_hp(lvec_sqrt(t2 + c[2] * c[2]), c[1]);
+    ang->eps_L = lvec_atan2_hp(lvec_sqrt(t2 + c[1] * c[1]), c[2]);
+    ang->sigma = lvec_wrap_pi(ang->chi + nu);
+}
+
+/* The shared start of the time predictions: arguments, integrity, anomaly. */
+static lvec_status lvec_predict_at(const lvec_state *st, lvec_time_t t, lvec_out *out,
+                                   lvec_real c[3], lvec_anomaly *an)
+{
+    const lvec_state_impl *s;
+    lvec_status rc;
+    if (st == NULL || out == NULL) {
+        return LVEC_E_NULL;
+    }
+    s = lvec_cimpl(st);
+    rc = lvec_check_predict(s);
+    if (rc == LVEC_OK) {
+        rc = lvec_anomaly_at(&s->core.orb, t, an);
+    }
+    if (rc == LVEC_OK) {
+        rc = lvec_eval(s, an, out, c);
+    }
+    return rc;
+}
+
+lvec_status LVEC_API(predict)(const lvec_state *st, lvec_time_t t, lvec_out *out)
+{
+    lvec_anomaly an;
+    lvec_real c[3];
+    return lvec_predict_at(st, t, out, c, &an);
+}
+
+lvec_status LVEC_API(predict_angles)(const lvec_state *st, lvec_time_t t, lvec_out *out,
+                                     lvec_angles *ang)
+{
+    lvec_anomaly an;
+    lvec_real c[3];
+    lvec_status rc;
+    if (ang == NULL) {
+        return LVEC_E_NULL;
+    }
+    rc = lvec_predict_at(st, t, out, c, &an);
+    if (rc == LVEC_OK) {
+        lvec_angles_of(c, an.nu, ang);
+    }
+    return rc;
+}

@@ -1,0 +1,151 @@
+/*
+ * lvec_fields.h - the public field tables of lvec: every field of the
+ * configuration, of a prediction and of the telemetry record, with its type,
+ * count, unit and meaning, and for the configuration its valid range, the
+ * status that refuses it and its default. Part of the public interface
+ * (included by lvec.h).
+ *
+ * One table per record, written once. It generates:
+ *   - the float and the double structs in lvec.h (LVEC_DECLARE_FIELD);
+ *   - lvec_f32_cfg_defaults / lvec_f64_cfg_defaults and the range checks of
+ *     every configuration (fsw/api/cfg.c), which lvec_*_restore runs as well;
+ *   - the checkpoint layout (fsw/ckpt/ckpt.c);
+ *   - the tables of docs/interface.md (tools/gen_layout.c, `make layout-doc`).
+ * Adding a configuration field is one line here.
+ *
+ * Columns
+ *   type   the C type; Real stands for the precision's real (float or double)
+ *   name   field name; count 1 is a scalar, more an array
+ *   lo hi  inclusive valid range of every element (reals; compared in the
+ *          build's precision). LVEC_BELOW(x) is the largest real below x.
+ *   st     the status that refuses a value outside the range
+ *   def    the value lvec_*_cfg_defaults sets
+ *
+ * Relations between fields (the triangle inequality of the moments, a period
+ * that agrees with mu, p, e) are checked in fsw/api/cfg.c after the ranges.
+ * This header includes only <stdint.h> and <stdbool.h>.
+ */
+#ifndef LVEC_FIELDS_H
+#define LVEC_FIELDS_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+/* ---- physical domain of the inputs (SI), the same in both builds ---------
+ * Checked before any arithmetic: no operation inside the module can then
+ * overflow or divide by zero for any finite input (docs/robustness.md). */
+#define LVEC_INERTIA_MIN 1.0e-6 /* [kg m^2] principal moment */
+#define LVEC_INERTIA_MAX 1.0e9  /* [kg m^2] */
+#define LVEC_TORQUE_MAX 1.0e3   /* [N m] |a0|, |a1| */
+#define LVEC_DIST_MIN 1.0       /* [m] p and r0 */
+#define LVEC_DIST_MAX 1.0e15    /* [m] */
+#define LVEC_MU_MIN 1.0e-6      /* [m^3/s^2] */
+#define LVEC_MU_MAX 1.0e25      /* [m^3/s^2] */
+#define LVEC_OMEGA_MAX 1.0e3    /* [rad/s] per component of omega_B */
+#define LVEC_LCOMP_MAX 1.0e12   /* [kg m^2/s] per component of L_O */
+#define LVEC_L_MIN 1.0e-9       /* [kg m^2/s] smaller |L| is LVEC_E_L_ZERO */
+#define LVEC_UNIT_MAX 2.0       /* [-] per component of q_BO and s_O */
+#define LVEC_PI_RAD 3.14159265358979323846 /* [rad] */
+
+/* ---- status codes: X(name, meaning) in numeric order from 0 -------------- */
+#define LVEC_STATUS_LIST(X)                                                                        \
+    X(LVEC_OK, "success")                                                                          \
+    X(LVEC_E_NULL, "a required pointer is NULL")                                                   \
+    X(LVEC_E_NONFINITE, "NaN or +-Inf in an input")                                                \
+    X(LVEC_E_INERTIA, "a principal moment outside [1e-6, 1e9] kg m^2")                             \
+    X(LVEC_E_TRIANGLE, "the moments violate the triangle inequality")                              \
+    X(LVEC_E_L_ZERO, "angular momentum below 1e-9 kg m^2/s")                                       \
+    X(LVEC_E_ENERGY, "kinetic energy outside [L^2/(2 Imax), L^2/(2 Imin)]")                        \
+    X(LVEC_E_ECC, "eccentricity outside [0, 1)")                                                   \
+    X(LVEC_E_P, "semi-latus rectum outside [1, 1e15] m")                                           \
+    X(LVEC_E_MU, "gravitational parameter outside [1e-6, 1e25] m^3/s^2")                          \
+    X(LVEC_E_R0, "reference distance outside [1, 1e15] m")                                         \
+    X(LVEC_E_SUN, "sun vector not unit, or more than 60 deg out of the orbit plane")               \
+    X(LVEC_E_TIME, "time arithmetic would overflow, or too many revolutions from the anchor")      \
+    X(LVEC_E_UNSUPPORTED, "a1 != 0 in a build without the a1 solution (LVEC_WITH_A1 0)")           \
+    X(LVEC_E_QUAT, "quaternion not unit")                                                          \
+    X(LVEC_E_STATE, "state not initialised, or of another precision or layout version")            \
+    X(LVEC_E_RANGE, "a value or a derived quantity outside the module's range")                    \
+    X(LVEC_E_TOL, "a tolerance outside its range")                                                 \
+    X(LVEC_E_COSZ, "cos(L, body z) outside [-1, 1]")                                               \
+    X(LVEC_E_PERIOD, "period_ns outside (1 ms, 2^62 ns] or not the orbit of mu, p, e")              \
+    X(LVEC_E_CORRUPT, "integrity check failed, or checkpoint truncated, corrupt or implausible")
+
+/* ---- configuration --------------------------------------------------------
+ * X(type, name, count, lo, hi, st, def, unit, doc). Integers first, then the
+ * reals, so the struct has no padding between fields. Integer fields have no
+ * range (0 0); their relations are checked in cfg.c. */
+#define LVEC_CFG_INT_FIELDS(X)                                                                     \
+    X(int64_t, t_peri, 1, 0, 0, LVEC_OK, 0, "ms", "mission time of a perihelion passage")         \
+    X(uint64_t, period_ns, 1, 0, 0, LVEC_E_PERIOD, 0, "ns",                                       \
+      "anomalistic period, optional (0: from mu, p, e); exact integer timing of the orbit phase")
+
+#define LVEC_CFG_REAL_FIELDS(X, Real)                                                                 \
+    X(Real, inertia_B, 3, LVEC_INERTIA_MIN, LVEC_INERTIA_MAX, LVEC_E_INERTIA, 0, "kg m^2",           \
+      "principal moments about body x, y, z, any order")                                          \
+    X(Real, a0, 1, -LVEC_TORQUE_MAX, LVEC_TORQUE_MAX, LVEC_E_RANGE, 0, "N m",                        \
+      "SRP torque coefficient at r0, constant term")                                              \
+    X(Real, a1, 1, -LVEC_TORQUE_MAX, LVEC_TORQUE_MAX, LVEC_E_RANGE, 0, "N m",                        \
+      "SRP torque coefficient at r0, cos(eps) term")                                              \
+    X(Real, r0, 1, LVEC_DIST_MIN, LVEC_DIST_MAX, LVEC_E_R0, 0, "m", "reference Sun distance of a0, a1") \
+    X(Real, mu, 1, LVEC_MU_MIN, LVEC_MU_MAX, LVEC_E_MU, 0, "m^3/s^2", "Sun's gravitational parameter") \
+    X(Real, p, 1, LVEC_DIST_MIN, LVEC_DIST_MAX, LVEC_E_P, 0, "m", "semi-latus rectum of the orbit")  \
+    X(Real, e, 1, 0.0, LVEC_BELOW(1.0), LVEC_E_ECC, 0, "-", "eccentricity")                          \
+    X(Real, sep_tol, 1, 0.0, 1.0, LVEC_E_TOL, 1.0e-3, "-",                                           \
+      "near-separatrix flag threshold on |sep|")                                                   \
+    X(Real, sun_nu_tol, 1, 0.0, LVEC_PI_RAD, LVEC_E_TOL, 0.01, "rad",                                \
+      "sun-vector vs Kepler anomaly mismatch threshold")                                          \
+    X(Real, sun_unit_tol, 1, 0.0, 0.5, LVEC_E_TOL, 1.0e-3, "-", "accepted | |s| - 1 | of a sun vector") \
+    X(Real, quat_unit_tol, 1, 0.0, 0.5, LVEC_E_TOL, 1.0e-3, "-", "accepted | |q| - 1 | of a quaternion")
+
+/* ---- one prediction: X(type, name, count, unit, doc) ---------------------- */
+#define LVEC_OUT_FIELDS(X, Real)                                                                      \
+    X(Real, l_O, 3, "-", "unit angular-momentum direction in OXYZ")                                   \
+    X(Real, nu, 1, "rad", "true anomaly, continuous: 2 pi rev + nu_frac")                            \
+    X(Real, nu_frac, 1, "rad", "true anomaly in [-pi, pi)")                                           \
+    X(Real, R, 1, "m", "Sun distance")                                                                \
+    X(int32_t, rev, 1, "rev", "revolution number: nu = 2 pi rev + nu_frac")
+
+/* ---- the angles of a prediction (lvec_*_predict_angles) ------------------- */
+#define LVEC_ANGLES_FIELDS(X, Real)                                                                   \
+    X(Real, rho, 1, "rad", "angle of l from Y (orbit normal), [0, pi]")                               \
+    X(Real, sigma, 1, "rad", "azimuth of l from Z towards X, [-pi, pi)")                              \
+    X(Real, chi, 1, "rad", "sigma - nu, [-pi, pi)")                                                   \
+    X(Real, eps_L, 1, "rad", "angle between l and e_r (Sun -> spacecraft), [0, pi]")
+
+/* ---- a sun-vector consistency check (lvec_*_sun_check) -------------------- */
+#define LVEC_SUNCHK_FIELDS(X, Real)                                                                   \
+    X(Real, nu_sun, 1, "rad", "true anomaly from the sun vector, [-pi, pi)")                          \
+    X(Real, nu_kepler, 1, "rad", "true anomaly from Kepler at t, [-pi, pi)")                          \
+    X(Real, dnu, 1, "rad", "nu_sun - nu_kepler wrapped to [-pi, pi)")                                 \
+    X(int32_t, rev, 1, "rev", "revolution number that goes with nu_sun at t")                      \
+    X(bool, mismatch, 1, "-", "|dnu| > cfg.sun_nu_tol")
+
+/* ---- telemetry (lvec_*_diag) ---------------------------------------------- */
+#define LVEC_DIAG_FIELDS(X, Real)                                                                     \
+    X(int64_t, t0, 1, "ms", "epoch of the anchor")                                                 \
+    X(int32_t, rev0, 1, "rev", "revolution number at the anchor")                                  \
+    X(uint32_t, regime, 1, "-", "lvec_regime: which axis the polhode circulates about")            \
+    X(uint32_t, flags, 1, "-", "LVEC_FLAG_* bits")                                                 \
+    X(Real, nu0, 1, "rad", "true anomaly at the anchor, [-pi, pi)")                                   \
+    X(Real, l0_O, 3, "-", "unit l at the anchor in OXYZ")                                             \
+    X(Real, L, 1, "kg m^2/s", "|L|")                                                                  \
+    X(Real, D, 1, "kg m^2", "|L|^2 / (2 T): the polhode invariant")                                   \
+    X(Real, cos_lz, 1, "-", "l.k at the first anchor: sign of F")                                     \
+    X(Real, F, 1, "-", "<l.k> over the polhode, signed")                                              \
+    X(Real, G, 1, "-", "(3 <(l.k)^2> - 1) / 2 over the polhode")                                      \
+    X(Real, k2, 1, "-", "elliptic parameter of the polhode")                                          \
+    X(Real, sep, 1, "-", "(D - I2) / (Imax - Imin): signed distance to the separatrix")               \
+    X(Real, t_nut, 1, "s", "nutation period of l.k in the body frame (0: none)")                      \
+    X(Real, kappa0, 1, "-", "a0 F r0^2 / (|L| sqrt(mu p)): rate of the a0 motion per radian of nu")  \
+    X(Real, kappa1, 1, "-", "a1 G r0^2 / (|L| sqrt(mu p))")                                           \
+    X(Real, period_nu, 1, "rad", "period of l in the frame turning with the Sun line (0: at rest)")
+
+/* Declares one field of a record: `type name;` (count 1) or `type name[count];`. */
+#define LVEC_DECLARE_FIELD(type, name, count, ...) type name LVEC_DIM_##count;
+#define LVEC_DIM_1
+#define LVEC_DIM_3 [3]
+#define LVEC_DIM_4 [4]
+#define LVEC_DIM_6 [6]
+
+#endif /* LVEC_FIELDS_H */

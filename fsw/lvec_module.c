@@ -1,0 +1,45 @@
+/*
+ * lvec_module.c - the flight module of one precision, as one translation
+ * unit: every concept file in the order they build on each other. Not
+ * compiled by itself: fsw/lvec_f32.c and fsw/lvec_f64.c set the precision
+ * and include it. Every function in these files is static; the public calls
+ * are defined through LVEC_API (lvec_internal.h) with the names of lvec.h.
+ *
+ *   math/    in-house kernels (no libm): sincos, atan2, the AGM, Jacobi sn/cn/dn
+ *   orbit/   fixed-point orbital phase and turns, Kepler, the anomaly at a time
+ *   state/   the layout of a state, its blocks' integrity, the one build path
+ *   model/   the polhode averages, the a0 rotation, the a1 solution
+ *   api/     configuration, init, predict, sun vector, re-anchor, telemetry
+ *   ckpt/    checkpoint and restore
+ */
+#ifndef LVEC_DOUBLE
+#error "lvec: compile fsw/lvec_f32.c or fsw/lvec_f64.c, not fsw/lvec_module.c"
+#endif
+#define LVEC_MODULE 1
+
+#include "lvec_internal.h"
+
+#include "math/sincos.c"
+#include "math/atan2.c"
+#include "math/ellip.c"
+#if LVEC_WITH_A1
+#include "math/jacobi.c"
+#endif
+#include "orbit/phase.c"
+#include "orbit/kepler.c"
+#include "state/layout.h"
+#include "orbit/anomaly.c"
+#include "state/state.c"
+#include "model/polhode.c"
+#include "model/rotation.c"
+#if LVEC_WITH_A1
+#include "model/a1.c"
+#endif
+#include "api/cfg.c"
+#include "state/build.c"
+#include "api/init.c"
+#include "api/predict.c"
+#include "api/sun.c"
+#include "api/reanchor.c"
+#include "api/diag.c"
+#include "ckpt/ckpt.c"

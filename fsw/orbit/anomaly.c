@@ -1,0 +1,43 @@
+/*
+ * orbit/anomaly.c - true anomaly at an integer mission time.
+ *
+ * Mean anomaly from the fixed-point phase (orbit/phase.c), so it is exact to
+ * the precision of the mean motion at any mission time; then Kepler's
+ * equation (orbit/kepler.c). The revolution number is that of the nearest
+ * perihelion: nu in [-pi, pi) and nu_total = 2 pi rev + nu. (Kepler can
+ * return +pi for a mean anomaly just below pi; that is -pi of the next
+ * revolution.)
+ */
+
+/** True anomaly at a time: revolution number and nu in [-pi, pi). */
+typedef struct {
+    int32_t rev;      /* [rev] */
+    lvec_real nu;     /* [rad] */
+    lvec_real cos_nu; /* [-] */
+    lvec_real sin_nu; /* [-] */
+} lvec_anomaly;
+
+/* Kepler at mission time t. LVEC_E_TIME on time overflow or a revolution
+ * count beyond int32. */
+static lvec_status lvec_anomaly_at(const lvec_orbit *o, lvec_time_t t, lvec_anomaly *an)
+{
+    int64_t dt, rev;
+    uint64_t frac;
+    lvec_real nu;
+    if (!lvec_time_diff(t, o->t_peri, &dt)) {
+        return LVEC_E_TIME;
+    }
+    lvec_phase_at(o->rate_hi, o->rate_lo, dt, &rev, &frac);
+    nu = lvec_kepler_nu(lvec_phase_angle(frac), o->e, o->sq1pe, o->sq1me, &an->cos_nu,
+                        &an->sin_nu);
+    if (nu >= LVEC_PI) {
+        nu = -LVEC_PI;
+        rev += 1;
+    }
+    if (rev > (int64_t)INT32_MAX || rev < -(int64_t)INT32_MAX) {
+        return LVEC_E_TIME;
+    }
+    an->rev = (int32_t)rev;
+    an->nu = nu;
+    return LVEC_OK;
+}

@@ -1,0 +1,229 @@
+/*
+ * state/build.c - the one way a state is written: from a configuration and
+ * the primary quantities of an anchor (epoch t0, the direction l_in of L, |L|,
+ * D = |L|^2/(2T), cos_lz). Init, re-anchoring and restore all end here, so a
+ * restored state is by construction one that init or re-anchoring wrote, and
+ * predicts bit-identically to it.
+ *
+ * Validate, then write: every check that can fail runs first, on the inputs
+ * and on small locals (the orbit, the polhode averages, kappa, the anomaly
+ * at t0, the a1 plan); only then are the three blocks written and sealed.
+ * On any error the caller's state is untouched, without a copy of it.
+ *
+ * l_in is normalised here: an init passes L_O, a re-anchor the propagated l,
+ * so a chain of re-anchors keeps |l| = 1 to rounding at every anchor.
+ */
+
+/* 1 / (2 pi 1000): [rev/ms] per [rad/s] */
+#define REV_MS_PER_RAD_S LVEC_R(1.59154943091895335768883763372514362e-4)
+/* Accepted relative disagreement of period_ns with mu, p, e. */
+#define LVEC_PERIOD_TOL LVEC_R(1.0e-3)
+
+/* Generated copies between a configuration and the model block's copy of it. */
+#define LVEC_CFG_TO_MODEL(part, name, count)                                                                    \
+    for (i = 0; i < (count); i++) { /* bound: count <= 3 */                                       \
+        LVEC_FIRST(m->part.name, count)[i] = LVEC_FIRST(cfg->name, count)[i];                      \
+    }
+#define LVEC_CFG_TO_CI(type, name, count, ...) LVEC_CFG_TO_MODEL(ci, name, count)
+#define LVEC_CFG_TO_CR(type, name, count, ...) LVEC_CFG_TO_MODEL(cr, name, count)
+#define LVEC_MODEL_TO_CFG(part, name, count)                                                                    \
+    for (i = 0; i < (count); i++) { /* bound: count <= 3 */                                       \
+        LVEC_FIRST(cfg->name, count)[i] = LVEC_FIRST(m->part.name, count)[i];                      \
+    }
+#define LVEC_CI_TO_CFG(type, name, count, ...) LVEC_MODEL_TO_CFG(ci, name, count)
+#define LVEC_CR_TO_CFG(type, name, count, ...) LVEC_MODEL_TO_CFG(cr, name, count)
+
+static void lvec_cfg_store(const lvec_cfg *cfg, lvec_model *m)
+{
+    int i;
+    LVEC_CFG_INT_FIELDS(LVEC_CFG_TO_CI)
+    LVEC_CFG_REAL_FIELDS(LVEC_CFG_TO_CR, lvec_real)
+}
+
+/* The configuration a model block keeps, as a caller's configuration. */
+static void lvec_cfg_load(const lvec_model *m, lvec_cfg *cfg)
+{
+    int i;
+    LVEC_CFG_INT_FIELDS(LVEC_CI_TO_CFG)
+    LVEC_CFG_REAL_FIELDS(LVEC_CR_TO_CFG, lvec_real)
+}
+
+#define LVEC_PRIM_NONFINITE(type, name, count, lo, hi, st, unit, doc)                              \
+    if (!lvec_all_finite(LVEC_FIRST(pr->name, count), (count))) {                                  \
+        return LVEC_E_NONFINITE;                                                                   \
+    }
+#define LVEC_PRIM_RANGE(type, name, count, lo, hi, st, unit, doc)                                  \
+    if (!lvec_in_range(LVEC_FIRST(pr->name, count), (count), LVEC_DOM(lo), LVEC_DOM(hi))) {       \
+        return (st);                                                                               \
+    }
+
+/* The primary quantities in their ranges (state/layout.h). */
+static lvec_status lvec_prim_check(const lvec_prim *pr)
+{
+    LVEC_PRIM_REAL_FIELDS(LVEC_PRIM_NONFINITE, lvec_real)
+    LVEC_PRIM_REAL_FIELDS(LVEC_PRIM_RANGE, lvec_real)
+    return LVEC_OK;
+}
+
+/* The orbit of a checked configuration: n = sqrt(mu/p)/p (1 - e^2)^(3/2)
+ * [rad/s], the fixed-point rate from period_ns when given (it must describe
+ * the same orbit) or from n. */
+static lvec_status lvec_orbit_of(const lvec_cfg *cfg, lvec_orbit *o)
+{
+    const lvec_real e2c = (LVEC_R(1.0) - cfg->e) * (LVEC_R(1.0) + cfg->e);
+    const lvec_real n = lvec_sqrt(cfg->mu / cfg->p) / cfg->p * e2c * lvec_sqrt(e2c);
+    if (!lvec_finite(n) || !(n > LVEC_R(0.0))) { /* LCOV_EXCL_BR_LINE: defensive, unreachable (docs/robustness.md) */
+        return LVEC_E_RANGE;
+    }
+    if (cfg->period_ns != 0u) {
+        const lvec_real ratio = n * ((lvec_real)cfg->period_ns * LVEC_R(1.0e-9)) / LVEC_2PI;
+        if (!lvec_phase_rate_period(cfg->period_ns, &o->rate_hi, &o->rate_lo) ||
+            !(lvec_abs(ratio - LVEC_R(1.0)) <= LVEC_PERIOD_TOL)) {
+            return LVEC_E_PERIOD;
+        }
+    } else if (!lvec_phase_rate(n * REV_MS_PER_RAD_S, &o->rate_hi, &o->rate_lo)) {
+        return LVEC_E_RANGE;
+    }
+    o->t_peri = cfg->t_peri;
+    o->e = cfg->e;
+    o->p = cfg->p;
+    o->sq1pe = lvec_sqrt(LVEC_R(1.0) + cfg->e);
+    o->sq1me = lvec_sqrt(LVEC_R(1.0) - cfg->e);
+    return LVEC_OK;
+}
+
+/* What the checks of a build produce, for the writes. */
+typedef struct {
+    lvec_orbit orb;
+    lvec_polhode ph;
+    lvec_kappa kap;
+    lvec_anomaly an;
+    lvec_real l[3];  /* [-] unit l at t0 in OXYZ */
+    lvec_real c0[3]; /* [-] the same in (tau, n, e_r) */
+} lvec_build_in;
+
+/* Every check of a build (nothing written). */
+static lvec_status lvec_build_check(const lvec_cfg *cfg, const lvec_prim *pr, lvec_build_in *b)
+{
+    lvec_real n;
+    lvec_status rc = lvec_cfg_check(cfg);
+    if (rc == LVEC_OK) {
+        rc = lvec_prim_check(pr);
+    }
+    if (rc != LVEC_OK) {
+        return rc;
+    }
+    n = lvec_sqrt(lvec_dot3(pr->l_in, pr->l_in));
+    if (!(n >= LVEC_DOM(LVEC_L_MIN))) {
+        return LVEC_E_L_ZERO;
+    }
+    b->l[0] = pr->l_in[0] / n;
+    b->l[1] = pr->l_in[1] / n;
+    b->l[2] = pr->l_in[2] / n;
+    rc = lvec_polhode_avg(cfg->inertia_B, pr->L, pr->D, pr->cos_lz, cfg->sep_tol, &b->ph);
+    if (rc == LVEC_OK) {
+        rc = lvec_orbit_of(cfg, &b->orb);
+    }
+    if (rc == LVEC_OK) {
+        /* in [1e-20, 1e33] over the domain of r0, p, mu */
+        const lvec_real kscale = (cfg->r0 / lvec_sqrt(cfg->p)) * (cfg->r0 / lvec_sqrt(cfg->mu));
+        rc = lvec_kappa_of(cfg->a0, cfg->a1, b->ph.F, b->ph.G, kscale, pr->L, &b->kap);
+    }
+    if (rc == LVEC_OK) {
+        rc = lvec_anomaly_at(&b->orb, pr->t0, &b->an);
+    }
+    if (rc == LVEC_OK) {
+        lvec_to_turning(b->l, b->an.cos_nu, b->an.sin_nu, b->c0);
+    }
+    return rc;
+}
+
+/* The core from the checked inputs. */
+static void lvec_core_write(const lvec_cfg *cfg, const lvec_build_in *b, uint32_t flags,
+                            lvec_core *core)
+{
+    core->flags = flags;
+    core->rev0 = b->an.rev;
+    core->orb = b->orb;
+    core->nu0 = b->an.nu;
+    lvec_rot_anchor(&b->kap, b->c0, core);
+    core->sun_nu_tol = cfg->sun_nu_tol;
+    core->sun_unit_tol = cfg->sun_unit_tol;
+    core->spare = LVEC_R(0.0);
+    lvec_block_seal(core, sizeof *core, LVEC_CORE_ID);
+}
+
+/* The model block: the configuration, the primary quantities, the telemetry. */
+static void lvec_model_write(const lvec_cfg *cfg, const lvec_prim *pr, const lvec_build_in *b,
+                             lvec_real period_nu, lvec_model *m)
+{
+    lvec_cfg_store(cfg, m);
+    m->prim = *pr;
+    m->l0_O[0] = b->l[0];
+    m->l0_O[1] = b->l[1];
+    m->l0_O[2] = b->l[2];
+    m->F = b->ph.F;
+    m->G = b->ph.G;
+    m->k2 = b->ph.k2;
+    m->sep = b->ph.sep;
+    m->t_nut = b->ph.t_nut;
+    m->kappa0 = b->kap.k0;
+    m->kappa1 = b->kap.k1;
+    m->period_nu = period_nu;
+    m->regime = b->ph.regime;
+    m->spare_u = 0u;
+    lvec_block_seal(m, sizeof *m, LVEC_MODEL_ID);
+}
+
+/*
+ * Build *s from cfg and the primary quantities pr. Returns LVEC_OK, or the
+ * status of the first check that fails (the configuration's, the primary
+ * quantities', LVEC_E_L_ZERO, LVEC_E_ENERGY, LVEC_E_PERIOD, LVEC_E_RANGE,
+ * LVEC_E_TIME), s untouched. cfg and pr must not point into *s.
+ */
+static lvec_status lvec_build(lvec_state_impl *s, const lvec_cfg *cfg, const lvec_prim *pr)
+{
+    lvec_build_in b;
+    uint32_t flags;
+    lvec_real period_nu;
+#if LVEC_WITH_A1
+    lvec_a1_plan plan;
+#endif
+    lvec_status rc = lvec_build_check(cfg, pr, &b);
+    if (rc != LVEC_OK) {
+        return rc;
+    }
+    flags = b.ph.flags;
+    period_nu = LVEC_2PI / b.kap.w_mag;
+#if LVEC_WITH_A1
+    if (b.kap.k1 != LVEC_R(0.0)) {
+        rc = lvec_a1_plan_of(b.kap.k0, b.kap.k1, b.c0, &plan);
+        if (rc != LVEC_OK) {
+            return rc;
+        }
+        flags |= LVEC_FLAG_A1 |
+                 (((plan.flags & LVEC_A1_F_ROOTS4) != 0u) ? LVEC_FLAG_A1_ROOTS4 : 0u) |
+                 (((plan.flags & LVEC_A1_F_FIXED) != 0u) ? LVEC_FLAG_A1_EQUILIBRIUM : 0u) |
+                 (((plan.flags & LVEC_A1_F_NEAR_SEP) != 0u) ? LVEC_FLAG_A1_NEAR_SEP : 0u);
+        period_nu = lvec_a1_period(&plan);
+        lvec_a1_write(&plan, &s->a1);
+        lvec_block_seal(&s->a1, sizeof s->a1, LVEC_A1_ID);
+    } else {
+        __builtin_memset(&s->a1, 0, sizeof s->a1); /* not in use: no identity, not checked */
+    }
+#endif
+    lvec_core_write(cfg, &b, flags, &s->core);
+    lvec_model_write(cfg, pr, &b, period_nu, &s->model);
+    return LVEC_OK;
+}
+
+#undef REV_MS_PER_RAD_S
+#undef LVEC_PERIOD_TOL
+#undef LVEC_CFG_TO_MODEL
+#undef LVEC_CFG_TO_CI
+#undef LVEC_CFG_TO_CR
+#undef LVEC_MODEL_TO_CFG
+#undef LVEC_CI_TO_CFG
+#undef LVEC_CR_TO_CFG
+#undef LVEC_PRIM_NONFINITE
+#undef LVEC_PRIM_RANGE

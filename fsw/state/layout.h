@@ -1,0 +1,155 @@
+/*
+ * state/layout.h - the layout of a state, in one table per block. Internal.
+ *
+ * A state is three blocks, split by who reads them:
+ *   core   what lvec_*_predict, _predict_sun and _sun_check read: the orbit
+ *          phase, the anchor, the rotation constants, the flags. Checked by
+ *          every call.
+ *   a1     the elliptic-function solution of the a1 cos(eps) term: present
+ *          with LVEC_WITH_A1, in use (and checked) only with LVEC_FLAG_A1.
+ *   model  the configuration and the anchor's primary quantities that every
+ *          re-anchor and restore rebuilds the state from, and the telemetry.
+ *          Checked by re-anchoring, lvec_*_diag and lvec_*_checkpoint.
+ * Each block begins with its identity word (LVEC_BLOCK_ID: block, layout
+ * version, precision) and its integrity check (state/state.c), and has no
+ * padding (asserted in state/state.c), so the check covers every byte.
+ *
+ * Columns: X(type, name, count, unit, meaning); Real is the real. The primary
+ * quantities carry a range and a status like the configuration's fields
+ * (lvec_fields.h), checked by the one build path (state/build.c) for init,
+ * re-anchor and restore alike. These tables generate the block structs,
+ * their padding assertions and the state tables of docs/interface.md
+ * (tools/gen_layout.c).
+ */
+#ifndef LVEC_LAYOUT_H
+#define LVEC_LAYOUT_H
+
+/** Layout version of the state and of the checkpoint. */
+#define LVEC_LAYOUT_VERSION 3u
+
+#define LVEC_CORE_FIELDS(X, Real)                                                                     \
+    X(uint32_t, id, 1, "-", "LVEC_BLOCK_ID('C')")                                                  \
+    X(uint32_t, check, 1, "-", "integrity sum over the block's other words")                       \
+    X(uint32_t, flags, 1, "-", "LVEC_FLAG_*")                                                      \
+    X(int32_t, rev0, 1, "rev", "revolution number at the anchor")                                  \
+    X(lvec_orbit, orb, 1, "-", "the orbit: perihelion epoch, mean motion, e, p")                 \
+    X(uint64_t, turn_q64, 1, "2^-64 turn", "frac(|Omega| - 1): turns of the rotation per orbit, beyond one") \
+    X(Real, w_m1, 1, "-", "|Omega| - 1 = kappa0^2 / (1 + |Omega|): rotation rate per radian of nu, beyond one") \
+    X(Real, nu0, 1, "rad", "true anomaly at the anchor, [-pi, pi)")                                   \
+    X(Real, cA, 3, "-", "l(phi) = cA + cB cos phi + cC sin phi in (tau, n, e_r)")                     \
+    X(Real, cB, 3, "-", "")                                                                           \
+    X(Real, cC, 3, "-", "")                                                                           \
+    X(Real, sun_nu_tol, 1, "rad", "cfg.sun_nu_tol")                                                   \
+    X(Real, sun_unit_tol, 1, "-", "cfg.sun_unit_tol")                                                 \
+    X(Real, spare, 1, "-", "0: keeps the float block a whole number of 64-bit words")
+
+#define LVEC_A1_FIELDS(X, Real)                                                                       \
+    X(uint32_t, id, 1, "-", "LVEC_BLOCK_ID('A')")                                                  \
+    X(uint32_t, check, 1, "-", "integrity sum over the block's other words")                       \
+    X(uint32_t, flags, 1, "-", "LVEC_A1_F_*")                                                      \
+    X(uint32_t, spare, 1, "-", "0")                                                                \
+    X(uint64_t, frac_orbit, 1, "2^-64 turn", "fraction of a turn of the solution's phase per orbit") \
+    X(Real, l0, 3, "-", "anchor l in (tau, n, e_r), normalised")                                      \
+    X(Real, k1, 1, "-", "kappa1")                                                                     \
+    X(Real, w0, 1, "-", "kappa0 + kappa1 z0")                                                         \
+    X(Real, za, 1, "-", "z_lo - z0 <= 0")                                                             \
+    X(Real, zb, 1, "-", "z_hi - z0 >= 0")                                                             \
+    X(Real, A, 1, "-", "sqrt Q(za), Q = P / ((z - za)(zb - z))")                                      \
+    X(Real, B, 1, "-", "sqrt Q(zb)")                                                                  \
+    X(Real, mc, 1, "-", "1 (two real roots) or m1 (four)")                                            \
+    X(Real, xscale, 1, "-", "2 A B (zb - za) rho")                                                    \
+    X(Real, t0, 1, "turn", "phase at the anchor, [-1/2, 1/2]")                                        \
+    X(Real, turn_per_nu, 1, "turn/rad", "1 / period in nu")                                           \
+    X(Real, m1, 1, "-", "1 - m of the native parameter: small near a separatrix of the a1 motion")   \
+    X(lvec_jacobi_prep, jp, 1, "-", "Landen moduli of the parameter m")
+
+/* The orbit as a prediction reads it (a sub-block of the core). */
+#define LVEC_ORBIT_FIELDS(X, Real)                                                                    \
+    X(int64_t, t_peri, 1, "ms", "mission time of a perihelion")                                    \
+    X(uint64_t, rate_hi, 1, "2^-64 rev/ms", "mean motion in fixed point: rate_hi 2^-64 ...")      \
+    X(uint64_t, rate_lo, 1, "2^-128 rev/ms", "... + rate_lo 2^-128 rev/ms")                        \
+    X(Real, e, 1, "-", "eccentricity")                                                                \
+    X(Real, p, 1, "m", "semi-latus rectum")                                                           \
+    X(Real, sq1pe, 1, "-", "sqrt(1 + e)")                                                             \
+    X(Real, sq1me, 1, "-", "sqrt(1 - e)")
+
+/* the primary quantities of an anchor: X(type, name, count, lo, hi, st, unit, meaning) */
+#define LVEC_PRIM_INT_FIELDS(X)                                                                    \
+    X(int64_t, t0, 1, 0, 0, LVEC_OK, "ms", "epoch of the anchor")
+#define LVEC_PRIM_REAL_FIELDS(X, Real)                                                                \
+    X(Real, l_in, 3, -LVEC_LCOMP_MAX, LVEC_LCOMP_MAX, LVEC_E_RANGE, "-",                             \
+      "direction of L at the anchor as given (init: L_O; re-anchor: the propagated l)")          \
+    X(Real, L, 1, LVEC_L_MIN, LVEC_L_NORM_MAX, LVEC_E_L_ZERO, "kg m^2/s", "|L|")                     \
+    X(Real, D, 1, LVEC_INERTIA_MIN, LVEC_INERTIA_MAX, LVEC_E_ENERGY, "kg m^2", "|L|^2 / (2 T)")      \
+    X(Real, cos_lz, 1, -1.0, 1.0, LVEC_E_COSZ, "-", "l.k at the first anchor: sign of F")
+
+/* largest |L| of an accepted L_O: sqrt(3) LVEC_LCOMP_MAX */
+#define LVEC_L_NORM_MAX 1.7320508075688773e12
+
+#define LVEC_MODEL_DERIVED_FIELDS(X, Real)                                                            \
+    X(Real, l0_O, 3, "-", "unit l at the anchor in OXYZ")                                             \
+    X(Real, F, 1, "-", "<l.k> over the polhode, signed")                                              \
+    X(Real, G, 1, "-", "(3 <(l.k)^2> - 1) / 2")                                                       \
+    X(Real, k2, 1, "-", "elliptic parameter of the polhode")                                          \
+    X(Real, sep, 1, "-", "(D - I2) / (Imax - Imin)")                                                  \
+    X(Real, t_nut, 1, "s", "nutation period of l.k in the body frame (0: none)")                      \
+    X(Real, kappa0, 1, "-", "a0 F kscale / |L|")                                                      \
+    X(Real, kappa1, 1, "-", "a1 G kscale / |L|")                                                      \
+    X(Real, period_nu, 1, "rad", "period of l in the turning frame (0: at rest there)")               \
+    X(uint32_t, regime, 1, "-", "lvec_regime")                                                     \
+    X(uint32_t, spare_u, 1, "-", "0")
+
+/* Declaration of one field with a range (the extra columns dropped). */
+#define LVEC_DECLARE_RANGED(type, name, count, lo, hi, st, unit, doc) type name LVEC_DIM_##count;
+
+typedef struct {
+    LVEC_ORBIT_FIELDS(LVEC_DECLARE_FIELD, lvec_real)
+} lvec_orbit;
+
+typedef struct LVEC_MAY_ALIAS {
+    LVEC_CORE_FIELDS(LVEC_DECLARE_FIELD, lvec_real)
+} lvec_core;
+
+#if LVEC_WITH_A1
+typedef struct LVEC_MAY_ALIAS {
+    LVEC_A1_FIELDS(LVEC_DECLARE_FIELD, lvec_real)
+} lvec_a1blk;
+#endif
+
+/** The configuration as the model block keeps it: integers, then reals (no padding). */
+typedef struct {
+    LVEC_CFG_INT_FIELDS(LVEC_DECLARE_FIELD)
+} lvec_cfg_ints;
+typedef struct {
+    LVEC_CFG_REAL_FIELDS(LVEC_DECLARE_FIELD, lvec_real)
+} lvec_cfg_reals;
+
+/** The primary quantities of an anchor: what a checkpoint holds with the configuration. */
+typedef struct {
+    LVEC_PRIM_INT_FIELDS(LVEC_DECLARE_RANGED)
+    LVEC_PRIM_REAL_FIELDS(LVEC_DECLARE_RANGED, lvec_real)
+} lvec_prim;
+
+typedef struct LVEC_MAY_ALIAS {
+    uint32_t id;      /* LVEC_BLOCK_ID('M') */
+    uint32_t check;   /* integrity sum over the block's other words */
+    lvec_cfg_ints ci; /* the configuration: its integer fields */
+    lvec_prim prim;   /* the anchor's primary quantities */
+    lvec_cfg_reals cr; /* the configuration: its real fields */
+    LVEC_MODEL_DERIVED_FIELDS(LVEC_DECLARE_FIELD, lvec_real)
+} lvec_model;
+
+/** The state behind the caller's lvec_f32_state / lvec_f64_state storage. */
+typedef struct LVEC_MAY_ALIAS {
+    lvec_core core;
+#if LVEC_WITH_A1
+    lvec_a1blk a1;
+#endif
+    lvec_model model;
+} lvec_state_impl;
+
+/** Identity word of a block: 'L', the block's letter, the layout version, the precision. */
+#define LVEC_BLOCK_ID(tag)                                                                         \
+    (((uint32_t)'L' << 24) | ((uint32_t)(tag) << 16) | (LVEC_LAYOUT_VERSION << 8) | LVEC_PRECISION_ID)
+
+#endif /* LVEC_LAYOUT_H */

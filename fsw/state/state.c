@@ -1,0 +1,131 @@
+/*
+ * state/state.c - the state's blocks: where they are in the caller's storage,
+ * their identity and their integrity check.
+ *
+ * Identity: each block's first word is LVEC_BLOCK_ID (state/layout.h): the
+ * block's letter, the layout version and the precision. A state of another
+ * layout, or storage never initialised, is refused with LVEC_E_STATE before
+ * anything else is read.
+ *
+ * Integrity: check = fold(S), S = C + id + sum of the block's other 64-bit
+ * words (mod 2^64; the first word holds id and check), fold(S) = lo + hi
+ * (mod 2^32), C a constant (non-zero, so that an all-zero block does not
+ * check). A single-bit flip anywhere in the block changes S by +-2^k and so
+ * changes fold(S) (+-2^j, or +-(2^j + 1) with a carry between the halves;
+ * never 0 mod 2^32): every single-bit flip, and every corruption confined to
+ * one 64-bit word that does not add exactly 2^32 - 1 times ... , is caught.
+ * Cost: one 64-bit load and one 64-bit add per 8 bytes: the 120-byte float
+ * core takes 14 (docs/footprint.md gives the measured count). The
+ * checkpoint, which leaves the processor, carries a real CRC-32.
+ * Loop bound: the block's size / 8 (15 words for the float core, 23 a1, 20
+ * model).
+ */
+
+#if LVEC_DOUBLE
+#define LVEC_STATE_PUBLIC_SIZE LVEC_F64_STATE_SIZE
+#else
+#define LVEC_STATE_PUBLIC_SIZE LVEC_F32_STATE_SIZE
+#endif
+LVEC_STATIC_ASSERT(state_size, sizeof(lvec_state_impl) == LVEC_STATE_PUBLIC_SIZE);
+LVEC_STATIC_ASSERT(state_storage, sizeof(lvec_state_impl) == sizeof(lvec_state));
+#undef LVEC_STATE_PUBLIC_SIZE
+
+/* No padding in any block: the size is the sum of the fields' sizes. */
+#define LVEC_FIELD_BYTES(type, name, count, ...) + sizeof(type) * (size_t)(count)
+LVEC_STATIC_ASSERT(core_no_pad, sizeof(lvec_core) == 0u LVEC_CORE_FIELDS(LVEC_FIELD_BYTES, lvec_real));
+#if LVEC_WITH_A1
+LVEC_STATIC_ASSERT(a1_no_pad, sizeof(lvec_a1blk) == 0u LVEC_A1_FIELDS(LVEC_FIELD_BYTES, lvec_real));
+#endif
+LVEC_STATIC_ASSERT(prim_no_pad, sizeof(lvec_prim) == 0u LVEC_PRIM_INT_FIELDS(LVEC_FIELD_BYTES)
+                                                         LVEC_PRIM_REAL_FIELDS(LVEC_FIELD_BYTES, lvec_real));
+LVEC_STATIC_ASSERT(model_no_pad,
+                   sizeof(lvec_model) == 8u + sizeof(lvec_cfg_ints) + sizeof(lvec_prim) +
+                                             sizeof(lvec_cfg_reals)
+                                             LVEC_MODEL_DERIVED_FIELDS(LVEC_FIELD_BYTES, lvec_real));
+LVEC_STATIC_ASSERT(cfg_ints_no_pad, sizeof(lvec_cfg_ints) == 0u LVEC_CFG_INT_FIELDS(LVEC_FIELD_BYTES));
+LVEC_STATIC_ASSERT(cfg_reals_no_pad,
+                   sizeof(lvec_cfg_reals) == 0u LVEC_CFG_REAL_FIELDS(LVEC_FIELD_BYTES, lvec_real));
+LVEC_STATIC_ASSERT(blocks_words, (sizeof(lvec_core) % 8u) == 0u && (sizeof(lvec_model) % 8u) == 0u);
+#if LVEC_WITH_A1
+LVEC_STATIC_ASSERT(a1_words, (sizeof(lvec_a1blk) % 8u) == 0u);
+#endif
+LVEC_STATIC_ASSERT(orbit_no_pad, sizeof(lvec_orbit) == 0u LVEC_ORBIT_FIELDS(LVEC_FIELD_BYTES, lvec_real));
+/* the id and check words open every block */
+LVEC_STATIC_ASSERT(core_hdr, offsetof(lvec_core, id) == 0u && offsetof(lvec_core, check) == 4u);
+LVEC_STATIC_ASSERT(model_hdr, offsetof(lvec_model, id) == 0u && offsetof(lvec_model, check) == 4u);
+#undef LVEC_FIELD_BYTES
+
+/* The blocks behind the caller's storage (docs/misra-deviations.md, 11.3). */
+static lvec_state_impl *lvec_impl(lvec_state *st) { return (lvec_state_impl *)(void *)st; }
+static const lvec_state_impl *lvec_cimpl(const lvec_state *st)
+{
+    return (const lvec_state_impl *)(const void *)st;
+}
+
+/* fold(C + id + sum of the 64-bit words after the first), bytes % 8 == 0 */
+static uint32_t lvec_block_sum(const void *blk, size_t bytes)
+{
+    const uint8_t *b = (const uint8_t *)__builtin_assume_aligned(blk, 8);
+    uint64_t s = UINT64_C(0x4C56454353544154); /* C: "LVECSTAT" */
+    uint32_t id;
+    size_t i;
+    __builtin_memcpy(&id, b, sizeof id);
+    s += id;
+#pragma GCC unroll 24
+    for (i = 8u; i < bytes; i += 8u) { /* bound: bytes / 8 - 1 (<= 54, the double a1 block) */
+        uint64_t w;
+        __builtin_memcpy(&w, &b[i], sizeof w);
+        s += w;
+    }
+    return (uint32_t)s + (uint32_t)(s >> 32);
+}
+
+/* Set a block's id and check (after every write of it). blk points to the
+ * block, whose first two words are id and check. */
+static void lvec_block_seal(void *blk, size_t bytes, uint32_t id)
+{
+    uint8_t *b = (uint8_t *)blk;
+    uint32_t chk;
+    __builtin_memcpy(b, &id, sizeof id);
+    chk = lvec_block_sum(blk, bytes);
+    __builtin_memcpy(&b[4], &chk, sizeof chk);
+}
+
+/* LVEC_OK if the block has this id and its check holds. */
+static lvec_status lvec_block_check(const void *blk, size_t bytes, uint32_t id)
+{
+    const uint8_t *b = (const uint8_t *)blk;
+    uint32_t have, chk;
+    __builtin_memcpy(&have, b, sizeof have);
+    __builtin_memcpy(&chk, &b[4], sizeof chk);
+    if (have != id) {
+        return LVEC_E_STATE;
+    }
+    return (chk == lvec_block_sum(blk, bytes)) ? LVEC_OK : LVEC_E_CORRUPT;
+}
+
+#define LVEC_CORE_ID LVEC_BLOCK_ID('C')
+#define LVEC_A1_ID LVEC_BLOCK_ID('A')
+#define LVEC_MODEL_ID LVEC_BLOCK_ID('M')
+
+/* The blocks a prediction reads: the core, and the a1 block when in use. */
+static lvec_status lvec_check_predict(const lvec_state_impl *s)
+{
+    lvec_status rc = lvec_block_check(&s->core, sizeof s->core, LVEC_CORE_ID);
+#if LVEC_WITH_A1
+    if (rc == LVEC_OK && (s->core.flags & LVEC_FLAG_A1) != 0u) {
+        rc = lvec_block_check(&s->a1, sizeof s->a1, LVEC_A1_ID);
+    }
+#endif
+    return rc;
+}
+
+/* Every block in use (re-anchoring, checkpoint). */
+static lvec_status lvec_check_all(const lvec_state_impl *s)
+{
+    lvec_status rc = lvec_check_predict(s);
+    if (rc == LVEC_OK) {
+        rc = lvec_block_check(&s->model, sizeof s->model, LVEC_MODEL_ID);
+    }
+    return rc;
+}
