@@ -1,25 +1,31 @@
 # lvec - top-level build.
-#   make            host library (float + double) and build/host/lvec-sim
+#   make            host library (float + double) and build/host/lvec-sim; installs nothing
+#   make deps       the Debian packages the tests and tools need, installed only when missing
 #   make demo       run lvec-sim on the built-in scenario, show the L track
-#   make test       every configuration: f32, f64, each also under ASan+UBSan
+#   make test       everything TEST_SUITES lists (below): the one definition of `make test`
 #   make clean
-# Other targets come from mk/*.mk (cross builds, bench, size, ...).
+# Other targets come from mk/*.mk (cross builds, bench, size, robustness, validation).
 
 SHELL := /bin/bash
 BUILD := build
 HOST := $(BUILD)/host
-CC ?= gcc
+CC := gcc
 PRECISIONS := f32 f64
 
 WARN := -std=c99 -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Wdouble-promotion -Werror
-FSW_FLAGS := $(WARN) -ffreestanding -fno-common -fno-math-errno -ffp-contract=off -O2 -g -Ifsw -Ihal
-HOST_FLAGS := $(WARN) -O2 -g -Ifsw -Ihal -Iport/host -Isim_host -Itest/support -Itest -D_DEFAULT_SOURCE
+DEPFLAGS = -MMD -MP
+FSW_FLAGS := $(WARN) -ffreestanding -fno-common -fno-math-errno -ffp-contract=off -O2 -g -Ifsw
+HOST_FLAGS := $(WARN) -O2 -g -fno-math-errno -ffp-contract=off -Ifsw -Ihal -Iport/host -Isim_host \
+              -Itest/support -Itest -D_DEFAULT_SOURCE
 SAN_FLAGS := -O1 -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 
 def_f32 := -DLVEC_DOUBLE=0
 def_f64 := -DLVEC_DOUBLE=1
 
-FSW_SRC := $(sort $(wildcard fsw/*.c))
+# The flight module: one translation unit per precision (it includes every
+# file under fsw/), and the precision-free calls.
+FSW_TU := fsw/lvec_f32.c fsw/lvec_f64.c fsw/lvec_common.c
+FSW_ALL := $(shell find fsw -name '*.c' -o -name '*.h')
 PORT_SRC := $(sort $(wildcard port/host/*.c hal/*.c))
 SIM_MAINS := sim_host/main.c sim_host/avg_run.c sim_host/accuracy.c sim_host/validate.c sim_host/montecarlo.c sim_host/plot.c
 SIM_SRC := $(sort $(filter-out $(SIM_MAINS),$(wildcard sim_host/*.c)))
@@ -32,25 +38,34 @@ VARIANTS := $(PRECISIONS) $(addsuffix -san,$(PRECISIONS))
 prec = $(firstword $(subst -, ,$(1)))
 san = $(if $(findstring -san,$(1)),$(SAN_FLAGS))
 
-.PHONY: all deps demo test clean host-tests
+.PHONY: all deps demo test test-suites clean host-tests cli-tests
 all: $(HOST)/lvec-sim $(foreach p,$(PRECISIONS),$(HOST)/$(p)/liblvec.a)
 
-# ---- dependencies (Debian packages, installed only when missing) -------------
+# ---- dependencies: every Debian package of every suite, in one step --------
+# (one apt-get at a time: the suites run in parallel under make -j)
+DEBIAN_PKGS := libcmocka-dev qemu-system-arm qemu-system-misc lcov libclang-rt-14-dev \
+               gcc-arm-none-eabi gcc-riscv64-unknown-elf clang cppcheck clang-tidy
 DEPS_STAMP := $(BUILD)/.deps
-$(DEPS_STAMP):
-	@bash tools/need-pkgs.sh libcmocka-dev
+$(DEPS_STAMP): tools/need-pkgs.sh
+	@bash tools/need-pkgs.sh $(DEBIAN_PKGS)
+	@for t in arm-none-eabi-gcc riscv64-unknown-elf-gcc qemu-system-arm qemu-system-riscv32 clang cppcheck; do \
+	  command -v $$t >/dev/null || { echo "lvec: $$t not found after make deps" >&2; exit 1; }; done
 	@mkdir -p $(BUILD) && touch $@
 deps: $(DEPS_STAMP)
 
 # ---- per-variant rules -------------------------------------------------------
+# The library of a variant holds both precisions (the CLI links both).
 define VARIANT_RULES
-$(HOST)/$(1)/fsw/%.o: fsw/%.c $(wildcard fsw/*.h) | $(DEPS_STAMP)
+$(HOST)/$(1)/fsw/%.o: fsw/%.c $(FSW_ALL)
 	@mkdir -p $$(@D)
-	$$(CC) $$(FSW_FLAGS) $$(def_$(call prec,$(1))) $(call san,$(1)) -c $$< -o $$@
-$(HOST)/$(1)/obj/%.o: %.c $(wildcard fsw/*.h hal/*.h port/host/*.h sim_host/*.h test/support/*.h) | $(DEPS_STAMP)
+	$$(CC) $$(FSW_FLAGS) $(call san,$(1)) -c $$< -o $$@
+$(HOST)/$(1)/obj/%.o: %.c $(FSW_ALL)
 	@mkdir -p $$(@D)
-	$$(CC) $$(HOST_FLAGS) $$(def_$(call prec,$(1))) $(call san,$(1)) -c $$< -o $$@
-$(HOST)/$(1)/liblvec.a: $(patsubst fsw/%.c,$(HOST)/$(1)/fsw/%.o,$(FSW_SRC))
+	$$(CC) $$(HOST_FLAGS) $$(DEPFLAGS) $$(def_$(call prec,$(1))) $(call san,$(1)) -c $$< -o $$@
+$(HOST)/$(1)/obj/test/%.o: test/%.c $(FSW_ALL) | $(DEPS_STAMP)
+	@mkdir -p $$(@D)
+	$$(CC) $$(HOST_FLAGS) $$(DEPFLAGS) $$(def_$(call prec,$(1))) $(call san,$(1)) -c $$< -o $$@
+$(HOST)/$(1)/liblvec.a: $(patsubst fsw/%.c,$(HOST)/$(1)/fsw/%.o,$(FSW_TU))
 	@rm -f $$@ && ar rcs $$@ $$^
 $(HOST)/$(1)/libsim.a: $(patsubst %.c,$(HOST)/$(1)/obj/%.o,$(PORT_SRC) $(SIM_SRC))
 	@rm -f $$@ && ar rcs $$@ $$^
@@ -64,30 +79,40 @@ $(foreach v,$(VARIANTS),$(eval $(call VARIANT_RULES,$(v))))
 # ---- host CLI: links the float and the double flight module ------------------
 CLI_OBJ := $(HOST)/f64/obj/sim_host/main.o \
            $(HOST)/f32/obj/sim_host/avg_run.o $(HOST)/f64/obj/sim_host/avg_run.o
-$(HOST)/lvec-sim: $(CLI_OBJ) $(HOST)/f64/libsim.a $(HOST)/f32/liblvec.a $(HOST)/f64/liblvec.a
+$(HOST)/lvec-sim: $(CLI_OBJ) $(HOST)/f64/libsim.a $(HOST)/f64/liblvec.a
 	$(CC) -Wl,--start-group $^ -Wl,--end-group -lm -lpthread -o $@
 
 # ---- accuracy of the flight module (docs/accuracy.md) ------------------------
 ACC_OBJ := $(HOST)/f64/obj/sim_host/accuracy.o \
            $(HOST)/f32/obj/sim_host/avg_run.o $(HOST)/f64/obj/sim_host/avg_run.o
-$(HOST)/lvec-accuracy: $(ACC_OBJ) $(HOST)/f64/libtsup.a $(HOST)/f64/libsim.a $(HOST)/f32/liblvec.a $(HOST)/f64/liblvec.a
+$(HOST)/lvec-accuracy: $(ACC_OBJ) $(HOST)/f64/libtsup.a $(HOST)/f64/libsim.a $(HOST)/f64/liblvec.a
 	$(CC) -Wl,--start-group $^ -Wl,--end-group -lm -lpthread -o $@
 .PHONY: accuracy accuracy-check
 accuracy: $(HOST)/lvec-accuracy
 	$(HOST)/lvec-accuracy --md docs/accuracy.md
 
-# ---- tests -------------------------------------------------------------------
+# ---- the test suites ---------------------------------------------------------
 TEST_BINS := $(foreach v,$(VARIANTS),$(addprefix $(HOST)/$(v)/,$(TESTS)))
-TEST_EXTRA ?=
-host-tests: $(TEST_BINS) $(HOST)/lvec-sim
+host-tests: $(TEST_BINS)
 	@bash tools/run-tests.sh $(TEST_BINS)
+cli-tests: $(HOST)/lvec-sim
 	@bash test/cli/test_cli.sh $(HOST)/lvec-sim
 accuracy-check: $(HOST)/lvec-accuracy
 	@set -o pipefail; $(HOST)/lvec-accuracy --check | tail -1
-test: host-tests accuracy-check $(TEST_EXTRA)
-	@echo "suites: $(words $(TEST_BINS) cli accuracy $(filter-out test,$(TEST_SUITES))) passed, 0 failed"
 
-demo: $(HOST)/lvec-sim
+# Everything `make test` runs, in one place (the suites are defined here and
+# in mk/*.mk; none of them installs anything: `make test` runs `make deps` first).
+TEST_SUITES := host-tests cli-tests accuracy-check fpe-tests coverage lint fuzz-short \
+               target-smoke target-test target-example layout-check
+test:
+	@$(MAKE) --no-print-directory deps
+	@$(MAKE) --no-print-directory test-suites
+test-suites: $(TEST_SUITES)
+	@echo "make test: $(words $(TEST_SUITES)) suites passed: $(TEST_SUITES)"
+
+demo:
+	@$(MAKE) --no-print-directory deps
+	@$(MAKE) --no-print-directory $(HOST)/lvec-sim $(HOST)/lvec-plot
 	@bash tools/demo.sh $(HOST)/lvec-sim
 
 clean:
@@ -97,3 +122,4 @@ clean:
 .SECONDARY:
 
 -include $(sort $(wildcard mk/*.mk))
+-include $(shell find $(BUILD) -name '*.d' 2>/dev/null)

@@ -7,6 +7,9 @@
  * and, when they agree, predicts again from the measured sun direction
  * (which then takes precedence: it carries the real orbit). Nothing here is
  * platform-specific; the port supplies lvec_hal_time and lvec_hal_sun.
+ * The step uses the float module (lvec_f32_*), the flight configuration of
+ * the single-precision FPUs this is written for; a double build is the same
+ * code with lvec_f64_*.
  */
 #ifndef LVEC_APP_H
 #define LVEC_APP_H
@@ -14,13 +17,10 @@
 #include "lvec.h"
 #include "lvec_hal.h"
 
-#define lvec_app LVEC_SYM(lvec_app)
-#define lvec_app_step LVEC_SYM(lvec_app_step)
-
 typedef struct {
-    lvec_state st;          /* initialised by the caller (lvec_init_*) */
-    lvec_out out;           /* last prediction */
-    lvec_sun_chk chk;       /* last sun check */
+    lvec_f32_state st;      /* initialised by the caller (lvec_f32_init_*) */
+    lvec_f32_out out;       /* last prediction */
+    lvec_f32_sun_chk chk;   /* last sun check */
     lvec_time_t t_last;     /* [ms] time of the last prediction */
     lvec_status status;     /* status of the last step */
     uint32_t steps;         /* [-] successful steps */

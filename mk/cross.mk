@@ -29,7 +29,6 @@ XPORT_rv32 := port/rv32imf
 # referenced by anything); the rest of the port goes into libport.a.
 XSTART_m4f := port/cortex-m4f/startup.c
 XSTART_rv32 := port/rv32imf/start.S
-XPKGS := gcc-arm-none-eabi gcc-riscv64-unknown-elf qemu-system-arm qemu-system-misc
 
 # Flight code: the host's warning flags and -ffreestanding; -fno-math-errno so
 # that __builtin_sqrtf is the FPU instruction, not an errno-setting sqrtf call;
@@ -47,14 +46,12 @@ XLINK_m4f :=
 XLINK_rv32 := -Wl,--no-warn-rwx-segments
 TIMEOUT ?= 60
 
-X_DEPS := $(BUILD)/.cross-deps
-$(X_DEPS):
-	@bash tools/need-pkgs.sh $(XPKGS)
-	@for t in $(XCC_m4f) $(XCC_rv32) qemu-system-arm qemu-system-riscv32; do \
-	  command -v $$t >/dev/null || { echo "lvec: $$t not found" >&2; exit 1; }; done
-	@mkdir -p $(BUILD) && touch $@
+X_DEPS := $(DEPS_STAMP)
 
-X_HDRS := $(wildcard fsw/*.h hal/*.h port/common/*.h)
+X_HDRS := $(FSW_ALL) $(wildcard hal/*.h port/common/*.h)
+# The flight library of one precision: its translation unit and the common calls.
+FSW_TU_f32 := fsw/lvec_f32.c fsw/lvec_common.c
+FSW_TU_f64 := fsw/lvec_f64.c fsw/lvec_common.c
 
 cross_elf = $(BUILD)/$(1)/$(2)/bin/$(basename $(3)).elf
 cross_log = $(BUILD)/$(1)/$(2)/run/$(basename $(3)).log
@@ -72,13 +69,13 @@ X_PSRC_$(1) := $$(filter-out $(XSTART_$(1)),$$(sort $$(wildcard port/common/*.c 
                $(XPORT_$(1))/*.S hal/*.c)))
 $(BUILD)/$(1)/$(2)/fsw/%.o: fsw/%.c $(X_HDRS) | $(X_DEPS)
 	@mkdir -p $$(@D)
-	$(XCC_$(1)) $(XARCH_$(1)) $(XFSW_FLAGS) -O2 $(def_$(2)) -c $$< -o $$@
+	$(XCC_$(1)) $(XARCH_$(1)) $(XFSW_FLAGS) -O2 -c $$< -o $$@
 $(BUILD)/$(1)/$(2)/fsw-Os/%.o: fsw/%.c $(X_HDRS) | $(X_DEPS)
 	@mkdir -p $$(@D)
-	$(XCC_$(1)) $(XARCH_$(1)) $(XFSW_FLAGS) -Os $(def_$(2)) -c $$< -o $$@
-$(BUILD)/$(1)/$(2)/liblvec.a: $(patsubst fsw/%.c,$(BUILD)/$(1)/$(2)/fsw/%.o,$(FSW_SRC)) | $(X_DEPS)
+	$(XCC_$(1)) $(XARCH_$(1)) $(XFSW_FLAGS) -Os -c $$< -o $$@
+$(BUILD)/$(1)/$(2)/liblvec.a: $(patsubst fsw/%.c,$(BUILD)/$(1)/$(2)/fsw/%.o,$(FSW_TU_$(2))) | $(X_DEPS)
 	@mkdir -p $$(@D) && rm -f $$@ && $(XAR_$(1)) rcs $$@ $$^
-$(BUILD)/$(1)/$(2)/fsw-Os.stamp: $(patsubst fsw/%.c,$(BUILD)/$(1)/$(2)/fsw-Os/%.o,$(FSW_SRC))
+$(BUILD)/$(1)/$(2)/fsw-Os.stamp: $(patsubst fsw/%.c,$(BUILD)/$(1)/$(2)/fsw-Os/%.o,$(FSW_TU_$(2)))
 	@mkdir -p $$(@D) && touch $$@
 $(BUILD)/$(1)/$(2)/pobj/%.o: %.c $(X_HDRS) $(wildcard $(XPORT_$(1))/*.h) | $(X_DEPS)
 	@mkdir -p $$(@D)
@@ -136,8 +133,3 @@ target-run:
 EXAMPLE_LOGS := $(foreach t,$(CROSS_TARGETS),$(foreach p,$(PRECISIONS),$(call cross_log,$(t),$(p),port/example/firmware_main.c)))
 .PHONY: target-example
 target-example: $(EXAMPLE_LOGS)
-test: target-example
-
-# `make test` also runs the target smoke test (TEST_EXTRA is expanded in the
-# top Makefile before this file is read, so the prerequisite is added here).
-test: target-smoke

@@ -28,7 +28,6 @@ FPE_BINS := $(foreach v,$(FPE_VARIANTS),$(addprefix $(HOST)/$(v)/,$(TESTS)))
 fpe-tests: $(FPE_BINS)
 	@bash tools/run-tests.sh $(FPE_BINS)
 
-test: fpe-tests
 
 # ---- fuzzing (libFuzzer) -----------------------------------------------------
 FUZZ_CC := clang
@@ -36,14 +35,11 @@ FUZZ_FLAGS := -std=c99 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-
               -fno-math-errno -ffp-exception-behavior=strict -Ifsw -Ihal
 FUZZ_TIME ?= 600
 FUZZ_SHORT ?= 28
-FUZZ_DEPS := $(BUILD)/.fuzz-deps
-$(FUZZ_DEPS):
-	@command -v $(FUZZ_CC) >/dev/null || bash tools/need-pkgs.sh clang
-	@bash tools/need-pkgs.sh libclang-rt-14-dev 2>/dev/null || bash tools/need-pkgs.sh libclang-rt-dev
-	@mkdir -p $(BUILD) && touch $@
-$(BUILD)/fuzz/fuzz_%: test/fuzz/fuzz_lvec.c $(FSW_SRC) $(wildcard fsw/*.h) | $(FUZZ_DEPS)
+FUZZ_DEPS := $(DEPS_STAMP)
+# the harness includes the module of its precision (fsw/lvec_module.c)
+$(BUILD)/fuzz/fuzz_%: test/fuzz/fuzz_lvec.c $(FSW_ALL) | $(FUZZ_DEPS)
 	@mkdir -p $(@D)
-	$(FUZZ_CC) $(FUZZ_FLAGS) $(def_$*) $< $(FSW_SRC) -o $@
+	$(FUZZ_CC) $(FUZZ_FLAGS) $(def_$*) $< fsw/lvec_common.c -o $@
 FUZZ_BINS := $(foreach p,$(PRECISIONS),$(BUILD)/fuzz/fuzz_$(p))
 # run(binary, seconds): a scratch corpus seeded from test/fuzz/corpus
 fuzz_run = rm -rf $(BUILD)/fuzz/corpus-$(notdir $(1)) && mkdir -p $(BUILD)/fuzz/corpus-$(notdir $(1)) && \
@@ -56,31 +52,26 @@ fuzz: $(FUZZ_BINS)
 	@for b in $(FUZZ_BINS); do echo "fuzz: $$b, $(FUZZ_TIME) s"; $(call fuzz_run,$$b,$(FUZZ_TIME)) || exit 1; done
 fuzz-short: $(FUZZ_BINS)
 	@for b in $(FUZZ_BINS); do echo "fuzz: $$b, $(FUZZ_SHORT) s"; $(call fuzz_run,$$b,$(FUZZ_SHORT)) || exit 1; done
-test: fuzz-short
 
 # ---- static analysis ---------------------------------------------------------
-LINT_SRC := $(sort $(wildcard fsw/*.c hal/*.c))
+LINT_SRC := $(FSW_TU) $(sort $(wildcard hal/*.c))
 TIDY_CHECKS := -*,bugprone-*,clang-analyzer-*,cert-*,misc-*,performance-*,portability-*,$\
   -bugprone-easily-swappable-parameters,-misc-unused-parameters,-bugprone-macro-parentheses
-LINT_DEPS := $(BUILD)/.lint-deps
-$(LINT_DEPS):
-	@bash tools/need-pkgs.sh cppcheck clang-tidy
-	@mkdir -p $(BUILD) && touch $@
+LINT_DEPS := $(DEPS_STAMP)
 .PHONY: lint
 lint: | $(LINT_DEPS)
-	@mkdir -p $(BUILD)/lint; rc=0; for d in 0 1; do \
+	@mkdir -p $(BUILD)/lint; rc=0; for a in 1 0; do \
 	  cppcheck --quiet --std=c99 --enable=warning,style,performance,portability --addon=misra \
 	    --error-exitcode=1 --inline-suppr --suppressions-list=tools/misra.supp \
-	    --cppcheck-build-dir=$(BUILD)/lint -DLVEC_DOUBLE=$$d -Ifsw -Ihal $(LINT_SRC) \
+	    --cppcheck-build-dir=$(BUILD)/lint -DLVEC_WITH_A1=$$a -Ifsw -Ihal $(LINT_SRC) \
 	    > $(BUILD)/lint/cppcheck.out 2>&1 || rc=1; \
 	  if [ -s $(BUILD)/lint/cppcheck.out ]; then cat $(BUILD)/lint/cppcheck.out; rc=1; fi; \
 	  clang-tidy --quiet --warnings-as-errors='*' -checks='$(TIDY_CHECKS)' $(LINT_SRC) -- \
-	    -std=c99 -ffreestanding -fno-math-errno -Ifsw -Ihal -DLVEC_DOUBLE=$$d 2>/dev/null | \
+	    -std=c99 -ffreestanding -fno-math-errno -Ifsw -Ihal -DLVEC_WITH_A1=$$a 2>/dev/null | \
 	    grep -E "warning|error" && rc=1; \
 	  for f in $(LINT_SRC); do $(CC) -std=c99 -O0 -fanalyzer -Werror -ffreestanding -fno-math-errno \
-	    -Ifsw -Ihal -DLVEC_DOUBLE=$$d -c $$f -o /dev/null || rc=1; done; \
-	done; [ $$rc -eq 0 ] && echo "lint: cppcheck+MISRA, clang-tidy, gcc -fanalyzer: 0 findings (f32, f64)"; exit $$rc
-test: lint
+	    -Ifsw -Ihal -DLVEC_WITH_A1=$$a -c $$f -o /dev/null || rc=1; done; \
+	done; [ $$rc -eq 0 ] && echo "lint: cppcheck+MISRA, clang-tidy, gcc -fanalyzer: 0 findings (f32, f64; LVEC_WITH_A1 1 and 0)"; exit $$rc
 
 # ---- coverage (gcov/lcov) ----------------------------------------------------
 COV_BRANCH_MIN ?= 95
@@ -91,10 +82,7 @@ $(foreach v,$(COV_VARIANTS),$(eval $(call VARIANT_RULES,$(v))))
 $(foreach v,$(COV_VARIANTS),$(HOST)/$(v)/%): FSW_FLAGS := $(filter-out -O2,$(FSW_FLAGS)) -O0 --coverage
 $(foreach v,$(COV_VARIANTS),$(HOST)/$(v)/%): CC := $(CC) --coverage
 COV_BINS := $(foreach v,$(COV_VARIANTS),$(addprefix $(HOST)/$(v)/,$(TESTS)))
-COV_DEPS := $(BUILD)/.cov-deps
-$(COV_DEPS):
-	@bash tools/need-pkgs.sh lcov
-	@mkdir -p $(BUILD) && touch $@
+COV_DEPS := $(DEPS_STAMP)
 LCOV := lcov --quiet --rc lcov_branch_coverage=1
 .PHONY: coverage
 coverage: $(COV_BINS) | $(COV_DEPS)
@@ -110,4 +98,3 @@ coverage: $(COV_BINS) | $(COV_DEPS)
 	 awk -v b=$$b -v f=$$f -v bm=$(COV_BRANCH_MIN) -v fm=$(COV_FUNC_MIN) 'BEGIN { \
 	   if (b < bm || f < fm) { printf "coverage: below the bar (branches %s%% < %s%% or functions %s%% < %s%%)\n", b, bm, f, fm; exit 1 } \
 	   printf "coverage: bar met (branches >= %s%%, functions >= %s%%)\n", bm, fm }'
-test: coverage

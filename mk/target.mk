@@ -12,13 +12,13 @@ TV_DIR := $(BUILD)/tv
 TV_HDR := $(TV_DIR)/tv_vectors.h
 TV_SRC := test/target/tv_exec.c
 TT_SRC := test/target/target_test.c
-TV_DEPS := test/target/tv.h $(wildcard fsw/*.h)
+TV_DEPS := test/target/tv.h $(FSW_ALL)
 
 # ---- host generator: host f64 + f32 flight module ---------------------------
 $(HOST)/f64/obj/test/target/gen_vectors.o $(HOST)/f32/obj/test/target/tv_exec.o \
   $(HOST)/f64/obj/test/target/tv_exec.o: $(TV_DEPS)
 $(HOST)/gen_vectors: $(HOST)/f64/obj/test/target/gen_vectors.o $(HOST)/f32/obj/test/target/tv_exec.o \
-                     $(HOST)/f64/obj/test/target/tv_exec.o $(HOST)/f32/liblvec.a $(HOST)/f64/liblvec.a
+                     $(HOST)/f64/obj/test/target/tv_exec.o $(HOST)/f64/liblvec.a
 	$(CC) $^ -lm -o $@
 $(TV_HDR): $(HOST)/gen_vectors
 	@mkdir -p $(@D)
@@ -40,19 +40,18 @@ TT_LOGS := $(foreach t,$(CROSS_TARGETS),$(foreach p,$(PRECISIONS),$(call cross_l
 target-test: $(TT_LOGS)
 	@grep -h '^target-test ' $(TT_LOGS)
 
-test: target-test
 
 # ---- bench ------------------------------------------------------------------
 BENCH_DIR := $(BUILD)/bench
-BENCH_DEPS := test/bench/bench_case.h test/bench/bench_host.h $(wildcard fsw/*.h)
+BENCH_DEPS := test/bench/bench_case.h test/bench/bench_host.h $(FSW_ALL)
 $(HOST)/f64/obj/test/bench/bench_host.o $(HOST)/f32/obj/test/bench/bench_host_prec.o \
   $(HOST)/f64/obj/test/bench/bench_host_prec.o $(HOST)/f32/obj/test/bench/rk4_avg.o \
   $(HOST)/f64/obj/test/bench/rk4_avg.o: $(BENCH_DEPS)
 $(HOST)/bench_host: $(HOST)/f64/obj/test/bench/bench_host.o \
   $(foreach p,$(PRECISIONS),$(HOST)/$(p)/obj/test/bench/bench_host_prec.o $(HOST)/$(p)/obj/test/bench/rk4_avg.o \
-  $(HOST)/$(p)/liblvec.a)
+  ) $(HOST)/f64/liblvec.a
 	$(CC) $^ -lm -o $@
-$(BENCH_DIR)/host.csv $(BENCH_DIR)/rk4_steps.h: $(HOST)/bench_host
+$(BENCH_DIR)/host.csv $(BENCH_DIR)/rk4_steps.h &: $(HOST)/bench_host
 	@mkdir -p $(@D)
 	$(HOST)/bench_host $(BENCH_DIR)/host.csv $(BENCH_DIR)/rk4_steps.h
 

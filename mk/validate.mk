@@ -28,4 +28,3 @@ validate: $(HOST)/lvec-validate
 montecarlo: $(HOST)/lvec-validate
 	$(HOST)/lvec-validate --mc $(N) --seed $(SEED)
 
-demo: $(HOST)/lvec-plot

@@ -6,9 +6,13 @@
 #include <math.h>
 #include <stdio.h>
 
-#include "lvec.h"
+#include "lvec_short.h"
 
-#define AVG_RUN LVEC_SYM(avg_run)
+#if LVEC_DOUBLE
+#define AVG_RUN avg_run_f64
+#else
+#define AVG_RUN avg_run_f32
+#endif
 
 #if LVEC_DOUBLE
 long long avg_time_ms(double t_s)
@@ -43,6 +47,8 @@ int AVG_RUN(const scenario_t *sc, avg_row_fn fn, void *ctx, avg_info_t *info, ch
     lvec_cfg cfg;
     lvec_state st;
     lvec_out out;
+    lvec_angles ang;
+    lvec_diagnostics dg;
     lvec_real w[3], q[4];
     lvec_status rc;
     long n = scenario_rows(sc), k;
@@ -79,19 +85,23 @@ int AVG_RUN(const scenario_t *sc, avg_row_fn fn, void *ctx, avg_info_t *info, ch
         return 2;
     }
     if (info != NULL) {
-        info->F = (double)st.F;
-        info->G = (double)st.G;
-        info->kappa0 = (double)st.kappa0;
-        info->k2 = (double)st.k2;
-        info->sep = (double)st.sep;
-        info->t_nut = (double)st.t_nut;
-        info->regime = st.regime;
-        info->flags = st.flags;
+        if (lvec_diag(&st, &dg) != LVEC_OK) {
+            snprintf(err, errlen, "scenario: telemetry of the flight module's state failed");
+            return 2;
+        }
+        info->F = (double)dg.F;
+        info->G = (double)dg.G;
+        info->kappa0 = (double)dg.kappa0;
+        info->k2 = (double)dg.k2;
+        info->sep = (double)dg.sep;
+        info->t_nut = (double)dg.t_nut;
+        info->regime = dg.regime;
+        info->flags = dg.flags;
     }
     for (k = 0; k < n; k++) {
         avg_row_t r;
         double t = sc->t_start + (double)k * sc->dt;
-        rc = lvec_predict(&st, avg_time_ms(t), &out);
+        rc = lvec_predict_angles(&st, avg_time_ms(t), &out, &ang);
         if (rc != LVEC_OK) {
             snprintf(err, errlen, "t_end: prediction failed at t = %.17g (%s)", t,
                      lvec_status_name(rc));
@@ -102,10 +112,10 @@ int AVG_RUN(const scenario_t *sc, avg_row_fn fn, void *ctx, avg_info_t *info, ch
         for (i = 0; i < 3; i++) {
             r.l_O[i] = (double)out.l_O[i];
         }
-        r.rho = (double)out.rho;
-        r.sigma = (double)out.sigma;
-        r.chi = (double)out.chi;
-        r.eps_L = (double)out.eps_L;
+        r.rho = (double)ang.rho;
+        r.sigma = (double)ang.sigma;
+        r.chi = (double)ang.chi;
+        r.eps_L = (double)ang.eps_L;
         r.R = (double)out.R;
         r.rev = (long)out.rev;
         if (fn(&r, ctx) != 0) {

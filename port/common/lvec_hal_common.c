@@ -32,7 +32,7 @@ void lvec_port_set_sun_table(const lvec_port_sun_sample *tab, size_t n)
     sun_next = 0u;
 }
 
-lvec_hal_status lvec_hal_sun(lvec_real s_O[3], lvec_time_t *t_ms)
+lvec_hal_status lvec_hal_sun(float s_O[3], lvec_time_t *t_ms)
 {
     lvec_time_t now;
     size_t k;

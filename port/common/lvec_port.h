@@ -1,21 +1,17 @@
 /*
  * lvec_port.h - what a bare-metal harness sets up for the HAL of the QEMU
- * ports (hal/lvec_hal.h). Names are precision-suffixed like the module's.
+ * ports (hal/lvec_hal.h).
  */
 #ifndef LVEC_PORT_H
 #define LVEC_PORT_H
 
 #include "lvec_hal.h"
 
-#define lvec_port_sun_sample LVEC_SYM(lvec_port_sun_sample)
-#define lvec_port_set_sun_table LVEC_SYM(lvec_port_set_sun_table)
-#define lvec_port_set_time LVEC_SYM(lvec_port_set_time)
-#define lvec_port_uptime_ms LVEC_SYM(lvec_port_uptime_ms)
 
 /** One tabulated sun-sensor measurement. */
 typedef struct {
     lvec_time_t t_ms;  /* [ms] mission time the measurement was taken */
-    lvec_real s_O[3];  /* [-] unit vector spacecraft -> Sun in OXYZ */
+    float s_O[3];      /* [-] unit vector spacecraft -> Sun in OXYZ */
 } lvec_port_sun_sample;
 
 /**

@@ -56,7 +56,7 @@ lvec_hal_status lvec_hal_time(lvec_time_t *t_ms)
     return LVEC_HAL_OK;
 }
 
-lvec_hal_status lvec_hal_sun(lvec_real s_O[3], lvec_time_t *t_ms)
+lvec_hal_status lvec_hal_sun(float s_O[3], lvec_time_t *t_ms)
 {
     double n, M, E, nu;
     int i;
@@ -77,9 +77,9 @@ lvec_hal_status lvec_hal_sun(lvec_real s_O[3], lvec_time_t *t_ms)
         E -= (E - hh.e * sin(E) - M) / (1.0 - hh.e * cos(E));
     }
     nu = 2.0 * atan2(sqrt(1.0 + hh.e) * sin(E / 2.0), sqrt(1.0 - hh.e) * cos(E / 2.0)) + hh.err;
-    s_O[0] = (lvec_real)-sin(nu);
-    s_O[1] = (lvec_real)0.0;
-    s_O[2] = (lvec_real)-cos(nu);
+    s_O[0] = (float)-sin(nu);
+    s_O[1] = 0.0f;
+    s_O[2] = (float)-cos(nu);
     *t_ms = t;
     return LVEC_HAL_OK;
 }

@@ -10,10 +10,6 @@
 
 #include "lvec_hal.h"
 
-#define lvec_hal_host_clock LVEC_SYM(lvec_hal_host_clock)
-#define lvec_hal_host_set_time LVEC_SYM(lvec_hal_host_set_time)
-#define lvec_hal_host_orbit LVEC_SYM(lvec_hal_host_orbit)
-#define lvec_hal_host_sun_error LVEC_SYM(lvec_hal_host_sun_error)
 
 /** Use the host clock: mission time = now + offset_ms. */
 void lvec_hal_host_clock(lvec_time_t offset_ms);
