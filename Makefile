@@ -32,6 +32,11 @@ SIM_SRC := $(sort $(filter-out $(SIM_MAINS),$(wildcard sim_host/*.c)))
 TEST_SRC := $(sort $(wildcard test/test_*.c))
 TSUP_SRC := $(sort $(wildcard test/support/*.c))
 TESTS := $(patsubst test/%.c,%,$(TEST_SRC))
+# Tests of one precision only: the full-dynamics reference is double; the
+# application step is the float flight configuration (hal/lvec_app.h).
+F64_ONLY := test_full
+F32_ONLY := test_app
+tests_of = $(filter-out $(if $(filter f32,$(call prec,$(1))),$(F64_ONLY),$(F32_ONLY)),$(TESTS))
 
 # Variants: <precision> and <precision>-san.
 VARIANTS := $(PRECISIONS) $(addsuffix -san,$(PRECISIONS))
@@ -92,7 +97,7 @@ accuracy: $(HOST)/lvec-accuracy
 	$(HOST)/lvec-accuracy --md docs/accuracy.md
 
 # ---- the test suites ---------------------------------------------------------
-TEST_BINS := $(foreach v,$(VARIANTS),$(addprefix $(HOST)/$(v)/,$(TESTS)))
+TEST_BINS := $(foreach v,$(VARIANTS),$(addprefix $(HOST)/$(v)/,$(call tests_of,$(v))))
 host-tests: $(TEST_BINS)
 	@bash tools/run-tests.sh $(TEST_BINS)
 cli-tests: $(HOST)/lvec-sim

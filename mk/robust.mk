@@ -22,7 +22,7 @@ $(HOST)/$(1)/$(2): $(HOST)/$(1)/obj/test/$(2).o $(HOST)/$(1)/obj/test/fpe/fpe_on
 	$$(CC) -Wl,--start-group $$^ -Wl,--end-group -lcmocka -lm -lpthread -o $$@
 endef
 $(foreach v,$(FPE_VARIANTS),$(foreach t,$(TESTS),$(eval $(call FPE_LINK,$(v),$(t)))))
-FPE_BINS := $(foreach v,$(FPE_VARIANTS),$(addprefix $(HOST)/$(v)/,$(TESTS)))
+FPE_BINS := $(foreach v,$(FPE_VARIANTS),$(addprefix $(HOST)/$(v)/,$(call tests_of,$(v))))
 
 .PHONY: fpe-tests
 fpe-tests: $(FPE_BINS)
@@ -81,7 +81,7 @@ $(foreach v,$(COV_VARIANTS),$(eval $(call VARIANT_RULES,$(v))))
 # fsw at -O0 with coverage; the rest as usual, linked with the gcov runtime
 $(foreach v,$(COV_VARIANTS),$(HOST)/$(v)/%): FSW_FLAGS := $(filter-out -O2,$(FSW_FLAGS)) -O0 --coverage
 $(foreach v,$(COV_VARIANTS),$(HOST)/$(v)/%): CC := $(CC) --coverage
-COV_BINS := $(foreach v,$(COV_VARIANTS),$(addprefix $(HOST)/$(v)/,$(TESTS)))
+COV_BINS := $(foreach v,$(COV_VARIANTS),$(addprefix $(HOST)/$(v)/,$(call tests_of,$(v))))
 COV_DEPS := $(DEPS_STAMP)
 LCOV := lcov --quiet --rc lcov_branch_coverage=1
 .PHONY: coverage

@@ -16,7 +16,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "lvec.h"
+#include "lvec_test.h"
 #include "ref_avg.h"
 
 #define AU 1.495978707e11
@@ -80,7 +80,7 @@ static double run_case(const a1_case *k, uint32_t *flags_out, double *k0_out, do
                                        (sqrtl((long double)MU_SUN / ((long double)p * p * p)) *
                                         powl(1.0L - (long double)k->e * k->e, 1.5L)) * 1e9L);
     assert_int_equal(lvec_init_omega(&st, &cfg, wr, qr, t0), LVEC_OK);
-    assert_true((st.flags & LVEC_FLAG_A1) != 0u || k->a1 == 0.0);
+    assert_true((lvec_test_diag(&st).flags & LVEC_FLAG_A1) != 0u || k->a1 == 0.0);
     tper = (lvec_time_t)(cfg.period_ns / 1000000u);
     nu_prev = ref_nu_at(t0, cfg.t_peri, MU_SUN, p, k->e);
     for (j = 1; j <= 8 * ORBITS; j++) {
@@ -98,7 +98,7 @@ static double run_case(const a1_case *k, uint32_t *flags_out, double *k0_out, do
         worst = fmax(worst, ref_angle(a, b));
         assert_true(fabs(a[0] * a[0] + a[1] * a[1] + a[2] * a[2] - 1.0) < 10.0 * (double)LVEC_EPS);
     }
-    *flags_out = st.flags;
+    *flags_out = lvec_test_diag(&st).flags;
     *k0_out = (double)k0;
     *k1_out = (double)k1;
     return worst;
@@ -152,10 +152,10 @@ static void test_a1_continuity(void **unused)
     cfg.p = LVEC_R(1.495978707e11);
     cfg.e = LVEC_R(0.1);
     assert_int_equal(lvec_init_omega(&s0, &cfg, w, q, 0), LVEC_OK);
-    assert_true((s0.flags & LVEC_FLAG_A1) == 0u);
+    assert_true((lvec_test_diag(&s0).flags & LVEC_FLAG_A1) == 0u);
     cfg.a1 = LVEC_R(2.3e-19); /* kappa1 ~ 1e-15: physically invisible over 60 rad of nu */
     assert_int_equal(lvec_init_omega(&s1, &cfg, w, q, 0), LVEC_OK);
-    assert_true((s1.flags & LVEC_FLAG_A1) != 0u);
+    assert_true((lvec_test_diag(&s1).flags & LVEC_FLAG_A1) != 0u);
     for (k = 0; k < 60; k++) {
         lvec_out a, b;
         double x[3], y[3];

@@ -16,7 +16,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "lvec.h"
+#include "lvec_test.h"
 #include "ref_avg.h"
 
 #if LVEC_DOUBLE
@@ -135,10 +135,13 @@ static void test_axisymmetric_F(void **unused)
     axi_case c;
     (void)unused;
     axi_setup(&c, 2.3e-5, 0.0167);
-    assert_true(fabs((double)c.st.F - 0.45 * 2000.0 / (double)c.L) < BAR(1e-14, 1e-6));
-    assert_true(fabs((double)c.st.kappa0 - (double)c.kappa0) < BAR(1e-14, 1e-6) * fabs((double)c.kappa0));
-    assert_int_equal(c.st.regime, LVEC_REGIME_AXIS_MAX);
-    assert_true((c.st.flags & LVEC_FLAG_EQUAL_MOMENTS) != 0u);
+    {
+        const lvec_diagnostics d = lvec_test_diag(&c.st);
+        assert_true(fabs((double)d.F - 0.45 * 2000.0 / (double)c.L) < BAR(1e-14, 1e-6));
+        assert_true(fabs((double)d.kappa0 - (double)c.kappa0) < BAR(1e-14, 1e-6) * fabs((double)c.kappa0));
+        assert_int_equal(d.regime, LVEC_REGIME_AXIS_MAX);
+        assert_true((d.flags & LVEC_FLAG_EQUAL_MOMENTS) != 0u);
+    }
 }
 
 /* closed form vs RK4 of the averaged ODE over 100 orbits, e = 0.3, and vs the
@@ -191,17 +194,18 @@ static void test_first_integral(void **unused)
     axi_setup(&c, 3.0e-4, 0.2);
     for (k = 0; k <= 500; k++) {
         lvec_out o;
+        lvec_angles a;
         double h;
-        assert_int_equal(lvec_predict(&c.st, c.t0 + (lvec_time_t)k * 86400000LL * 7, &o), LVEC_OK);
-        h = cos((double)o.rho) - (double)c.st.kappa0 * sin((double)o.rho) * cos((double)o.chi);
+        assert_int_equal(lvec_predict_angles(&c.st, c.t0 + (lvec_time_t)k * 86400000LL * 7, &o, &a), LVEC_OK);
+        h = cos((double)a.rho) - (double)lvec_test_diag(&c.st).kappa0 * sin((double)a.rho) * cos((double)a.chi);
         if (k == 0) {
             h0 = h;
         }
         worst = fmax(worst, fabs(h - h0));
         /* chi = sigma - nu, and the angles agree with l_O */
-        assert_true(fabs(cos((double)o.rho) - (double)o.l_O[1]) < BAR(1e-14, 1e-6));
-        assert_true(fabs(sin((double)o.rho) * sin((double)o.sigma) - (double)o.l_O[0]) < BAR(1e-14, 1e-6));
-        assert_true(fabs(sin((double)o.rho) * cos((double)o.chi) - cos((double)o.eps_L)) < BAR(1e-14, 1e-6));
+        assert_true(fabs(cos((double)a.rho) - (double)o.l_O[1]) < BAR(1e-14, 1e-6));
+        assert_true(fabs(sin((double)a.rho) * sin((double)a.sigma) - (double)o.l_O[0]) < BAR(1e-14, 1e-6));
+        assert_true(fabs(sin((double)a.rho) * cos((double)a.chi) - cos((double)a.eps_L)) < BAR(1e-14, 1e-6));
     }
     printf("    first integral drift %.3g over 500 weeks\n", worst);
     assert_true(worst < BAR(1e-13, 2e-6));
@@ -224,8 +228,8 @@ static void test_F_zero_fixed(void **unused)
         w[i] = (lvec_real)(LB[i] / I[i]);
     }
     assert_int_equal(lvec_init_omega(&st, &cfg, w, q, 0), LVEC_OK);
-    assert_true(st.F == LVEC_R(0.0));
-    assert_int_equal(st.regime, LVEC_REGIME_AXIS_MAX);
+    assert_true(lvec_test_diag(&st).F == LVEC_R(0.0));
+    assert_int_equal(lvec_test_diag(&st).regime, LVEC_REGIME_AXIS_MAX);
     assert_int_equal(lvec_predict(&st, 0, &o0), LVEC_OK);
     for (k = 1; k < 200; k++) {
         double a[3], b[3];
@@ -267,8 +271,8 @@ static void test_relabel(void **unused)
     wr[0] = (lvec_real)-w[0]; wr[1] = (lvec_real)-w[1];
     to_real(qb, qr, 4);
     assert_int_equal(lvec_init_omega(&sb, &cb, wr, qr, 0), LVEC_OK);
-    assert_true(fabs((double)(s0.F - sa.F)) < BAR(1e-14, 1e-6));
-    assert_true(fabs((double)(s0.G - sb.G)) < BAR(1e-14, 1e-6));
+    assert_true(fabs((double)(lvec_test_diag(&s0).F - lvec_test_diag(&sa).F)) < BAR(1e-14, 1e-6));
+    assert_true(fabs((double)(lvec_test_diag(&s0).G - lvec_test_diag(&sb).G)) < BAR(1e-14, 1e-6));
     for (k = 0; k < 50; k++) {
         lvec_out o0, oa, ob;
         long double r[3];
@@ -358,7 +362,7 @@ static void test_reanchor(void **unused)
     axi_setup(&c, 2.0e-4, 0.3);
     s = c.st;
     assert_int_equal(lvec_reanchor_epoch(&s, c.t0 + 7 * YEAR_MS + 5), LVEC_OK);
-    assert_true(s.t0 == c.t0 + 7 * YEAR_MS + 5);
+    assert_true(lvec_test_diag(&s).t0 == c.t0 + 7 * YEAR_MS + 5);
     for (k = 0; k < 40; k++) {
         lvec_out a, b;
         long double r[3];
@@ -381,7 +385,8 @@ static void test_reanchor(void **unused)
     }
     s = c.st;
     assert_int_equal(lvec_reanchor_l(&s, LO, c.t0), LVEC_OK);
-    assert_true(fabs((double)(s.kappa0 - c.st.kappa0 / LVEC_R(2.0))) < BAR(1e-15, 1e-7));
+    assert_true(fabs((double)(lvec_test_diag(&s).kappa0 - lvec_test_diag(&c.st).kappa0 / LVEC_R(2.0))) <
+                BAR(1e-15, 1e-7));
     for (k = 0; k < 40; k++) {
         lvec_out a, b;
         long double r[3];
@@ -393,24 +398,55 @@ static void test_reanchor(void **unused)
     }
 }
 
-/* nu is continuous and rev counts perihelia. */
-static void test_nu_continuous(void **unused)
+/* nu, rev and R against a long-double Kepler solution (test/support/ref_avg.c):
+ * rev is the revolution of the nearest perihelion, nu_frac in [-pi, pi),
+ * nu continuous, R = p / (1 + e cos nu) at the module's nu. Times are daily over 11 years at
+ * e = 0.9, and a sweep across aphelion at 1 s steps. */
+static void check_anomaly(const axi_case *c, lvec_time_t t, double *worst_nu, double *worst_R)
+{
+    const long double PI_L = 3.141592653589793238462643383279503L;
+    const long double nu = nu_ref(c, t);
+    const long double rev = floorl((nu + PI_L) / (2.0L * PI_L));
+    const long double frac = nu - 2.0L * PI_L * rev;
+    const long double p = (long double)c->cfg.p, e = (long double)c->cfg.e;
+    long double R;
+    lvec_out o;
+    assert_int_equal(lvec_predict(&c->st, t, &o), LVEC_OK);
+    R = p / (1.0L + e * cosl((long double)o.nu_frac)); /* R of the module's own nu: the formula alone */
+    {
+        const lvec_real pi_build = (lvec_real)3.14159265358979323846; /* [-pi, pi) of the build's pi */
+        assert_true(o.nu_frac >= -pi_build && o.nu_frac < pi_build);
+    }
+    if (fabsl(fabsl(frac) - PI_L) > 1e-4L) { /* the revolution is unambiguous off aphelion */
+        assert_int_equal(o.rev, (int32_t)rev);
+        *worst_nu = fmax(*worst_nu, (double)fabsl((long double)o.nu_frac - frac));
+    }
+    *worst_nu = fmax(*worst_nu, (double)(fabsl((long double)o.nu - nu) / (1.0L + fabsl(nu))));
+    /* cos nu comes with nu from Kepler, each to a few eps: R/R moves by e dcos / (1 + e cos nu) */
+    *worst_R = fmax(*worst_R, (double)(fabsl((long double)o.R - R) / R /
+                                       (1.0L + e / (1.0L + e * cosl((long double)o.nu_frac)))));
+}
+
+static void test_anomaly_truth(void **unused)
 {
     axi_case c;
-    double prev = -1e300;
-    int32_t rev_prev = INT32_MIN;
+    double wnu = 0.0, wR = 0.0;
+    lvec_time_t t_aph;
     int k;
     (void)unused;
     axi_setup(&c, 2.0e-5, 0.9);
     for (k = 0; k < 4000; k++) {
-        lvec_out o;
-        assert_int_equal(lvec_predict(&c.st, c.t0 + (lvec_time_t)k * 86400000LL, &o), LVEC_OK);
-        assert_true((double)o.nu > prev);
-        assert_true(o.rev == rev_prev || o.rev == rev_prev + 1 || k == 0);
-        assert_true(fabs((double)o.nu - (6.283185307179586 * o.rev + (double)o.nu_frac)) < BAR(1e-9, 1e-3));
-        prev = (double)o.nu;
-        rev_prev = o.rev;
+        check_anomaly(&c, c.t0 + (lvec_time_t)k * 86400000LL, &wnu, &wR);
     }
+    /* the aphelion after t0: half a period after a perihelion of the ref */
+    t_aph = c.cfg.t_peri + (lvec_time_t)(c.cfg.period_ns / 2000000u) * 9;
+    for (k = -200; k <= 200; k++) {
+        check_anomaly(&c, t_aph + (lvec_time_t)k * 1000, &wnu, &wR);
+    }
+    printf("    nu vs long-double Kepler %.3g rad, R %.3g relative over (1 + e/(1 + e cos nu)) (e = 0.9)\n",
+           wnu, wR);
+    assert_true(wnu < BAR(1e-12, 2e-5));
+    assert_true(wR < 8.0 * (double)LVEC_EPS);
 }
 
 /* ---- bad input: each gets its status, the state is left as it was -------- */
@@ -511,7 +547,7 @@ static void test_bad_input(void **unused)
     memset(&s, 0, sizeof s);
     assert_int_equal(lvec_predict(&s, 0, &o), LVEC_E_STATE);
     s = before;
-    s.magic ^= (32u ^ 64u);
+    s.opaque[0] ^= (32u ^ 64u); /* the precision in the core's identity word (little-endian) */
     assert_int_equal(lvec_predict(&s, 0, &o), LVEC_E_STATE);
     assert_string_equal(lvec_status_name(LVEC_E_TIME), "LVEC_E_TIME");
     assert_string_equal(lvec_status_name((lvec_status)999), "LVEC_E_UNKNOWN");
@@ -524,7 +560,7 @@ int main(void)
         cmocka_unit_test(test_first_integral), cmocka_unit_test(test_F_zero_fixed),
         cmocka_unit_test(test_relabel),        cmocka_unit_test(test_sun_path),
         cmocka_unit_test(test_init_paths),     cmocka_unit_test(test_reanchor),
-        cmocka_unit_test(test_nu_continuous),  cmocka_unit_test(test_bad_input),
+        cmocka_unit_test(test_anomaly_truth),  cmocka_unit_test(test_bad_input),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

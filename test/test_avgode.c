@@ -22,7 +22,7 @@
 #include <string.h>
 
 #include "avg_ode.h"
-#include "lvec.h"
+#include "lvec_test.h"
 #include "ref_avg.h"
 
 #define RTOL_REF 1e-13
@@ -62,6 +62,7 @@ static void run(const ocase *c)
 {
     scenario_t sc;
     lvec_cfg cfg;
+    lvec_diagnostics dg;
     lvec_state st;
     lvec_real wr[3], qr[4];
     rows ref;
@@ -112,9 +113,10 @@ static void run(const ocase *c)
     cfg.t_peri = (lvec_time_t)llround(sc.t_peri * 1000.0);
     cfg.period_ns = (uint64_t)llround(per * 1e9);
     assert_int_equal(lvec_init_omega(&st, &cfg, wr, qr, (lvec_time_t)llround(sc.t_start * 1000.0)), LVEC_OK);
-    assert_true(fabs((double)st.F - fg[0]) < FG_TOL && fabs((double)st.G - fg[1]) < FG_TOL);
-    fg[0] = (double)st.F;
-    fg[1] = (double)st.G;
+    dg = lvec_test_diag(&st);
+    assert_true(fabs((double)dg.F - fg[0]) < FG_TOL && fabs((double)dg.G - fg[1]) < FG_TOL);
+    fg[0] = (double)dg.F;
+    fg[1] = (double)dg.G;
     assert_int_equal(avgode_run(&sc, RTOL_REF, fg, keep, &ref, kap, err, sizeof err), 0);
     assert_int_equal(ref.n, n);
     for (k = 0; k < n; k++) {
@@ -125,7 +127,7 @@ static void run(const ocase *c)
         worst = fmax(worst, ref_angle(a, ref.r[k].l));
     }
     printf("    %-22s F %+.6f (ode %+.6f) G %+.6f (ode %+.6f) kappa0 %+.3f kappa1 %+.3f flags 0x%x: %.3g rad over %.0f orbits\n",
-           c->name, (double)st.F, kap[0], (double)st.G, kap[1], kap[2], kap[3], (unsigned)st.flags, worst, ORBITS);
+           c->name, (double)dg.F, kap[0], (double)dg.G, kap[1], kap[2], kap[3], (unsigned)dg.flags, worst, ORBITS);
     free(ref.r);
     assert_true(worst < BAR);
 }

@@ -20,7 +20,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "lvec.h"
+#include "lvec_test.h"
 
 #if LVEC_DOUBLE
 typedef uint64_t ubits;
@@ -69,6 +69,8 @@ typedef struct {
     size_t len, used;
     unsigned null_arg;    /* 1-based index of the pointer argument passed as NULL */
     lvec_out out;
+    lvec_angles ang;
+    lvec_diagnostics diag;
     lvec_sun_chk chk;
 } args;
 
@@ -116,11 +118,11 @@ static void good_args(args *a)
 /* ---- the call ------------------------------------------------------------ */
 enum {
     FN_INIT_OMEGA, FN_INIT_LT, FN_PREDICT, FN_PREDICT_SUN, FN_SUN_CHECK, FN_REANCHOR_EPOCH,
-    FN_REANCHOR_L, FN_CFG_DEFAULTS, FN_CHECKPOINT, FN_RESTORE, FN_N
+    FN_REANCHOR_L, FN_CFG_DEFAULTS, FN_CHECKPOINT, FN_RESTORE, FN_PREDICT_ANGLES, FN_DIAG, FN_N
 };
 static const char *const fn_name[FN_N] = {
     "init_omega", "init_lt", "predict", "predict_sun", "sun_check", "reanchor_epoch",
-    "reanchor_l", "cfg_defaults", "checkpoint", "restore"};
+    "reanchor_l", "cfg_defaults", "checkpoint", "restore", "predict_angles", "diag"};
 
 #define P(i, p) ((a->null_arg == (i)) ? NULL : (p))
 static lvec_status call(args *a, int fn)
@@ -138,6 +140,8 @@ static lvec_status call(args *a, int fn)
     case FN_CFG_DEFAULTS: return lvec_cfg_defaults(P(1, &a->cfg));
     case FN_CHECKPOINT:
         return lvec_checkpoint(P(1, &a->st), P(2, a->buf), a->len, P(3, &a->used));
+    case FN_PREDICT_ANGLES: return lvec_predict_angles(P(1, &a->st), a->t, P(2, &a->out), P(3, &a->ang));
+    case FN_DIAG: return lvec_diag(P(1, &a->st), P(2, &a->diag));
     default: return lvec_restore(P(1, &a->st), P(2, a->buf), a->len);
     }
 }
@@ -181,14 +185,19 @@ static void reseal_buf(args *a)
  * test recomputes the check by a round trip through a copy) */
 static void spoil_zero_state(args *a) { memset(&a->st, 0, sizeof a->st); }
 static void spoil_garbage_state(args *a) { memset(&a->st, 0xA5, sizeof a->st); }
+/* a byte of the core (read by every call) and one of the model block (the
+ * configuration and anchor: read by re-anchoring, telemetry, checkpoint) */
+static void spoil_core_byte(args *a) { ((uint8_t *)&a->st)[20] ^= 0x10u; }
 static void spoil_state_byte(args *a) { ((uint8_t *)&a->st)[sizeof a->st - 3u] ^= 0x10u; }
+/* The core's identity word opens the state: 'L' << 24 | block << 16 |
+ * version << 8 | precision (fsw/state/layout.h), little-endian on the host. */
 static void spoil_other_precision(args *a)
 {
-    /* a state of the other build: its header says so; the rest is ours */
-    a->st.precision = (uint16_t)(LVEC_PRECISION_ID == 32u ? 64u : 32u);
+    /* a state of the other build: its identity says so; the rest is ours */
+    a->st.opaque[0] ^= (uint64_t)(32u ^ 64u);
 }
-static void spoil_other_version(args *a) { a->st.version = (uint16_t)(LVEC_STATE_VERSION + 1u); }
-static void spoil_magic(args *a) { a->st.magic ^= 1u; }
+static void spoil_other_version(args *a) { a->st.opaque[0] ^= (uint64_t)1u << 8; }
+static void spoil_magic(args *a) { a->st.opaque[0] ^= (uint64_t)1u << 24; }
 static void spoil_T_low(args *a) { a->T = LVEC_R(89.0); }
 static void spoil_T_high(args *a) { a->T = LVEC_R(181.0); }
 static void spoil_T_zero(args *a) { a->T = LVEC_R(0.0); }
@@ -218,7 +227,7 @@ static void spoil_p_big(args *a) { a->cfg.p = LVEC_R(2.0e15); }
 static void spoil_a1_big(args *a) { a->cfg.a1 = LVEC_R(2.0e3); }
 static void spoil_nutol_big(args *a) { a->cfg.sun_nu_tol = LVEC_R(3.5); }
 static void spoil_unittol_neg(args *a) { a->cfg.sun_unit_tol = LVEC_R(-0.1); }
-static void spoil_unittol_big(args *a) { a->cfg.sun_unit_tol = LVEC_R(0.5); }
+static void spoil_unittol_big(args *a) { a->cfg.sun_unit_tol = LVEC_R(0.5000001); }
 static void spoil_quattol_neg(args *a) { a->cfg.quat_unit_tol = LVEC_R(-0.1); }
 static void spoil_septol_neg(args *a) { a->cfg.sep_tol = LVEC_R(-0.1); }
 static void spoil_L_kappa(args *a) { a->L[0] = LVEC_R(2.0e-9); a->L[1] = LVEC_R(0.0); a->L[2] = LVEC_R(0.0); }
@@ -259,8 +268,8 @@ static void spoil_p_neg(args *a) { a->cfg.p = LVEC_R(-1.0); }
 static void spoil_mu_zero(args *a) { a->cfg.mu = LVEC_R(0.0); }
 static void spoil_r0_neg(args *a) { a->cfg.r0 = LVEC_R(-1.0); }
 static void spoil_tol_neg(args *a) { a->cfg.sun_nu_tol = LVEC_R(-0.01); }
-static void spoil_tol_big(args *a) { a->cfg.quat_unit_tol = LVEC_R(0.5); }
-static void spoil_sep_tol(args *a) { a->cfg.sep_tol = LVEC_R(1.0); }
+static void spoil_tol_big(args *a) { a->cfg.quat_unit_tol = LVEC_R(0.5000001); }
+static void spoil_sep_tol(args *a) { a->cfg.sep_tol = LVEC_R(1.0000001); }
 static void spoil_period(args *a) { a->cfg.period_ns = 1000u; }
 static void spoil_period_off(args *a) { a->cfg.period_ns = 31557600000000000ull; }
 static void spoil_kappa(args *a) { a->cfg.a0 = LVEC_R(1.0e3); }
@@ -295,39 +304,43 @@ static void spoil_buf_magic(args *a) { a->buf[0] = 'X'; reseal_buf(a); }
 static void spoil_buf_version(args *a) { a->buf[4] = (uint8_t)(a->buf[4] + 1u); reseal_buf(a); }
 static void spoil_buf_precision(args *a)
 {
-    a->buf[6] = (uint8_t)(LVEC_PRECISION_ID == 32u ? 64u : 32u);
+    a->buf[6] = (uint8_t)(LVEC_DOUBLE ? 32u : 64u);
     reseal_buf(a);
 }
 static void spoil_buf_length(args *a) { put_le32(&a->buf[8], LVEC_CKPT_SIZE + 4u); }
 static void spoil_buf_length_small(args *a) { put_le32(&a->buf[8], 8u); }
 static void spoil_buf_length_huge(args *a) { put_le32(&a->buf[8], 0xFFFFFFF0u); }
-/* the e field (payload offset 36: regime, flags, rev0, t_peri, rate) set to 2 */
-static void spoil_buf_e(args *a)
+/* Checkpoint payload (fsw/ckpt/ckpt.c): 12-byte header, t_peri, period_ns,
+ * the configuration's reals (inertia_B[3], a0, a1, r0, mu, p, e, ...), then
+ * t0 and the anchor's reals (l_in[3], L, D, cos_lz). */
+#define CK_CFG_REAL(i) (12u + 16u + (size_t)(i) * sizeof(lvec_real))
+#define CK_PRIM_REAL(i) (12u + 16u + 13u * sizeof(lvec_real) + 8u + (size_t)(i) * sizeof(lvec_real))
+static void put_real(args *a, size_t off, ubits b)
 {
-    lvec_real two = LVEC_R(2.0);
-    ubits b;
     size_t k;
-    memcpy(&b, &two, sizeof b);
-    for (k = 0; k < sizeof b; k++) {
-        a->buf[12u + 36u + k] = (uint8_t)(b >> (8u * k));
-    }
-    reseal_buf(a);
-}
-/* a non-finite real inside a correctly sealed checkpoint (w_mag) */
-static void spoil_buf_nan(args *a)
-{
-    ubits b = BITS_NAN;
-    size_t k, off = 12u + 36u + 22u * sizeof(lvec_real);
     for (k = 0; k < sizeof b; k++) {
         a->buf[off + k] = (uint8_t)(b >> (8u * k));
     }
     reseal_buf(a);
 }
-/* an anchor that is not unit: cA[1] (payload: t0, nu0, cA[0], cA[1]) */
-static void spoil_buf_anchor(args *a)
+static void spoil_buf_e(args *a)
 {
-    a->buf[12u + 36u + 28u * sizeof(lvec_real) + 8u + 2u * sizeof(lvec_real) + 2u] ^= 0x40u;
-    reseal_buf(a);
+    lvec_real two = LVEC_R(2.0);
+    ubits b;
+    memcpy(&b, &two, sizeof b);
+    put_real(a, CK_CFG_REAL(8), b); /* e = 2 */
+}
+/* a non-finite real inside a correctly sealed checkpoint (mu) */
+static void spoil_buf_nan(args *a) { put_real(a, CK_CFG_REAL(6), BITS_NAN); }
+/* |L| = 0 in the anchor */
+static void spoil_buf_L(args *a) { put_real(a, CK_PRIM_REAL(3), 0u); }
+/* D beyond the moments: no torque-free motion has it */
+static void spoil_buf_D(args *a)
+{
+    lvec_real big = LVEC_R(9000.0);
+    ubits b;
+    memcpy(&b, &big, sizeof b);
+    put_real(a, CK_PRIM_REAL(4), b);
 }
 static void null1(args *a) { a->null_arg = 1u; }
 static void null2(args *a) { a->null_arg = 2u; }
@@ -366,6 +379,17 @@ static const bad_row rows[] = {
     {"buf NULL", FN_CHECKPOINT, null2, LVEC_E_NULL},
     {"used NULL", FN_CHECKPOINT, null3, LVEC_E_NULL},
     {"st NULL", FN_RESTORE, null1, LVEC_E_NULL},
+    {"st NULL", FN_PREDICT_ANGLES, null1, LVEC_E_NULL},
+    {"out NULL", FN_PREDICT_ANGLES, null2, LVEC_E_NULL},
+    {"ang NULL", FN_PREDICT_ANGLES, null3, LVEC_E_NULL},
+    {"st NULL", FN_DIAG, null1, LVEC_E_NULL},
+    {"diag NULL", FN_DIAG, null2, LVEC_E_NULL},
+    {"core byte changed", FN_PREDICT_ANGLES, spoil_core_byte, LVEC_E_CORRUPT},
+    {"core byte changed", FN_DIAG, spoil_core_byte, LVEC_E_CORRUPT},
+    {"one byte changed", FN_DIAG, spoil_state_byte, LVEC_E_CORRUPT},
+    {"zero state", FN_DIAG, spoil_zero_state, LVEC_E_STATE},
+    {"zero state", FN_PREDICT_ANGLES, spoil_zero_state, LVEC_E_STATE},
+    {"t = INT64_MAX", FN_PREDICT_ANGLES, spoil_t_max, LVEC_E_TIME},
     {"buf NULL", FN_RESTORE, null2, LVEC_E_NULL},
     /* zero and negative values, e at 1 and beyond, triangle, tolerances */
     {"I = 0", FN_INIT_OMEGA, spoil_I_zero, LVEC_E_INERTIA},
@@ -381,8 +405,8 @@ static const bad_row rows[] = {
     {"mu = 0", FN_INIT_OMEGA, spoil_mu_zero, LVEC_E_MU},
     {"r0 < 0", FN_INIT_OMEGA, spoil_r0_neg, LVEC_E_R0},
     {"sun_nu_tol < 0", FN_INIT_OMEGA, spoil_tol_neg, LVEC_E_TOL},
-    {"quat_unit_tol = 0.5", FN_INIT_LT, spoil_tol_big, LVEC_E_TOL},
-    {"sep_tol = 1", FN_INIT_OMEGA, spoil_sep_tol, LVEC_E_TOL},
+    {"quat_unit_tol > 0.5", FN_INIT_LT, spoil_tol_big, LVEC_E_TOL},
+    {"sep_tol > 1", FN_INIT_OMEGA, spoil_sep_tol, LVEC_E_TOL},
     {"period_ns = 1 us", FN_INIT_OMEGA, spoil_period, LVEC_E_PERIOD},
     {"period_ns 1000 y", FN_INIT_LT, spoil_period_off, LVEC_E_PERIOD},
     {"|kappa0| > 1000", FN_INIT_OMEGA, spoil_kappa, LVEC_E_RANGE},
@@ -434,7 +458,7 @@ static const bad_row rows[] = {
     {"|a1| > 1e3 (domain)", FN_INIT_OMEGA, spoil_a1_big, LVEC_E_RANGE},
     {"sun_nu_tol > pi", FN_INIT_OMEGA, spoil_nutol_big, LVEC_E_TOL},
     {"sun_unit_tol < 0", FN_INIT_OMEGA, spoil_unittol_neg, LVEC_E_TOL},
-    {"sun_unit_tol = 0.5", FN_INIT_OMEGA, spoil_unittol_big, LVEC_E_TOL},
+    {"sun_unit_tol > 0.5", FN_INIT_OMEGA, spoil_unittol_big, LVEC_E_TOL},
     {"quat_unit_tol < 0", FN_INIT_OMEGA, spoil_quattol_neg, LVEC_E_TOL},
     {"sep_tol < 0", FN_INIT_OMEGA, spoil_septol_neg, LVEC_E_TOL},
     {"|L| 2e-9: |kappa0| > 1000", FN_REANCHOR_L, spoil_L_kappa, LVEC_E_RANGE},
@@ -466,9 +490,11 @@ static const bad_row rows[] = {
     {"other precision", FN_CHECKPOINT, spoil_other_precision, LVEC_E_STATE},
     {"other version", FN_PREDICT, spoil_other_version, LVEC_E_STATE},
     {"other version", FN_SUN_CHECK, spoil_other_version, LVEC_E_STATE},
-    {"one byte changed", FN_PREDICT, spoil_state_byte, LVEC_E_CORRUPT},
-    {"one byte changed", FN_PREDICT_SUN, spoil_state_byte, LVEC_E_CORRUPT},
-    {"one byte changed", FN_SUN_CHECK, spoil_state_byte, LVEC_E_CORRUPT},
+    {"core byte changed", FN_PREDICT, spoil_core_byte, LVEC_E_CORRUPT},
+    {"core byte changed", FN_PREDICT_SUN, spoil_core_byte, LVEC_E_CORRUPT},
+    {"core byte changed", FN_SUN_CHECK, spoil_core_byte, LVEC_E_CORRUPT},
+    {"core byte changed", FN_REANCHOR_L, spoil_core_byte, LVEC_E_CORRUPT},
+    {"core byte changed", FN_CHECKPOINT, spoil_core_byte, LVEC_E_CORRUPT},
     {"one byte changed", FN_REANCHOR_EPOCH, spoil_state_byte, LVEC_E_CORRUPT},
     {"one byte changed", FN_REANCHOR_L, spoil_state_byte, LVEC_E_CORRUPT},
     {"one byte changed", FN_CHECKPOINT, spoil_state_byte, LVEC_E_CORRUPT},
@@ -485,8 +511,9 @@ static const bad_row rows[] = {
     {"length field 8", FN_RESTORE, spoil_buf_length_small, LVEC_E_CORRUPT},
     {"length field 4 GiB", FN_RESTORE, spoil_buf_length_huge, LVEC_E_CORRUPT},
     {"e = 2 (CRC valid)", FN_RESTORE, spoil_buf_e, LVEC_E_CORRUPT},
-    {"w_mag NaN (CRC valid)", FN_RESTORE, spoil_buf_nan, LVEC_E_CORRUPT},
-    {"anchor not unit (CRC valid)", FN_RESTORE, spoil_buf_anchor, LVEC_E_CORRUPT},
+    {"mu NaN (CRC valid)", FN_RESTORE, spoil_buf_nan, LVEC_E_CORRUPT},
+    {"|L| = 0 (CRC valid)", FN_RESTORE, spoil_buf_L, LVEC_E_CORRUPT},
+    {"D > Imax (CRC valid)", FN_RESTORE, spoil_buf_D, LVEC_E_CORRUPT},
 };
 #define NROWS (sizeof rows / sizeof rows[0])
 
@@ -498,6 +525,8 @@ static int run_row(const char *what, int fn, void (*spoil)(args *a), lvec_status
     good_args(&a);
     memset(&a.out, 0x5A, sizeof a.out);
     memset(&a.chk, 0x5A, sizeof a.chk);
+    memset(&a.ang, 0x5A, sizeof a.ang);
+    memset(&a.diag, 0x5A, sizeof a.diag);
     a.used = 12345u;
     spoil(&a);
     memcpy(&before, &a, sizeof a);
@@ -573,6 +602,42 @@ static const field_row fields[] = {
 #undef A
 #define NFIELDS (sizeof fields / sizeof fields[0])
 
+/* After an accepted call: its outputs (or, for an init or re-anchor, a
+ * prediction and the telemetry of the state it wrote) are finite. */
+static int outputs_finite(args *a, int fn)
+{
+    lvec_out o;
+    lvec_diagnostics d;
+    const lvec_real *v;
+    size_t i, n;
+    if (fn == FN_SUN_CHECK) {
+        return isfinite((double)a->chk.nu_sun) && isfinite((double)a->chk.nu_kepler) &&
+               isfinite((double)a->chk.dnu);
+    }
+    if (fn == FN_PREDICT || fn == FN_PREDICT_SUN) {
+        o = a->out;
+    } else if (lvec_predict(&a->st, a->t, &o) != LVEC_OK) {
+        return 0;
+    }
+    if (!(isfinite((double)o.l_O[0]) && isfinite((double)o.l_O[1]) && isfinite((double)o.l_O[2]) &&
+          isfinite((double)o.nu) && isfinite((double)o.R)) ||
+        fabs(sqrt((double)o.l_O[0] * (double)o.l_O[0] + (double)o.l_O[1] * (double)o.l_O[1] +
+                  (double)o.l_O[2] * (double)o.l_O[2]) - 1.0) > 8.0 * (double)LVEC_EPS) {
+        return 0;
+    }
+    if (lvec_diag(&a->st, &d) != LVEC_OK) {
+        return 0;
+    }
+    v = &d.nu0; /* the reals of the record follow nu0 (lvec_fields.h) */
+    n = (sizeof d - offsetof(lvec_diagnostics, nu0)) / sizeof(lvec_real);
+    for (i = 0; i < n; i++) {
+        if (!isfinite((double)v[i])) {
+            return 0;
+        }
+    }
+    return 1;
+}
+
 static int sweep_kind;
 static size_t sweep_off;
 static void spoil_field(args *a)
@@ -602,6 +667,10 @@ static void test_field_sweep(void **unused)
                     printf("    %-14s %-28s: refused, expected LVEC_OK\n", fn_name[fields[i].fn],
                            what);
                     bad++;
+                } else if (!outputs_finite(&a, fields[i].fn)) {
+                    printf("    %-14s %-28s: accepted, but an output is not finite\n",
+                           fn_name[fields[i].fn], what);
+                    bad++;
                 }
             } else {
                 bad += run_row(what, fields[i].fn, spoil_field, want);
@@ -614,7 +683,12 @@ static void test_field_sweep(void **unused)
     assert_int_equal(bad, 0);
 }
 
-/* ---- sun check across nu = +-pi: the revolution number of the sun's nu --- */
+/* ---- sun check across nu = +-pi: the revolution number of the sun's nu ---
+ * Sun vectors 0.02 rad ahead of and behind Kepler's nu, on hourly times
+ * across an aphelion. The revolution that goes with the sun's nu follows
+ * from the continuous anomaly: nu_s = nu + sgn 0.02 has
+ * rev = floor((nu_s + pi) / (2 pi)) (nu_frac in [-pi, pi)); it must be
+ * exactly that, and both crossings must occur. */
 static void test_sun_wrap(void **unused)
 {
     static args a;
@@ -622,12 +696,13 @@ static void test_sun_wrap(void **unused)
     int k, seen_up = 0, seen_down = 0;
     (void)unused;
     good_args(&a);
-    /* times around an aphelion (nu = +-pi), sun vectors slightly ahead and behind */
     for (k = -40; k <= 40; k++) {
         lvec_time_t t = a.cfg.t_peri + 182 * T_DAY + 15 * T_DAY / 24 + (lvec_time_t)k * 3600000LL;
         int sgn;
         assert_int_equal(lvec_predict(&a.st, t, &o), LVEC_OK);
         for (sgn = -1; sgn <= 1; sgn += 2) {
+            const double nu_s = 2.0 * M_PI * (double)o.rev + (double)o.nu_frac + sgn * 0.02;
+            const int32_t want = (int32_t)floor((nu_s + M_PI) / (2.0 * M_PI));
             lvec_real nu = o.nu_frac + (lvec_real)sgn * LVEC_R(0.02);
             lvec_sun_chk chk;
             lvec_real s[3];
@@ -636,7 +711,9 @@ static void test_sun_wrap(void **unused)
             s[2] = (lvec_real)-cos((double)nu);
             assert_int_equal(lvec_sun_check(&a.st, s, t, &chk), LVEC_OK);
             assert_true(chk.mismatch);
-            assert_true(chk.rev >= o.rev - 1 && chk.rev <= o.rev + 1);
+            if (fabs(remainder(nu_s, 2.0 * M_PI) - M_PI) > 1e-5 && fabs(remainder(nu_s, 2.0 * M_PI) + M_PI) > 1e-5) {
+                assert_int_equal(chk.rev, want);
+            }
             seen_up += (chk.rev == o.rev + 1);
             seen_down += (chk.rev == o.rev - 1);
         }
@@ -646,18 +723,29 @@ static void test_sun_wrap(void **unused)
     assert_true(seen_up > 0 && seen_down > 0);
 }
 
-/* ---- status names -------------------------------------------------------- */
+/* ---- status names: each enumerator has its own name ---------------------- */
 static void test_status_names(void **unused)
 {
-    int s;
+#define NAME_OF(s) {s, #s}
+    static const struct {
+        lvec_status s;
+        const char *name;
+    } names[] = {
+        NAME_OF(LVEC_OK),        NAME_OF(LVEC_E_NULL),     NAME_OF(LVEC_E_NONFINITE), NAME_OF(LVEC_E_INERTIA),
+        NAME_OF(LVEC_E_TRIANGLE), NAME_OF(LVEC_E_L_ZERO),  NAME_OF(LVEC_E_ENERGY),    NAME_OF(LVEC_E_ECC),
+        NAME_OF(LVEC_E_P),       NAME_OF(LVEC_E_MU),       NAME_OF(LVEC_E_R0),        NAME_OF(LVEC_E_SUN),
+        NAME_OF(LVEC_E_TIME),    NAME_OF(LVEC_E_UNSUPPORTED), NAME_OF(LVEC_E_QUAT),   NAME_OF(LVEC_E_STATE),
+        NAME_OF(LVEC_E_RANGE),   NAME_OF(LVEC_E_TOL),      NAME_OF(LVEC_E_COSZ),      NAME_OF(LVEC_E_PERIOD),
+        NAME_OF(LVEC_E_CORRUPT),
+    };
+#undef NAME_OF
+    size_t i;
     (void)unused;
-    for (s = 0; s <= (int)LVEC_E_CORRUPT; s++) {
-        const char *n = lvec_status_name((lvec_status)s);
-        assert_non_null(n);
-        assert_true(strncmp(n, s == 0 ? "LVEC_OK" : "LVEC_E_", s == 0 ? 8u : 7u) == 0);
+    assert_int_equal(sizeof names / sizeof names[0], LVEC_STATUS_COUNT);
+    for (i = 0; i < sizeof names / sizeof names[0]; i++) {
+        assert_string_equal(lvec_status_name(names[i].s), names[i].name);
     }
-    assert_string_equal(lvec_status_name(LVEC_E_CORRUPT), "LVEC_E_CORRUPT");
-    assert_string_equal(lvec_status_name((lvec_status)(LVEC_E_CORRUPT + 1)), "LVEC_E_UNKNOWN");
+    assert_string_equal(lvec_status_name(LVEC_STATUS_COUNT), "LVEC_E_UNKNOWN");
     assert_string_equal(lvec_status_name((lvec_status)-1), "LVEC_E_UNKNOWN");
 }
 

@@ -21,7 +21,7 @@
 #include <string.h>
 
 #include "full_run.h"
-#include "lvec.h"
+#include "lvec_test.h"
 #include "ref_full_ld.h"
 #include "scenario.h"
 #include "track_plot.h"

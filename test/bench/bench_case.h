@@ -7,7 +7,7 @@
 #ifndef BENCH_CASE_H
 #define BENCH_CASE_H
 
-#include "lvec.h"
+#include "lvec_short.h"
 
 #define bench_cfg LVEC_SYM(bench_cfg)
 #define rk4_avg LVEC_SYM(rk4_avg)

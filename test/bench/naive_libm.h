@@ -2,7 +2,7 @@
 #ifndef NAIVE_LIBM_H
 #define NAIVE_LIBM_H
 
-#include "lvec.h"
+#include "lvec_short.h"
 
 #define naive_predict LVEC_SYM(naive_predict)
 /** l and its angles at t from st's anchor: libm trigonometry, Newton Kepler to convergence. */

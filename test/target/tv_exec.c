@@ -10,7 +10,7 @@
  * return LVEC_OK, res->unchanged tells whether all of them are still
  * byte-for-byte as they were (the API's contract).
  */
-#include "lvec.h"
+#include "lvec_short.h"
 #include "tv.h"
 
 double sqrt(double x); /* libm on the host, port/common/tgt_sqrt.c on the targets */
