@@ -144,6 +144,7 @@
 /* Declares one field of a record: `type name;` (count 1) or `type name[count];`. */
 #define LVEC_DECLARE_FIELD(type, name, count, ...) type name LVEC_DIM_##count;
 #define LVEC_DIM_1
+#define LVEC_DIM_2 [2]
 #define LVEC_DIM_3 [3]
 #define LVEC_DIM_4 [4]
 #define LVEC_DIM_6 [6]

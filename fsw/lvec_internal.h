@@ -47,8 +47,12 @@
 
 /** The definition of a public call of this precision: LVEC_API(predict) is
  *  lvec_f32_predict in fsw/lvec_f32.c and lvec_f64_predict in lvec_f64.c
- *  (declared, with that name, in lvec.h). */
+ *  (declared, with that name, in lvec.h). A test program that includes the
+ *  module next to the library to reach its static kernels (test/bench/
+ *  bench_kern.c) defines LVEC_API first, to give its copy other names. */
+#ifndef LVEC_API
 #define LVEC_API(name) LVEC_PREC_(name)
+#endif
 
 /** A domain limit of lvec_fields.h (a double literal) in this precision. */
 #define LVEC_DOM(x) ((lvec_real)(x))
@@ -139,6 +143,7 @@ static inline bool lvec_all_within(const lvec_real *v, int n, lvec_real m)
 
 /* Pointer to the first element of a field: &cfg->a0, or cfg->inertia_B. */
 #define LVEC_FIRST_1(x) (&(x))
+#define LVEC_FIRST_2(x) (&(x)[0])
 #define LVEC_FIRST_3(x) (&(x)[0])
 #define LVEC_FIRST(x, count) LVEC_FIRST_##count(x)
 

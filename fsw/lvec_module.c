@@ -35,6 +35,7 @@
 #if LVEC_WITH_A1
 #include "model/a1.c"
 #endif
+#include "state/fields.c"
 #include "api/cfg.c"
 #include "state/build.c"
 #include "api/init.c"

@@ -45,17 +45,19 @@ target-test: $(TT_LOGS)
 BENCH_DIR := $(BUILD)/bench
 BENCH_DEPS := test/bench/bench_case.h test/bench/bench_host.h $(FSW_ALL)
 $(HOST)/f64/obj/test/bench/bench_host.o $(HOST)/f32/obj/test/bench/bench_host_prec.o \
-  $(HOST)/f64/obj/test/bench/bench_host_prec.o $(HOST)/f32/obj/test/bench/rk4_avg.o \
-  $(HOST)/f64/obj/test/bench/rk4_avg.o: $(BENCH_DEPS)
+  $(HOST)/f64/obj/test/bench/bench_host_prec.o $(HOST)/f32/obj/test/bench/bench_kern.o \
+  $(HOST)/f64/obj/test/bench/bench_kern.o: $(BENCH_DEPS)
 $(HOST)/bench_host: $(HOST)/f64/obj/test/bench/bench_host.o \
-  $(foreach p,$(PRECISIONS),$(HOST)/$(p)/obj/test/bench/bench_host_prec.o $(HOST)/$(p)/obj/test/bench/rk4_avg.o \
+  $(foreach p,$(PRECISIONS),$(HOST)/$(p)/obj/test/bench/bench_host_prec.o $(HOST)/$(p)/obj/test/bench/bench_kern.o \
   ) $(HOST)/f64/liblvec.a
 	$(CC) $^ -lm -o $@
 $(BENCH_DIR)/host.csv $(BENCH_DIR)/rk4_steps.h &: $(HOST)/bench_host
 	@mkdir -p $(@D)
 	$(HOST)/bench_host $(BENCH_DIR)/host.csv $(BENCH_DIR)/rk4_steps.h
 
-# Target bench images: bench.c + rk4_avg.c (+ naive_libm.c and newlib's libm on m4f).
+# Target bench images: bench.c (the library's public calls) + bench_kern.c (the
+# module's kernels, compiled with the library's flags) (+ naive_libm.c and
+# newlib's libm on m4f).
 BENCH_SRC := test/bench/bench.c
 XLIBM_m4f = $(shell $(XCC_m4f) $(XARCH_m4f) -print-file-name=libm.a) \
             $(shell $(XCC_m4f) $(XARCH_m4f) -print-file-name=libc.a)
@@ -67,9 +69,11 @@ $(BUILD)/$(1)/$(2)/obj/test/bench/bench.o: $(BENCH_SRC) $(BENCH_DIR)/rk4_steps.h
   test/bench/naive_libm.h $(X_HDRS) | $(X_DEPS)
 	@mkdir -p $$(@D)
 	$(XCC_$(1)) $(XARCH_$(1)) $(XPORT_FLAGS) -I$(XPORT_$(1)) -I$(BENCH_DIR) $(def_$(2)) -c $$< -o $$@
-$(BUILD)/$(1)/$(2)/obj/test/bench/rk4_avg.o $(BUILD)/$(1)/$(2)/obj/test/bench/naive_libm.o: \
-  $(BENCH_DEPS) test/bench/naive_libm.h
-X_BENCH_OBJ_$(1)_$(2) := $(BUILD)/$(1)/$(2)/obj/test/bench/bench.o $(BUILD)/$(1)/$(2)/obj/test/bench/rk4_avg.o \
+$(BUILD)/$(1)/$(2)/obj/test/bench/bench_kern.o: test/bench/bench_kern.c $(BENCH_DEPS) | $(X_DEPS)
+	@mkdir -p $$(@D)
+	$(XCC_$(1)) $(XARCH_$(1)) $(XFSW_FLAGS) -O2 -Itest/bench $(def_$(2)) -c $$< -o $$@
+$(BUILD)/$(1)/$(2)/obj/test/bench/naive_libm.o: $(BENCH_DEPS) test/bench/naive_libm.h
+X_BENCH_OBJ_$(1)_$(2) := $(BUILD)/$(1)/$(2)/obj/test/bench/bench.o $(BUILD)/$(1)/$(2)/obj/test/bench/bench_kern.o \
   $(foreach x,$(BENCH_EXTRA_$(1)),$(BUILD)/$(1)/$(2)/obj/test/bench/$(x).o)
 $(BUILD)/$(1)/$(2)/bin/test/bench/bench.elf: $$(X_BENCH_OBJ_$(1)_$(2)) $$(X_START_$(1)_$(2)) \
   $(BUILD)/$(1)/$(2)/libport.a $(BUILD)/$(1)/$(2)/liblvec.a $(XPORT_$(1))/link.ld

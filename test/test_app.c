@@ -12,6 +12,7 @@
 #include <string.h>
 
 #include "lvec_app.h"
+#include "lvec_test.h"
 #include "lvec_hal_host.h"
 #include "ref_avg.h"
 

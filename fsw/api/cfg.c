@@ -2,7 +2,8 @@
  * api/cfg.c - configuration defaults and validation, both generated from the
  * configuration table (lvec_fields.h): lvec_*_cfg_defaults sets each field's
  * default; lvec_cfg_check tests every real for finiteness, then every field
- * against its range, with its status; then the relations between fields.
+ * against its range, with its status (state/fields.c); then the relations
+ * between fields.
  * Restore runs the same check on a checkpoint's configuration (ckpt/ckpt.c),
  * so an init that succeeds writes a checkpoint that restores.
  */
@@ -11,15 +12,6 @@
     for (i = 0; i < (count); i++) { /* bound: count <= 3 */                                       \
         LVEC_FIRST(cfg->name, count)[i] = (type)(def);                                             \
     }
-#define LVEC_CFG_NONFINITE(type, name, count, lo, hi, st, def, unit, doc)                         \
-    if (!lvec_all_finite(LVEC_FIRST(cfg->name, count), (count))) {                                \
-        return LVEC_E_NONFINITE;                                                                   \
-    }
-#define LVEC_CFG_RANGE(type, name, count, lo, hi, st, def, unit, doc)                             \
-    if (!lvec_in_range(LVEC_FIRST(cfg->name, count), (count), LVEC_DOM(lo), LVEC_DOM(hi))) {      \
-        return (st);                                                                               \
-    }
-
 lvec_status LVEC_API(cfg_defaults)(lvec_cfg *cfg)
 {
     int i;
@@ -37,8 +29,10 @@ lvec_status LVEC_API(cfg_defaults)(lvec_cfg *cfg)
 static lvec_status lvec_cfg_check(const lvec_cfg *cfg)
 {
     const lvec_real *I = cfg->inertia_B;
-    LVEC_CFG_REAL_FIELDS(LVEC_CFG_NONFINITE, lvec_real)
-    LVEC_CFG_REAL_FIELDS(LVEC_CFG_RANGE, lvec_real)
+    const lvec_status rc = lvec_fields_check(cfg, lvec_cfg_fields, LVEC_NFIELDS(lvec_cfg_fields));
+    if (rc != LVEC_OK) {
+        return rc;
+    }
     if (I[0] > I[1] + I[2] || I[1] > I[0] + I[2] || I[2] > I[0] + I[1]) {
         return LVEC_E_TRIANGLE;
     }
@@ -51,5 +45,3 @@ static lvec_status lvec_cfg_check(const lvec_cfg *cfg)
 }
 
 #undef LVEC_CFG_SET_DEFAULT
-#undef LVEC_CFG_NONFINITE
-#undef LVEC_CFG_RANGE

@@ -28,8 +28,9 @@
  * length than this build's (LVEC_E_CORRUPT); another version or precision
  * with a valid CRC (LVEC_E_STATE); contents that the build refuses
  * (LVEC_E_CORRUPT).
- * CRC: bitwise, no table, over at most LVEC_CKPT_MAX - 4 bytes. Loop bounds:
- * fields <= 3 elements, bytes per element <= 8, CRC bytes <= LVEC_CKPT_MAX - 4.
+ * The payload is written and read by the field tables (state/fields.c): the
+ * same descriptors drive both directions. CRC: lvec_crc32 (fsw/lvec_common.c),
+ * over at most LVEC_CKPT_MAX - 4 bytes.
  */
 
 #define CKPT_MAGIC 0x4B43564Cu
@@ -68,73 +69,6 @@ static uint32_t lvec_get_le(const uint8_t *b, uint32_t n)
     return v;
 }
 
-/* 1 on a little-endian machine (the first byte of a 1 is 1). */
-static bool lvec_host_le(void)
-{
-    const uint32_t one = 1u;
-    return *(const uint8_t *)&one == 1u;
-}
-
-/* Index in memory of byte k (little-endian order) of an element of size
- * bytes: the reals' and integers' byte order is the host's. */
-static uint32_t lvec_ck_byte(uint32_t k, uint32_t size)
-{
-    return lvec_host_le() ? k : (size - 1u - k); /* LCOV_EXCL_BR_LINE: big-endian hosts only */
-}
-
-/* count elements of size bytes from p into the buffer at *o, little-endian. */
-static void lvec_ck_put(uint8_t *buf, uint32_t *o, const void *p, uint32_t size, uint32_t count)
-{
-    const uint8_t *m = (const uint8_t *)p;
-    uint32_t j, k;
-    for (j = 0u; j < count; j++) { /* bound: count <= 3 */
-        for (k = 0u; k < size; k++) { /* bound: size <= 8 */
-            buf[*o + k] = m[(j * size) + lvec_ck_byte(k, size)];
-        }
-        *o += size;
-    }
-}
-
-/* The reverse: count elements of size bytes from the buffer at *o into p. */
-static void lvec_ck_get(const uint8_t *buf, uint32_t *o, void *p, uint32_t size, uint32_t count)
-{
-    uint8_t *m = (uint8_t *)p;
-    uint32_t j, k;
-    for (j = 0u; j < count; j++) { /* bound: count <= 3 */
-        for (k = 0u; k < size; k++) { /* bound: size <= 8 */
-            m[(j * size) + lvec_ck_byte(k, size)] = buf[*o + k];
-        }
-        *o += size;
-    }
-}
-
-/* The payload, field by field in table order, between a configuration with
- * its anchor and the buffer. */
-#define LVEC_CK_FIELD(fn, rec, name, type, count)                                                  \
-    fn(buf, &o, LVEC_FIRST(rec->name, count), (uint32_t)sizeof(type), (uint32_t)(count));
-#define LVEC_CK_PUT_CFG(type, name, count, ...) LVEC_CK_FIELD(lvec_ck_put, cfg, name, type, count)
-#define LVEC_CK_PUT_PRIM(type, name, count, ...) LVEC_CK_FIELD(lvec_ck_put, pr, name, type, count)
-#define LVEC_CK_GET_CFG(type, name, count, ...) LVEC_CK_FIELD(lvec_ck_get, cfg, name, type, count)
-#define LVEC_CK_GET_PRIM(type, name, count, ...) LVEC_CK_FIELD(lvec_ck_get, pr, name, type, count)
-
-static void lvec_ck_encode(uint8_t *buf, const lvec_cfg *cfg, const lvec_prim *pr)
-{
-    uint32_t o = CKPT_HDR;
-    LVEC_CFG_INT_FIELDS(LVEC_CK_PUT_CFG)
-    LVEC_CFG_REAL_FIELDS(LVEC_CK_PUT_CFG, lvec_real)
-    LVEC_PRIM_INT_FIELDS(LVEC_CK_PUT_PRIM)
-    LVEC_PRIM_REAL_FIELDS(LVEC_CK_PUT_PRIM, lvec_real)
-}
-
-static void lvec_ck_decode(const uint8_t *buf, lvec_cfg *cfg, lvec_prim *pr)
-{
-    uint32_t o = CKPT_HDR;
-    LVEC_CFG_INT_FIELDS(LVEC_CK_GET_CFG)
-    LVEC_CFG_REAL_FIELDS(LVEC_CK_GET_CFG, lvec_real)
-    LVEC_PRIM_INT_FIELDS(LVEC_CK_GET_PRIM)
-    LVEC_PRIM_REAL_FIELDS(LVEC_CK_GET_PRIM, lvec_real)
-}
-
 lvec_status LVEC_API(checkpoint)(const lvec_state *st, uint8_t *buf, size_t len, size_t *used)
 {
     const lvec_state_impl *s;
@@ -156,7 +90,9 @@ lvec_status LVEC_API(checkpoint)(const lvec_state *st, uint8_t *buf, size_t len,
     lvec_put_le(&buf[4], LVEC_LAYOUT_VERSION, 2u);
     lvec_put_le(&buf[6], LVEC_PRECISION_ID, 2u);
     lvec_put_le(&buf[8], CKPT_SIZE, 4u);
-    lvec_ck_encode(buf, &cfg, &s->model.prim);
+    (void)lvec_fields_put(&s->model.prim, lvec_prim_fields, LVEC_NFIELDS(lvec_prim_fields), buf,
+                          lvec_fields_put(&cfg, lvec_cfg_fields, LVEC_NFIELDS(lvec_cfg_fields), buf,
+                                          CKPT_HDR));
     lvec_put_le(&buf[CKPT_SIZE - 4u], lvec_crc32(buf, CKPT_SIZE - 4u), 4u);
     *used = (size_t)CKPT_SIZE;
     return LVEC_OK;
@@ -185,7 +121,9 @@ lvec_status LVEC_API(restore)(lvec_state *st, const uint8_t *buf, size_t len)
     if (n != CKPT_SIZE) {
         return LVEC_E_CORRUPT;
     }
-    lvec_ck_decode(buf, &cfg, &pr);
+    (void)lvec_fields_get(&pr, lvec_prim_fields, LVEC_NFIELDS(lvec_prim_fields), buf,
+                          lvec_fields_get(&cfg, lvec_cfg_fields, LVEC_NFIELDS(lvec_cfg_fields), buf,
+                                          CKPT_HDR));
     return (lvec_build(lvec_impl(st), &cfg, &pr) == LVEC_OK) ? LVEC_OK : LVEC_E_CORRUPT;
 }
 
@@ -193,8 +131,4 @@ lvec_status LVEC_API(restore)(lvec_state *st, const uint8_t *buf, size_t len)
 #undef CKPT_HDR
 #undef CKPT_SIZE
 #undef CKPT_MAX
-#undef LVEC_CK_FIELD
-#undef LVEC_CK_PUT_CFG
-#undef LVEC_CK_PUT_PRIM
-#undef LVEC_CK_GET_CFG
-#undef LVEC_CK_GET_PRIM
+

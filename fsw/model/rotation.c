@@ -10,7 +10,8 @@
  * With c0 = l at the anchor in that basis, Rodrigues' formula is
  *   c(phi) = cA + cB cos(phi) + cC sin(phi),
  *   cA = w_hat (w_hat . c0), cB = c0 - cA, cC = w_hat x c0,
- * so a prediction costs one sincos and six multiply-adds.
+ * so a prediction costs one sincos and six multiply-adds. cA has no tau
+ * component (w_hat has none): the core keeps its other two.
  *
  * Phase. Over Delta nu = 2 pi dN + d from the anchor (dN whole orbits,
  * |d| < 2 pi), phi = |Omega| Delta nu = (1 + w_m1) (2 pi dN + d) with
@@ -80,11 +81,12 @@ static void lvec_rot_anchor(const lvec_kappa *k, const lvec_real c0[3], lvec_cor
 {
     const lvec_real w[3] = {LVEC_R(0.0), LVEC_R(-1.0) / k->w_mag, k->k0 / k->w_mag};
     const lvec_real d = lvec_dot3(w, c0);
-    int i;
-    for (i = 0; i < 3; i++) { /* bound: 3 */
-        core->cA[i] = w[i] * d;
-        core->cB[i] = c0[i] - core->cA[i];
-    }
+    /* cA = w_hat d has no tau component (w_hat = (0, -1, kappa0) / |Omega|) */
+    core->cA_nr[0] = w[1] * d;
+    core->cA_nr[1] = w[2] * d;
+    core->cB[0] = c0[0];
+    core->cB[1] = c0[1] - core->cA_nr[0];
+    core->cB[2] = c0[2] - core->cA_nr[1];
     core->cC[0] = w[1] * c0[2] - w[2] * c0[1];
     core->cC[1] = w[2] * c0[0] - w[0] * c0[2];
     core->cC[2] = w[0] * c0[1] - w[1] * c0[0];
@@ -99,7 +101,7 @@ static void lvec_rot_eval(const lvec_core *core, int32_t dN, lvec_real d, lvec_r
     const lvec_real phi = d + (core->w_m1 * d + LVEC_2PI * f);
     lvec_real cp, sp;
     lvec_sincos(phi, &sp, &cp);
-    c[0] = core->cA[0] + core->cB[0] * cp + core->cC[0] * sp;
-    c[1] = core->cA[1] + core->cB[1] * cp + core->cC[1] * sp;
-    c[2] = core->cA[2] + core->cB[2] * cp + core->cC[2] * sp;
+    c[0] = core->cB[0] * cp + core->cC[0] * sp;
+    c[1] = core->cA_nr[0] + core->cB[1] * cp + core->cC[1] * sp;
+    c[2] = core->cA_nr[1] + core->cB[2] * cp + core->cC[2] * sp;
 }

@@ -48,21 +48,10 @@ static void lvec_cfg_load(const lvec_model *m, lvec_cfg *cfg)
     LVEC_CFG_REAL_FIELDS(LVEC_CR_TO_CFG, lvec_real)
 }
 
-#define LVEC_PRIM_NONFINITE(type, name, count, lo, hi, st, unit, doc)                              \
-    if (!lvec_all_finite(LVEC_FIRST(pr->name, count), (count))) {                                  \
-        return LVEC_E_NONFINITE;                                                                   \
-    }
-#define LVEC_PRIM_RANGE(type, name, count, lo, hi, st, unit, doc)                                  \
-    if (!lvec_in_range(LVEC_FIRST(pr->name, count), (count), LVEC_DOM(lo), LVEC_DOM(hi))) {       \
-        return (st);                                                                               \
-    }
-
 /* The primary quantities in their ranges (state/layout.h). */
 static lvec_status lvec_prim_check(const lvec_prim *pr)
 {
-    LVEC_PRIM_REAL_FIELDS(LVEC_PRIM_NONFINITE, lvec_real)
-    LVEC_PRIM_REAL_FIELDS(LVEC_PRIM_RANGE, lvec_real)
-    return LVEC_OK;
+    return lvec_fields_check(pr, lvec_prim_fields, LVEC_NFIELDS(lvec_prim_fields));
 }
 
 /* The orbit of a checked configuration: n = sqrt(mu/p)/p (1 - e^2)^(3/2)
@@ -149,7 +138,6 @@ static void lvec_core_write(const lvec_cfg *cfg, const lvec_build_in *b, uint32_
     lvec_rot_anchor(&b->kap, b->c0, core);
     core->sun_nu_tol = cfg->sun_nu_tol;
     core->sun_unit_tol = cfg->sun_unit_tol;
-    core->spare = LVEC_R(0.0);
     lvec_block_seal(core, sizeof *core, LVEC_CORE_ID);
 }
 
@@ -225,5 +213,3 @@ static lvec_status lvec_build(lvec_state_impl *s, const lvec_cfg *cfg, const lve
 #undef LVEC_MODEL_TO_CFG
 #undef LVEC_CI_TO_CFG
 #undef LVEC_CR_TO_CFG
-#undef LVEC_PRIM_NONFINITE
-#undef LVEC_PRIM_RANGE

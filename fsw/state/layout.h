@@ -36,12 +36,11 @@
     X(uint64_t, turn_q64, 1, "2^-64 turn", "frac(|Omega| - 1): turns of the rotation per orbit, beyond one") \
     X(Real, w_m1, 1, "-", "|Omega| - 1 = kappa0^2 / (1 + |Omega|): rotation rate per radian of nu, beyond one") \
     X(Real, nu0, 1, "rad", "true anomaly at the anchor, [-pi, pi)")                                   \
-    X(Real, cA, 3, "-", "l(phi) = cA + cB cos phi + cC sin phi in (tau, n, e_r)")                     \
+    X(Real, cA_nr, 2, "-", "l(phi) = cA + cB cos phi + cC sin phi in (tau, n, e_r); cA = (0, cA_nr)") \
     X(Real, cB, 3, "-", "")                                                                           \
     X(Real, cC, 3, "-", "")                                                                           \
     X(Real, sun_nu_tol, 1, "rad", "cfg.sun_nu_tol")                                                   \
-    X(Real, sun_unit_tol, 1, "-", "cfg.sun_unit_tol")                                                 \
-    X(Real, spare, 1, "-", "0: keeps the float block a whole number of 64-bit words")
+    X(Real, sun_unit_tol, 1, "-", "cfg.sun_unit_tol")
 
 #define LVEC_A1_FIELDS(X, Real)                                                                       \
     X(uint32_t, id, 1, "-", "LVEC_BLOCK_ID('A')")                                                  \

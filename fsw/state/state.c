@@ -7,18 +7,18 @@
  * layout, or storage never initialised, is refused with LVEC_E_STATE before
  * anything else is read.
  *
- * Integrity: check = fold(S), S = C + id + sum of the block's other 64-bit
- * words (mod 2^64; the first word holds id and check), fold(S) = lo + hi
- * (mod 2^32), C a constant (non-zero, so that an all-zero block does not
- * check). A single-bit flip anywhere in the block changes S by +-2^k and so
- * changes fold(S) (+-2^j, or +-(2^j + 1) with a carry between the halves;
- * never 0 mod 2^32): every single-bit flip, and every corruption confined to
- * one 64-bit word that does not add exactly 2^32 - 1 times ... , is caught.
- * Cost: one 64-bit load and one 64-bit add per 8 bytes: the 120-byte float
- * core takes 14 (docs/footprint.md gives the measured count). The
+ * Integrity: check = C + the sum, mod 2^32, of the block's 32-bit words
+ * other than check itself (the id included), C a non-zero constant (an
+ * all-zero block does not check). A single-bit flip anywhere in the block
+ * changes one word by +-2^k, so the sum by +-2^k != 0 mod 2^32: every
+ * single-bit flip, and every corruption confined to one 32-bit word, is
+ * caught (as are most others). A flip in the check word itself makes it
+ * disagree with the sum. The words are read as 32-bit loads of the block
+ * (the blocks are 8-byte aligned, may_alias: state/layout.h).
+ * Cost: one add per word, the loads four at a time (LDM): the 120-byte float
+ * core takes about 30 adds (docs/footprint.md gives the measured count). The
  * checkpoint, which leaves the processor, carries a real CRC-32.
- * Loop bound: the block's size / 8 (15 words for the float core, 23 a1, 20
- * model).
+ * Loop bound: the block's size / 16 (8 for the float core).
  */
 
 #if LVEC_DOUBLE
@@ -62,22 +62,34 @@ static const lvec_state_impl *lvec_cimpl(const lvec_state *st)
     return (const lvec_state_impl *)(const void *)st;
 }
 
-/* fold(C + id + sum of the 64-bit words after the first), bytes % 8 == 0 */
-static uint32_t lvec_block_sum(const void *blk, size_t bytes)
+/* Inline and unrolled where the build optimises for speed (the size is then a
+ * constant at every call), a plain loop where it optimises for size (-Os). */
+#ifdef __OPTIMIZE_SIZE__
+#define LVEC_HOT
+#else
+#define LVEC_HOT inline __attribute__((__always_inline__))
+#endif
+
+/* C + the sum of the block's 32-bit words but the check (the second),
+ * mod 2^32; bytes % 16 == 8 or 0 (blocks are whole 64-bit words). Four
+ * words per step; inline at every call, so the size is a constant and the
+ * loop unrolls into paired loads (LDRD) and adds. */
+static LVEC_HOT uint32_t lvec_block_sum(const void *blk, size_t bytes)
 {
-    const uint8_t *b = (const uint8_t *)__builtin_assume_aligned(blk, 8);
-    uint64_t s = UINT64_C(0x4C56454353544154); /* C: "LVECSTAT" */
-    uint32_t id;
-    size_t i;
-    __builtin_memcpy(&id, b, sizeof id);
-    s += id;
-#pragma GCC unroll 24
-    for (i = 8u; i < bytes; i += 8u) { /* bound: bytes / 8 - 1 (<= 54, the double a1 block) */
-        uint64_t w;
-        __builtin_memcpy(&w, &b[i], sizeof w);
-        s += w;
+    const uint32_t *w = (const uint32_t *)__builtin_assume_aligned(blk, 8);
+    uint32_t s = 0x4C564543u + w[0]; /* C: "LVEC" */
+    size_t i = 2u;
+    if ((bytes & 8u) != 0u) { /* an odd number of 64-bit words: two first */
+        s += w[2] + w[3];
+        i = 4u;
     }
-    return (uint32_t)s + (uint32_t)(s >> 32);
+#ifndef __OPTIMIZE_SIZE__
+#pragma GCC unroll 16
+#endif
+    for (; i < bytes / 4u; i += 4u) { /* bound: bytes / 16 (<= 28, the double a1 block) */
+        s += (w[i] + w[i + 1u]) + (w[i + 2u] + w[i + 3u]);
+    }
+    return s;
 }
 
 /* Set a block's id and check (after every write of it). blk points to the
@@ -91,8 +103,9 @@ static void lvec_block_seal(void *blk, size_t bytes, uint32_t id)
     __builtin_memcpy(&b[4], &chk, sizeof chk);
 }
 
-/* LVEC_OK if the block has this id and its check holds. */
-static lvec_status lvec_block_check(const void *blk, size_t bytes, uint32_t id)
+/* LVEC_OK if the block has this id and its check holds. (Inline: the size
+ * is a constant at every call, so the sum unrolls completely.) */
+static LVEC_HOT lvec_status lvec_block_check(const void *blk, size_t bytes, uint32_t id)
 {
     const uint8_t *b = (const uint8_t *)blk;
     uint32_t have, chk;

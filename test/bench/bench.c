@@ -16,24 +16,26 @@
  * predict over 32 times per orbit (mean anomaly over the full circle);
  * predict_sun and sun_check over 32 sun directions (full circle).
  * Also: the kernels (lvec_sincos, lvec_atan2, lvec_kepler_nu, the polhode
- * averages, the AGM, the exact integer period division, the phase) for the
- * profile, RK4 of the averaged equation (cost a + b n from n = 16 and
+ * averages, the AGM, the exact integer period division, the phase, the
+ * integrity check a prediction runs) for the profile, from bench_kern.c
+ * (the module's static kernels compiled as in the library; the public calls
+ * timed here are the library's), RK4 of the averaged equation (cost a + b n from n = 16 and
  * n = 80; the step counts that match the closed form come from the host,
  * build/bench/rk4_steps.h), and on m4f the same closed form written with
  * newlib's libm (naive_libm.c).
  */
 #include "bench_case.h"
-#include "lvec_ellip.h"
-#include "lvec_internal.h"
-#include "lvec_kepler.h"
-#include "lvec_math.h"
-#include "lvec_phase.h"
-#include "lvec_polhode.h"
 #include "rk4_steps.h"
 #include "tgt.h"
 
 #if defined(__arm__)
 #include "naive_libm.h"
+#endif
+
+#if LVEC_DOUBLE
+#define BENCH_SQRT __builtin_sqrt
+#else
+#define BENCH_SQRT __builtin_sqrtf
 #endif
 
 #define NMEAN 64u
@@ -45,13 +47,17 @@ typedef struct {
     lvec_state st;
     lvec_cfg cfg;
     lvec_out out;
+    lvec_angles ang;
     lvec_sun_chk chk;
     lvec_time_t t;
-    lvec_real v[7], T, cz, x, y, e, s_, c_;
+    lvec_real v[7], T, cz, x, y, e, s_, c_, D;
     lvec_real L_O[3];
-    lvec_polhode ph;
+    int32_t rev0;
+    lvec_diagnostics dg;
     uint32_t n;
-    uint64_t rh, rl;
+#if defined(__arm__)
+    naive_anchor na;
+#endif
 } bctx;
 
 static bctx C;
@@ -75,10 +81,15 @@ static void f_predict(void *p)
     bctx *c = p;
     sink = lvec_predict(&c->st, c->t, &c->out);
 }
+static void f_predict_angles(void *p)
+{
+    bctx *c = p;
+    sink = lvec_predict_angles(&c->st, c->t, &c->out, &c->ang);
+}
 static void f_predict_sun(void *p)
 {
     bctx *c = p;
-    sink = lvec_predict_sun(&c->st, c->v, c->st.rev0, &c->out);
+    sink = lvec_predict_sun(&c->st, c->v, c->rev0, &c->out);
 }
 static void f_sun_check(void *p)
 {
@@ -91,62 +102,56 @@ static void f_reanchor_epoch(void *p)
     bctx *c = p;
     sink = lvec_reanchor_epoch(&st2, c->t);
 }
-static unsigned char buf_a[sizeof(lvec_state)], buf_b[sizeof(lvec_state)];
-void *memcpy(void *restrict dst, const void *restrict src, size_t n); /* port/common/tgt_libc.c */
-static void f_memcpy_state(void *p)
+static void f_state_check(void *p)
 {
-    (void)p;
-    (void)memcpy(buf_a, buf_b, sizeof buf_a);
+    bctx *c = p;
+    sink = BENCH_NAME(kern_state_check)(&c->st);
 }
 static void f_sincos(void *p)
 {
     bctx *c = p;
-    lvec_sincos(c->x, &c->s_, &c->c_);
+    BENCH_NAME(kern_sincos)(c->x, &c->s_, &c->c_);
 }
 static void f_atan2(void *p)
 {
     bctx *c = p;
-    c->s_ = lvec_atan2(c->y, c->x);
+    c->s_ = BENCH_NAME(kern_atan2)(c->y, c->x);
 }
 static void f_kepler(void *p)
 {
     bctx *c = p;
-    c->x = lvec_kepler_nu(c->y, c->e, lvec_sqrt(LVEC_R(1.0) + c->e), lvec_sqrt(LVEC_R(1.0) - c->e),
-                          &c->s_, &c->c_);
+    c->x = BENCH_NAME(kern_kepler)(c->y, c->e, &c->s_, &c->c_);
 }
 static void f_polhode(void *p)
 {
     bctx *c = p;
-    sink = lvec_polhode_avg(c->cfg.inertia_B, c->x, c->T, c->cz, c->cfg.sep_tol, &c->ph);
+    sink = BENCH_NAME(kern_polhode)(c->cfg.inertia_B, c->x, c->D, c->cz);
 }
 static void f_ellip(void *p)
 {
     bctx *c = p;
-    lvec_ellip_agm(c->x, LVEC_R(1.0) - c->x, &c->s_, &c->c_);
+    BENCH_NAME(kern_agm)(c->x, &c->s_, &c->c_);
 }
 static void f_period(void *p)
 {
     bctx *c = p;
-    sink = lvec_phase_rate_period(c->cfg.period_ns, &c->rh, &c->rl);
+    sink = BENCH_NAME(kern_period)(c->cfg.period_ns);
 }
 static void f_phase(void *p)
 {
     bctx *c = p;
-    int64_t rev;
-    uint64_t fr;
-    lvec_phase_at(c->st.rate_hi, c->st.rate_lo, c->t, &rev, &fr);
-    c->x = lvec_phase_angle(fr);
+    c->x = BENCH_NAME(kern_phase)(&c->st, c->t);
 }
 static void f_rk4(void *p)
 {
     bctx *c = p;
-    rk4_avg(c->st.kappa0, c->L_O, c->x, c->y, c->n, c->v);
+    rk4_avg(c->D, c->L_O, c->x, c->y, c->n, c->v); /* D holds kappa0 here */
 }
 #if defined(__arm__)
 static void f_naive(void *p)
 {
     bctx *c = p;
-    naive_predict(&c->st, c->t, &c->out);
+    naive_predict(&c->na, c->t, &c->out);
 }
 #endif
 
@@ -190,7 +195,7 @@ static lvec_real urand(void) /* [0, 1) */
 static void sun_vec(lvec_real nu, lvec_real *v)
 {
     lvec_real s, c;
-    lvec_sincos(nu, &s, &c);
+    BENCH_NAME(kern_sincos)(nu, &s, &c);
     v[0] = -s;
     v[1] = LVEC_R(0.01);
     v[2] = -c;
@@ -201,13 +206,15 @@ static int nominal(lvec_real e, uint64_t period_ns)
     bench_cfg(&C.cfg, e, period_ns);
     /* same semi-major axis (period ~1 year) for every e */
     C.cfg.p = C.cfg.p * ((LVEC_R(1.0) - e * e) / (LVEC_R(1.0) - BENCH_E * BENCH_E));
-    return lvec_init_omega(&C.st, &C.cfg, bench_w, bench_q, BENCH_T0) == LVEC_OK ? 0 : 1;
+    if (lvec_init_omega(&C.st, &C.cfg, bench_w, bench_q, BENCH_T0) != LVEC_OK ||
+        lvec_diag(&C.st, &C.dg) != LVEC_OK) {
+        return 1;
+    }
+    C.rev0 = C.dg.rev0;
+    return 0;
 }
 
-static lvec_real period_ms(void) /* from the state's fixed-point rate */
-{
-    return LVEC_R(1.0) / ((lvec_real)C.st.rate_hi * LVEC_R(5.42101086242752217e-20));
-}
+static lvec_real period_ms(void) { return BENCH_NAME(kern_period_ms)(&C.st); }
 
 /* D for elliptic parameter m about I3 (about3) or I1, for I = 1000, 1500, 2000. */
 static lvec_real d_for_m(lvec_real m, int about3)
@@ -252,16 +259,18 @@ int main(void)
         put(name, (tot - h64 + NMEAN / 2u) / NMEAN);                                               \
     } while (0)
         MEAN("lvec_predict", f_predict, C.t = ts[i]);
+        MEAN("lvec_predict_angles", f_predict_angles, C.t = ts[i]);
+        MEAN("state_check", f_state_check, (void)0);
         MEAN("lvec_predict_sun", f_predict_sun, (C.v[0] = sv[i][0], C.v[1] = sv[i][1], C.v[2] = sv[i][2]));
         MEAN("lvec_sun_check", f_sun_check,
              (C.t = ts[i], C.v[0] = sv[i][0], C.v[1] = sv[i][1], C.v[2] = sv[i][2]));
         MEAN("lvec_reanchor_epoch", f_reanchor_epoch, (st2 = C.st, C.t = ts[i]));
-        MEAN("port_memcpy_state", f_memcpy_state, (void)0);
         MEAN("lvec_sincos", f_sincos, C.x = LVEC_R(12.0) * urand() - LVEC_R(6.0));
         MEAN("lvec_atan2", f_atan2, (C.x = sv[i][0], C.y = sv[i][2]));
         MEAN("lvec_kepler_nu", f_kepler, (C.e = BENCH_E, C.y = LVEC_R(6.2831853) * urand() - LVEC_R(3.1415926)));
         MEAN("lvec_phase_at+angle", f_phase, C.t = ts[i]);
 #if defined(__arm__)
+        naive_setup(&C.na, &C.cfg, &C.dg);
         MEAN("naive_libm_predict", f_naive, C.t = ts[i]);
 #endif
         for (unsigned i = 0; i < 7; i++) {
@@ -277,7 +286,7 @@ int main(void)
             C.cz = LVEC_R(0.8);
             MEAN("lvec_init_lt", f_init_lt, C.T = L * L / (LVEC_R(2.0) * d_for_m(LVEC_R(0.9) * urand(), 1)));
             C.x = L;
-            MEAN("lvec_polhode_avg", f_polhode, C.T = L * L / (LVEC_R(2.0) * d_for_m(LVEC_R(0.9) * urand(), 1)));
+            MEAN("lvec_polhode_avg", f_polhode, C.D = d_for_m(LVEC_R(0.9) * urand(), 1));
         }
         MEAN("lvec_ellip_agm", f_ellip, C.x = LVEC_R(0.9) * urand());
         MEAN("lvec_phase_rate_period", f_period, (void)0);
@@ -286,8 +295,9 @@ int main(void)
         C.t = BENCH_T0;
         MEAN("lvec_init_omega_a1", f_init_omega, C.v[0] = bench_w[0] + LVEC_R(0.01) * urand());
         bad |= lvec_init_omega(&C.st, &C.cfg, bench_w, bench_q, BENCH_T0) != LVEC_OK;
-        bad |= (C.st.flags & LVEC_FLAG_A1) == 0u;
+        bad |= lvec_diag(&C.st, &C.dg) != LVEC_OK || (C.dg.flags & LVEC_FLAG_A1) == 0u;
         MEAN("lvec_predict_a1", f_predict, C.t = ts[i]);
+        MEAN("state_check_a1", f_state_check, (void)0);
         C.cfg.a1 = LVEC_R(0.0);
     }
 
@@ -300,6 +310,7 @@ int main(void)
         C.L_O[0] = o0.l_O[0];
         C.L_O[1] = o0.l_O[1];
         C.L_O[2] = o0.l_O[2];
+        C.D = C.dg.kappa0;
         C.x = o0.nu;
         C.y = o0.nu + LVEC_R(6.2831853);
         C.n = 16u;
@@ -347,6 +358,8 @@ int main(void)
                 C.t = BENCH_T0 + (lvec_time_t)(((lvec_real)k + LVEC_R(0.5) * urand()) / LVEC_R(32.0) * P);
                 n = one(f_predict);
                 mx[2] = n > mx[2] ? n : mx[2];
+                n = one(f_predict_angles);
+                mx[7] = n > mx[7] ? n : mx[7];
                 sun_vec(LVEC_R(6.2831853) * (((lvec_real)k + urand()) / LVEC_R(32.0)) - LVEC_R(3.1415926), C.v);
                 n = one(f_predict_sun);
                 mx[3] = n > mx[3] ? n : mx[3];
@@ -370,7 +383,7 @@ int main(void)
                     C.v[i] = LVEC_R(2.0) * urand() - LVEC_R(1.0);
                     qn += C.v[i] * C.v[i];
                 }
-                qn = lvec_sqrt(qn);
+                qn = BENCH_SQRT(qn);
                 for (unsigned i = 3; i < 7; i++) {
                     C.v[i] /= qn;
                 }
@@ -418,6 +431,7 @@ int main(void)
     put("lvec_sun_check:max", mx[4]);
     put("lvec_reanchor_epoch:max", mx[5]);
     put("lvec_kepler_nu:max", mx[6]);
+    put("lvec_predict_angles:max", mx[7]);
     put("sizeof_lvec_state", sizeof(lvec_state));
     put("sizeof_lvec_out", sizeof(lvec_out));
     tgt_puts(bad ? "bench: FAILED (a setup call was refused)\n" : "bench: done\n");

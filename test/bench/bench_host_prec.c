@@ -8,10 +8,21 @@
 #include "bench_case.h"
 #include "bench_host.h"
 
-#define bench_throughput LVEC_SYM(bench_throughput)
-#define bench_rk4 LVEC_SYM(bench_rk4)
+#if LVEC_DOUBLE
+#define bench_throughput bench_throughput_f64
+#define bench_rk4 bench_rk4_f64
+#else
+#define bench_throughput bench_throughput_f32
+#define bench_rk4 bench_rk4_f32
+#endif
 
 static lvec_state st;
+
+static lvec_real lvec_test_kappa0(void)
+{
+    lvec_diagnostics d;
+    return (lvec_diag(&st, &d) == LVEC_OK) ? d.kappa0 : LVEC_R(0.0);
+}
 
 static int setup(void)
 {
@@ -55,7 +66,7 @@ int bench_rk4(double horizon_orbits, uint32_t n, bench_rk4_res *r)
         return -1;
     }
     if (n > 0u) {
-        rk4_avg(st.kappa0, o0.l_O, o0.nu, o1.nu, n, l);
+        rk4_avg(lvec_test_kappa0(), o0.l_O, o0.nu, o1.nu, n, l);
     } else {
         l[0] = l[1] = l[2] = LVEC_R(0.0);
     }
@@ -66,6 +77,6 @@ int bench_rk4(double horizon_orbits, uint32_t n, bench_rk4_res *r)
     }
     r->nu_a = (double)o0.nu;
     r->nu_b = (double)o1.nu;
-    r->kappa0 = (double)st.kappa0;
+    r->kappa0 = (double)lvec_test_kappa0();
     return 0;
 }

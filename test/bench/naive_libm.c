@@ -11,6 +11,7 @@
  */
 #include <math.h>
 
+#include "bench_case.h"
 #include "naive_libm.h"
 
 #if LVEC_DOUBLE
@@ -20,6 +21,7 @@
 #define ACOS acos
 #define SQRT sqrt
 #define FMOD fmod
+#define POW pow
 #define KTOL 1e-12
 #else
 #define SIN sinf
@@ -28,18 +30,47 @@
 #define ACOS acosf
 #define SQRT sqrtf
 #define FMOD fmodf
+#define POW powf
 #define KTOL 1e-6f
 #endif
 #define TWO_PI LVEC_R(6.283185307179586)
 #define PI_ LVEC_R(3.141592653589793)
 
-void naive_predict(const lvec_state *st, lvec_time_t t, lvec_out *out)
+volatile lvec_real sink_angles;
+
+void naive_setup(naive_anchor *a, const lvec_cfg *cfg, const lvec_diagnostics *d)
 {
-    /* mean motion [rad/ms] from the fixed-point rate [rev/ms] */
-    lvec_real n = TWO_PI * (lvec_real)st->rate_hi * LVEC_R(5.42101086242752217e-20);
+    /* Rodrigues' constants of the anchor, the obvious way (docs/theory.md) */
+    const lvec_real k0 = d->kappa0, w = SQRT(LVEC_R(1.0) + k0 * k0);
+    const lvec_real wh[3] = {LVEC_R(0.0), LVEC_R(-1.0) / w, k0 / w};
+    const lvec_real cn = COS(d->nu0), sn = SIN(d->nu0);
+    const lvec_real c0[3] = {d->l0_O[0] * cn - d->l0_O[2] * sn, d->l0_O[1], d->l0_O[0] * sn + d->l0_O[2] * cn};
+    const lvec_real dd = wh[0] * c0[0] + wh[1] * c0[1] + wh[2] * c0[2];
+    for (int i = 0; i < 3; i++) {
+        a->cA[i] = wh[i] * dd;
+        a->cB[i] = c0[i] - a->cA[i];
+    }
+    a->cC[0] = wh[1] * c0[2] - wh[2] * c0[1];
+    a->cC[1] = wh[2] * c0[0] - wh[0] * c0[2];
+    a->cC[2] = wh[0] * c0[1] - wh[1] * c0[0];
+    a->w_mag = w;
+    a->nu0 = d->nu0;
+    a->rev0 = d->rev0;
+    a->e = cfg->e;
+    a->p = cfg->p;
+    a->t_peri = cfg->t_peri;
+    a->n = (cfg->period_ns != 0u) ? TWO_PI / ((lvec_real)cfg->period_ns * LVEC_R(1.0e-6))
+                                  : SQRT(cfg->mu / (cfg->p * cfg->p * cfg->p)) *
+                                        POW(LVEC_R(1.0) - cfg->e * cfg->e, LVEC_R(1.5)) * LVEC_R(1.0e-3);
+}
+
+void naive_predict(const naive_anchor *st, lvec_time_t t, lvec_out *out)
+{
+    lvec_real n = st->n; /* mean motion [rad/ms] */
     lvec_real Mt = n * (lvec_real)(t - st->t_peri);
     lvec_real rev = (lvec_real)(int32_t)((Mt + PI_) / TWO_PI - (Mt + PI_ < LVEC_R(0.0) ? LVEC_R(1.0) : LVEC_R(0.0)));
     lvec_real M = FMOD(Mt, TWO_PI), E, nu, cn, sn, phi, cp, sp, c[3], e = st->e;
+    lvec_real rho, sigma, chi, eps_L;
     if (M >= PI_) {
         M -= TWO_PI;
     } else if (M < -PI_) {
@@ -66,17 +97,18 @@ void naive_predict(const lvec_state *st, lvec_time_t t, lvec_out *out)
     out->l_O[0] = c[0] * cn + c[2] * sn;
     out->l_O[1] = c[1];
     out->l_O[2] = c[2] * cn - c[0] * sn;
-    out->rho = ACOS(out->l_O[1]);
-    out->sigma = ATAN2(out->l_O[0], out->l_O[2]);
-    out->chi = out->sigma - nu;
-    if (out->chi >= PI_) {
-        out->chi -= TWO_PI;
-    } else if (out->chi < -PI_) {
-        out->chi += TWO_PI;
+    rho = ACOS(out->l_O[1]);
+    sigma = ATAN2(out->l_O[0], out->l_O[2]);
+    chi = sigma - nu;
+    if (chi >= PI_) {
+        chi -= TWO_PI;
+    } else if (chi < -PI_) {
+        chi += TWO_PI;
     }
-    out->eps_L = ACOS(c[2]);
+    eps_L = ACOS(c[2]);
     out->nu_frac = nu;
     out->rev = (int32_t)rev;
     out->nu = TWO_PI * rev + nu;
     out->R = st->p / (LVEC_R(1.0) + e * cn);
+    sink_angles = rho + sigma + chi + eps_L; /* the angles, as the flight module's predict_angles gives */
 }
