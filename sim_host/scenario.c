@@ -9,6 +9,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <sys/types.h>
 
 typedef struct {
     const char *key;
@@ -93,74 +95,114 @@ static int check_physical(const scenario_t *sc, char *err, size_t len)
     return 0;
 }
 
+/* Open path for reading; a directory or an unreadable file is refused by name. */
+static FILE *open_scenario(const char *path, char *err, size_t errlen)
+{
+    struct stat st;
+    FILE *f = fopen(path, "r");
+    if (f == NULL) {
+        snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno));
+        return NULL;
+    }
+    if (fstat(fileno(f), &st) == 0 && S_ISDIR(st.st_mode)) {
+        fclose(f);
+        snprintf(err, errlen, "%s: is a directory, not a scenario file", path);
+        return NULL;
+    }
+    return f;
+}
+
+/* One "key = value" line (comment already cut off): 0, or 2 with err set. */
+static int parse_line(char *line, int lineno, scenario_t *s, int *seen, char *err, size_t errlen)
+{
+    char *eq, *key, *val, *p, *end;
+    size_t k;
+    int i;
+    key = trim(line);
+    if (*key == '\0') {
+        return 0;
+    }
+    eq = strchr(key, '=');
+    if (eq == NULL) {
+        snprintf(err, errlen, "line %d: expected 'key = value'", lineno);
+        return 2;
+    }
+    *eq = '\0';
+    val = trim(eq + 1);
+    key = trim(key);
+    for (k = 0; k < NKEYS; k++) {
+        if (strcmp(key, keys[k].key) == 0) {
+            break;
+        }
+    }
+    if (k == NKEYS) {
+        return fail(err, errlen, key, "unknown key");
+    }
+    if (seen[k]) {
+        return fail(err, errlen, key, "given twice");
+    }
+    seen[k] = 1;
+    p = val;
+    for (i = 0; i < keys[k].n; i++) {
+        double v;
+        errno = 0;
+        v = strtod(p, &end);
+        if (end == p || errno == ERANGE || !isfinite(v) ||
+            (*end != '\0' && !isspace((unsigned char)*end))) {
+            return fail(err, errlen, key, keys[k].n == 1 ? "malformed number"
+                                                        : "malformed number (expected numbers separated by spaces)");
+        }
+        ((double *)(void *)((char *)s + keys[k].off))[i] = v;
+        p = end;
+    }
+    if (*trim(p) != '\0') {
+        return fail(err, errlen, key, "too many values");
+    }
+    return 0;
+}
+
 int scenario_load(const char *path, scenario_t *sc, char *err, size_t errlen)
 {
-    FILE *f = fopen(path, "r");
-    char line[1024];
+    FILE *f;
+    char *line = NULL;
+    size_t cap = 0;
+    ssize_t len;
     int seen[NKEYS] = {0};
-    int lineno = 0;
+    int lineno = 0, rc = 0;
     size_t k;
     scenario_t s;
     memset(&s, 0, sizeof s);
+    f = open_scenario(path, err, errlen);
     if (f == NULL) {
-        snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno));
         return 2;
     }
-    while (fgets(line, sizeof line, f) != NULL) {
-        char *hash, *eq, *key, *val, *p, *end;
-        int i;
+    /* getline: a line of any length is read whole */
+    while (rc == 0 && (len = getline(&line, &cap, f)) >= 0) {
+        char *text = line, *hash;
         lineno++;
-        hash = strchr(line, '#');
+        if ((size_t)len != strlen(line)) {
+            snprintf(err, errlen, "line %d: contains a NUL byte", lineno);
+            rc = 2;
+            break;
+        }
+        if (lineno == 1 && strncmp(text, "\xEF\xBB\xBF", 3) == 0) {
+            text += 3; /* UTF-8 byte-order mark */
+        }
+        hash = strchr(text, '#');
         if (hash != NULL) {
             *hash = '\0';
         }
-        key = trim(line);
-        if (*key == '\0') {
-            continue;
-        }
-        eq = strchr(key, '=');
-        if (eq == NULL) {
-            fclose(f);
-            snprintf(err, errlen, "line %d: expected 'key = value'", lineno);
-            return 2;
-        }
-        *eq = '\0';
-        val = trim(eq + 1);
-        key = trim(key);
-        for (k = 0; k < NKEYS; k++) {
-            if (strcmp(key, keys[k].key) == 0) {
-                break;
-            }
-        }
-        if (k == NKEYS) {
-            fclose(f);
-            return fail(err, errlen, key, "unknown key");
-        }
-        if (seen[k]) {
-            fclose(f);
-            return fail(err, errlen, key, "given twice");
-        }
-        seen[k] = 1;
-        p = val;
-        for (i = 0; i < keys[k].n; i++) {
-            double v;
-            errno = 0;
-            v = strtod(p, &end);
-            if (end == p || errno == ERANGE || !isfinite(v) ||
-                (*end != '\0' && !isspace((unsigned char)*end))) {
-                fclose(f);
-                return fail(err, errlen, key, keys[k].n == 1 ? "malformed number"
-                                                            : "malformed number (expected numbers separated by spaces)");
-            }
-            ((double *)(void *)((char *)&s + keys[k].off))[i] = v;
-            p = end;
-        }
-        if (*trim(p) != '\0') {
-            fclose(f);
-            return fail(err, errlen, key, "too many values");
-        }
+        rc = parse_line(text, lineno, &s, seen, err, errlen);
     }
+    if (rc == 0 && ferror(f)) {
+        snprintf(err, errlen, "%s: read error: %s", path, strerror(errno));
+        rc = 2;
+    }
+    free(line);
     fclose(f);
+    if (rc != 0) {
+        return rc;
+    }
     for (k = 0; k < NKEYS; k++) {
         if (keys[k].required && !seen[k]) {
             return fail(err, errlen, keys[k].key, "missing key");
@@ -169,7 +211,7 @@ int scenario_load(const char *path, scenario_t *sc, char *err, size_t errlen)
     {
         double qn = sqrt(s.q_BO[0] * s.q_BO[0] + s.q_BO[1] * s.q_BO[1] + s.q_BO[2] * s.q_BO[2] +
                          s.q_BO[3] * s.q_BO[3]);
-        int rc = check_physical(&s, err, errlen);
+        rc = check_physical(&s, err, errlen);
         if (rc != 0) {
             return rc;
         }

@@ -49,17 +49,21 @@ paste -d, "$tmp/a1.csv" "$tmp/a1f.csv" | awk -F, -v n=11 'NR>1 { d = 0; for (i =
 paste -d, "$tmp/a1.csv" "$tmp/ode.csv" | awk -F, -v n=11 'NR>1 { d = 0; for (i = 3; i <= 5; i++) d += ($i - $(i+n))^2; if (sqrt(d) > 1e-9) bad++ } END { exit bad>0 }' && ok || ko "avgode vs averaged > 1e-9"
 
 # --- bad scenarios ---------------------------------------------------------------
-bad() { # name, expected key, sed expression applied to the demo
-  local name=$1 key=$2 expr=$3
-  sed -e "$expr" "$DEMO" >"$tmp/$name.scn"
+bad_file() { # name, expected text on stderr, scenario path[, options]: exit 2, one line, no CSV
+  local name=$1 key=$2 scn=$3; shift 3
   rm -f "$tmp/bad.csv"
-  "$SIM" --csv "$tmp/bad.csv" "$tmp/$name.scn" >"$tmp/bad.out" 2>"$tmp/bad.err"; rc=$?
-  "$SIM" "$tmp/$name.scn" >"$tmp/bad2.out" 2>/dev/null
+  "$SIM" "$@" --csv "$tmp/bad.csv" "$scn" >"$tmp/bad.out" 2>"$tmp/bad.err"; rc=$?
+  "$SIM" "$@" "$scn" >"$tmp/bad2.out" 2>/dev/null
   if [ $rc -ne 2 ]; then ko "$name: exit $rc, want 2"; return; fi
   if [ "$(wc -l <"$tmp/bad.err")" -ne 1 ]; then ko "$name: stderr not one line: $(cat "$tmp/bad.err")"; return; fi
   if ! grep -q "$key" "$tmp/bad.err"; then ko "$name: message does not name $key: $(cat "$tmp/bad.err")"; return; fi
   if [ -e "$tmp/bad.csv" ] || [ -s "$tmp/bad.out" ] || [ -s "$tmp/bad2.out" ]; then ko "$name: CSV output written"; return; fi
   ok
+}
+bad() { # name, expected key, sed expression applied to the demo[, options]
+  local name=$1 key=$2 expr=$3; shift 3
+  sed -e "$expr" "$DEMO" >"$tmp/$name.scn"
+  bad_file "$name" "$key" "$tmp/$name.scn" "$@"
 }
 bad missing_mu mu '/^mu /d'
 bad missing_dt dt '/^dt /d'
@@ -81,6 +85,23 @@ bad dt_zero dt 's/^dt .*/dt = 0/'
 bad t_end_before t_end 's/^t_end .*/t_end = -5/'
 bad duplicate a0 '$a a0 = 1e-5'
 bad no_equals line 's/^r0 .*/r0 1.5e11/'
+
+# --- the scenario reader ------------------------------------------------------------
+# a comment longer than any line buffer must stay a comment (a 1024-byte fgets buffer
+# once split it and ran the tail 'e = 0.9' as a key)
+{ printf '#%s' "$(head -c 1022 /dev/zero | tr '\0' x)"; echo 'e = 0.9'; grep -v '^e ' "$DEMO"; } >"$tmp/longc.scn"
+bad_file long_comment 'e: missing key' "$tmp/longc.scn"
+# long lines are read whole: values padded far past 1 kB give the demo's CSV
+awk -v pad="$(head -c 5000 /dev/zero | tr '\0' ' ')" '/^a0 / { $0 = "a0" pad "= 2.3e-5" pad "# " pad } { print }' "$DEMO" >"$tmp/longv.scn"
+"$SIM" "$tmp/longv.scn" >"$tmp/longv.csv" 2>/dev/null && cmp -s "$tmp/longv.csv" "$tmp/d.csv" && ok || ko "long lines: not read whole (CSV differs from the demo's)"
+# a UTF-8 byte-order mark at the start is accepted
+{ printf '\357\273\277'; cat "$DEMO"; } >"$tmp/bom.scn"
+"$SIM" "$tmp/bom.scn" >"$tmp/bom.csv" 2>"$tmp/bom.err" && cmp -s "$tmp/bom.csv" "$tmp/d.csv" && ok || ko "UTF-8 BOM: $(head -1 "$tmp/bom.err")"
+# a NUL byte would hide the rest of its line: refused by line number
+{ grep -v '^a0 ' "$DEMO"; printf 'a0 = 2.3e-5\000 99\n'; } >"$tmp/nul.scn"
+bad_file nul_byte 'line 16: ' "$tmp/nul.scn"
+mkdir -p "$tmp/dir.scn"
+bad_file directory 'is a directory' "$tmp/dir.scn"
 "$SIM" --model bogus "$DEMO" >/dev/null 2>&1; [ $? -eq 2 ] && ok || ko "--model bogus"
 "$SIM" --precision half "$DEMO" >/dev/null 2>&1; [ $? -eq 2 ] && ok || ko "--precision half"
 "$SIM" /nonexistent.scn >/dev/null 2>&1; [ $? -eq 2 ] && ok || ko "missing file"
