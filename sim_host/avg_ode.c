@@ -53,6 +53,7 @@ typedef struct {
     const double *t; /* grid times, by index */
     long k;
     full_row_fn row;
+    full_row_stop_fn row_stop; /* used instead of row when not NULL */
     void *ctx;
 } ode_ctx;
 
@@ -79,15 +80,18 @@ static void renorm(double nu, double *l, void *vc)
 static int out(double nu, const double *l, void *vc)
 {
     ode_ctx *c = vc;
-    if (c->row != NULL) {
+    int stop = 0;
+    if (c->row_stop != NULL) {
+        stop = c->row_stop(c->t[c->k], nu, l, c->ctx);
+    } else if (c->row != NULL) {
         c->row(c->t[c->k], nu, l, c->ctx);
     }
     c->k++;
-    return 0;
+    return stop;
 }
 
-int avgode_run(const scenario_t *sc, double rtol, const double *FG, full_row_fn row, void *ctx,
-               double *kappa, char *err, size_t errlen)
+static int run(const scenario_t *sc, double rtol, const double *FG, full_row_fn row,
+               full_row_stop_fn row_stop, void *ctx, double *kappa, char *err, size_t errlen)
 {
     double F, G, LB[3], L = 0.0, l[3], q[4], scale;
     long n = scenario_rows(sc), k;
@@ -140,6 +144,7 @@ int avgode_run(const scenario_t *sc, double rtol, const double *FG, full_row_fn 
     c.t = t_grid;
     c.k = 0;
     c.row = row;
+    c.row_stop = row_stop;
     c.ctx = ctx;
     grid.t = nu_grid;
     grid.t_first = 0.0;
@@ -153,9 +158,24 @@ int avgode_run(const scenario_t *sc, double rtol, const double *FG, full_row_fn 
     rc = dop853_run(rhs, &c, 3, nu_grid[0], l, &grid, &opt, out, NULL);
     free(nu_grid);
     free(t_grid);
+    if (rc == DOP853_STOPPED) {
+        return 4;
+    }
     if (rc != DOP853_OK) {
         snprintf(err, errlen, "integration: DOP853 failed (code %d)", rc);
         return 3;
     }
     return 0;
+}
+
+int avgode_run(const scenario_t *sc, double rtol, const double *FG, full_row_fn row, void *ctx,
+               double *kappa, char *err, size_t errlen)
+{
+    return run(sc, rtol, FG, row, NULL, ctx, kappa, err, errlen);
+}
+
+int avgode_run_stoppable(const scenario_t *sc, double rtol, const double *FG, full_row_stop_fn row,
+                         void *ctx, double *kappa, char *err, size_t errlen)
+{
+    return run(sc, rtol, FG, NULL, row, ctx, kappa, err, errlen);
 }

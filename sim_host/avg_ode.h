@@ -26,4 +26,8 @@ int avgode_FG(const scenario_t *sc, double *F, double *G);
 int avgode_run(const scenario_t *sc, double rtol, const double *FG, full_row_fn row, void *ctx,
                double *kappa, char *err, size_t errlen);
 
+/* avgode_run with a row callback that can stop the run: returns 4 when it did. */
+int avgode_run_stoppable(const scenario_t *sc, double rtol, const double *FG, full_row_stop_fn row,
+                         void *ctx, double *kappa, char *err, size_t errlen);
+
 #endif

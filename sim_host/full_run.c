@@ -15,6 +15,7 @@
 typedef struct {
     full_model_t model;
     full_row_fn row;
+    full_row_stop_fn row_stop; /* used instead of row when not NULL */
     void *row_ctx;
     long rhs_calls;
     double t0, t1;          /* [s] span of the run, for progress */
@@ -52,11 +53,12 @@ static void project(double t, double *y, void *ctx)
 static int out(double t, const double *y, void *ctx)
 {
     run_ctx *c = (run_ctx *)ctx;
-    if (c->row != NULL) {
+    if (c->row != NULL || c->row_stop != NULL) {
         double L_O[3];
         full_model_L_O(&c->model, y, L_O);
         double n = sqrt(L_O[0] * L_O[0] + L_O[1] * L_O[1] + L_O[2] * L_O[2]);
         const double l_O[3] = {L_O[0] / n, L_O[1] / n, L_O[2] / n};
+        if (c->row_stop != NULL) return c->row_stop(t, y[7], l_O, c->row_ctx);
         c->row(t, y[7], l_O, c->row_ctx);
     }
     return 0;
@@ -107,8 +109,8 @@ static int fail(char *err, size_t errlen, int code, const char *msg)
     return code;
 }
 
-int full_run(const scenario_t *sc, double rtol, full_row_fn row, void *ctx,
-             char *err, size_t errlen)
+static int run(const scenario_t *sc, double rtol, full_row_fn row, full_row_stop_fn row_stop,
+               void *ctx, char *err, size_t errlen)
 {
     run_ctx c;
     double y[FULL_N];
@@ -134,6 +136,7 @@ int full_run(const scenario_t *sc, double rtol, full_row_fn row, void *ctx,
 
     full_model_init(&c.model, sc, L);
     c.row = row;
+    c.row_stop = row_stop;
     c.row_ctx = ctx;
     c.rhs_calls = 0;
     c.t0 = sc->t_start;
@@ -159,6 +162,7 @@ int full_run(const scenario_t *sc, double rtol, full_row_fn row, void *ctx,
     dop853_grid g = {NULL, sc->t_start, sc->dt, rows};
     dop853_stats st = {0, 0, 0, 0.0, 0.0};
     int rc = dop853_run(rhs, &c, FULL_N, sc->t_start, y, &g, &o, out, &st);
+    if (rc == DOP853_STOPPED) return 4;
     if (rc != DOP853_OK) {
         char msg[160];
         snprintf(msg, sizeof msg, "full_run: integration failed (dop853 code %d) near t = %.9g s after %ld steps",
@@ -166,4 +170,16 @@ int full_run(const scenario_t *sc, double rtol, full_row_fn row, void *ctx,
         return fail(err, errlen, 3, msg);
     }
     return 0;
+}
+
+int full_run(const scenario_t *sc, double rtol, full_row_fn row, void *ctx,
+             char *err, size_t errlen)
+{
+    return run(sc, rtol, row, NULL, ctx, err, errlen);
+}
+
+int full_run_stoppable(const scenario_t *sc, double rtol, full_row_stop_fn row, void *ctx,
+                       char *err, size_t errlen)
+{
+    return run(sc, rtol, NULL, row, ctx, err, errlen);
 }

@@ -26,6 +26,14 @@ typedef void (*full_row_fn)(double t, double nu, const double l_O[3], void *ctx)
 int full_run(const scenario_t *sc, double rtol, full_row_fn row, void *ctx,
              char *err, size_t errlen);
 
+/* As full_row_fn, but a non-zero return stops the run. */
+typedef int (*full_row_stop_fn)(double t, double nu, const double l_O[3], void *ctx);
+
+/* full_run with a row callback that can stop the run (e.g. when the output
+ * cannot be written): returns 4 when row stopped it, err untouched. */
+int full_run_stoppable(const scenario_t *sc, double rtol, full_row_stop_fn row, void *ctx,
+                       char *err, size_t errlen);
+
 /* Number of rows full_run gives for sc (0 if the grid is invalid). */
 long full_run_rows(const scenario_t *sc);
 

@@ -4,6 +4,7 @@
  * Writes CSV (header first; first five columns t,nu,lx,ly,lz) to stdout or FILE.
  * Exit codes: 0 success, 2 bad scenario or usage (one line on stderr, no CSV).
  */
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -50,19 +51,91 @@ static double angle(const double a[3], const double b[3])
 
 /* Output opened at the first row: the run validates everything (init and
  * both ends of the grid) before it emits a row, so a rejected scenario
- * writes no CSV at all, not even a header or an empty file. */
+ * writes no CSV at all, not even a header or an empty file. Every write,
+ * the flush and the close are checked; the first failure is kept in why
+ * and stops the run. */
 typedef struct {
     FILE *f;
-    const char *path;
+    const char *path;  /* --csv FILE, or NULL for stdout */
     const scenario_t *sc;
     avg_row_t *avg;    /* compare: the averaged rows */
     long n_avg, k;     /* compare: rows kept, next row */
     double worst;      /* compare: largest angle */
     int failed;
+    char why[320];     /* the output failure, one line */
 } out_ctx;
 
-static int open_out(out_ctx *c, const char *header);
-static int print_avg(const avg_row_t *r, void *vctx);
+/* "--csv FILE: WHAT: reason" or "stdout: WHAT: reason" */
+static int out_fail(out_ctx *c, const char *what, int e)
+{
+    if (!c->failed) {
+        snprintf(c->why, sizeof c->why, "%s%s: %s: %s", c->path != NULL ? "--csv " : "",
+                 c->path != NULL ? c->path : "stdout", what, e != 0 ? strerror(e) : "error");
+    }
+    c->failed = 1;
+    return 1;
+}
+
+static int out_open(out_ctx *c, const char *header)
+{
+    if (c->failed) {
+        return 1;
+    }
+    if (c->f == NULL) {
+        errno = 0;
+        c->f = (c->path != NULL) ? fopen(c->path, "w") : stdout;
+        if (c->f == NULL) {
+            return out_fail(c, "cannot open for writing", errno);
+        }
+        errno = 0;
+        if (fprintf(c->f, "%s\n", header) < 0) {
+            return out_fail(c, "write failed", errno);
+        }
+    }
+    return 0;
+}
+
+/* Flush and close the output (stdout is flushed, not closed). 0, or 1 with why set. */
+static int out_close(out_ctx *c)
+{
+    FILE *f = c->f;
+    c->f = NULL;
+    errno = 0;
+    if (f != NULL && f != stdout) {
+        int bad = fflush(f) != 0 || ferror(f);
+        int e = errno;
+        if (fclose(f) != 0 && !bad) {
+            bad = 1;
+            e = errno;
+        }
+        if (bad) {
+            out_fail(c, "write failed", e);
+        }
+    }
+    errno = 0;
+    if (fflush(stdout) != 0 || ferror(stdout)) {
+        const char *p = c->path;
+        c->path = NULL; /* the failure is stdout's */
+        out_fail(c, "write failed", errno);
+        c->path = p;
+    }
+    return c->failed;
+}
+
+static int print_avg(const avg_row_t *r, void *vctx)
+{
+    out_ctx *c = vctx;
+    if (out_open(c, AVG_HEADER) != 0) {
+        return 1;
+    }
+    errno = 0;
+    if (fprintf(c->f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%ld\n", r->t,
+                r->nu, r->l_O[0], r->l_O[1], r->l_O[2], r->rho, r->sigma, r->chi, r->eps_L, r->R,
+                r->rev) < 0) {
+        return out_fail(c, "write failed", errno);
+    }
+    return 0;
+}
 
 static int keep_avg(const avg_row_t *r, void *vctx)
 {
@@ -74,62 +147,39 @@ static int keep_avg(const avg_row_t *r, void *vctx)
     return 0;
 }
 
-static void full_row(double t, double nu, const double l_O[3], void *vctx)
+static int full_row(double t, double nu, const double l_O[3], void *vctx)
 {
-    out_ctx *c = vctx;
     avg_row_t r;
-    row_from_l(&r, t, nu, l_O, c->sc);
-    if (!c->failed && print_avg(&r, c) != 0) {
-        c->failed = 1;
-    }
+    row_from_l(&r, t, nu, l_O, ((out_ctx *)vctx)->sc);
+    return print_avg(&r, vctx);
 }
 
-static void compare_row(double t, double nu, const double l_O[3], void *vctx)
+static int compare_row(double t, double nu, const double l_O[3], void *vctx)
 {
     out_ctx *c = vctx;
     const avg_row_t *r;
     double a;
     (void)nu;
-    if (c->failed || c->k >= c->n_avg || open_out(c, COMPARE_HEADER) != 0) {
+    if (c->k >= c->n_avg) {
+        snprintf(c->why, sizeof c->why, "compare: more full rows than averaged rows");
         c->failed = 1;
-        return;
+        return 1;
+    }
+    if (out_open(c, COMPARE_HEADER) != 0) {
+        return 1;
     }
     r = &c->avg[c->k++];
     a = angle(r->l_O, l_O);
     if (a > c->worst) {
         c->worst = a;
     }
+    errno = 0;
     if (fprintf(c->f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%ld,%.17g,%.17g,%.17g,%.6e,%.6e,%.6e\n",
                 t, r->nu, r->l_O[0], r->l_O[1], r->l_O[2], r->rho, r->sigma, r->chi, r->eps_L, r->R,
                 r->rev, l_O[0], l_O[1], l_O[2], a, full_eps_torque(c->sc, t), full_eps_orbit(c->sc, t)) < 0) {
-        c->failed = 1;
-    }
-}
-
-static int open_out(out_ctx *c, const char *header)
-{
-    if (c->f == NULL) {
-        c->f = (c->path != NULL) ? fopen(c->path, "w") : stdout;
-        if (c->f == NULL) {
-            fprintf(stderr, "lvec-sim: --csv %s: cannot open for writing\n", c->path);
-            return 1;
-        }
-        fprintf(c->f, "%s\n", header);
+        return out_fail(c, "write failed", errno);
     }
     return 0;
-}
-
-static int print_avg(const avg_row_t *r, void *vctx)
-{
-    out_ctx *c = vctx;
-    int n;
-    if (open_out(c, AVG_HEADER) != 0) {
-        return 1;
-    }
-    n = fprintf(c->f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%ld\n", r->t,
-                    r->nu, r->l_O[0], r->l_O[1], r->l_O[2], r->rho, r->sigma, r->chi, r->eps_L,
-                    r->R, r->rev);
-    return n < 0;
 }
 
 int main(int argc, char **argv)
@@ -196,11 +246,11 @@ int main(int argc, char **argv)
             rc = run(&sc, print_avg, &ctx, &info, err, sizeof err);
         } else if (strcmp(model, "full") == 0) {
             memset(&info, 0, sizeof info);
-            rc = full_run(&sc, rtol, full_row, &ctx, err, sizeof err);
+            rc = full_run_stoppable(&sc, rtol, full_row, &ctx, err, sizeof err);
         } else if (strcmp(model, "avgode") == 0) {
             double kap[4];
             memset(&info, 0, sizeof info);
-            rc = avgode_run(&sc, fmax(rtol, 1e-13), NULL, full_row, &ctx, kap, err, sizeof err);
+            rc = avgode_run_stoppable(&sc, fmax(rtol, 1e-13), NULL, full_row, &ctx, kap, err, sizeof err);
             info.F = kap[0];
             info.G = kap[1];
             info.kappa0 = kap[2];
@@ -214,26 +264,25 @@ int main(int argc, char **argv)
             rc = run(&sc, keep_avg, &ctx, &info, err, sizeof err);
             ctx.k = 0;
             if (rc == 0) {
-                rc = full_run(&sc, rtol, compare_row, &ctx, err, sizeof err);
+                rc = full_run_stoppable(&sc, rtol, compare_row, &ctx, err, sizeof err);
             }
             free(ctx.avg);
-            if (rc == 0 && !ctx.failed) {
-                fprintf(stderr, "lvec-sim: compare: max angle averaged vs full %.3e rad over %ld rows; "
-                                "eps_torque %.3e, eps_orbit %.3e at t_start\n",
-                        ctx.worst, scenario_rows(&sc), full_eps_torque(&sc, sc.t_start),
-                        full_eps_orbit(&sc, sc.t_start));
-            }
         }
-        if (rc == 0 && ctx.failed) {
-            snprintf(err, sizeof err, "output: write failed");
-            rc = 2;
-        }
-        if (ctx.f != NULL && ctx.f != stdout) {
-            fclose(ctx.f);
+        /* the output is flushed and closed before anything is reported, and
+         * an output failure is the one line reported */
+        if (out_close(&ctx) != 0) {
+            fprintf(stderr, "lvec-sim: %s\n", ctx.why);
+            return 2;
         }
         if (rc != 0) {
             fprintf(stderr, "lvec-sim: %s\n", err);
             return 2;
+        }
+        if (strcmp(model, "compare") == 0) {
+            fprintf(stderr, "lvec-sim: compare: max angle averaged vs full %.3e rad over %ld rows; "
+                            "eps_torque %.3e, eps_orbit %.3e at t_start\n",
+                    ctx.worst, scenario_rows(&sc), full_eps_torque(&sc, sc.t_start),
+                    full_eps_orbit(&sc, sc.t_start));
         }
         fprintf(stderr, "lvec-sim: %ld rows, %s model, %s precision; F=%.9g G=%.9g kappa0=%.9g k2=%.9g regime=%u flags=0x%x\n",
                 scenario_rows(&sc), model, prec, info.F, info.G, info.kappa0, info.k2, info.regime,

@@ -86,6 +86,22 @@ bad t_end_before t_end 's/^t_end .*/t_end = -5/'
 bad duplicate a0 '$a a0 = 1e-5'
 bad no_equals line 's/^r0 .*/r0 1.5e11/'
 
+# --- output can never be lost: a failed write, flush or close exits 2 with one line --
+out_fail() { # name, expected text, command...: exit 2 and exactly one line on stderr
+  local name=$1 want=$2; shift 2
+  "$@" 2>"$tmp/of.err"; local rc=$?
+  if [ $rc -ne 2 ]; then ko "$name: exit $rc, want 2 ($(head -1 "$tmp/of.err"))"; return; fi
+  if [ "$(wc -l <"$tmp/of.err")" -ne 1 ]; then ko "$name: stderr not one line: $(cat "$tmp/of.err")"; return; fi
+  grep -q -- "$want" "$tmp/of.err" && ok || ko "$name: message lacks '$want': $(cat "$tmp/of.err")"
+}
+for m in averaged full compare avgode; do
+  out_fail "stdout /dev/full ($m)" 'stdout' sh -c '"$1" --model "$2" "$3" >/dev/full' sh "$SIM" $m "$SHORT"
+  out_fail "--csv /dev/full ($m)" '/dev/full' "$SIM" --model $m --csv /dev/full "$SHORT"
+done
+out_fail "stdout closed" 'stdout' sh -c '"$1" "$2" >&-' sh "$SIM" "$SHORT"
+out_fail "--csv missing dir" "$tmp/nodir/x.csv" "$SIM" --csv "$tmp/nodir/x.csv" "$SHORT"
+out_fail "--csv missing dir (full)" "$tmp/nodir/x.csv" "$SIM" --model full --csv "$tmp/nodir/x.csv" "$SHORT"
+
 # --- the scenario reader ------------------------------------------------------------
 # a comment longer than any line buffer must stay a comment (a 1024-byte fgets buffer
 # once split it and ran the tail 'e = 0.9' as a key)
