@@ -14,6 +14,7 @@
 #include "avg_ode.h"
 #include "avg_run.h"
 #include "full_run.h"
+#include "module_domain.h"
 #include "scenario.h"
 
 #define COMPARE_HEADER AVG_HEADER ",lx_full,ly_full,lz_full,angle,eps_torque,eps_orbit"
@@ -47,6 +48,33 @@ static double angle(const double a[3], const double b[3])
 {
     double cx = a[1] * b[2] - a[2] * b[1], cy = a[2] * b[0] - a[0] * b[2], cz = a[0] * b[1] - a[1] * b[0];
     return atan2(sqrt(cx * cx + cy * cy + cz * cz), a[0] * b[0] + a[1] * b[1] + a[2] * b[2]);
+}
+
+/* The flight module's derived quantities kappa0 = a0 F s, kappa1 = a1 G s,
+ * s = r0^2 / (|L| sqrt(mu p)), against its range (module_domain.h), with F and
+ * G from the host's own quadrature (avg_ode.c), so that the message names a0
+ * or a1. At the separatrix (no averages) the module decides. */
+static int kappa_check(const scenario_t *sc, char *err, size_t len)
+{
+    double F, G, L = 0.0, s, k0, k1;
+    int i;
+    if (avgode_FG(sc, &F, &G) != 0) {
+        return 0;
+    }
+    for (i = 0; i < 3; i++) {
+        L += (sc->inertia_B[i] * sc->omega_B[i]) * (sc->inertia_B[i] * sc->omega_B[i]);
+    }
+    s = sc->r0 * sc->r0 / (sqrt(L) * sqrt(sc->mu * sc->p));
+    k0 = sc->a0 * F * s;
+    k1 = sc->a1 * G * s;
+    if (!(fabs(k0) <= DOM_KAPPA_MAX) || !(fabs(k1) <= DOM_KAPPA_MAX)) {
+        int one = !(fabs(k0) <= DOM_KAPPA_MAX);
+        snprintf(err, len, "%s: kappa%d = %s r0^2/(|L| sqrt(mu p)) = %.6g is outside the module's range "
+                           "|kappa%d| <= %g", one ? "a0" : "a1", one ? 0 : 1, one ? "a0 F" : "a1 G",
+                 one ? k0 : k1, one ? 0 : 1, DOM_KAPPA_MAX);
+        return 2;
+    }
+    return 0;
 }
 
 /* Output opened at the first row: the run validates everything (init and
@@ -232,7 +260,10 @@ int main(int argc, char **argv)
         fprintf(stderr, "lvec-sim: --model must be averaged, full, compare or avgode\n");
         return 2;
     }
-    if (scenario_load(path, &sc, err, sizeof err) != 0) {
+    if (scenario_load_prec(path, strcmp(prec, "float") == 0 ? SCENARIO_FLOAT : SCENARIO_DOUBLE, &sc,
+                           err, sizeof err) != 0 ||
+        ((strcmp(model, "averaged") == 0 || strcmp(model, "compare") == 0) &&
+         kappa_check(&sc, err, sizeof err) != 0)) {
         fprintf(stderr, "lvec-sim: %s\n", err);
         return 2;
     }

@@ -33,8 +33,18 @@ typedef struct {
 } scenario_t;
 
 /* Parse a file. Returns 0 on success; otherwise 2 and a one-line message
- * "KEY: reason" (no newline) in err. */
+ * "KEY: reason" (no newline) in err. Besides the physical checks, every value
+ * must lie in the flight module's domain (module_domain.h, docs/interface.md),
+ * for every model. Lines may be of any length; a UTF-8 byte-order mark at the
+ * start is skipped. */
 int scenario_load(const char *path, scenario_t *sc, char *err, size_t errlen);
+
+/* The precision of the flight module the scenario is for. */
+#define SCENARIO_DOUBLE 0
+#define SCENARIO_FLOAT 1 /* also: every value the module receives must be finite in float */
+
+/* scenario_load for a given SCENARIO_DOUBLE or SCENARIO_FLOAT module. */
+int scenario_load_prec(const char *path, int prec, scenario_t *sc, char *err, size_t errlen);
 
 /* Number of output rows of the grid. */
 long scenario_rows(const scenario_t *sc);

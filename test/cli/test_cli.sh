@@ -85,6 +85,20 @@ bad dt_zero dt 's/^dt .*/dt = 0/'
 bad t_end_before t_end 's/^t_end .*/t_end = -5/'
 bad duplicate a0 '$a a0 = 1e-5'
 bad no_equals line 's/^r0 .*/r0 1.5e11/'
+# every error names its key and the real reason (the module's domain, docs/interface.md)
+bad a1_big 'a1: 5000 is outside the module.s range |a1| <= 1000 N m' 's/^a1 .*/a1 = 5000/'
+bad omega_big 'omega: 2000 is outside the module.s range |omega_i| <= 1000 rad/s' 's/^omega .*/omega = 2000 0 0/'
+bad a0_float 'a0: 1e+39 overflows float' 's/^a0 .*/a0 = 1e39/' --precision float
+bad a0_big 'a0: 1e+39 is outside the module.s range' 's/^a0 .*/a0 = 1e39/'
+bad mu_big 'mu: 1e+30 is outside the module.s range \[1e-06, 1e+25\]' 's/^mu .*/mu = 1e30/'
+bad inertia_big 'inertia: 2e+09 is outside the module.s range \[1e-06, 1e+09\] kg m^2' 's/^inertia .*/inertia = 2e9 1.5e9 1e9/'
+bad L_big 'omega: .*1e+12' 's/^inertia .*/inertia = 1e9 1e9 1e9/; s/^omega .*/omega = 999 999 999/'
+bad L_small 'omega: |L| = .* below the module.s 1e-09' 's/^inertia .*/inertia = 1e-6 1e-6 1e-6/; s/^omega .*/omega = 1e-4 0 0/'
+bad period_short 'p: orbital period .* below the module.s 1 ms' 's/^p .*/p = 1/'
+bad kappa0_big 'a0: kappa0 = .* outside the module.s range' 's/^a0 .*/a0 = 1/'
+bad kappa1_big 'a1: kappa1 = .* outside the module.s range' 's/^a1 .*/a1 = 1/'
+sed -e 's/^t_end .*/t_end = 3.456e5/' "$tmp/kappa1_big.scn" >"$tmp/kappa1_full.scn"
+"$SIM" --model full "$tmp/kappa1_full.scn" >/dev/null 2>&1 && ok || ko "kappa1 beyond the module's range refused by --model full (only the module has the limit)"
 
 # --- output can never be lost: a failed write, flush or close exits 2 with one line --
 out_fail() { # name, expected text, command...: exit 2 and exactly one line on stderr
