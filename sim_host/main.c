@@ -309,6 +309,13 @@ int main(int argc, char **argv)
             fprintf(stderr, "lvec-sim: %s\n", err);
             return 2;
         }
+        /* hand-written quaternions are normalised, unlike the module, which refuses them:
+         * say so (on success only: a failure stays one line) */
+        if (fabs(sc.q_norm - 1.0) > DOM_QUAT_TOL) {
+            fprintf(stderr, "lvec-sim: warning: q_BO: normalised, |q| = %.9g differs from 1 by %.3g (more "
+                            "than %g, the module's quat_unit_tol: the flight module would refuse it)\n",
+                    sc.q_norm, sc.q_norm - 1.0, DOM_QUAT_TOL);
+        }
         if (strcmp(model, "compare") == 0) {
             fprintf(stderr, "lvec-sim: compare: max angle averaged vs full %.3e rad over %ld rows; "
                             "eps_torque %.3e, eps_orbit %.3e at t_start\n",

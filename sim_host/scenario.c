@@ -322,6 +322,7 @@ int scenario_load_prec(const char *path, int prec, scenario_t *sc, char *err, si
         for (k = 0; k < 4; k++) {
             s.q_BO[k] /= qn;
         }
+        s.q_norm = qn;
     }
     *sc = s;
     return 0;

@@ -3,7 +3,8 @@
  * File format: "key = value" lines, '#' starts a comment, SI units.
  *   inertia = Ix Iy Iz    [kg m^2]   principal moments about body x, y, z
  *   omega   = wx wy wz    [rad/s]    body rate at t_start
- *   q_BO    = w x y z     [-]        body -> OXYZ, scalar first (normalised)
+ *   q_BO    = w x y z     [-]        body -> OXYZ, scalar first (normalised, whatever
+ *                                    its norm; q_norm keeps the norm as written)
  *   a0, a1                [N m]      SRP torque coefficients at r0
  *   r0                    [m]        reference distance
  *   mu                    [m^3/s^2]
@@ -30,6 +31,7 @@ typedef struct {
     double t_start;      /* [s] */
     double t_end;        /* [s] */
     double dt;           /* [s] */
+    double q_norm;       /* [-] |q_BO| as written in the file (scenario_load normalises q_BO); 0 otherwise */
 } scenario_t;
 
 /* Parse a file. Returns 0 on success; otherwise 2 and a one-line message

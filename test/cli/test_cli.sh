@@ -116,6 +116,21 @@ out_fail "stdout closed" 'stdout' sh -c '"$1" "$2" >&-' sh "$SIM" "$SHORT"
 out_fail "--csv missing dir" "$tmp/nodir/x.csv" "$SIM" --csv "$tmp/nodir/x.csv" "$SHORT"
 out_fail "--csv missing dir (full)" "$tmp/nodir/x.csv" "$SIM" --model full --csv "$tmp/nodir/x.csv" "$SHORT"
 
+# --- q_BO: normalised by the CLI, with one warning line when | |q| - 1 | > 1e-3 ------
+qscn() { sed -e "s/^q_BO .*/q_BO = $1/" "$SHORT" >"$tmp/q.scn"; }
+qscn '1 0.2 -0.1 0.3'   # |q| = sqrt(1.14)
+"$SIM" "$tmp/q.scn" >"$tmp/q.csv" 2>"$tmp/q.err" && ok || ko "non-unit q_BO refused"
+want=$(awk 'BEGIN { printf "%.3g", sqrt(1.14) - 1 }')
+[ "$(grep -c 'q_BO: .*normalised' "$tmp/q.err")" -eq 1 ] && grep 'q_BO' "$tmp/q.err" | grep -q -- "by $want" && ok || ko "q_BO warning (want one line, 'by $want'): $(cat "$tmp/q.err")"
+[ "$(wc -l <"$tmp/q.err")" -eq 2 ] && ok || ko "stderr of a normalised run: not warning + summary: $(cat "$tmp/q.err")"
+# the run is the run of the normalised quaternion
+qscn "$(awk 'BEGIN { n = sqrt(1.14); printf "%.17g %.17g %.17g %.17g", 1/n, 0.2/n, -0.1/n, 0.3/n }')"
+"$SIM" "$tmp/q.scn" >"$tmp/qn.csv" 2>"$tmp/qn.err" && ok || ko "unit q_BO run"
+grep -q 'q_BO' "$tmp/qn.err" && ko "warning for a unit q_BO: $(cat "$tmp/qn.err")" || ok
+paste -d, "$tmp/q.csv" "$tmp/qn.csv" | awk -F, -v n=11 'NR>1 { d = 0; for (i = 3; i <= 5; i++) d += ($i - $(i+n))^2; if (sqrt(d) > 1e-13) bad++ } END { exit bad>0 }' && ok || ko "q_BO: normalised run differs from the unit-q run"
+qscn '1.0009 0 0 0'; "$SIM" "$tmp/q.scn" >/dev/null 2>"$tmp/q.err"; grep -q 'q_BO' "$tmp/q.err" && ko "warning at | |q| - 1 | = 9e-4 <= 1e-3" || ok
+qscn '0.9989 0 0 0'; "$SIM" "$tmp/q.scn" >/dev/null 2>"$tmp/q.err"; grep -q 'q_BO: .*normalised.*by -0.0011' "$tmp/q.err" && ok || ko "no warning at |q| - 1 = -1.1e-3: $(cat "$tmp/q.err")"
+
 # --- the scenario reader ------------------------------------------------------------
 # a comment longer than any line buffer must stay a comment (a 1024-byte fgets buffer
 # once split it and ran the tail 'e = 0.9' as a key)
@@ -129,7 +144,7 @@ awk -v pad="$(head -c 5000 /dev/zero | tr '\0' ' ')" '/^a0 / { $0 = "a0" pad "= 
 "$SIM" "$tmp/bom.scn" >"$tmp/bom.csv" 2>"$tmp/bom.err" && cmp -s "$tmp/bom.csv" "$tmp/d.csv" && ok || ko "UTF-8 BOM: $(head -1 "$tmp/bom.err")"
 # a NUL byte would hide the rest of its line: refused by line number
 { grep -v '^a0 ' "$DEMO"; printf 'a0 = 2.3e-5\000 99\n'; } >"$tmp/nul.scn"
-bad_file nul_byte 'line 16: ' "$tmp/nul.scn"
+bad_file nul_byte "line $(wc -l <"$tmp/nul.scn"): contains a NUL byte" "$tmp/nul.scn"
 mkdir -p "$tmp/dir.scn"
 bad_file directory 'is a directory' "$tmp/dir.scn"
 "$SIM" --model bogus "$DEMO" >/dev/null 2>&1; [ $? -eq 2 ] && ok || ko "--model bogus"
