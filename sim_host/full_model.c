@@ -9,9 +9,30 @@
 #include <float.h>
 #include <math.h>
 
+/* The inverse of the symmetric positive-definite J (adjugate over the determinant). */
+static void inverse3(double J[3][3], double X[3][3])
+{
+    X[0][0] = J[1][1] * J[2][2] - J[1][2] * J[2][1];
+    X[0][1] = J[0][2] * J[2][1] - J[0][1] * J[2][2];
+    X[0][2] = J[0][1] * J[1][2] - J[0][2] * J[1][1];
+    X[1][0] = J[1][2] * J[2][0] - J[1][0] * J[2][2];
+    X[1][1] = J[0][0] * J[2][2] - J[0][2] * J[2][0];
+    X[1][2] = J[0][2] * J[1][0] - J[0][0] * J[1][2];
+    X[2][0] = J[1][0] * J[2][1] - J[1][1] * J[2][0];
+    X[2][1] = J[0][1] * J[2][0] - J[0][0] * J[2][1];
+    X[2][2] = J[0][0] * J[1][1] - J[0][1] * J[1][0];
+    const double det = J[0][0] * X[0][0] + J[0][1] * X[1][0] + J[0][2] * X[2][0];
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++) X[i][j] /= det;
+}
+
 void full_model_init(full_model_t *m, const scenario_t *sc, double l_scale)
 {
-    for (int i = 0; i < 3; i++) m->inertia_B[i] = sc->inertia_B[i];
+    scenario_J(sc, m->J);
+    scenario_k(sc, m->k_B);
+    inverse3(m->J, m->Jinv);
+    m->diag = m->J[0][1] == 0.0 && m->J[0][2] == 0.0 && m->J[1][2] == 0.0;
+    for (int i = 0; i < 3; i++) m->inertia_B[i] = m->J[i][i];
     m->a0 = sc->a0;
     m->a1 = sc->a1;
     m->r0 = sc->r0;
@@ -59,11 +80,23 @@ static void torque_B(const full_model_t *m, const double *y, double snu, double 
     double e_B[3];
     full_quat_rotate(qc, e_O, e_B);
     const double rr = m->r0 * (1.0 + m->e * cnu) / m->p; /* r0 / R */
-    const double s = (m->a0 + m->a1 * e_B[2]) * rr * rr;
-    /* e_r x k with k = (0,0,1): (e_y, -e_x, 0) */
-    M_B[0] = s * e_B[1];
-    M_B[1] = -s * e_B[0];
-    M_B[2] = 0.0;
+    const double *k = m->k_B;
+    const double s = (m->a0 + m->a1 * (e_B[0] * k[0] + e_B[1] * k[1] + e_B[2] * k[2])) * rr * rr;
+    /* e_r x k; for k = (0,0,1) this is (e_y, -e_x, 0) exactly */
+    M_B[0] = s * (e_B[1] * k[2] - e_B[2] * k[1]);
+    M_B[1] = s * (e_B[2] * k[0] - e_B[0] * k[2]);
+    M_B[2] = s * (e_B[0] * k[1] - e_B[1] * k[0]);
+}
+
+/* omega_B [rad/s] of the scaled state */
+static void omega_of(const full_model_t *m, const double *y, double w[3])
+{
+    if (m->diag) {
+        for (int i = 0; i < 3; i++) w[i] = m->l_scale * y[i] / m->inertia_B[i];
+        return;
+    }
+    for (int i = 0; i < 3; i++)
+        w[i] = m->l_scale * (m->Jinv[i][0] * y[0] + m->Jinv[i][1] * y[1] + m->Jinv[i][2] * y[2]);
 }
 
 void full_model_torque_B(const full_model_t *m, const double *y, double M_B[3])
@@ -77,7 +110,7 @@ void full_model_rhs(double t, const double *y, double *dy, void *ctx)
     double w[3], M_B[3];
     (void)t;
     const double cnu = cos(y[7]);
-    for (int i = 0; i < 3; i++) w[i] = m->l_scale * y[i] / m->inertia_B[i]; /* [rad/s] */
+    omega_of(m, y, w); /* [rad/s] */
     torque_B(m, y, sin(y[7]), cnu, M_B);
     dy[0] = y[1] * w[2] - y[2] * w[1] + M_B[0] / m->l_scale;
     dy[1] = y[2] * w[0] - y[0] * w[2] + M_B[1] / m->l_scale;
@@ -104,7 +137,8 @@ void full_model_project(double t, double *y, void *ctx)
 void full_model_state(const full_model_t *m, const double omega_B[3], const double q_BO[4],
                       double nu, double y[FULL_N])
 {
-    for (int i = 0; i < 3; i++) y[i] = m->inertia_B[i] * omega_B[i] / m->l_scale;
+    for (int i = 0; i < 3; i++)
+        y[i] = (m->J[i][0] * omega_B[0] + m->J[i][1] * omega_B[1] + m->J[i][2] * omega_B[2]) / m->l_scale;
     for (int i = 0; i < 4; i++) y[3 + i] = q_BO[i];
     full_model_project(0.0, y, NULL);
     y[7] = nu;
@@ -119,10 +153,16 @@ void full_model_L_O(const full_model_t *m, const double *y, double L_O[3])
 double full_model_energy(const full_model_t *m, const double *y)
 {
     double T = 0.0;
-    for (int i = 0; i < 3; i++) {
-        double L = m->l_scale * y[i];
-        T += 0.5 * L * L / m->inertia_B[i];
+    if (m->diag) {
+        for (int i = 0; i < 3; i++) {
+            double L = m->l_scale * y[i];
+            T += 0.5 * L * L / m->inertia_B[i];
+        }
+        return T;
     }
+    double w[3];
+    omega_of(m, y, w);
+    for (int i = 0; i < 3; i++) T += 0.5 * m->l_scale * y[i] * w[i];
     return T;
 }
 

@@ -7,11 +7,12 @@
  *   y[3..6] = q_BO            body -> OXYZ, scalar first        [-]
  *   y[7]    = nu              true anomaly, continuous (unwrapped) [rad]
  * Equations:
- *   dL_B/dt = L_B x omega_B + M_B,  omega_B = L_B / I  (component-wise)
+ *   dL_B/dt = L_B x omega_B + M_B,  omega_B = J^-1 L_B  (J the inertia tensor;
+ *             component-wise L_B / I when J is diagonal, as before)
  *   dq/dt   = 0.5 q (x) (0, omega_B)          (renormalised after each step)
  *   dnu/dt  = sqrt(mu p) / R^2,  R = p / (1 + e cos nu)
- *   M = (a0 + a1 cos eps) (r0/R)^2 e_r x k,  k = body z,  cos eps = e_r . k,
- *   e_r = (sin nu, 0, cos nu) in OXYZ, rotated into the body frame.
+ *   M = (a0 + a1 cos eps) (r0/R)^2 e_r x k,  k = k_B (default body z),
+ *   cos eps = e_r . k, e_r = (sin nu, 0, cos nu) in OXYZ, rotated into the body frame.
  * The true anomaly at t_start comes from a Kepler solve in long double
  * (full_kepler_nu); after that nu is integrated with the rest of the state.
  */
@@ -23,7 +24,11 @@
 #define FULL_N 8
 
 typedef struct {
-    double inertia_B[3]; /* [kg m^2] principal moments about body x, y, z */
+    double inertia_B[3]; /* [kg m^2] the diagonal of J (the principal moments when diag) */
+    double J[3][3];      /* [kg m^2] inertia tensor, L_B = J omega_B (scenario_J) */
+    double Jinv[3][3];   /* [1/(kg m^2)] its inverse */
+    int diag;            /* J diagonal: omega_B = L_B / inertia_B, component-wise */
+    double k_B[3];       /* [-] unit torque axis in the body frame (scenario_k) */
     double a0, a1;       /* [N m] at r0 */
     double r0;           /* [m] */
     double mu;           /* [m^3/s^2] */
@@ -49,7 +54,7 @@ void full_model_state(const full_model_t *m, const double omega_B[3], const doub
 /* L in OXYZ [kg m^2/s] from the state. */
 void full_model_L_O(const full_model_t *m, const double *y, double L_O[3]);
 
-/* Rotational kinetic energy T = sum L_i^2 / (2 I_i) [J]. */
+/* Rotational kinetic energy T = L_B . omega_B / 2 [J]. */
 double full_model_energy(const full_model_t *m, const double *y);
 
 /* SRP torque in the body frame [N m] for the state y. */

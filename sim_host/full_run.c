@@ -71,17 +71,24 @@ long full_run_rows(const scenario_t *sc)
 
 static double l_norm(const scenario_t *sc)
 {
-    double s = 0.0;
-    for (int i = 0; i < 3; i++) {
-        double L = sc->inertia_B[i] * sc->omega_B[i];
-        s += L * L;
-    }
-    return sqrt(s);
+    double L[3];
+    scenario_L_B(sc, L);
+    return sqrt(L[0] * L[0] + L[1] * L[1] + L[2] * L[2]);
 }
 
+/* largest and smallest principal moment */
 static double i_max(const scenario_t *sc)
 {
-    return fmax(sc->inertia_B[0], fmax(sc->inertia_B[1], sc->inertia_B[2]));
+    double I[3];
+    scenario_principal(sc, I);
+    return I[2];
+}
+
+static double i_min(const scenario_t *sc)
+{
+    double I[3];
+    scenario_principal(sc, I);
+    return I[0];
 }
 
 static double nu_at(const scenario_t *sc, double t)
@@ -115,9 +122,12 @@ static int run(const scenario_t *sc, double rtol, full_row_fn row, full_row_stop
     run_ctx c;
     double y[FULL_N];
 
-    for (int i = 0; i < 3; i++)
-        if (!(sc->inertia_B[i] > 0.0) || !isfinite(sc->inertia_B[i]))
+    for (int i = 0; i < 6; i++)
+        if (!isfinite(sc->J_B[i]) || (i < 3 && !isfinite(sc->inertia_B[i])))
             return fail(err, errlen, 2, "inertia: moments must be finite and > 0");
+    if (!(i_min(sc) > 0.0)) return fail(err, errlen, 2, "inertia: moments must be finite and > 0");
+    for (int i = 0; i < 3; i++)
+        if (!isfinite(sc->k_B[i])) return fail(err, errlen, 2, "k_B: not finite");
     double qn = 0.0;
     for (int i = 0; i < 4; i++) qn += sc->q_BO[i] * sc->q_BO[i];
     if (!(qn > 0.0) || !isfinite(qn)) return fail(err, errlen, 2, "q_BO: zero or not finite");
@@ -146,9 +156,8 @@ static int run(const scenario_t *sc, double rtol, full_row_fn row, full_row_stop
     full_model_state(&c.model, sc->omega_B, sc->q_BO, nu_at(sc, sc->t_start), y);
 
     /* step bound: spin periods at the fastest rate |L|/I_min, plus orbit revolutions */
-    double i_min = fmin(sc->inertia_B[0], fmin(sc->inertia_B[1], sc->inertia_B[2]));
     double span = c.t1 - c.t0;
-    double spins = span * (L / i_min) / (2.0 * 3.14159265358979323846);
+    double spins = span * (L / i_min(sc)) / (2.0 * 3.14159265358979323846);
     double revs = (full_kepler_nu(sc->mu, sc->p, sc->e, c.t1 - sc->t_peri) - y[7]) /
                   (2.0 * 3.14159265358979323846);
     double bound = 1e4 + 400.0 * (spins + revs) + 2.0 * (double)rows;

@@ -3,10 +3,9 @@
  */
 #include "scenario.h"
 
-#include <float.h>
-
 #include <ctype.h>
 #include <errno.h>
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -27,14 +26,16 @@ typedef struct {
 
 #define OFF(f) offsetof(scenario_t, f)
 static const key_t_ keys[] = {
-    {"inertia", 3, OFF(inertia_B), 1, 1}, {"omega", 3, OFF(omega_B), 1, 1},
-    {"q_BO", 4, OFF(q_BO), 1, 1},         {"a0", 1, OFF(a0), 1, 1},
-    {"a1", 1, OFF(a1), 0, 1},             {"r0", 1, OFF(r0), 1, 1},
-    {"mu", 1, OFF(mu), 1, 1},             {"p", 1, OFF(p), 1, 1},
-    {"e", 1, OFF(e), 1, 1},               {"t_peri", 1, OFF(t_peri), 1, 0},
-    {"t_start", 1, OFF(t_start), 1, 0},   {"t_end", 1, OFF(t_end), 1, 0},
-    {"dt", 1, OFF(dt), 1, 0},
+    {"inertia", 3, OFF(inertia_B), 0, 1}, /* or inertia_tensor: one of the two is required */
+    {"inertia_tensor", 6, OFF(J_B), 0, 1}, {"k_B", 3, OFF(k_B), 0, 1},
+    {"omega", 3, OFF(omega_B), 1, 1},     {"q_BO", 4, OFF(q_BO), 1, 1},
+    {"a0", 1, OFF(a0), 1, 1},             {"a1", 1, OFF(a1), 0, 1},
+    {"r0", 1, OFF(r0), 1, 1},             {"mu", 1, OFF(mu), 1, 1},
+    {"p", 1, OFF(p), 1, 1},               {"e", 1, OFF(e), 1, 1},
+    {"t_peri", 1, OFF(t_peri), 1, 0},     {"t_start", 1, OFF(t_start), 1, 0},
+    {"t_end", 1, OFF(t_end), 1, 0},       {"dt", 1, OFF(dt), 1, 0},
 };
+enum { K_INERTIA = 0, K_TENSOR = 1, K_KB = 2 }; /* their places in keys[] */
 #define NKEYS (sizeof keys / sizeof keys[0])
 #define MAX_ROWS 10000000L
 
@@ -80,18 +81,46 @@ static int in_range(double v, double lo, double hi)
 
 /* The physical checks, and the flight module's domain (module_domain.h), each
  * by its key; q_BO need not be unit (it is normalised after). */
-static int check_physical(const scenario_t *sc, char *err, size_t len)
+/* The moments: as given (inertia), or the principal moments of the tensor. */
+static int check_inertia(const scenario_t *sc, int tensor, char *err, size_t len)
 {
-    const double *I = sc->inertia_B, *q = sc->q_BO, *w = sc->omega_B;
-    double qn = sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+    double P[3];
+    const double *I = sc->inertia_B;
+    const char *key = tensor ? "inertia_tensor" : "inertia";
     int i;
+    if (tensor) {
+        scenario_principal(sc, P);
+        I = P;
+        if (!(P[0] > 0.0)) {
+            snprintf(err, len, "inertia_tensor: not positive definite (principal moments %.6g %.6g %.6g)",
+                     P[0], P[1], P[2]);
+            return 2;
+        }
+    }
     for (i = 0; i < 3; i++) {
         if (!in_range(I[i], DOM_INERTIA_MIN, DOM_INERTIA_MAX)) {
-            return range_fail(err, len, "inertia", I[i], DOM_INERTIA_MIN, DOM_INERTIA_MAX, "kg m^2");
+            if (tensor) {
+                snprintf(err, len, "inertia_tensor: principal moment %.6g is outside the module's range "
+                                   "[%g, %g] kg m^2", I[i], DOM_INERTIA_MIN, DOM_INERTIA_MAX);
+                return 2;
+            }
+            return range_fail(err, len, key, I[i], DOM_INERTIA_MIN, DOM_INERTIA_MAX, "kg m^2");
         }
     }
     if (I[0] > I[1] + I[2] || I[1] > I[0] + I[2] || I[2] > I[0] + I[1]) {
-        return fail(err, len, "inertia", "moments violate the triangle inequality");
+        return fail(err, len, key, tensor ? "principal moments violate the triangle inequality"
+                                          : "moments violate the triangle inequality");
+    }
+    return 0;
+}
+
+static int check_physical(const scenario_t *sc, int tensor, char *err, size_t len)
+{
+    const double *q = sc->q_BO, *w = sc->omega_B;
+    double qn = sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+    int i;
+    if (check_inertia(sc, tensor, err, len) != 0) {
+        return 2;
     }
     for (i = 0; i < 3; i++) {
         if (!(fabs(w[i]) <= DOM_OMEGA_MAX)) {
@@ -107,9 +136,7 @@ static int check_physical(const scenario_t *sc, char *err, size_t len)
     {
         /* L in OXYZ, as the module forms it from omega, the moments and q_BO */
         double L_B[3], L_O[3], L, qu[4];
-        for (i = 0; i < 3; i++) {
-            L_B[i] = I[i] * w[i];
-        }
+        scenario_L_B(sc, L_B);
         for (i = 0; i < 4; i++) {
             qu[i] = q[i] / qn;
         }
@@ -117,7 +144,7 @@ static int check_physical(const scenario_t *sc, char *err, size_t len)
         L = sqrt(L_B[0] * L_B[0] + L_B[1] * L_B[1] + L_B[2] * L_B[2]);
         for (i = 0; i < 3; i++) {
             if (!(fabs(L_O[i]) <= DOM_LCOMP_MAX)) {
-                snprintf(err, len, "omega: L = I omega has a component %.6g in OXYZ, beyond the module's "
+                snprintf(err, len, "omega: L = J omega has a component %.6g in OXYZ, beyond the module's "
                                    "%g kg m^2/s", L_O[i], DOM_LCOMP_MAX);
                 return 2;
             }
@@ -239,6 +266,42 @@ static int parse_line(char *line, int lineno, scenario_t *s, int *seen, char *er
     return 0;
 }
 
+/* inertia or inertia_tensor (one of them), k_B: the defaults filled in, J_B
+ * always set, k_B checked unit and normalised. */
+static int body_keys(scenario_t *s, const int *seen, char *err, size_t len)
+{
+    double n;
+    int i;
+    if (seen[K_INERTIA] && seen[K_TENSOR]) {
+        return fail(err, len, "inertia_tensor", "give inertia or inertia_tensor, not both");
+    }
+    if (!seen[K_INERTIA] && !seen[K_TENSOR]) {
+        return fail(err, len, "inertia", "missing key (inertia, or inertia_tensor)");
+    }
+    for (i = 0; i < 3; i++) {
+        if (seen[K_INERTIA]) {
+            s->J_B[i] = s->inertia_B[i];
+            s->J_B[3 + i] = 0.0;
+        } else {
+            s->inertia_B[i] = s->J_B[i];
+        }
+    }
+    if (!seen[K_KB]) {
+        s->k_B[0] = s->k_B[1] = 0.0;
+        s->k_B[2] = 1.0;
+        return 0;
+    }
+    n = sqrt(s->k_B[0] * s->k_B[0] + s->k_B[1] * s->k_B[1] + s->k_B[2] * s->k_B[2]);
+    if (!(fabs(n - 1.0) <= 1e-6)) {
+        snprintf(err, len, "k_B: not a unit vector: |k_B| = %.9g (must be 1 within 1e-6)", n);
+        return 2;
+    }
+    for (i = 0; i < 3; i++) {
+        s->k_B[i] /= n;
+    }
+    return 0;
+}
+
 /* Every value the flight module receives as a float must be finite there. */
 static int check_float(const scenario_t *s, const int *seen, char *err, size_t len)
 {
@@ -309,12 +372,16 @@ int scenario_load_prec(const char *path, int prec, scenario_t *sc, char *err, si
             return fail(err, errlen, keys[k].key, "missing key");
         }
     }
+    rc = body_keys(&s, seen, err, errlen);
+    if (rc != 0) {
+        return rc;
+    }
     {
         double qn = sqrt(s.q_BO[0] * s.q_BO[0] + s.q_BO[1] * s.q_BO[1] + s.q_BO[2] * s.q_BO[2] +
                          s.q_BO[3] * s.q_BO[3]);
         rc = (prec == SCENARIO_FLOAT) ? check_float(&s, seen, err, errlen) : 0;
         if (rc == 0) {
-            rc = check_physical(&s, err, errlen);
+            rc = check_physical(&s, seen[K_TENSOR], err, errlen);
         }
         if (rc != 0) {
             return rc;
@@ -336,4 +403,108 @@ long scenario_rows(const scenario_t *sc)
     }
     k = floor((sc->t_end - sc->t_start) / sc->dt + 1e-9);
     return (k > 1e12) ? 0 : (long)k + 1;
+}
+
+void scenario_J(const scenario_t *sc, double J[3][3])
+{
+    const double *j = sc->J_B;
+    int i, zero = 1;
+    for (i = 0; i < 6; i++) {
+        zero = zero && j[i] == 0.0;
+    }
+    if (zero) {
+        memset(J, 0, 9 * sizeof J[0][0]);
+        for (i = 0; i < 3; i++) {
+            J[i][i] = sc->inertia_B[i];
+        }
+        return;
+    }
+    J[0][0] = j[0];
+    J[1][1] = j[1];
+    J[2][2] = j[2];
+    J[0][1] = J[1][0] = j[3];
+    J[0][2] = J[2][0] = j[4];
+    J[1][2] = J[2][1] = j[5];
+}
+
+void scenario_k(const scenario_t *sc, double k[3])
+{
+    const double *v = sc->k_B;
+    double n = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    int i;
+    if (n == 0.0) {
+        k[0] = k[1] = 0.0;
+        k[2] = 1.0;
+        return;
+    }
+    for (i = 0; i < 3; i++) {
+        k[i] = (n == 1.0) ? v[i] : v[i] / n;
+    }
+}
+
+void scenario_L_B(const scenario_t *sc, double L_B[3])
+{
+    double J[3][3];
+    int i;
+    scenario_J(sc, J);
+    for (i = 0; i < 3; i++) {
+        L_B[i] = J[i][0] * sc->omega_B[0] + J[i][1] * sc->omega_B[1] + J[i][2] * sc->omega_B[2];
+    }
+}
+
+void scenario_principal(const scenario_t *sc, double I[3])
+{
+    double a[3][3], t;
+    int sweep, p, q, r;
+    scenario_J(sc, a);
+    /* cyclic Jacobi: each rotation zeroes a[p][q]; converges quadratically, a few sweeps */
+    for (sweep = 0; sweep < 50; sweep++) { /* bound: 50 sweeps (3x3 needs < 10) */
+        double off = a[0][1] * a[0][1] + a[0][2] * a[0][2] + a[1][2] * a[1][2];
+        double dia = a[0][0] * a[0][0] + a[1][1] * a[1][1] + a[2][2] * a[2][2];
+        if (!(off > 1e-36 * dia)) {
+            break;
+        }
+        for (p = 0; p < 2; p++) {
+            for (q = p + 1; q < 3; q++) {
+                double apq = a[p][q], th, c, s, app = a[p][p], aqq = a[q][q];
+                if (apq == 0.0) {
+                    continue;
+                }
+                th = (aqq - app) / (2.0 * apq);
+                t = (fabs(th) > 1e150) ? 0.5 / th : ((th >= 0.0) ? 1.0 : -1.0) / (fabs(th) + sqrt(th * th + 1.0));
+                c = 1.0 / sqrt(t * t + 1.0);
+                s = t * c;
+                a[p][p] = app - t * apq;
+                a[q][q] = aqq + t * apq;
+                a[p][q] = a[q][p] = 0.0;
+                for (r = 0; r < 3; r++) {
+                    if (r != p && r != q) {
+                        double arp = a[r][p], arq = a[r][q];
+                        a[r][p] = a[p][r] = c * arp - s * arq;
+                        a[r][q] = a[q][r] = s * arp + c * arq;
+                    }
+                }
+            }
+        }
+    }
+    I[0] = a[0][0];
+    I[1] = a[1][1];
+    I[2] = a[2][2];
+    for (p = 0; p < 2; p++) { /* ascending */
+        for (q = p + 1; q < 3; q++) {
+            if (I[q] < I[p]) {
+                t = I[p];
+                I[p] = I[q];
+                I[q] = t;
+            }
+        }
+    }
+}
+
+int scenario_principal_z(const scenario_t *sc)
+{
+    double J[3][3], k[3];
+    scenario_J(sc, J);
+    scenario_k(sc, k);
+    return J[0][1] == 0.0 && J[0][2] == 0.0 && J[1][2] == 0.0 && k[0] == 0.0 && k[1] == 0.0 && k[2] == 1.0;
 }

@@ -131,6 +131,82 @@ paste -d, "$tmp/q.csv" "$tmp/qn.csv" | awk -F, -v n=11 'NR>1 { d = 0; for (i = 3
 qscn '1.0009 0 0 0'; "$SIM" "$tmp/q.scn" >/dev/null 2>"$tmp/q.err"; grep -q 'q_BO' "$tmp/q.err" && ko "warning at | |q| - 1 | = 9e-4 <= 1e-3" || ok
 qscn '0.9989 0 0 0'; "$SIM" "$tmp/q.scn" >/dev/null 2>"$tmp/q.err"; grep -q 'q_BO: .*normalised.*by -0.0011' "$tmp/q.err" && ok || ko "no warning at |q| - 1 = -1.1e-3: $(cat "$tmp/q.err")"
 
+# --- general bodies: inertia_tensor and k_B (full model) -------------------------------
+# rotated(SCN, w x y z): the scenario's body in new body axes v_B = R v_P (R from the
+# quaternion): J_B = R diag(I) R^T, k_B = R z, omega_B = R omega_P, q_BO = q_PO conj(q_R)
+rotated() {
+  awk -v qr="$2" '
+    function put(k, v) { val[k] = v; if (!(k in seen)) { order[++n] = k; seen[k] = 1 } }
+    { line = $0; sub(/#.*/, "", line); if (split(line, kv, "=") != 2) next
+      k = kv[1]; gsub(/[ \t]/, "", k); put(k, kv[2]) }
+    END {
+      split(qr, r, " "); nr = sqrt(r[1]^2 + r[2]^2 + r[3]^2 + r[4]^2); w = r[1]/nr; x = r[2]/nr; y = r[3]/nr; z = r[4]/nr
+      R[1,1] = 1-2*(y*y+z*z); R[1,2] = 2*(x*y-w*z);   R[1,3] = 2*(x*z+w*y)
+      R[2,1] = 2*(x*y+w*z);   R[2,2] = 1-2*(x*x+z*z); R[2,3] = 2*(y*z-w*x)
+      R[3,1] = 2*(x*z-w*y);   R[3,2] = 2*(y*z+w*x);   R[3,3] = 1-2*(x*x+y*y)
+      split(val["inertia"], I, " "); split(val["omega"], om, " "); split(val["q_BO"], q, " ")
+      for (i = 1; i <= 3; i++) for (j = 1; j <= 3; j++) { J[i,j] = 0; for (m = 1; m <= 3; m++) J[i,j] += R[i,m] * I[m] * R[j,m] }
+      for (i = 1; i <= 3; i++) { wb[i] = 0; for (m = 1; m <= 3; m++) wb[i] += R[i,m] * om[m] }
+      nq = sqrt(q[1]^2 + q[2]^2 + q[3]^2 + q[4]^2); for (i = 1; i <= 4; i++) q[i] /= nq
+      # q_PO (x) conj(q_R), scalar first
+      a0 = q[1]; a1 = q[2]; a2 = q[3]; a3 = q[4]; b0 = w; b1 = -x; b2 = -y; b3 = -z
+      qb[1] = a0*b0 - a1*b1 - a2*b2 - a3*b3; qb[2] = a0*b1 + a1*b0 + a2*b3 - a3*b2
+      qb[3] = a0*b2 - a1*b3 + a2*b0 + a3*b1; qb[4] = a0*b3 + a1*b2 - a2*b1 + a3*b0
+      printf "inertia_tensor = %.17g %.17g %.17g %.17g %.17g %.17g\n", J[1,1], J[2,2], J[3,3], J[1,2], J[1,3], J[2,3]
+      printf "k_B = %.17g %.17g %.17g\n", R[1,3], R[2,3], R[3,3]
+      printf "omega = %.17g %.17g %.17g\n", wb[1], wb[2], wb[3]
+      printf "q_BO = %.17g %.17g %.17g %.17g\n", qb[1], qb[2], qb[3], qb[4]
+      for (i = 1; i <= n; i++) if (order[i] != "inertia" && order[i] != "omega" && order[i] != "q_BO") print order[i], "=", val[order[i]]
+    }' "$1"
+}
+maxdiff() { # largest |l - l'| between the l columns (3-5) of two CSVs
+  paste -d, "$1" "$2" | awk -F, -v n=$(head -1 "$1" | awk -F, '{ print NF }') 'NR>1 { d = 0; for (i = 3; i <= 5; i++) d += ($i - $(i+n))^2; if (sqrt(d) > m) m = sqrt(d) } END { printf "%.3g", m + 0 }'
+}
+sed -e 's/^a1 .*//' "$SHORT" >"$tmp/gb.scn"; echo 'a1 = 4e-7' >>"$tmp/gb.scn"
+rotated "$tmp/gb.scn" '0.8 0.3 -0.4 0.2' >"$tmp/gbr.scn"
+"$SIM" --model full --rtol 1e-13 "$tmp/gb.scn" >"$tmp/gb.csv" 2>/dev/null && ok || ko "general body: diagonal run"
+"$SIM" --model full --rtol 1e-13 "$tmp/gbr.scn" >"$tmp/gbr.csv" 2>"$tmp/gbr.err" && ok || ko "general body: rotated tensor run: $(head -1 "$tmp/gbr.err")"
+d=$(maxdiff "$tmp/gb.csv" "$tmp/gbr.csv")
+awk -v d="$d" 'BEGIN { exit !(d < 1e-9) }' && ok || ko "rotated tensor + k_B: L_O track differs from the diagonal body's by $d (> 1e-9)"
+echo "  measured: rotated tensor and k_B vs diagonal body, full model, rtol 1e-13: max |dl| = $d"
+# the rotation must matter: the same tensor with k_B = body z is another body
+grep -v '^k_B' "$tmp/gbr.scn" >"$tmp/gbz.scn"
+"$SIM" --model full --rtol 1e-13 "$tmp/gbz.scn" >"$tmp/gbz.csv" 2>/dev/null
+awk -v d="$(maxdiff "$tmp/gb.csv" "$tmp/gbz.csv")" 'BEGIN { exit !(d > 1e-6) }' && ok || ko "k_B has no effect on the track"
+# torque-free: L fixed in OXYZ, as well as the integrator keeps it for the diagonal body
+drift() { awk -F, 'NR==2 { x = $3; y = $4; z = $5 } NR>2 { d = sqrt(($3-x)^2 + ($4-y)^2 + ($5-z)^2); if (d > m) m = d } END { printf "%.3g", (NR > 10) ? m : 1 }' "$1"; }
+for b in gb gbr; do
+  sed -e 's/^a0 .*/a0 = 0/; s/^a1 .*/a1 = 0/' "$tmp/$b.scn" >"$tmp/${b}f.scn"
+  "$SIM" --model full --rtol 1e-13 "$tmp/${b}f.scn" >"$tmp/${b}f.csv" 2>/dev/null && ok || ko "torque-free run ($b)"
+done
+d0=$(drift "$tmp/gbf.csv"); d1=$(drift "$tmp/gbrf.csv")
+echo "  measured: torque-free l_O drift over the run, rtol 1e-13: diagonal body $d0, rotated tensor $d1"
+awk -v a="$d0" -v b="$d1" 'BEGIN { exit !(b <= 10 * a + 1e-13) }' && ok || ko "torque-free tensor body: l_O drift $d1 > 10 x the diagonal body's $d0"
+# k_B = 0 0 1 given, and a diagonal inertia_tensor, are the defaults bit for bit
+{ grep -v '^inertia ' "$tmp/gb.scn"; echo 'inertia_tensor = 3 2 1.5 0 0 0'; echo 'k_B = 0 0 1'; } >"$tmp/gbd.scn"
+"$SIM" --model full "$tmp/gb.scn" >"$tmp/gb1.csv" 2>/dev/null; "$SIM" --model full "$tmp/gbd.scn" >"$tmp/gbd.csv" 2>/dev/null
+cmp -s "$tmp/gb1.csv" "$tmp/gbd.csv" && ok || ko "diagonal inertia_tensor + k_B = 0 0 1: full model differs from inertia"
+"$SIM" "$tmp/gbd.scn" >"$tmp/gbd.csv" 2>/dev/null && "$SIM" "$tmp/gb.scn" >"$tmp/gb1.csv" 2>/dev/null && cmp -s "$tmp/gb1.csv" "$tmp/gbd.csv" && ok || ko "diagonal inertia_tensor: averaged model differs from inertia"
+for m in averaged compare avgode; do
+  bad_file "tensor ($m)" 'inertia_tensor: not supported by the averaged model yet' "$tmp/gbr.scn" --model $m
+done
+bad k_B_averaged 'k_B: not supported by the averaged model yet' '$a k_B = 0 1 0'
+bad both_inertia 'inertia_tensor: .*not both' '$a inertia_tensor = 2000 1500 1000 0 0 0'
+bad k_B_not_unit 'k_B: .*unit' '$a k_B = 1 0 1'
+bad k_B_zero 'k_B: .*unit' '$a k_B = 0 0 0'
+bad tensor_short 'inertia_tensor' 's/^inertia .*/inertia_tensor = 2000 1500 1000 0 0/'
+bad tensor_indefinite 'inertia_tensor: .*positive definite' 's/^inertia .*/inertia_tensor = 1000 1000 1000 2000 0 0/'
+bad tensor_triangle 'inertia_tensor: .*triangle' 's/^inertia .*/inertia_tensor = 1000 1000 3000 0 0 0/'
+bad tensor_range 'inertia_tensor: .*range' 's/^inertia .*/inertia_tensor = 2e9 1.5e9 1e9 0 0 0/'
+sed -e 's/^k_B .*/k_B = 0 0 1.0000005/' "$tmp/gbd.scn" >"$tmp/gbk.scn"
+"$SIM" --model full "$tmp/gbk.scn" >/dev/null 2>&1 && ok || ko "k_B unit within 1e-6 refused"
+# the model itself: T and |L| conserved torque-free, J^-1 and the torque against a rotated diagonal body
+cc_out="$tmp/test_tensor"
+if ${CC:-cc} -std=c99 -Wall -Wextra -Werror -O2 -D_DEFAULT_SOURCE -Isim_host test/cli/test_tensor.c \
+     "$(dirname "$SIM")/f64/libsim.a" -lm -o "$cc_out" 2>"$tmp/cc.err"; then
+  "$cc_out" && ok || ko "test_tensor"
+else ko "test_tensor does not build: $(head -3 "$tmp/cc.err")"; fi
+
 # --- the scenario reader ------------------------------------------------------------
 # a comment longer than any line buffer must stay a comment (a 1024-byte fgets buffer
 # once split it and ran the tail 'e = 0.9' as a key)
