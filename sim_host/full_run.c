@@ -110,6 +110,17 @@ double full_eps_orbit(const scenario_t *sc, double t)
     return nudot * i_max(sc) / l_norm(sc);
 }
 
+double full_run_step_bound(const scenario_t *sc)
+{
+    long rows = full_run_rows(sc);
+    if (rows < 1) return FULL_RUN_MAX_STEPS + 1.0;
+    /* spin periods at the fastest rate |L|/I_min, plus orbit revolutions */
+    double t1 = sc->t_start + (double)(rows - 1) * sc->dt;
+    double spins = (t1 - sc->t_start) * (l_norm(sc) / i_min(sc)) / (2.0 * 3.14159265358979323846);
+    double revs = (nu_at(sc, t1) - nu_at(sc, sc->t_start)) / (2.0 * 3.14159265358979323846);
+    return 1e4 + 400.0 * (spins + revs) + 2.0 * (double)rows;
+}
+
 static int fail(char *err, size_t errlen, int code, const char *msg)
 {
     if (err != NULL && errlen > 0) snprintf(err, errlen, "%s", msg);
@@ -155,13 +166,9 @@ static int run(const scenario_t *sc, double rtol, full_row_fn row, full_row_stop
     clock_gettime(CLOCK_MONOTONIC, &c.start);
     full_model_state(&c.model, sc->omega_B, sc->q_BO, nu_at(sc, sc->t_start), y);
 
-    /* step bound: spin periods at the fastest rate |L|/I_min, plus orbit revolutions */
-    double span = c.t1 - c.t0;
-    double spins = span * (L / i_min(sc)) / (2.0 * 3.14159265358979323846);
-    double revs = (full_kepler_nu(sc->mu, sc->p, sc->e, c.t1 - sc->t_peri) - y[7]) /
-                  (2.0 * 3.14159265358979323846);
-    double bound = 1e4 + 400.0 * (spins + revs) + 2.0 * (double)rows;
-    if (bound > 2e9) return fail(err, errlen, 2, "t_end: run too long (> 2e9 steps)");
+    double bound = full_run_step_bound(sc);
+    if (bound > FULL_RUN_MAX_STEPS)
+        return fail(err, errlen, 2, "t_end: run too long for the full model (step bound > 2e9)");
 
     dop853_opts o = dop853_default_opts();
     o.rtol = rtol;

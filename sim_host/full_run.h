@@ -17,14 +17,23 @@ typedef void (*full_row_fn)(double t, double nu, const double l_O[3], void *ctx)
  * (k = 0, 1, ...; rows = floor((t_end - t_start)/dt + 1e-9) + 1), calling row()
  * once per grid time (row may be NULL). rtol: DOP853 relative tolerance
  * (1e-14 .. 1e-3; atol = rtol on the scaled state), e.g. 1e-11.
- * The step count is bounded (10^4 + 400 steps per fastest spin period and per
- * orbit revolution spanned, at most 2e9).
+ * The step count is bounded (full_run_step_bound: 10^4 + 400 steps per spin
+ * period at the fastest rate |L|/I_min and per orbit revolution spanned, plus 2
+ * per row); a run whose bound exceeds FULL_RUN_MAX_STEPS is refused (2).
  * Writes progress lines to stderr every ~2 s once a run has taken > 3 s.
  * Returns 0; or 2 with a one-line message in err for a bad scenario, 3 when
  * the integration fails (step limit, step-size underflow, non-finite state).
  */
 int full_run(const scenario_t *sc, double rtol, full_row_fn row, void *ctx,
              char *err, size_t errlen);
+
+/* Largest step bound full_run accepts: at ~40 steps per spin period in
+ * practice, a run at the bound would take about a minute of CPU. */
+#define FULL_RUN_MAX_STEPS 2e9
+
+/* The step bound of full_run for sc (FULL_RUN_MAX_STEPS + 1 if the grid is
+ * invalid); it grows with t_end. */
+double full_run_step_bound(const scenario_t *sc);
 
 /* As full_row_fn, but a non-zero return stops the run. */
 typedef int (*full_row_stop_fn)(double t, double nu, const double l_O[3], void *ctx);

@@ -116,6 +116,37 @@ out_fail "stdout closed" 'stdout' sh -c '"$1" "$2" >&-' sh "$SIM" "$SHORT"
 out_fail "--csv missing dir" "$tmp/nodir/x.csv" "$SIM" --csv "$tmp/nodir/x.csv" "$SHORT"
 out_fail "--csv missing dir (full)" "$tmp/nodir/x.csv" "$SIM" --model full --csv "$tmp/nodir/x.csv" "$SHORT"
 
+# --- --window DAYS: full and compare integrate only the first DAYS ----------------------
+for m in full compare; do
+  "$SIM" --model $m --window 1 "$SHORT" >"$tmp/w.csv" 2>"$tmp/w.err" && ok || ko "--window 1 ($m): $(head -1 "$tmp/w.err")"
+  want=$(awk 'BEGIN { print int(86400 / 1e4) + 1 }')   # short.scn: t_start 0, dt 1e4 s
+  [ "$(($(wc -l <"$tmp/w.csv") - 1))" -eq "$want" ] && ok || ko "--window 1 ($m): $(($(wc -l <"$tmp/w.csv") - 1)) rows, want $want"
+  "$SIM" --model $m "$SHORT" 2>/dev/null | head -n $((want + 1)) | cmp -s - "$tmp/w.csv" && ok || ko "--window 1 ($m): rows differ from the first rows of the whole run"
+  "$SIM" --model $m --window 1e6 "$SHORT" 2>/dev/null | cmp -s - <("$SIM" --model $m "$SHORT" 2>/dev/null) && ok || ko "--window beyond t_end ($m) changes the run"
+done
+grep -q "over $want rows" "$tmp/w.err" && ok || ko "--window 1 (compare): summary not over $want rows: $(cat "$tmp/w.err")"
+# a long compare is refused at once with the way out; --window gets the first days
+bad_file long_compare 't_end: .*2e+09.*--window DAYS' "$DEMO" --model compare
+bad_file long_full 't_end: .*2e+09.*--window DAYS' "$DEMO" --model full
+maxd=$("$SIM" --model full "$DEMO" 2>&1 | sed -n 's/.*--window DAYS with DAYS <= \([0-9.]*\).*/\1/p')
+if [ -n "$maxd" ]; then
+  # the largest window the message offers is accepted, a window 10 % longer is not; neither
+  # is run: the CSV goes into a missing directory, which stops an accepted run at its first row
+  "$SIM" --model full --window "$maxd" --csv "$tmp/nodir/w.csv" "$DEMO" >/dev/null 2>"$tmp/wl.err"
+  grep -q 'cannot open for writing' "$tmp/wl.err" && ok || ko "--window $maxd (the largest offered): refused: $(head -1 "$tmp/wl.err")"
+  "$SIM" --model full --window "$(awk -v d="$maxd" 'BEGIN { print d * 1.1 }')" --csv "$tmp/nodir/w.csv" "$DEMO" >/dev/null 2>"$tmp/wl.err"
+  grep -q 't_end: .*--window' "$tmp/wl.err" && ok || ko "--window 1.1 x $maxd days: not refused: $(head -1 "$tmp/wl.err")"
+else ko "long run message gives no largest DAYS"; fi
+"$SIM" --model compare --window 4 "$DEMO" >"$tmp/wd.csv" 2>/dev/null && [ "$(($(wc -l <"$tmp/wd.csv") - 1))" -eq 3 ] && ok || ko "--window 4 on the demo: not 3 rows"
+for w in 0 -1 abc nan inf; do
+  "$SIM" --model full --window $w "$SHORT" >/dev/null 2>"$tmp/w.err"; rc=$?
+  [ $rc -eq 2 ] && [ "$(wc -l <"$tmp/w.err")" -eq 1 ] && grep -q -- '--window' "$tmp/w.err" && ok || ko "--window $w: exit $rc: $(cat "$tmp/w.err")"
+done
+for m in averaged avgode; do
+  "$SIM" --model $m --window 1 "$SHORT" >/dev/null 2>"$tmp/w.err"; rc=$?
+  [ $rc -eq 2 ] && grep -q -- '--window' "$tmp/w.err" && ok || ko "--window with --model $m: exit $rc: $(cat "$tmp/w.err")"
+done
+
 # --- q_BO: normalised by the CLI, with one warning line when | |q| - 1 | > 1e-3 ------
 qscn() { sed -e "s/^q_BO .*/q_BO = $1/" "$SHORT" >"$tmp/q.scn"; }
 qscn '1 0.2 -0.1 0.3'   # |q| = sqrt(1.14)
