@@ -1,8 +1,10 @@
 /*
- * main.c - lvec-sim, the host CLI.
- *   lvec-sim [--model averaged|full|compare] [--precision double|float] [--csv FILE] SCENARIO
+ * main.c - lvec-sim, the host CLI (docs/cli.md).
+ *   lvec-sim [--model averaged|full|compare|avgode] [--precision double|float]
+ *            [--csv FILE] [--rtol R] [--window DAYS] SCENARIO
  * Writes CSV (header first; first five columns t,nu,lx,ly,lz) to stdout or FILE.
- * Exit codes: 0 success, 2 bad scenario or usage (one line on stderr, no CSV).
+ * Exit codes: 0 success; 2 bad option or scenario, output failure or failed
+ * integration (one line on stderr; a bad scenario writes no CSV).
  */
 #include <errno.h>
 #include <stdio.h>
@@ -19,10 +21,44 @@
 
 #define COMPARE_HEADER AVG_HEADER ",lx_full,ly_full,lz_full,angle,eps_torque,eps_orbit"
 
-static void usage(void)
+#define USAGE "usage: lvec-sim [--model averaged|full|compare|avgode] [--precision double|float]\n" \
+              "                [--csv FILE] [--rtol R] [--window DAYS] SCENARIO\n"
+
+/* --help; docs/cli.md holds the same text (test/cli/test_cli.sh compares them). */
+static const char help_text[] =
+    USAGE
+    "The direction of the angular momentum L over the scenario's time grid, as CSV (header\n"
+    "first) on stdout, or in FILE with --csv. docs/cli.md describes every option, column and key.\n"
+    "\n"
+    "  --model averaged   the flight module's averaged closed form (default)\n"
+    "  --model full       the unaveraged rigid-body and orbit equations, integrated (DOP853)\n"
+    "  --model compare    averaged and full side by side: the angle between them, eps\n"
+    "                     estimates; a summary line on stderr\n"
+    "  --model avgode     the averaged equations integrated numerically (a reference that\n"
+    "                     shares no code with fsw/)\n"
+    "  --precision P      the flight module in double (default) or float (averaged, compare)\n"
+    "  --csv FILE         write the CSV to FILE instead of stdout\n"
+    "  --rtol R           DOP853 relative tolerance in [1e-14, 1e-3], default 1e-12 (full,\n"
+    "                     compare; avgode uses max(R, 1e-13))\n"
+    "  --window DAYS      full, compare: integrate only the first DAYS days of the scenario\n"
+    "  -h, --help         this text, on stdout\n"
+    "\n"
+    "Step limit (full, compare): the integration is bounded by 1e4 steps + 400 per spin period\n"
+    "at the fastest rate |L|/I_min and per orbit revolution + 2 per row; a span whose bound\n"
+    "exceeds 2e9 steps (about a minute of CPU) is refused at once, with the largest --window\n"
+    "that fits.\n"
+    "\n"
+    "Exit status: 0 success; 2 for a bad option or scenario, an output that cannot be written\n"
+    "or a failed integration, with one line on stderr (a bad scenario writes no CSV at all).\n";
+
+/* lvec-sim --help: to stdout, checked like any output. */
+static int help(void)
 {
-    fprintf(stderr, "usage: lvec-sim [--model averaged|full|compare|avgode] [--precision double|float] "
-                    "[--csv FILE] [--rtol R] SCENARIO\n");
+    if (fputs(help_text, stdout) == EOF || fflush(stdout) != 0 || ferror(stdout)) {
+        fprintf(stderr, "lvec-sim: stdout: write failed: %s\n", strerror(errno));
+        return 2;
+    }
+    return 0;
 }
 
 /* The angles of a row from l_O and nu (full model rows; same definitions as fsw). */
@@ -293,8 +329,12 @@ int main(int argc, char **argv)
         } else if (strcmp(argv[i], "--csv") == 0 && i + 1 < argc) {
             csv = argv[++i];
         } else if (strcmp(argv[i], "-h") == 0 || strcmp(argv[i], "--help") == 0) {
-            usage();
-            return 0;
+            return help();
+        } else if (i + 1 == argc && (strcmp(argv[i], "--model") == 0 || strcmp(argv[i], "--precision") == 0 ||
+                                     strcmp(argv[i], "--rtol") == 0 || strcmp(argv[i], "--window") == 0 ||
+                                     strcmp(argv[i], "--csv") == 0)) {
+            fprintf(stderr, "lvec-sim: %s needs a value (lvec-sim --help)\n", argv[i]);
+            return 2;
         } else if (argv[i][0] == '-' && argv[i][1] != '\0') {
             fprintf(stderr, "lvec-sim: unknown option %s (lvec-sim --help lists them)\n", argv[i]);
             return 2;
@@ -306,7 +346,7 @@ int main(int argc, char **argv)
         }
     }
     if (path == NULL) {
-        usage();
+        fprintf(stderr, "lvec-sim: no scenario given (lvec-sim --help)\n");
         return 2;
     }
     if (strcmp(prec, "double") != 0 && strcmp(prec, "float") != 0) {

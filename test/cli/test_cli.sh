@@ -254,6 +254,32 @@ awk -v pad="$(head -c 5000 /dev/zero | tr '\0' ' ')" '/^a0 / { $0 = "a0" pad "= 
 bad_file nul_byte "line $(wc -l <"$tmp/nul.scn"): contains a NUL byte" "$tmp/nul.scn"
 mkdir -p "$tmp/dir.scn"
 bad_file directory 'is a directory' "$tmp/dir.scn"
+{ printf '\357\273\277'; sed -e 's/$/\r/' "$DEMO"; } >"$tmp/crlf.scn"
+"$SIM" "$tmp/crlf.scn" >"$tmp/crlf.csv" 2>"$tmp/crlf.err" && cmp -s "$tmp/crlf.csv" "$tmp/d.csv" && ok || ko "CRLF line ends: $(head -1 "$tmp/crlf.err")"
+
+# --- --help and docs/cli.md ------------------------------------------------------------
+"$SIM" --help >"$tmp/help.txt" 2>"$tmp/help.err" && [ -s "$tmp/help.txt" ] && [ ! -s "$tmp/help.err" ] && ok || ko "--help: not exit 0 with the text on stdout"
+"$SIM" -h | cmp -s - "$tmp/help.txt" && ok || ko "-h differs from --help"
+awk '/^<!-- begin lvec-sim --help -->/ { on = 1; next } /^<!-- end lvec-sim --help -->/ { on = 0 } on' docs/cli.md | sed -e '1d' -e '$d' >"$tmp/help.md"
+cmp -s "$tmp/help.txt" "$tmp/help.md" && ok || ko "docs/cli.md's option block differs from --help: $(diff "$tmp/help.txt" "$tmp/help.md" | head -5)"
+# every option the parser takes is in the help text; every key the loader takes and every CSV
+# column is in docs/cli.md
+for o in $(grep -o 'strcmp(argv\[i\], "-[-a-z]*")' sim_host/main.c | sed 's/.*"\(.*\)")/\1/' | sort -u); do
+  grep -q -- "$o" "$tmp/help.txt" && ok || ko "option $o missing from --help"
+done
+for k in $(sed -n '/keys\[\] = {/,/^};/p' sim_host/scenario.c | grep -o '{"[a-zA-Z_0-9]*"' | tr -d '{"'); do
+  grep -q "^| \`$k\` |" docs/cli.md && ok || ko "scenario key $k missing from docs/cli.md's table"
+done
+for c in $(head -1 "$tmp/cmp.csv" | tr , ' '); do
+  grep -q "^| .*\`$c\`.* |" docs/cli.md && ok || ko "CSV column $c missing from docs/cli.md"
+done
+grep -q 'docs/cli.md' README.md && ok || ko "README does not link docs/cli.md"
+"$SIM" --help >/dev/full 2>"$tmp/help.err"; [ $? -eq 2 ] && [ "$(wc -l <"$tmp/help.err")" -eq 1 ] && ok || ko "--help >/dev/full: not exit 2 with one line"
+for o in --model --precision --rtol --window --csv; do
+  "$SIM" "$SHORT" $o >/dev/null 2>"$tmp/o.err"; [ $? -eq 2 ] && [ "$(wc -l <"$tmp/o.err")" -eq 1 ] && grep -q -- "$o needs a value" "$tmp/o.err" && ok || ko "$o without a value: $(cat "$tmp/o.err")"
+done
+"$SIM" --bogus "$SHORT" >/dev/null 2>"$tmp/o.err"; [ $? -eq 2 ] && [ "$(wc -l <"$tmp/o.err")" -eq 1 ] && ok || ko "unknown option: not exit 2 with one line: $(cat "$tmp/o.err")"
+"$SIM" >/dev/null 2>"$tmp/o.err"; [ $? -eq 2 ] && [ "$(wc -l <"$tmp/o.err")" -eq 1 ] && ok || ko "no scenario: not exit 2 with one line"
 "$SIM" --model bogus "$DEMO" >/dev/null 2>&1; [ $? -eq 2 ] && ok || ko "--model bogus"
 "$SIM" --precision half "$DEMO" >/dev/null 2>&1; [ $? -eq 2 ] && ok || ko "--precision half"
 "$SIM" /nonexistent.scn >/dev/null 2>&1; [ $? -eq 2 ] && ok || ko "missing file"
