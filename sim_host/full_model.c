@@ -30,8 +30,12 @@ void full_model_init(full_model_t *m, const scenario_t *sc, double l_scale)
 {
     scenario_J(sc, m->J);
     scenario_k(sc, m->k_B);
-    inverse3(m->J, m->Jinv);
     m->diag = m->J[0][1] == 0.0 && m->J[0][2] == 0.0 && m->J[1][2] == 0.0;
+    if (m->diag) /* omega_of divides by the moments: no inverse is formed */
+        for (int i = 0; i < 3; i++)
+            for (int j = 0; j < 3; j++) m->Jinv[i][j] = 0.0;
+    else
+        inverse3(m->J, m->Jinv);
     for (int i = 0; i < 3; i++) m->inertia_B[i] = m->J[i][i];
     m->a0 = sc->a0;
     m->a1 = sc->a1;

@@ -113,15 +113,12 @@ static int averaged_body_check(const scenario_t *sc, char *err, size_t len)
  * or a1. At the separatrix (no averages) the module decides. */
 static int kappa_check(const scenario_t *sc, char *err, size_t len)
 {
-    double F, G, L = 0.0, s, k0, k1;
-    int i;
+    double F, G, L[3], s, k0, k1;
     if (avgode_FG(sc, &F, &G) != 0) {
         return 0;
     }
-    for (i = 0; i < 3; i++) {
-        L += (sc->inertia_B[i] * sc->omega_B[i]) * (sc->inertia_B[i] * sc->omega_B[i]);
-    }
-    s = sc->r0 * sc->r0 / (sqrt(L) * sqrt(sc->mu * sc->p));
+    scenario_L_B(sc, L);
+    s = sc->r0 * sc->r0 / (sqrt(L[0] * L[0] + L[1] * L[1] + L[2] * L[2]) * sqrt(sc->mu * sc->p));
     k0 = sc->a0 * F * s;
     k1 = sc->a1 * G * s;
     if (!(fabs(k0) <= DOM_KAPPA_MAX) || !(fabs(k1) <= DOM_KAPPA_MAX)) {

@@ -79,8 +79,6 @@ static int in_range(double v, double lo, double hi)
     return v >= lo && v <= hi;
 }
 
-/* The physical checks, and the flight module's domain (module_domain.h), each
- * by its key; q_BO need not be unit (it is normalised after). */
 /* The moments: as given (inertia), or the principal moments of the tensor. */
 static int check_inertia(const scenario_t *sc, int tensor, char *err, size_t len)
 {
@@ -114,6 +112,8 @@ static int check_inertia(const scenario_t *sc, int tensor, char *err, size_t len
     return 0;
 }
 
+/* The physical checks, and the flight module's domain (module_domain.h), each
+ * by its key; q_BO need not be unit (it is normalised after). */
 static int check_physical(const scenario_t *sc, int tensor, char *err, size_t len)
 {
     const double *q = sc->q_BO, *w = sc->omega_B;
@@ -252,6 +252,10 @@ static int parse_line(char *line, int lineno, scenario_t *s, int *seen, char *er
         double v;
         errno = 0;
         v = strtod(p, &end);
+        if (end != p && errno == ERANGE && (*end == '\0' || isspace((unsigned char)*end))) {
+            snprintf(err, errlen, "%s: %.*s is beyond the range of a double", key, (int)(end - p < 40 ? end - p : 40), p);
+            return 2;
+        }
         if (end == p || errno == ERANGE || !isfinite(v) ||
             (*end != '\0' && !isspace((unsigned char)*end))) {
             return fail(err, errlen, key, keys[k].n == 1 ? "malformed number"

@@ -86,6 +86,8 @@ bad t_end_before t_end 's/^t_end .*/t_end = -5/'
 bad duplicate a0 '$a a0 = 1e-5'
 bad no_equals line 's/^r0 .*/r0 1.5e11/'
 # every error names its key and the real reason (the module's domain, docs/interface.md)
+bad a0_double 'a0: 1e999 is beyond the range of a double' 's/^a0 .*/a0 = 1e999/'
+bad a0_tiny 'a0: 1e-999 is beyond the range of a double' 's/^a0 .*/a0 = 1e-999/'
 bad a1_big 'a1: 5000 is outside the module.s range |a1| <= 1000 N m' 's/^a1 .*/a1 = 5000/'
 bad omega_big 'omega: 2000 is outside the module.s range |omega_i| <= 1000 rad/s' 's/^omega .*/omega = 2000 0 0/'
 bad a0_float 'a0: 1e+39 overflows float' 's/^a0 .*/a0 = 1e39/' --precision float
