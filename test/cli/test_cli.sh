@@ -235,7 +235,7 @@ sed -e 's/^k_B .*/k_B = 0 0 1.0000005/' "$tmp/gbd.scn" >"$tmp/gbk.scn"
 "$SIM" --model full "$tmp/gbk.scn" >/dev/null 2>&1 && ok || ko "k_B unit within 1e-6 refused"
 # the model itself: T and |L| conserved torque-free, J^-1 and the torque against a rotated diagonal body
 cc_out="$tmp/test_tensor"
-if ${CC:-cc} -std=c99 -Wall -Wextra -Werror -O2 -D_DEFAULT_SOURCE -Isim_host test/cli/test_tensor.c \
+if ${CC:-cc} -std=c99 -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Wdouble-promotion -Werror -O2 -D_DEFAULT_SOURCE -Isim_host test/cli/test_tensor.c \
      "$(dirname "$SIM")/f64/libsim.a" -lm -o "$cc_out" 2>"$tmp/cc.err"; then
   "$cc_out" && ok || ko "test_tensor"
 else ko "test_tensor does not build: $(head -3 "$tmp/cc.err")"; fi

@@ -45,7 +45,7 @@ static void quat_matrix(const double q[4], double R[3][3])
     }
 }
 
-static void matvec(const double R[3][3], const double v[3], double r[3])
+static void matvec(double R[3][3], const double v[3], double r[3])
 {
     for (int i = 0; i < 3; i++) r[i] = R[i][0] * v[0] + R[i][1] * v[1] + R[i][2] * v[2];
 }
@@ -109,7 +109,7 @@ static void test_principal(const scenario_t *sb)
              fmax(fabs(I[0] - 1.5) / 1.5, fmax(fabs(I[1] - 2.0) / 2.0, fabs(I[2] - 3.0) / 3.0)), 1e-15);
 }
 
-static void test_rhs(const scenario_t *sp, const scenario_t *sb, const double R[3][3], const double q_R[4])
+static void test_rhs(const scenario_t *sp, const scenario_t *sb, double R[3][3], const double q_R[4])
 {
     full_model_t mp, mb;
     const double qc[4] = {q_R[0], -q_R[1], -q_R[2], -q_R[3]};
