@@ -15,6 +15,7 @@
 typedef struct {
     full_model_t model;
     full_row_fn row;
+    full_row_stop_fn row_stop; /* used instead of row when not NULL */
     void *row_ctx;
     long rhs_calls;
     double t0, t1;          /* [s] span of the run, for progress */
@@ -52,11 +53,12 @@ static void project(double t, double *y, void *ctx)
 static int out(double t, const double *y, void *ctx)
 {
     run_ctx *c = (run_ctx *)ctx;
-    if (c->row != NULL) {
+    if (c->row != NULL || c->row_stop != NULL) {
         double L_O[3];
         full_model_L_O(&c->model, y, L_O);
         double n = sqrt(L_O[0] * L_O[0] + L_O[1] * L_O[1] + L_O[2] * L_O[2]);
         const double l_O[3] = {L_O[0] / n, L_O[1] / n, L_O[2] / n};
+        if (c->row_stop != NULL) return c->row_stop(t, y[7], l_O, c->row_ctx);
         c->row(t, y[7], l_O, c->row_ctx);
     }
     return 0;
@@ -69,17 +71,24 @@ long full_run_rows(const scenario_t *sc)
 
 static double l_norm(const scenario_t *sc)
 {
-    double s = 0.0;
-    for (int i = 0; i < 3; i++) {
-        double L = sc->inertia_B[i] * sc->omega_B[i];
-        s += L * L;
-    }
-    return sqrt(s);
+    double L[3];
+    scenario_L_B(sc, L);
+    return sqrt(L[0] * L[0] + L[1] * L[1] + L[2] * L[2]);
 }
 
+/* largest and smallest principal moment */
 static double i_max(const scenario_t *sc)
 {
-    return fmax(sc->inertia_B[0], fmax(sc->inertia_B[1], sc->inertia_B[2]));
+    double I[3];
+    scenario_principal(sc, I);
+    return I[2];
+}
+
+static double i_min(const scenario_t *sc)
+{
+    double I[3];
+    scenario_principal(sc, I);
+    return I[0];
 }
 
 static double nu_at(const scenario_t *sc, double t)
@@ -101,21 +110,35 @@ double full_eps_orbit(const scenario_t *sc, double t)
     return nudot * i_max(sc) / l_norm(sc);
 }
 
+double full_run_step_bound(const scenario_t *sc)
+{
+    long rows = full_run_rows(sc);
+    if (rows < 1) return FULL_RUN_MAX_STEPS + 1.0;
+    /* spin periods at the fastest rate |L|/I_min, plus orbit revolutions */
+    double t1 = sc->t_start + (double)(rows - 1) * sc->dt;
+    double spins = (t1 - sc->t_start) * (l_norm(sc) / i_min(sc)) / (2.0 * 3.14159265358979323846);
+    double revs = (nu_at(sc, t1) - nu_at(sc, sc->t_start)) / (2.0 * 3.14159265358979323846);
+    return 1e4 + 400.0 * (spins + revs) + 2.0 * (double)rows;
+}
+
 static int fail(char *err, size_t errlen, int code, const char *msg)
 {
     if (err != NULL && errlen > 0) snprintf(err, errlen, "%s", msg);
     return code;
 }
 
-int full_run(const scenario_t *sc, double rtol, full_row_fn row, void *ctx,
-             char *err, size_t errlen)
+static int run(const scenario_t *sc, double rtol, full_row_fn row, full_row_stop_fn row_stop,
+               void *ctx, char *err, size_t errlen)
 {
     run_ctx c;
     double y[FULL_N];
 
-    for (int i = 0; i < 3; i++)
-        if (!(sc->inertia_B[i] > 0.0) || !isfinite(sc->inertia_B[i]))
+    for (int i = 0; i < 6; i++)
+        if (!isfinite(sc->J_B[i]) || (i < 3 && !isfinite(sc->inertia_B[i])))
             return fail(err, errlen, 2, "inertia: moments must be finite and > 0");
+    if (!(i_min(sc) > 0.0)) return fail(err, errlen, 2, "inertia: moments must be finite and > 0");
+    for (int i = 0; i < 3; i++)
+        if (!isfinite(sc->k_B[i])) return fail(err, errlen, 2, "k_B: not finite");
     double qn = 0.0;
     for (int i = 0; i < 4; i++) qn += sc->q_BO[i] * sc->q_BO[i];
     if (!(qn > 0.0) || !isfinite(qn)) return fail(err, errlen, 2, "q_BO: zero or not finite");
@@ -134,6 +157,7 @@ int full_run(const scenario_t *sc, double rtol, full_row_fn row, void *ctx,
 
     full_model_init(&c.model, sc, L);
     c.row = row;
+    c.row_stop = row_stop;
     c.row_ctx = ctx;
     c.rhs_calls = 0;
     c.t0 = sc->t_start;
@@ -142,14 +166,9 @@ int full_run(const scenario_t *sc, double rtol, full_row_fn row, void *ctx,
     clock_gettime(CLOCK_MONOTONIC, &c.start);
     full_model_state(&c.model, sc->omega_B, sc->q_BO, nu_at(sc, sc->t_start), y);
 
-    /* step bound: spin periods at the fastest rate |L|/I_min, plus orbit revolutions */
-    double i_min = fmin(sc->inertia_B[0], fmin(sc->inertia_B[1], sc->inertia_B[2]));
-    double span = c.t1 - c.t0;
-    double spins = span * (L / i_min) / (2.0 * 3.14159265358979323846);
-    double revs = (full_kepler_nu(sc->mu, sc->p, sc->e, c.t1 - sc->t_peri) - y[7]) /
-                  (2.0 * 3.14159265358979323846);
-    double bound = 1e4 + 400.0 * (spins + revs) + 2.0 * (double)rows;
-    if (bound > 2e9) return fail(err, errlen, 2, "t_end: run too long (> 2e9 steps)");
+    double bound = full_run_step_bound(sc);
+    if (bound > FULL_RUN_MAX_STEPS)
+        return fail(err, errlen, 2, "t_end: run too long for the full model (step bound > 2e9)");
 
     dop853_opts o = dop853_default_opts();
     o.rtol = rtol;
@@ -159,6 +178,7 @@ int full_run(const scenario_t *sc, double rtol, full_row_fn row, void *ctx,
     dop853_grid g = {NULL, sc->t_start, sc->dt, rows};
     dop853_stats st = {0, 0, 0, 0.0, 0.0};
     int rc = dop853_run(rhs, &c, FULL_N, sc->t_start, y, &g, &o, out, &st);
+    if (rc == DOP853_STOPPED) return 4;
     if (rc != DOP853_OK) {
         char msg[160];
         snprintf(msg, sizeof msg, "full_run: integration failed (dop853 code %d) near t = %.9g s after %ld steps",
@@ -166,4 +186,16 @@ int full_run(const scenario_t *sc, double rtol, full_row_fn row, void *ctx,
         return fail(err, errlen, 3, msg);
     }
     return 0;
+}
+
+int full_run(const scenario_t *sc, double rtol, full_row_fn row, void *ctx,
+             char *err, size_t errlen)
+{
+    return run(sc, rtol, row, NULL, ctx, err, errlen);
+}
+
+int full_run_stoppable(const scenario_t *sc, double rtol, full_row_stop_fn row, void *ctx,
+                       char *err, size_t errlen)
+{
+    return run(sc, rtol, NULL, row, ctx, err, errlen);
 }

@@ -1,9 +1,12 @@
 /*
- * main.c - lvec-sim, the host CLI.
- *   lvec-sim [--model averaged|full|compare] [--precision double|float] [--csv FILE] SCENARIO
+ * main.c - lvec-sim, the host CLI (docs/cli.md).
+ *   lvec-sim [--model averaged|full|compare|avgode] [--precision double|float]
+ *            [--csv FILE] [--rtol R] [--window DAYS] SCENARIO
  * Writes CSV (header first; first five columns t,nu,lx,ly,lz) to stdout or FILE.
- * Exit codes: 0 success, 2 bad scenario or usage (one line on stderr, no CSV).
+ * Exit codes: 0 success; 2 bad option or scenario, output failure or failed
+ * integration (one line on stderr; a bad scenario writes no CSV).
  */
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -13,14 +16,49 @@
 #include "avg_ode.h"
 #include "avg_run.h"
 #include "full_run.h"
+#include "module_domain.h"
 #include "scenario.h"
 
 #define COMPARE_HEADER AVG_HEADER ",lx_full,ly_full,lz_full,angle,eps_torque,eps_orbit"
 
-static void usage(void)
+#define USAGE "usage: lvec-sim [--model averaged|full|compare|avgode] [--precision double|float]\n" \
+              "                [--csv FILE] [--rtol R] [--window DAYS] SCENARIO\n"
+
+/* --help; docs/cli.md holds the same text (test/cli/test_cli.sh compares them). */
+static const char help_text[] =
+    USAGE
+    "The direction of the angular momentum L over the scenario's time grid, as CSV (header\n"
+    "first) on stdout, or in FILE with --csv. docs/cli.md describes every option, column and key.\n"
+    "\n"
+    "  --model averaged   the flight module's averaged closed form (default)\n"
+    "  --model full       the unaveraged rigid-body and orbit equations, integrated (DOP853)\n"
+    "  --model compare    averaged and full side by side: the angle between them, eps\n"
+    "                     estimates; a summary line on stderr\n"
+    "  --model avgode     the averaged equations integrated numerically (a reference that\n"
+    "                     shares no code with fsw/)\n"
+    "  --precision P      the flight module in double (default) or float (averaged, compare)\n"
+    "  --csv FILE         write the CSV to FILE instead of stdout\n"
+    "  --rtol R           DOP853 relative tolerance in [1e-14, 1e-3], default 1e-12 (full,\n"
+    "                     compare; avgode uses max(R, 1e-13))\n"
+    "  --window DAYS      full, compare: integrate only the first DAYS days of the scenario\n"
+    "  -h, --help         this text, on stdout\n"
+    "\n"
+    "Step limit (full, compare): the integration is bounded by 1e4 steps + 400 per spin period\n"
+    "at the fastest rate |L|/I_min and per orbit revolution + 2 per row; a span whose bound\n"
+    "exceeds 2e9 steps (about a minute of CPU) is refused at once, with the largest --window\n"
+    "that fits.\n"
+    "\n"
+    "Exit status: 0 success; 2 for a bad option or scenario, an output that cannot be written\n"
+    "or a failed integration, with one line on stderr (a bad scenario writes no CSV at all).\n";
+
+/* lvec-sim --help: to stdout, checked like any output. */
+static int help(void)
 {
-    fprintf(stderr, "usage: lvec-sim [--model averaged|full|compare|avgode] [--precision double|float] "
-                    "[--csv FILE] [--rtol R] SCENARIO\n");
+    if (fputs(help_text, stdout) == EOF || fflush(stdout) != 0 || ferror(stdout)) {
+        fprintf(stderr, "lvec-sim: stdout: write failed: %s\n", strerror(errno));
+        return 2;
+    }
+    return 0;
 }
 
 /* The angles of a row from l_O and nu (full model rows; same definitions as fsw). */
@@ -48,21 +86,169 @@ static double angle(const double a[3], const double b[3])
     return atan2(sqrt(cx * cx + cy * cy + cz * cz), a[0] * b[0] + a[1] * b[1] + a[2] * b[2]);
 }
 
+/* General bodies in the averaged models: not yet. The flight module and avgode
+ * take principal body axes with the torque about body z; until the module's
+ * support for a general inertia tensor and torque axis is wired in, other bodies
+ * are refused here, and only here (remove this function and its call then). */
+static int averaged_body_check(const scenario_t *sc, char *err, size_t len)
+{
+    double J[3][3];
+    scenario_J(sc, J);
+    if (J[0][1] != 0.0 || J[0][2] != 0.0 || J[1][2] != 0.0) {
+        snprintf(err, len, "inertia_tensor: not supported by the averaged model yet (products of inertia; "
+                           "--model full integrates it)");
+        return 2;
+    }
+    if (!scenario_principal_z(sc)) {
+        snprintf(err, len, "k_B: not supported by the averaged model yet (torque axis off body z; "
+                           "--model full integrates it)");
+        return 2;
+    }
+    return 0;
+}
+
+/* The flight module's derived quantities kappa0 = a0 F s, kappa1 = a1 G s,
+ * s = r0^2 / (|L| sqrt(mu p)), against its range (module_domain.h), with F and
+ * G from the host's own quadrature (avg_ode.c), so that the message names a0
+ * or a1. At the separatrix (no averages) the module decides. */
+static int kappa_check(const scenario_t *sc, char *err, size_t len)
+{
+    double F, G, L[3], s, k0, k1;
+    if (avgode_FG(sc, &F, &G) != 0) {
+        return 0;
+    }
+    scenario_L_B(sc, L);
+    s = sc->r0 * sc->r0 / (sqrt(L[0] * L[0] + L[1] * L[1] + L[2] * L[2]) * sqrt(sc->mu * sc->p));
+    k0 = sc->a0 * F * s;
+    k1 = sc->a1 * G * s;
+    if (!(fabs(k0) <= DOM_KAPPA_MAX) || !(fabs(k1) <= DOM_KAPPA_MAX)) {
+        int one = !(fabs(k0) <= DOM_KAPPA_MAX);
+        snprintf(err, len, "%s: kappa%d = %s r0^2/(|L| sqrt(mu p)) = %.6g is outside the module's range "
+                           "|kappa%d| <= %g", one ? "a0" : "a1", one ? 0 : 1, one ? "a0 F" : "a1 G",
+                 one ? k0 : k1, one ? 0 : 1, DOM_KAPPA_MAX);
+        return 2;
+    }
+    return 0;
+}
+
+/* The span the full model integrates: the first `window` days (0: all), and
+ * within full_run's step limit; above it, say how many days fit. */
+static int full_span(scenario_t *sc, double window, char *err, size_t len)
+{
+    double span = sc->t_end - sc->t_start, lo = 0.0, hi, b;
+    scenario_t s = *sc;
+    int i;
+    if (window > 0.0 && window * 86400.0 < span) {
+        sc->t_end = sc->t_start + window * 86400.0;
+    }
+    b = full_run_step_bound(sc);
+    if (b <= FULL_RUN_MAX_STEPS) {
+        return 0;
+    }
+    /* the largest window that fits (the bound grows with t_end): bisection in days */
+    hi = (sc->t_end - sc->t_start) / 86400.0;
+    for (i = 0; i < 60; i++) {
+        double mid = 0.5 * (lo + hi);
+        s.t_end = sc->t_start + mid * 86400.0;
+        if (full_run_step_bound(&s) <= FULL_RUN_MAX_STEPS) {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    snprintf(err, len, "t_end: the full model's step bound for this span is %.3g steps, beyond its limit of %g "
+                       "(400 steps per spin period at |L|/I_min and per orbit revolution); integrate the first days "
+                       "with --window DAYS with DAYS <= %g", b, FULL_RUN_MAX_STEPS, lo >= 1.0 ? floor(lo) : floor(lo * 1e3) / 1e3);
+    return 2;
+}
+
 /* Output opened at the first row: the run validates everything (init and
  * both ends of the grid) before it emits a row, so a rejected scenario
- * writes no CSV at all, not even a header or an empty file. */
+ * writes no CSV at all, not even a header or an empty file. Every write,
+ * the flush and the close are checked; the first failure is kept in why
+ * and stops the run. */
 typedef struct {
     FILE *f;
-    const char *path;
+    const char *path;  /* --csv FILE, or NULL for stdout */
     const scenario_t *sc;
     avg_row_t *avg;    /* compare: the averaged rows */
     long n_avg, k;     /* compare: rows kept, next row */
     double worst;      /* compare: largest angle */
     int failed;
+    char why[320];     /* the output failure, one line */
 } out_ctx;
 
-static int open_out(out_ctx *c, const char *header);
-static int print_avg(const avg_row_t *r, void *vctx);
+/* "--csv FILE: WHAT: reason" or "stdout: WHAT: reason" */
+static int out_fail(out_ctx *c, const char *what, int e)
+{
+    if (!c->failed) {
+        snprintf(c->why, sizeof c->why, "%s%s: %s: %s", c->path != NULL ? "--csv " : "",
+                 c->path != NULL ? c->path : "stdout", what, e != 0 ? strerror(e) : "error");
+    }
+    c->failed = 1;
+    return 1;
+}
+
+static int out_open(out_ctx *c, const char *header)
+{
+    if (c->failed) {
+        return 1;
+    }
+    if (c->f == NULL) {
+        errno = 0;
+        c->f = (c->path != NULL) ? fopen(c->path, "w") : stdout;
+        if (c->f == NULL) {
+            return out_fail(c, "cannot open for writing", errno);
+        }
+        errno = 0;
+        if (fprintf(c->f, "%s\n", header) < 0) {
+            return out_fail(c, "write failed", errno);
+        }
+    }
+    return 0;
+}
+
+/* Flush and close the output (stdout is flushed, not closed). 0, or 1 with why set. */
+static int out_close(out_ctx *c)
+{
+    FILE *f = c->f;
+    c->f = NULL;
+    errno = 0;
+    if (f != NULL && f != stdout) {
+        int bad = fflush(f) != 0 || ferror(f);
+        int e = errno;
+        if (fclose(f) != 0 && !bad) {
+            bad = 1;
+            e = errno;
+        }
+        if (bad) {
+            out_fail(c, "write failed", e);
+        }
+    }
+    errno = 0;
+    if (fflush(stdout) != 0 || ferror(stdout)) {
+        const char *p = c->path;
+        c->path = NULL; /* the failure is stdout's */
+        out_fail(c, "write failed", errno);
+        c->path = p;
+    }
+    return c->failed;
+}
+
+static int print_avg(const avg_row_t *r, void *vctx)
+{
+    out_ctx *c = vctx;
+    if (out_open(c, AVG_HEADER) != 0) {
+        return 1;
+    }
+    errno = 0;
+    if (fprintf(c->f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%ld\n", r->t,
+                r->nu, r->l_O[0], r->l_O[1], r->l_O[2], r->rho, r->sigma, r->chi, r->eps_L, r->R,
+                r->rev) < 0) {
+        return out_fail(c, "write failed", errno);
+    }
+    return 0;
+}
 
 static int keep_avg(const avg_row_t *r, void *vctx)
 {
@@ -74,68 +260,45 @@ static int keep_avg(const avg_row_t *r, void *vctx)
     return 0;
 }
 
-static void full_row(double t, double nu, const double l_O[3], void *vctx)
+static int full_row(double t, double nu, const double l_O[3], void *vctx)
 {
-    out_ctx *c = vctx;
     avg_row_t r;
-    row_from_l(&r, t, nu, l_O, c->sc);
-    if (!c->failed && print_avg(&r, c) != 0) {
-        c->failed = 1;
-    }
+    row_from_l(&r, t, nu, l_O, ((out_ctx *)vctx)->sc);
+    return print_avg(&r, vctx);
 }
 
-static void compare_row(double t, double nu, const double l_O[3], void *vctx)
+static int compare_row(double t, double nu, const double l_O[3], void *vctx)
 {
     out_ctx *c = vctx;
     const avg_row_t *r;
     double a;
     (void)nu;
-    if (c->failed || c->k >= c->n_avg || open_out(c, COMPARE_HEADER) != 0) {
+    if (c->k >= c->n_avg) {
+        snprintf(c->why, sizeof c->why, "compare: more full rows than averaged rows");
         c->failed = 1;
-        return;
+        return 1;
+    }
+    if (out_open(c, COMPARE_HEADER) != 0) {
+        return 1;
     }
     r = &c->avg[c->k++];
     a = angle(r->l_O, l_O);
     if (a > c->worst) {
         c->worst = a;
     }
+    errno = 0;
     if (fprintf(c->f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%ld,%.17g,%.17g,%.17g,%.6e,%.6e,%.6e\n",
                 t, r->nu, r->l_O[0], r->l_O[1], r->l_O[2], r->rho, r->sigma, r->chi, r->eps_L, r->R,
                 r->rev, l_O[0], l_O[1], l_O[2], a, full_eps_torque(c->sc, t), full_eps_orbit(c->sc, t)) < 0) {
-        c->failed = 1;
-    }
-}
-
-static int open_out(out_ctx *c, const char *header)
-{
-    if (c->f == NULL) {
-        c->f = (c->path != NULL) ? fopen(c->path, "w") : stdout;
-        if (c->f == NULL) {
-            fprintf(stderr, "lvec-sim: --csv %s: cannot open for writing\n", c->path);
-            return 1;
-        }
-        fprintf(c->f, "%s\n", header);
+        return out_fail(c, "write failed", errno);
     }
     return 0;
-}
-
-static int print_avg(const avg_row_t *r, void *vctx)
-{
-    out_ctx *c = vctx;
-    int n;
-    if (open_out(c, AVG_HEADER) != 0) {
-        return 1;
-    }
-    n = fprintf(c->f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%ld\n", r->t,
-                    r->nu, r->l_O[0], r->l_O[1], r->l_O[2], r->rho, r->sigma, r->chi, r->eps_L,
-                    r->R, r->rev);
-    return n < 0;
 }
 
 int main(int argc, char **argv)
 {
     const char *model = "averaged", *prec = "double", *csv = NULL, *path = NULL;
-    double rtol = 1e-12;
+    double rtol = 1e-12, window = 0.0; /* window [d], 0: the whole scenario */
     scenario_t sc;
     char err[512];
     out_ctx ctx;
@@ -153,14 +316,24 @@ int main(int argc, char **argv)
                 fprintf(stderr, "lvec-sim: --rtol must be a number in [1e-14, 1e-3]\n");
                 return 2;
             }
+        } else if (strcmp(argv[i], "--window") == 0 && i + 1 < argc) {
+            char *end;
+            window = strtod(argv[++i], &end);
+            if (*end != '\0' || end == argv[i] || !isfinite(window) || !(window > 0.0)) {
+                fprintf(stderr, "lvec-sim: --window must be a number of days > 0\n");
+                return 2;
+            }
         } else if (strcmp(argv[i], "--csv") == 0 && i + 1 < argc) {
             csv = argv[++i];
         } else if (strcmp(argv[i], "-h") == 0 || strcmp(argv[i], "--help") == 0) {
-            usage();
-            return 0;
+            return help();
+        } else if (i + 1 == argc && (strcmp(argv[i], "--model") == 0 || strcmp(argv[i], "--precision") == 0 ||
+                                     strcmp(argv[i], "--rtol") == 0 || strcmp(argv[i], "--window") == 0 ||
+                                     strcmp(argv[i], "--csv") == 0)) {
+            fprintf(stderr, "lvec-sim: %s needs a value (lvec-sim --help)\n", argv[i]);
+            return 2;
         } else if (argv[i][0] == '-' && argv[i][1] != '\0') {
-            fprintf(stderr, "lvec-sim: unknown option %s\n", argv[i]);
-            usage();
+            fprintf(stderr, "lvec-sim: unknown option %s (lvec-sim --help lists them)\n", argv[i]);
             return 2;
         } else if (path == NULL) {
             path = argv[i];
@@ -170,7 +343,7 @@ int main(int argc, char **argv)
         }
     }
     if (path == NULL) {
-        usage();
+        fprintf(stderr, "lvec-sim: no scenario given (lvec-sim --help)\n");
         return 2;
     }
     if (strcmp(prec, "double") != 0 && strcmp(prec, "float") != 0) {
@@ -182,7 +355,20 @@ int main(int argc, char **argv)
         fprintf(stderr, "lvec-sim: --model must be averaged, full, compare or avgode\n");
         return 2;
     }
-    if (scenario_load(path, &sc, err, sizeof err) != 0) {
+    if (window > 0.0 && strcmp(model, "full") != 0 && strcmp(model, "compare") != 0) {
+        fprintf(stderr, "lvec-sim: --window applies to --model full and compare only\n");
+        return 2;
+    }
+    if (scenario_load_prec(path, strcmp(prec, "float") == 0 ? SCENARIO_FLOAT : SCENARIO_DOUBLE, &sc,
+                           err, sizeof err) != 0 ||
+        (strcmp(model, "full") != 0 && averaged_body_check(&sc, err, sizeof err) != 0) ||
+        ((strcmp(model, "averaged") == 0 || strcmp(model, "compare") == 0) &&
+         kappa_check(&sc, err, sizeof err) != 0)) {
+        fprintf(stderr, "lvec-sim: %s\n", err);
+        return 2;
+    }
+    if ((strcmp(model, "full") == 0 || strcmp(model, "compare") == 0) &&
+        full_span(&sc, window, err, sizeof err) != 0) {
         fprintf(stderr, "lvec-sim: %s\n", err);
         return 2;
     }
@@ -196,11 +382,11 @@ int main(int argc, char **argv)
             rc = run(&sc, print_avg, &ctx, &info, err, sizeof err);
         } else if (strcmp(model, "full") == 0) {
             memset(&info, 0, sizeof info);
-            rc = full_run(&sc, rtol, full_row, &ctx, err, sizeof err);
+            rc = full_run_stoppable(&sc, rtol, full_row, &ctx, err, sizeof err);
         } else if (strcmp(model, "avgode") == 0) {
             double kap[4];
             memset(&info, 0, sizeof info);
-            rc = avgode_run(&sc, fmax(rtol, 1e-13), NULL, full_row, &ctx, kap, err, sizeof err);
+            rc = avgode_run_stoppable(&sc, fmax(rtol, 1e-13), NULL, full_row, &ctx, kap, err, sizeof err);
             info.F = kap[0];
             info.G = kap[1];
             info.kappa0 = kap[2];
@@ -214,26 +400,32 @@ int main(int argc, char **argv)
             rc = run(&sc, keep_avg, &ctx, &info, err, sizeof err);
             ctx.k = 0;
             if (rc == 0) {
-                rc = full_run(&sc, rtol, compare_row, &ctx, err, sizeof err);
+                rc = full_run_stoppable(&sc, rtol, compare_row, &ctx, err, sizeof err);
             }
             free(ctx.avg);
-            if (rc == 0 && !ctx.failed) {
-                fprintf(stderr, "lvec-sim: compare: max angle averaged vs full %.3e rad over %ld rows; "
-                                "eps_torque %.3e, eps_orbit %.3e at t_start\n",
-                        ctx.worst, scenario_rows(&sc), full_eps_torque(&sc, sc.t_start),
-                        full_eps_orbit(&sc, sc.t_start));
-            }
         }
-        if (rc == 0 && ctx.failed) {
-            snprintf(err, sizeof err, "output: write failed");
-            rc = 2;
-        }
-        if (ctx.f != NULL && ctx.f != stdout) {
-            fclose(ctx.f);
+        /* the output is flushed and closed before anything is reported, and
+         * an output failure is the one line reported */
+        if (out_close(&ctx) != 0) {
+            fprintf(stderr, "lvec-sim: %s\n", ctx.why);
+            return 2;
         }
         if (rc != 0) {
             fprintf(stderr, "lvec-sim: %s\n", err);
             return 2;
+        }
+        /* hand-written quaternions are normalised, unlike the module, which refuses them:
+         * say so (on success only: a failure stays one line) */
+        if (fabs(sc.q_norm - 1.0) > DOM_QUAT_TOL) {
+            fprintf(stderr, "lvec-sim: warning: q_BO: normalised, |q| = %.9g differs from 1 by %.3g (more "
+                            "than %g, the module's quat_unit_tol: the flight module would refuse it)\n",
+                    sc.q_norm, sc.q_norm - 1.0, DOM_QUAT_TOL);
+        }
+        if (strcmp(model, "compare") == 0) {
+            fprintf(stderr, "lvec-sim: compare: max angle averaged vs full %.3e rad over %ld rows; "
+                            "eps_torque %.3e, eps_orbit %.3e at t_start\n",
+                    ctx.worst, scenario_rows(&sc), full_eps_torque(&sc, sc.t_start),
+                    full_eps_orbit(&sc, sc.t_start));
         }
         fprintf(stderr, "lvec-sim: %ld rows, %s model, %s precision; F=%.9g G=%.9g kappa0=%.9g k2=%.9g regime=%u flags=0x%x\n",
                 scenario_rows(&sc), model, prec, info.F, info.G, info.kappa0, info.k2, info.regime,

@@ -49,17 +49,21 @@ paste -d, "$tmp/a1.csv" "$tmp/a1f.csv" | awk -F, -v n=11 'NR>1 { d = 0; for (i =
 paste -d, "$tmp/a1.csv" "$tmp/ode.csv" | awk -F, -v n=11 'NR>1 { d = 0; for (i = 3; i <= 5; i++) d += ($i - $(i+n))^2; if (sqrt(d) > 1e-9) bad++ } END { exit bad>0 }' && ok || ko "avgode vs averaged > 1e-9"
 
 # --- bad scenarios ---------------------------------------------------------------
-bad() { # name, expected key, sed expression applied to the demo
-  local name=$1 key=$2 expr=$3
-  sed -e "$expr" "$DEMO" >"$tmp/$name.scn"
+bad_file() { # name, expected text on stderr, scenario path[, options]: exit 2, one line, no CSV
+  local name=$1 key=$2 scn=$3; shift 3
   rm -f "$tmp/bad.csv"
-  "$SIM" --csv "$tmp/bad.csv" "$tmp/$name.scn" >"$tmp/bad.out" 2>"$tmp/bad.err"; rc=$?
-  "$SIM" "$tmp/$name.scn" >"$tmp/bad2.out" 2>/dev/null
+  "$SIM" "$@" --csv "$tmp/bad.csv" "$scn" >"$tmp/bad.out" 2>"$tmp/bad.err"; rc=$?
+  "$SIM" "$@" "$scn" >"$tmp/bad2.out" 2>/dev/null
   if [ $rc -ne 2 ]; then ko "$name: exit $rc, want 2"; return; fi
   if [ "$(wc -l <"$tmp/bad.err")" -ne 1 ]; then ko "$name: stderr not one line: $(cat "$tmp/bad.err")"; return; fi
   if ! grep -q "$key" "$tmp/bad.err"; then ko "$name: message does not name $key: $(cat "$tmp/bad.err")"; return; fi
   if [ -e "$tmp/bad.csv" ] || [ -s "$tmp/bad.out" ] || [ -s "$tmp/bad2.out" ]; then ko "$name: CSV output written"; return; fi
   ok
+}
+bad() { # name, expected key, sed expression applied to the demo[, options]
+  local name=$1 key=$2 expr=$3; shift 3
+  sed -e "$expr" "$DEMO" >"$tmp/$name.scn"
+  bad_file "$name" "$key" "$tmp/$name.scn" "$@"
 }
 bad missing_mu mu '/^mu /d'
 bad missing_dt dt '/^dt /d'
@@ -81,6 +85,203 @@ bad dt_zero dt 's/^dt .*/dt = 0/'
 bad t_end_before t_end 's/^t_end .*/t_end = -5/'
 bad duplicate a0 '$a a0 = 1e-5'
 bad no_equals line 's/^r0 .*/r0 1.5e11/'
+# every error names its key and the real reason (the module's domain, docs/interface.md)
+bad a0_double 'a0: 1e999 is beyond the range of a double' 's/^a0 .*/a0 = 1e999/'
+bad a0_tiny 'a0: 1e-999 is beyond the range of a double' 's/^a0 .*/a0 = 1e-999/'
+bad a1_big 'a1: 5000 is outside the module.s range |a1| <= 1000 N m' 's/^a1 .*/a1 = 5000/'
+bad omega_big 'omega: 2000 is outside the module.s range |omega_i| <= 1000 rad/s' 's/^omega .*/omega = 2000 0 0/'
+bad a0_float 'a0: 1e+39 overflows float' 's/^a0 .*/a0 = 1e39/' --precision float
+bad a0_big 'a0: 1e+39 is outside the module.s range' 's/^a0 .*/a0 = 1e39/'
+bad mu_big 'mu: 1e+30 is outside the module.s range \[1e-06, 1e+25\]' 's/^mu .*/mu = 1e30/'
+bad inertia_big 'inertia: 2e+09 is outside the module.s range \[1e-06, 1e+09\] kg m^2' 's/^inertia .*/inertia = 2e9 1.5e9 1e9/'
+bad L_big 'omega: .*1e+12' 's/^inertia .*/inertia = 1e9 1e9 1e9/; s/^omega .*/omega = 999 999 999/'
+bad L_small 'omega: |L| = .* below the module.s 1e-09' 's/^inertia .*/inertia = 1e-6 1e-6 1e-6/; s/^omega .*/omega = 1e-4 0 0/'
+bad period_short 'p: orbital period .* below the module.s 1 ms' 's/^p .*/p = 1/'
+bad kappa0_big 'a0: kappa0 = .* outside the module.s range' 's/^a0 .*/a0 = 1/'
+bad kappa1_big 'a1: kappa1 = .* outside the module.s range' 's/^a1 .*/a1 = 1/'
+sed -e 's/^t_end .*/t_end = 3.456e5/' "$tmp/kappa1_big.scn" >"$tmp/kappa1_full.scn"
+"$SIM" --model full "$tmp/kappa1_full.scn" >/dev/null 2>&1 && ok || ko "kappa1 beyond the module's range refused by --model full (only the module has the limit)"
+
+# --- output can never be lost: a failed write, flush or close exits 2 with one line --
+out_fail() { # name, expected text, command...: exit 2 and exactly one line on stderr
+  local name=$1 want=$2; shift 2
+  "$@" 2>"$tmp/of.err"; local rc=$?
+  if [ $rc -ne 2 ]; then ko "$name: exit $rc, want 2 ($(head -1 "$tmp/of.err"))"; return; fi
+  if [ "$(wc -l <"$tmp/of.err")" -ne 1 ]; then ko "$name: stderr not one line: $(cat "$tmp/of.err")"; return; fi
+  grep -q -- "$want" "$tmp/of.err" && ok || ko "$name: message lacks '$want': $(cat "$tmp/of.err")"
+}
+for m in averaged full compare avgode; do
+  out_fail "stdout /dev/full ($m)" 'stdout' sh -c '"$1" --model "$2" "$3" >/dev/full' sh "$SIM" $m "$SHORT"
+  out_fail "--csv /dev/full ($m)" '/dev/full' "$SIM" --model $m --csv /dev/full "$SHORT"
+done
+out_fail "stdout closed" 'stdout' sh -c '"$1" "$2" >&-' sh "$SIM" "$SHORT"
+out_fail "--csv missing dir" "$tmp/nodir/x.csv" "$SIM" --csv "$tmp/nodir/x.csv" "$SHORT"
+out_fail "--csv missing dir (full)" "$tmp/nodir/x.csv" "$SIM" --model full --csv "$tmp/nodir/x.csv" "$SHORT"
+
+# --- --window DAYS: full and compare integrate only the first DAYS ----------------------
+for m in full compare; do
+  "$SIM" --model $m --window 1 "$SHORT" >"$tmp/w.csv" 2>"$tmp/w.err" && ok || ko "--window 1 ($m): $(head -1 "$tmp/w.err")"
+  want=$(awk 'BEGIN { print int(86400 / 1e4) + 1 }')   # short.scn: t_start 0, dt 1e4 s
+  [ "$(($(wc -l <"$tmp/w.csv") - 1))" -eq "$want" ] && ok || ko "--window 1 ($m): $(($(wc -l <"$tmp/w.csv") - 1)) rows, want $want"
+  "$SIM" --model $m "$SHORT" 2>/dev/null | head -n $((want + 1)) | cmp -s - "$tmp/w.csv" && ok || ko "--window 1 ($m): rows differ from the first rows of the whole run"
+  "$SIM" --model $m --window 1e6 "$SHORT" 2>/dev/null | cmp -s - <("$SIM" --model $m "$SHORT" 2>/dev/null) && ok || ko "--window beyond t_end ($m) changes the run"
+done
+grep -q "over $want rows" "$tmp/w.err" && ok || ko "--window 1 (compare): summary not over $want rows: $(cat "$tmp/w.err")"
+# a long compare is refused at once with the way out; --window gets the first days
+bad_file long_compare 't_end: .*2e+09.*--window DAYS' "$DEMO" --model compare
+bad_file long_full 't_end: .*2e+09.*--window DAYS' "$DEMO" --model full
+maxd=$("$SIM" --model full "$DEMO" 2>&1 | sed -n 's/.*--window DAYS with DAYS <= \([0-9.]*\).*/\1/p')
+if [ -n "$maxd" ]; then
+  # the largest window the message offers is accepted, a window 10 % longer is not; neither
+  # is run: the CSV goes into a missing directory, which stops an accepted run at its first row
+  "$SIM" --model full --window "$maxd" --csv "$tmp/nodir/w.csv" "$DEMO" >/dev/null 2>"$tmp/wl.err"
+  grep -q 'cannot open for writing' "$tmp/wl.err" && ok || ko "--window $maxd (the largest offered): refused: $(head -1 "$tmp/wl.err")"
+  "$SIM" --model full --window "$(awk -v d="$maxd" 'BEGIN { print d * 1.1 }')" --csv "$tmp/nodir/w.csv" "$DEMO" >/dev/null 2>"$tmp/wl.err"
+  grep -q 't_end: .*--window' "$tmp/wl.err" && ok || ko "--window 1.1 x $maxd days: not refused: $(head -1 "$tmp/wl.err")"
+else ko "long run message gives no largest DAYS"; fi
+"$SIM" --model compare --window 4 "$DEMO" >"$tmp/wd.csv" 2>/dev/null && [ "$(($(wc -l <"$tmp/wd.csv") - 1))" -eq 3 ] && ok || ko "--window 4 on the demo: not 3 rows"
+for w in 0 -1 abc nan inf; do
+  "$SIM" --model full --window $w "$SHORT" >/dev/null 2>"$tmp/w.err"; rc=$?
+  [ $rc -eq 2 ] && [ "$(wc -l <"$tmp/w.err")" -eq 1 ] && grep -q -- '--window' "$tmp/w.err" && ok || ko "--window $w: exit $rc: $(cat "$tmp/w.err")"
+done
+for m in averaged avgode; do
+  "$SIM" --model $m --window 1 "$SHORT" >/dev/null 2>"$tmp/w.err"; rc=$?
+  [ $rc -eq 2 ] && grep -q -- '--window' "$tmp/w.err" && ok || ko "--window with --model $m: exit $rc: $(cat "$tmp/w.err")"
+done
+
+# --- q_BO: normalised by the CLI, with one warning line when | |q| - 1 | > 1e-3 ------
+qscn() { sed -e "s/^q_BO .*/q_BO = $1/" "$SHORT" >"$tmp/q.scn"; }
+qscn '1 0.2 -0.1 0.3'   # |q| = sqrt(1.14)
+"$SIM" "$tmp/q.scn" >"$tmp/q.csv" 2>"$tmp/q.err" && ok || ko "non-unit q_BO refused"
+want=$(awk 'BEGIN { printf "%.3g", sqrt(1.14) - 1 }')
+[ "$(grep -c 'q_BO: .*normalised' "$tmp/q.err")" -eq 1 ] && grep 'q_BO' "$tmp/q.err" | grep -q -- "by $want" && ok || ko "q_BO warning (want one line, 'by $want'): $(cat "$tmp/q.err")"
+[ "$(wc -l <"$tmp/q.err")" -eq 2 ] && ok || ko "stderr of a normalised run: not warning + summary: $(cat "$tmp/q.err")"
+# the run is the run of the normalised quaternion
+qscn "$(awk 'BEGIN { n = sqrt(1.14); printf "%.17g %.17g %.17g %.17g", 1/n, 0.2/n, -0.1/n, 0.3/n }')"
+"$SIM" "$tmp/q.scn" >"$tmp/qn.csv" 2>"$tmp/qn.err" && ok || ko "unit q_BO run"
+grep -q 'q_BO' "$tmp/qn.err" && ko "warning for a unit q_BO: $(cat "$tmp/qn.err")" || ok
+paste -d, "$tmp/q.csv" "$tmp/qn.csv" | awk -F, -v n=11 'NR>1 { d = 0; for (i = 3; i <= 5; i++) d += ($i - $(i+n))^2; if (sqrt(d) > 1e-13) bad++ } END { exit bad>0 }' && ok || ko "q_BO: normalised run differs from the unit-q run"
+qscn '1.0009 0 0 0'; "$SIM" "$tmp/q.scn" >/dev/null 2>"$tmp/q.err"; grep -q 'q_BO' "$tmp/q.err" && ko "warning at | |q| - 1 | = 9e-4 <= 1e-3" || ok
+qscn '0.9989 0 0 0'; "$SIM" "$tmp/q.scn" >/dev/null 2>"$tmp/q.err"; grep -q 'q_BO: .*normalised.*by -0.0011' "$tmp/q.err" && ok || ko "no warning at |q| - 1 = -1.1e-3: $(cat "$tmp/q.err")"
+
+# --- general bodies: inertia_tensor and k_B (full model) -------------------------------
+# rotated(SCN, w x y z): the scenario's body in new body axes v_B = R v_P (R from the
+# quaternion): J_B = R diag(I) R^T, k_B = R z, omega_B = R omega_P, q_BO = q_PO conj(q_R)
+rotated() {
+  awk -v qr="$2" '
+    function put(k, v) { val[k] = v; if (!(k in seen)) { order[++n] = k; seen[k] = 1 } }
+    { line = $0; sub(/#.*/, "", line); if (split(line, kv, "=") != 2) next
+      k = kv[1]; gsub(/[ \t]/, "", k); put(k, kv[2]) }
+    END {
+      split(qr, r, " "); nr = sqrt(r[1]^2 + r[2]^2 + r[3]^2 + r[4]^2); w = r[1]/nr; x = r[2]/nr; y = r[3]/nr; z = r[4]/nr
+      R[1,1] = 1-2*(y*y+z*z); R[1,2] = 2*(x*y-w*z);   R[1,3] = 2*(x*z+w*y)
+      R[2,1] = 2*(x*y+w*z);   R[2,2] = 1-2*(x*x+z*z); R[2,3] = 2*(y*z-w*x)
+      R[3,1] = 2*(x*z-w*y);   R[3,2] = 2*(y*z+w*x);   R[3,3] = 1-2*(x*x+y*y)
+      split(val["inertia"], I, " "); split(val["omega"], om, " "); split(val["q_BO"], q, " ")
+      for (i = 1; i <= 3; i++) for (j = 1; j <= 3; j++) { J[i,j] = 0; for (m = 1; m <= 3; m++) J[i,j] += R[i,m] * I[m] * R[j,m] }
+      for (i = 1; i <= 3; i++) { wb[i] = 0; for (m = 1; m <= 3; m++) wb[i] += R[i,m] * om[m] }
+      nq = sqrt(q[1]^2 + q[2]^2 + q[3]^2 + q[4]^2); for (i = 1; i <= 4; i++) q[i] /= nq
+      # q_PO (x) conj(q_R), scalar first
+      a0 = q[1]; a1 = q[2]; a2 = q[3]; a3 = q[4]; b0 = w; b1 = -x; b2 = -y; b3 = -z
+      qb[1] = a0*b0 - a1*b1 - a2*b2 - a3*b3; qb[2] = a0*b1 + a1*b0 + a2*b3 - a3*b2
+      qb[3] = a0*b2 - a1*b3 + a2*b0 + a3*b1; qb[4] = a0*b3 + a1*b2 - a2*b1 + a3*b0
+      printf "inertia_tensor = %.17g %.17g %.17g %.17g %.17g %.17g\n", J[1,1], J[2,2], J[3,3], J[1,2], J[1,3], J[2,3]
+      printf "k_B = %.17g %.17g %.17g\n", R[1,3], R[2,3], R[3,3]
+      printf "omega = %.17g %.17g %.17g\n", wb[1], wb[2], wb[3]
+      printf "q_BO = %.17g %.17g %.17g %.17g\n", qb[1], qb[2], qb[3], qb[4]
+      for (i = 1; i <= n; i++) if (order[i] != "inertia" && order[i] != "omega" && order[i] != "q_BO") print order[i], "=", val[order[i]]
+    }' "$1"
+}
+maxdiff() { # largest |l - l'| between the l columns (3-5) of two CSVs
+  paste -d, "$1" "$2" | awk -F, -v n=$(head -1 "$1" | awk -F, '{ print NF }') 'NR>1 { d = 0; for (i = 3; i <= 5; i++) d += ($i - $(i+n))^2; if (sqrt(d) > m) m = sqrt(d) } END { printf "%.3g", m + 0 }'
+}
+sed -e 's/^a1 .*//' "$SHORT" >"$tmp/gb.scn"; echo 'a1 = 4e-7' >>"$tmp/gb.scn"
+rotated "$tmp/gb.scn" '0.8 0.3 -0.4 0.2' >"$tmp/gbr.scn"
+"$SIM" --model full --rtol 1e-13 "$tmp/gb.scn" >"$tmp/gb.csv" 2>/dev/null && ok || ko "general body: diagonal run"
+"$SIM" --model full --rtol 1e-13 "$tmp/gbr.scn" >"$tmp/gbr.csv" 2>"$tmp/gbr.err" && ok || ko "general body: rotated tensor run: $(head -1 "$tmp/gbr.err")"
+d=$(maxdiff "$tmp/gb.csv" "$tmp/gbr.csv")
+awk -v d="$d" 'BEGIN { exit !(d < 1e-9) }' && ok || ko "rotated tensor + k_B: L_O track differs from the diagonal body's by $d (> 1e-9)"
+echo "  measured: rotated tensor and k_B vs diagonal body, full model, rtol 1e-13: max |dl| = $d"
+# the rotation must matter: the same tensor with k_B = body z is another body
+grep -v '^k_B' "$tmp/gbr.scn" >"$tmp/gbz.scn"
+"$SIM" --model full --rtol 1e-13 "$tmp/gbz.scn" >"$tmp/gbz.csv" 2>/dev/null
+awk -v d="$(maxdiff "$tmp/gb.csv" "$tmp/gbz.csv")" 'BEGIN { exit !(d > 1e-6) }' && ok || ko "k_B has no effect on the track"
+# torque-free: L fixed in OXYZ, as well as the integrator keeps it for the diagonal body
+drift() { awk -F, 'NR==2 { x = $3; y = $4; z = $5 } NR>2 { d = sqrt(($3-x)^2 + ($4-y)^2 + ($5-z)^2); if (d > m) m = d } END { printf "%.3g", (NR > 10) ? m : 1 }' "$1"; }
+for b in gb gbr; do
+  sed -e 's/^a0 .*/a0 = 0/; s/^a1 .*/a1 = 0/' "$tmp/$b.scn" >"$tmp/${b}f.scn"
+  "$SIM" --model full --rtol 1e-13 "$tmp/${b}f.scn" >"$tmp/${b}f.csv" 2>/dev/null && ok || ko "torque-free run ($b)"
+done
+d0=$(drift "$tmp/gbf.csv"); d1=$(drift "$tmp/gbrf.csv")
+echo "  measured: torque-free l_O drift over the run, rtol 1e-13: diagonal body $d0, rotated tensor $d1"
+awk -v a="$d0" -v b="$d1" 'BEGIN { exit !(b <= 10 * a + 1e-13) }' && ok || ko "torque-free tensor body: l_O drift $d1 > 10 x the diagonal body's $d0"
+# k_B = 0 0 1 given, and a diagonal inertia_tensor, are the defaults bit for bit
+{ grep -v '^inertia ' "$tmp/gb.scn"; echo 'inertia_tensor = 3 2 1.5 0 0 0'; echo 'k_B = 0 0 1'; } >"$tmp/gbd.scn"
+"$SIM" --model full "$tmp/gb.scn" >"$tmp/gb1.csv" 2>/dev/null; "$SIM" --model full "$tmp/gbd.scn" >"$tmp/gbd.csv" 2>/dev/null
+cmp -s "$tmp/gb1.csv" "$tmp/gbd.csv" && ok || ko "diagonal inertia_tensor + k_B = 0 0 1: full model differs from inertia"
+"$SIM" "$tmp/gbd.scn" >"$tmp/gbd.csv" 2>/dev/null && "$SIM" "$tmp/gb.scn" >"$tmp/gb1.csv" 2>/dev/null && cmp -s "$tmp/gb1.csv" "$tmp/gbd.csv" && ok || ko "diagonal inertia_tensor: averaged model differs from inertia"
+for m in averaged compare avgode; do
+  bad_file "tensor ($m)" 'inertia_tensor: not supported by the averaged model yet' "$tmp/gbr.scn" --model $m
+done
+bad k_B_averaged 'k_B: not supported by the averaged model yet' '$a k_B = 0 1 0'
+bad both_inertia 'inertia_tensor: .*not both' '$a inertia_tensor = 2000 1500 1000 0 0 0'
+bad k_B_not_unit 'k_B: .*unit' '$a k_B = 1 0 1'
+bad k_B_zero 'k_B: .*unit' '$a k_B = 0 0 0'
+bad tensor_short 'inertia_tensor' 's/^inertia .*/inertia_tensor = 2000 1500 1000 0 0/'
+bad tensor_indefinite 'inertia_tensor: .*positive definite' 's/^inertia .*/inertia_tensor = 1000 1000 1000 2000 0 0/'
+bad tensor_triangle 'inertia_tensor: .*triangle' 's/^inertia .*/inertia_tensor = 1000 1000 3000 0 0 0/'
+bad tensor_range 'inertia_tensor: .*range' 's/^inertia .*/inertia_tensor = 2e9 1.5e9 1e9 0 0 0/'
+sed -e 's/^k_B .*/k_B = 0 0 1.0000005/' "$tmp/gbd.scn" >"$tmp/gbk.scn"
+"$SIM" --model full "$tmp/gbk.scn" >/dev/null 2>&1 && ok || ko "k_B unit within 1e-6 refused"
+# the model itself: T and |L| conserved torque-free, J^-1 and the torque against a rotated diagonal body
+cc_out="$tmp/test_tensor"
+if ${CC:-cc} -std=c99 -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Wdouble-promotion -Werror -O2 -D_DEFAULT_SOURCE -Isim_host test/cli/test_tensor.c \
+     "$(dirname "$SIM")/f64/libsim.a" -lm -o "$cc_out" 2>"$tmp/cc.err"; then
+  "$cc_out" && ok || ko "test_tensor"
+else ko "test_tensor does not build: $(head -3 "$tmp/cc.err")"; fi
+
+# --- the scenario reader ------------------------------------------------------------
+# a comment longer than any line buffer must stay a comment (a 1024-byte fgets buffer
+# once split it and ran the tail 'e = 0.9' as a key)
+{ printf '#%s' "$(head -c 1022 /dev/zero | tr '\0' x)"; echo 'e = 0.9'; grep -v '^e ' "$DEMO"; } >"$tmp/longc.scn"
+bad_file long_comment 'e: missing key' "$tmp/longc.scn"
+# long lines are read whole: values padded far past 1 kB give the demo's CSV
+awk -v pad="$(head -c 5000 /dev/zero | tr '\0' ' ')" '/^a0 / { $0 = "a0" pad "= 2.3e-5" pad "# " pad } { print }' "$DEMO" >"$tmp/longv.scn"
+"$SIM" "$tmp/longv.scn" >"$tmp/longv.csv" 2>/dev/null && cmp -s "$tmp/longv.csv" "$tmp/d.csv" && ok || ko "long lines: not read whole (CSV differs from the demo's)"
+# a UTF-8 byte-order mark at the start is accepted
+{ printf '\357\273\277'; cat "$DEMO"; } >"$tmp/bom.scn"
+"$SIM" "$tmp/bom.scn" >"$tmp/bom.csv" 2>"$tmp/bom.err" && cmp -s "$tmp/bom.csv" "$tmp/d.csv" && ok || ko "UTF-8 BOM: $(head -1 "$tmp/bom.err")"
+# a NUL byte would hide the rest of its line: refused by line number
+{ grep -v '^a0 ' "$DEMO"; printf 'a0 = 2.3e-5\000 99\n'; } >"$tmp/nul.scn"
+bad_file nul_byte "line $(wc -l <"$tmp/nul.scn"): contains a NUL byte" "$tmp/nul.scn"
+mkdir -p "$tmp/dir.scn"
+bad_file directory 'is a directory' "$tmp/dir.scn"
+{ printf '\357\273\277'; sed -e 's/$/\r/' "$DEMO"; } >"$tmp/crlf.scn"
+"$SIM" "$tmp/crlf.scn" >"$tmp/crlf.csv" 2>"$tmp/crlf.err" && cmp -s "$tmp/crlf.csv" "$tmp/d.csv" && ok || ko "CRLF line ends: $(head -1 "$tmp/crlf.err")"
+
+# --- --help and docs/cli.md ------------------------------------------------------------
+"$SIM" --help >"$tmp/help.txt" 2>"$tmp/help.err" && [ -s "$tmp/help.txt" ] && [ ! -s "$tmp/help.err" ] && ok || ko "--help: not exit 0 with the text on stdout"
+"$SIM" -h | cmp -s - "$tmp/help.txt" && ok || ko "-h differs from --help"
+awk '/^<!-- begin lvec-sim --help -->/ { on = 1; next } /^<!-- end lvec-sim --help -->/ { on = 0 } on' docs/cli.md | sed -e '1d' -e '$d' >"$tmp/help.md"
+cmp -s "$tmp/help.txt" "$tmp/help.md" && ok || ko "docs/cli.md's option block differs from --help: $(diff "$tmp/help.txt" "$tmp/help.md" | head -5)"
+# every option the parser takes is in the help text; every key the loader takes and every CSV
+# column is in docs/cli.md
+for o in $(grep -o 'strcmp(argv\[i\], "-[-a-z]*")' sim_host/main.c | sed 's/.*"\(.*\)")/\1/' | sort -u); do
+  grep -q -- "$o" "$tmp/help.txt" && ok || ko "option $o missing from --help"
+done
+for k in $(sed -n '/keys\[\] = {/,/^};/p' sim_host/scenario.c | grep -o '{"[a-zA-Z_0-9]*"' | tr -d '{"'); do
+  grep -q "^| \`$k\` |" docs/cli.md && ok || ko "scenario key $k missing from docs/cli.md's table"
+done
+for c in $(head -1 "$tmp/cmp.csv" | tr , ' '); do
+  grep -q "^| .*\`$c\`.* |" docs/cli.md && ok || ko "CSV column $c missing from docs/cli.md"
+done
+grep -q 'docs/cli.md' README.md && ok || ko "README does not link docs/cli.md"
+"$SIM" --help >/dev/full 2>"$tmp/help.err"; [ $? -eq 2 ] && [ "$(wc -l <"$tmp/help.err")" -eq 1 ] && ok || ko "--help >/dev/full: not exit 2 with one line"
+for o in --model --precision --rtol --window --csv; do
+  "$SIM" "$SHORT" $o >/dev/null 2>"$tmp/o.err"; [ $? -eq 2 ] && [ "$(wc -l <"$tmp/o.err")" -eq 1 ] && grep -q -- "$o needs a value" "$tmp/o.err" && ok || ko "$o without a value: $(cat "$tmp/o.err")"
+done
+"$SIM" --bogus "$SHORT" >/dev/null 2>"$tmp/o.err"; [ $? -eq 2 ] && [ "$(wc -l <"$tmp/o.err")" -eq 1 ] && ok || ko "unknown option: not exit 2 with one line: $(cat "$tmp/o.err")"
+"$SIM" >/dev/null 2>"$tmp/o.err"; [ $? -eq 2 ] && [ "$(wc -l <"$tmp/o.err")" -eq 1 ] && ok || ko "no scenario: not exit 2 with one line"
 "$SIM" --model bogus "$DEMO" >/dev/null 2>&1; [ $? -eq 2 ] && ok || ko "--model bogus"
 "$SIM" --precision half "$DEMO" >/dev/null 2>&1; [ $? -eq 2 ] && ok || ko "--precision half"
 "$SIM" /nonexistent.scn >/dev/null 2>&1; [ $? -eq 2 ] && ok || ko "missing file"
