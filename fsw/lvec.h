@@ -114,11 +114,11 @@ typedef struct lvec_f64_diagnostics { LVEC_DIAG_FIELDS(LVEC_DECLARE_FIELD, doubl
  * layout at compile time in fsw/state/state.c):
  */
 #if LVEC_WITH_A1
-#define LVEC_F32_STATE_SIZE 456u
-#define LVEC_F64_STATE_SIZE 896u
+#define LVEC_F32_STATE_SIZE 448u
+#define LVEC_F64_STATE_SIZE 880u
 #else
-#define LVEC_F32_STATE_SIZE 272u
-#define LVEC_F64_STATE_SIZE 456u
+#define LVEC_F32_STATE_SIZE 264u
+#define LVEC_F64_STATE_SIZE 440u
 #endif
 typedef struct lvec_f32_state { uint64_t opaque[LVEC_F32_STATE_SIZE / 8u]; } lvec_f32_state;
 typedef struct lvec_f64_state { uint64_t opaque[LVEC_F64_STATE_SIZE / 8u]; } lvec_f64_state;

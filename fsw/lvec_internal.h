@@ -73,6 +73,15 @@
  *  this type may alias the storage's type. */
 #define LVEC_MAY_ALIAS __attribute__((__may_alias__))
 
+/** A function on the prediction path: inlined into its callers where the
+ *  build optimises for speed (-O2: the instruction counts of docs/
+ *  footprint.md), an ordinary function where it optimises for size (-Os). */
+#ifdef __OPTIMIZE_SIZE__
+#define LVEC_HOT
+#else
+#define LVEC_HOT inline __attribute__((__always_inline__))
+#endif
+
 /** GCC builtin of the build's precision (__builtin_sqrt or __builtin_sqrtf):
  *  inline instructions, never a libm call, with -fno-math-errno. */
 #if LVEC_DOUBLE

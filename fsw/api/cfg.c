@@ -1,8 +1,8 @@
 /*
  * api/cfg.c - configuration defaults and validation, both generated from the
  * configuration table (lvec_fields.h): lvec_*_cfg_defaults sets each field's
- * default; lvec_cfg_check tests every real for finiteness, then every field
- * against its range, with its status (state/fields.c); then the relations
+ * default; lvec_cfg_check tests every real, in table order, for finiteness
+ * and its range, with its status (state/fields.c); then the relations
  * between fields.
  * Restore runs the same check on a checkpoint's configuration (ckpt/ckpt.c),
  * so an init that succeeds writes a checkpoint that restores.

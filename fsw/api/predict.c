@@ -19,14 +19,15 @@
  *  |d|Omega|/d kappa0| eps |kappa0| (docs/accuracy.md). */
 #define LVEC_DREV_MAX 1000000
 
-/* l at anomaly an: the solution in the turning frame (c) and out.
+/* l at anomaly an into out, and (c_out not NULL) in the turning frame.
  * LVEC_E_TIME if an->rev is too far from rev0; out untouched then. */
-static lvec_status lvec_eval(const lvec_state_impl *s, const lvec_anomaly *an, lvec_out *out,
-                             lvec_real c[3])
+static LVEC_HOT lvec_status lvec_eval(const lvec_state_impl *s, const lvec_anomaly *an, lvec_out *out,
+                             lvec_real *c_out)
 {
     const lvec_core *core = &s->core;
     const int64_t dn64 = (int64_t)an->rev - (int64_t)core->rev0;
     const lvec_real d = an->nu - core->nu0;
+    lvec_real c[3];
     int32_t dN;
     if (dn64 > LVEC_DREV_MAX || dn64 < -LVEC_DREV_MAX) {
         return LVEC_E_TIME;
@@ -41,6 +42,11 @@ static lvec_status lvec_eval(const lvec_state_impl *s, const lvec_anomaly *an, l
         lvec_rot_eval(core, dN, d, c);
     }
     lvec_from_turning(c, an->cos_nu, an->sin_nu, out->l_O);
+    if (c_out != NULL) {
+        c_out[0] = c[0];
+        c_out[1] = c[1];
+        c_out[2] = c[2];
+    }
     out->nu_frac = an->nu;
     out->rev = an->rev;
     out->nu = LVEC_2PI * (lvec_real)an->rev + an->nu;
@@ -60,7 +66,7 @@ static void lvec_angles_of(const lvec_real c[3], lvec_real nu, lvec_angles *ang)
 }
 
 /* The shared start of the time predictions: arguments, integrity, anomaly. */
-static lvec_status lvec_predict_at(const lvec_state *st, lvec_time_t t, lvec_out *out,
+static LVEC_HOT lvec_status lvec_predict_at(const lvec_state *st, lvec_time_t t, lvec_out *out,
                                    lvec_real c[3], lvec_anomaly *an)
 {
     const lvec_state_impl *s;
@@ -82,8 +88,7 @@ static lvec_status lvec_predict_at(const lvec_state *st, lvec_time_t t, lvec_out
 lvec_status LVEC_API(predict)(const lvec_state *st, lvec_time_t t, lvec_out *out)
 {
     lvec_anomaly an;
-    lvec_real c[3];
-    return lvec_predict_at(st, t, out, c, &an);
+    return lvec_predict_at(st, t, out, NULL, &an);
 }
 
 lvec_status LVEC_API(predict_angles)(const lvec_state *st, lvec_time_t t, lvec_out *out,

@@ -26,7 +26,6 @@ lvec_status LVEC_API(reanchor_epoch)(lvec_state *st, lvec_time_t t)
     lvec_anomaly an;
     lvec_out out;
     lvec_prim pr;
-    lvec_real c[3];
     lvec_status rc;
     if (st == NULL) {
         return LVEC_E_NULL;
@@ -37,7 +36,7 @@ lvec_status LVEC_API(reanchor_epoch)(lvec_state *st, lvec_time_t t)
         rc = lvec_anomaly_at(&s->core.orb, t, &an);
     }
     if (rc == LVEC_OK) {
-        rc = lvec_eval(s, &an, &out, c);
+        rc = lvec_eval(s, &an, &out, NULL);
     }
     if (rc != LVEC_OK) {
         return rc;

@@ -41,7 +41,6 @@ lvec_status LVEC_API(predict_sun)(const lvec_state *st, const lvec_real s_O[3], 
 {
     const lvec_state_impl *s;
     lvec_anomaly an;
-    lvec_real c[3];
     lvec_status rc;
     if (st == NULL || s_O == NULL || out == NULL) {
         return LVEC_E_NULL;
@@ -53,7 +52,7 @@ lvec_status LVEC_API(predict_sun)(const lvec_state *st, const lvec_real s_O[3], 
     }
     if (rc == LVEC_OK) {
         an.rev = rev;
-        rc = lvec_eval(s, &an, out, c);
+        rc = lvec_eval(s, &an, out, NULL);
     }
     return rc;
 }

@@ -25,8 +25,8 @@
  * 1 ulp of the result plus a tiny absolute part from the finite pi/2 split,
  * which only shows near the zeros of sin/cos at large |x|. sin(-0) = +0.
  *
- * Outside |x| <= LVEC_SINCOS_XMAX the result is that of +-LVEC_SINCOS_XMAX
- * (finite, not accurate); NaN gives NaN. No undefined conversions either way.
+ * Domain: finite |x| <= LVEC_SINCOS_XMAX, which every caller guarantees
+ * (the conversion of kf to int32 needs it).
  */
 
 /* Documented accuracy for |x| <= LVEC_SINCOS_XMAX. */
@@ -78,16 +78,12 @@
 #define CPOLY(z) (C0 + (z) * (C1 + (z) * C2))
 #endif
 
-static void lvec_sincos(lvec_real x, lvec_real *s, lvec_real *c)
+/* sin and cos of x, finite with |x| <= LVEC_SINCOS_XMAX: the callers
+ * guarantee it (the rotation phase, |phi| <= 2 pi (1 + LVEC_KAPPA_MAX) + pi;
+ * the Jacobi kernels' reduced argument, |theta| <= pi; the a1 and bench
+ * callers likewise), so the kernel has no guards. */
+static LVEC_HOT void lvec_sincos(lvec_real x, lvec_real *s, lvec_real *c)
 {
-    if (x != x) { /* NaN, by a quiet comparison: no FP exception */
-        *s = x;
-        *c = x;
-        return;
-    }
-    if (!(lvec_abs(x) <= LVEC_SINCOS_XMAX)) {
-        x = (x > LVEC_R(0.0)) ? LVEC_SINCOS_XMAX : -LVEC_SINCOS_XMAX;
-    }
     const lvec_real kf = (x * TWO_OVER_PI + RND_MAGIC) - RND_MAGIC;
     const int32_t q = (int32_t)kf;
     const lvec_real r2 = (x - kf * PIO2_1) - kf * PIO2_2; /* exact */

@@ -19,7 +19,7 @@ typedef struct {
 
 /* Kepler at mission time t. LVEC_E_TIME on time overflow or a revolution
  * count beyond int32. */
-static lvec_status lvec_anomaly_at(const lvec_orbit *o, lvec_time_t t, lvec_anomaly *an)
+static LVEC_HOT lvec_status lvec_anomaly_at(const lvec_orbit *o, lvec_time_t t, lvec_anomaly *an)
 {
     int64_t dt, rev;
     uint64_t frac;
@@ -28,8 +28,7 @@ static lvec_status lvec_anomaly_at(const lvec_orbit *o, lvec_time_t t, lvec_anom
         return LVEC_E_TIME;
     }
     lvec_phase_at(o->rate_hi, o->rate_lo, dt, &rev, &frac);
-    nu = lvec_kepler_nu(lvec_phase_angle(frac), o->e, o->sq1pe, o->sq1me, &an->cos_nu,
-                        &an->sin_nu);
+    nu = lvec_kepler_nu(lvec_phase_angle(frac), o->e, &an->cos_nu, &an->sin_nu);
     if (nu >= LVEC_PI) {
         nu = -LVEC_PI;
         rev += 1;

@@ -105,11 +105,14 @@ static inline lvec_real cbrt_pos(lvec_real w)
     return y * (y3 + (w + w)) / ((y3 + y3) + w); /* Halley */
 }
 
-static lvec_real lvec_kepler_nu(lvec_real M, lvec_real e, lvec_real sq1pe, lvec_real sq1me,
-                         lvec_real *cos_nu, lvec_real *sin_nu)
+/* M in [-pi, pi] [rad], 0 <= e < 1: the true anomaly nu in [-pi, pi], with
+ * cos nu and sin nu. */
+static lvec_real lvec_kepler_nu(lvec_real M, lvec_real e, lvec_real *cos_nu, lvec_real *sin_nu)
 {
     const lvec_real m = lvec_abs(M);
     const lvec_real ome = LVEC_R(1.0) - e;
+    const lvec_real sq1pe = lvec_sqrt(LVEC_R(1.0) + e); /* one instruction each (VSQRT) */
+    const lvec_real sq1me = lvec_sqrt(ome);
 
     /* ---- Mikkola's starter ---- */
     const lvec_real id = LVEC_R(1.0) / (LVEC_R(4.0) * e + LVEC_R(0.5));

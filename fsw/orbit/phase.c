@@ -6,10 +6,11 @@
  * is a 128-bit integer whose high word counts whole revolutions and whose
  * low word is the fraction of a revolution in Q0.64. The products are
  * formed from 32-bit halves (portable C99, no __int128), so the result is
- * exact up to the truncation of (u * rate_lo) >> 64 (< 2^-64 rev).
+ * exact up to the truncation of (u * rate_lo) >> 64, formed without its
+ * lowest partial product: < 3 x 2^-64 rev (1.0e-18 rad) for any u.
  * The error of the phase is therefore that of the rate itself (one rounding
  * of the build's precision, relative), times the number of revolutions.
- * Cost: 8 32x32->64 multiplies (UMULL / MUL+MULHU), no loops, no division.
+ * Cost: 7 32x32->64 multiplies (UMULL / MUL+MULHU), no loops, no division.
  *
  * Turns (lvec_turn_q64, lvec_turn_frac): the one way the module accumulates
  * a phase over whole orbits. A rate of turns per orbit f (the rotation of l
@@ -42,15 +43,6 @@ static inline void mul64(uint64_t a, uint64_t b, uint64_t *hi, uint64_t *lo)
     const uint64_t mid = (p00 >> 32) + (uint32_t)p01 + (uint32_t)p10;
     *lo = (mid << 32) | (uint32_t)p00;
     *hi = mul32(a1, b1) + (p01 >> 32) + (p10 >> 32) + (mid >> 32);
-}
-
-/* High 64 bits of the 128-bit product a b (the low word's carries included). */
-static inline uint64_t mul64_hi(uint64_t a, uint64_t b)
-{
-    uint64_t hi, lo;
-    mul64(a, b, &hi, &lo);
-    (void)lo;
-    return hi;
 }
 
 /* (u1 2^64 + u0) / v for a normalised v (bit 63 set) and u1 < v: the 64-bit
@@ -125,14 +117,17 @@ static bool lvec_phase_rate_period(uint64_t period_ns, uint64_t *rate_hi, uint64
     return true;
 }
 
-static void lvec_phase_at(uint64_t rate_hi, uint64_t rate_lo, int64_t dt, int64_t *rev,
-                   uint64_t *frac_q64)
+static LVEC_HOT void lvec_phase_at(uint64_t rate_hi, uint64_t rate_lo, int64_t dt, int64_t *rev,
+                                   uint64_t *frac_q64)
 {
-    uint64_t u = (dt < 0) ? (uint64_t)(-dt) : (uint64_t)dt;
-    uint64_t ph, pl, qh, whole, frac;
+    const uint64_t u = (dt < 0) ? ((uint64_t)0u - (uint64_t)dt) : (uint64_t)dt;
+    const uint32_t u0 = (uint32_t)u, u1 = (uint32_t)(u >> 32);
+    const uint32_t g0 = (uint32_t)rate_lo, g1 = (uint32_t)(rate_lo >> 32);
+    uint64_t ph, pl, frac, whole;
     mul64(u, rate_hi, &ph, &pl);
-    qh = mul64_hi(u, rate_lo);
-    frac = pl + qh;
+    /* (u rate_lo) >> 64 without u0 g0 and the carries below 2^64: at most two
+     * units of 2^-64 rev short (three in all, with the truncation) */
+    frac = pl + (mul32(u1, g1) + (mul32(u0, g1) >> 32) + (mul32(u1, g0) >> 32));
     whole = ph + ((frac < pl) ? 1u : 0u);
     if (dt < 0) {
         /* -(whole + frac 2^-64) = -(whole + 1) + (2^64 - frac) 2^-64 */
@@ -140,11 +135,7 @@ static void lvec_phase_at(uint64_t rate_hi, uint64_t rate_lo, int64_t dt, int64_
             whole += 1u;
             frac = (uint64_t)0u - frac;
         }
-        if (frac >= ((uint64_t)1u << 63)) {
-            *rev = -(int64_t)whole + 1;
-        } else {
-            *rev = -(int64_t)whole;
-        }
+        *rev = ((frac >= ((uint64_t)1u << 63)) ? 1 : 0) - (int64_t)whole;
     } else {
         *rev = (int64_t)whole + ((frac >= ((uint64_t)1u << 63)) ? 1 : 0);
     }
@@ -192,9 +183,20 @@ static uint64_t lvec_turn_q64(lvec_real f)
     return ((uint64_t)hi << 32) | (uint64_t)lo;
 }
 
-/* frac(dN f) in turns, in [-1/2, 1/2], for f given as lvec_turn_q64(f):
- * the product is exact modulo whole turns. */
-static lvec_real lvec_turn_frac(int32_t dN, uint64_t f_q64)
+/* frac(dN f) in turns, in [-1/2, 1/2), for f given as lvec_turn_q64(f):
+ * the product is exact modulo whole turns (mod 2^64: whole turns drop out).
+ * An absolute 2^-32 turn (1.5e-9 rad) is far below the float build's phase
+ * rounding, so it keeps the high word only; the double build both. */
+static LVEC_HOT lvec_real lvec_turn_frac(int32_t dN, uint64_t f_q64)
 {
-    return lvec_q64_turns((uint64_t)(int64_t)dN * f_q64); /* mod 2^64: whole turns drop out */
+    const uint64_t ph = (uint64_t)(int64_t)dN * f_q64;
+#if LVEC_DOUBLE
+    return lvec_q64_turns(ph);
+#else
+    const uint32_t hi = (uint32_t)(ph >> 32);
+    /* the high word as a signed count of 2^-32 turns (two's complement, no
+     * implementation-defined conversion) */
+    const int32_t sh = (hi >= 0x80000000u) ? (-(int32_t)(~hi) - 1) : (int32_t)hi;
+    return (lvec_real)sh * TWOM32;
+#endif
 }

@@ -76,8 +76,6 @@ static lvec_status lvec_orbit_of(const lvec_cfg *cfg, lvec_orbit *o)
     o->t_peri = cfg->t_peri;
     o->e = cfg->e;
     o->p = cfg->p;
-    o->sq1pe = lvec_sqrt(LVEC_R(1.0) + cfg->e);
-    o->sq1me = lvec_sqrt(LVEC_R(1.0) - cfg->e);
     return LVEC_OK;
 }
 
@@ -91,14 +89,11 @@ typedef struct {
     lvec_real c0[3]; /* [-] the same in (tau, n, e_r) */
 } lvec_build_in;
 
-/* Every check of a build (nothing written). */
+/* Every check of a build (nothing written). cfg is checked by the caller. */
 static lvec_status lvec_build_check(const lvec_cfg *cfg, const lvec_prim *pr, lvec_build_in *b)
 {
     lvec_real n;
-    lvec_status rc = lvec_cfg_check(cfg);
-    if (rc == LVEC_OK) {
-        rc = lvec_prim_check(pr);
-    }
+    lvec_status rc = lvec_prim_check(pr);
     if (rc != LVEC_OK) {
         return rc;
     }
@@ -164,10 +159,13 @@ static void lvec_model_write(const lvec_cfg *cfg, const lvec_prim *pr, const lve
 }
 
 /*
- * Build *s from cfg and the primary quantities pr. Returns LVEC_OK, or the
- * status of the first check that fails (the configuration's, the primary
- * quantities', LVEC_E_L_ZERO, LVEC_E_ENERGY, LVEC_E_PERIOD, LVEC_E_RANGE,
- * LVEC_E_TIME), s untouched. cfg and pr must not point into *s.
+ * Build *s from cfg and the primary quantities pr. cfg has passed
+ * lvec_cfg_check: init and restore run it; a re-anchor passes the model
+ * block's copy, which a build wrote after that check and whose integrity the
+ * re-anchor verified. Returns LVEC_OK, or the status of the first check
+ * that fails (the primary quantities', LVEC_E_L_ZERO, LVEC_E_ENERGY,
+ * LVEC_E_PERIOD, LVEC_E_RANGE, LVEC_E_TIME), s untouched. cfg and pr must
+ * not point into *s.
  */
 static lvec_status lvec_build(lvec_state_impl *s, const lvec_cfg *cfg, const lvec_prim *pr)
 {

@@ -48,20 +48,23 @@ static const lvec_real *lvec_field_reals(const void *rec, const lvec_field *f)
     return (const lvec_real *)(const void *)((const uint8_t *)rec + f->off);
 }
 
-/* Every real of the record finite (LVEC_E_NONFINITE otherwise), then every
- * real in its range (the field's status otherwise), in table order. */
+/* Every real of the record, in table order: the first that is not finite
+ * gives LVEC_E_NONFINITE, the first out of its range its field's status.
+ * (Finiteness from the bits comes before any comparison: no input raises a
+ * floating-point exception.) */
 static lvec_status lvec_fields_check(const void *rec, const lvec_field *t, size_t n)
 {
     size_t i;
+    uint32_t j;
     for (i = 0u; i < n; i++) { /* bound: n <= 13 */
-        if (t[i].real != 0u && !lvec_all_finite(lvec_field_reals(rec, &t[i]), (int)t[i].count)) {
-            return LVEC_E_NONFINITE;
-        }
-    }
-    for (i = 0u; i < n; i++) { /* bound: n <= 13 */
-        if (t[i].real != 0u &&
-            !lvec_in_range(lvec_field_reals(rec, &t[i]), (int)t[i].count, t[i].lo, t[i].hi)) {
-            return (lvec_status)t[i].status;
+        const lvec_real *v = lvec_field_reals(rec, &t[i]);
+        for (j = 0u; j < ((t[i].real != 0u) ? (uint32_t)t[i].count : 0u); j++) { /* bound: 3 */
+            if (!lvec_finite(v[j])) {
+                return LVEC_E_NONFINITE;
+            }
+            if (!(v[j] >= t[i].lo) || !(v[j] <= t[i].hi)) {
+                return (lvec_status)t[i].status;
+            }
         }
     }
     return LVEC_OK;

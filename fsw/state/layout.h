@@ -68,9 +68,7 @@
     X(uint64_t, rate_hi, 1, "2^-64 rev/ms", "mean motion in fixed point: rate_hi 2^-64 ...")      \
     X(uint64_t, rate_lo, 1, "2^-128 rev/ms", "... + rate_lo 2^-128 rev/ms")                        \
     X(Real, e, 1, "-", "eccentricity")                                                                \
-    X(Real, p, 1, "m", "semi-latus rectum")                                                           \
-    X(Real, sq1pe, 1, "-", "sqrt(1 + e)")                                                             \
-    X(Real, sq1me, 1, "-", "sqrt(1 - e)")
+    X(Real, p, 1, "m", "semi-latus rectum")
 
 /* the primary quantities of an anchor: X(type, name, count, lo, hi, st, unit, meaning) */
 #define LVEC_PRIM_INT_FIELDS(X)                                                                    \

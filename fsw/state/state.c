@@ -64,14 +64,9 @@ static const lvec_state_impl *lvec_cimpl(const lvec_state *st)
 
 /* Inline and unrolled where the build optimises for speed (the size is then a
  * constant at every call), a plain loop where it optimises for size (-Os). */
-#ifdef __OPTIMIZE_SIZE__
-#define LVEC_HOT
-#else
-#define LVEC_HOT inline __attribute__((__always_inline__))
-#endif
-
 /* C + the sum of the block's 32-bit words but the check (the second),
- * mod 2^32; bytes % 16 == 8 or 0 (blocks are whole 64-bit words). Four
+ * mod 2^32; bytes % 8 == 0 (blocks are whole 64-bit words), so the words
+ * after the first two are 4k or 4k + 2. Four
  * words per step; inline at every call, so the size is a constant and the
  * loop unrolls into paired loads (LDRD) and adds. */
 static LVEC_HOT uint32_t lvec_block_sum(const void *blk, size_t bytes)
@@ -79,7 +74,7 @@ static LVEC_HOT uint32_t lvec_block_sum(const void *blk, size_t bytes)
     const uint32_t *w = (const uint32_t *)__builtin_assume_aligned(blk, 8);
     uint32_t s = 0x4C564543u + w[0]; /* C: "LVEC" */
     size_t i = 2u;
-    if ((bytes & 8u) != 0u) { /* an odd number of 64-bit words: two first */
+    if ((bytes & 8u) == 0u) { /* words 2.. are not a multiple of four: two first */
         s += w[2] + w[3];
         i = 4u;
     }
@@ -122,7 +117,7 @@ static LVEC_HOT lvec_status lvec_block_check(const void *blk, size_t bytes, uint
 #define LVEC_MODEL_ID LVEC_BLOCK_ID('M')
 
 /* The blocks a prediction reads: the core, and the a1 block when in use. */
-static lvec_status lvec_check_predict(const lvec_state_impl *s)
+static LVEC_HOT lvec_status lvec_check_predict(const lvec_state_impl *s)
 {
     lvec_status rc = lvec_block_check(&s->core, sizeof s->core, LVEC_CORE_ID);
 #if LVEC_WITH_A1

@@ -63,7 +63,7 @@ void BENCH_NAME(kern_sincos)(lvec_real x, lvec_real *s, lvec_real *c) { lvec_sin
 lvec_real BENCH_NAME(kern_atan2)(lvec_real y, lvec_real x) { return lvec_atan2(y, x); }
 lvec_real BENCH_NAME(kern_kepler)(lvec_real M, lvec_real e, lvec_real *c, lvec_real *s)
 {
-    return lvec_kepler_nu(M, e, lvec_sqrt(LVEC_R(1.0) + e), lvec_sqrt(LVEC_R(1.0) - e), c, s);
+    return lvec_kepler_nu(M, e, c, s);
 }
 int BENCH_NAME(kern_polhode)(const lvec_real I[3], lvec_real L, lvec_real D, lvec_real cz)
 {
