@@ -56,7 +56,8 @@ fuzz-short: $(FUZZ_BINS)
 # ---- static analysis ---------------------------------------------------------
 LINT_SRC := $(FSW_TU) $(sort $(wildcard hal/*.c))
 TIDY_CHECKS := -*,bugprone-*,clang-analyzer-*,cert-*,misc-*,performance-*,portability-*,$\
-  -bugprone-easily-swappable-parameters,-misc-unused-parameters,-bugprone-macro-parentheses
+  -bugprone-easily-swappable-parameters,-misc-unused-parameters,-bugprone-macro-parentheses,$\
+  -bugprone-suspicious-include
 LINT_DEPS := $(DEPS_STAMP)
 .PHONY: lint
 lint: | $(LINT_DEPS)

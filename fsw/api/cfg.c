@@ -43,5 +43,3 @@ static lvec_status lvec_cfg_check(const lvec_cfg *cfg)
 #endif
     return LVEC_OK;
 }
-
-#undef LVEC_CFG_SET_DEFAULT

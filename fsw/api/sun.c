@@ -98,5 +98,3 @@ lvec_status LVEC_API(sun_check)(const lvec_state *st, const lvec_real s_O[3], lv
     chk->mismatch = !(lvec_abs(d) <= s->core.sun_nu_tol);
     return LVEC_OK;
 }
-
-#undef SUN_INPLANE_MIN

@@ -50,7 +50,6 @@ LVEC_STATIC_ASSERT(ckpt_size, CKPT_SIZE == CKPT_HDR + 4u LVEC_CFG_INT_FIELDS(LVE
                                                    LVEC_PRIM_INT_FIELDS(LVEC_CK_BYTES)
                                                        LVEC_PRIM_REAL_FIELDS(LVEC_CK_BYTES, lvec_real));
 LVEC_STATIC_ASSERT(ckpt_max, CKPT_SIZE <= CKPT_MAX);
-#undef LVEC_CK_BYTES
 
 static void lvec_put_le(uint8_t *b, uint32_t v, uint32_t n)
 {
@@ -129,9 +128,3 @@ lvec_status LVEC_API(restore)(lvec_state *st, const uint8_t *buf, size_t len)
     }
     return LVEC_OK;
 }
-
-#undef CKPT_MAGIC
-#undef CKPT_HDR
-#undef CKPT_SIZE
-#undef CKPT_MAX
-

@@ -29,43 +29,43 @@
  */
 
 #if LVEC_DOUBLE
-#define PI_HI 0x1.921fb54442d18p+1     /* 3.14159265358979312e+00 */
-#define PI_LO 0x1.1a62633145c07p-53    /* 1.22464679914735321e-16 */
-#define PIO2_HI 0x1.921fb54442d18p+0   /* 1.57079632679489656e+00 */
-#define PIO2_LO 0x1.1a62633145c07p-54  /* 6.12323399573676604e-17 */
-#define PIO4_HI 0x1.921fb54442d18p-1   /* 7.85398163397448279e-01 */
-#define PIO4_LO 0x1.1a62633145c07p-55  /* 3.06161699786838302e-17 */
-#define TAN_PI_8 0x1.a827999fcef32p-2  /* 4.14213562373095034e-01 */
-/* atan t = t + t^3 (A0 + z A1 + ... + z^10 A10), fit rel err 1.3e-18 */
-#define A0 -0x1.555555555553dp-2  /* -3.33333333333331983e-01 */
-#define A1 0x1.99999999957cdp-3   /* 1.99999999999532468e-01 */
-#define A2 -0x1.24924922aa4e5p-3  /* -1.42857142801665976e-01 */
-#define A3 0x1.c71c70e50e294p-4   /* 1.11111107821566357e-01 */
-#define A4 -0x1.745cf8c36d7cbp-4  /* -9.09089772529504819e-02 */
-#define A5 0x1.3b11179489e1p-4    /* 7.69205971815767331e-02 */
-#define A6 -0x1.10eba8c0a99cap-4  /* -6.66309921167346497e-02 */
-#define A7 0x1.df0e7fb5e35f4p-5   /* 5.84785932870594272e-02 */
-#define A8 -0x1.9ccf7ce4eecc2p-5  /* -5.03919066754519168e-02 */
-#define A9 0x1.37ce1af62bc07p-5   /* 3.80621458619927952e-02 */
-#define A10 -0x1.255b349bee141p-6 /* -1.79050458679921344e-02 */
-#define APOLY(z)                                                                             \
-    (A0 + (z) * (A1 + (z) * (A2 + (z) * (A3 + (z) * (A4 + (z) * (A5 + (z) * (A6 + (z) *     \
-     (A7 + (z) * (A8 + (z) * (A9 + (z) * A10))))))))))
+#define AT_PI_HI 0x1.921fb54442d18p+1     /* 3.14159265358979312e+00 */
+#define AT_PI_LO 0x1.1a62633145c07p-53    /* 1.22464679914735321e-16 */
+#define AT_PIO2_HI 0x1.921fb54442d18p+0   /* 1.57079632679489656e+00 */
+#define AT_PIO2_LO 0x1.1a62633145c07p-54  /* 6.12323399573676604e-17 */
+#define AT_PIO4_HI 0x1.921fb54442d18p-1   /* 7.85398163397448279e-01 */
+#define AT_PIO4_LO 0x1.1a62633145c07p-55  /* 3.06161699786838302e-17 */
+#define AT_TAN_PI_8 0x1.a827999fcef32p-2  /* 4.14213562373095034e-01 */
+/* atan t = t + t^3 (AT_A0 + z AT_A1 + ... + z^10 AT_A10), fit rel err 1.3e-18 */
+#define AT_A0 -0x1.555555555553dp-2  /* -3.33333333333331983e-01 */
+#define AT_A1 0x1.99999999957cdp-3   /* 1.99999999999532468e-01 */
+#define AT_A2 -0x1.24924922aa4e5p-3  /* -1.42857142801665976e-01 */
+#define AT_A3 0x1.c71c70e50e294p-4   /* 1.11111107821566357e-01 */
+#define AT_A4 -0x1.745cf8c36d7cbp-4  /* -9.09089772529504819e-02 */
+#define AT_A5 0x1.3b11179489e1p-4    /* 7.69205971815767331e-02 */
+#define AT_A6 -0x1.10eba8c0a99cap-4  /* -6.66309921167346497e-02 */
+#define AT_A7 0x1.df0e7fb5e35f4p-5   /* 5.84785932870594272e-02 */
+#define AT_A8 -0x1.9ccf7ce4eecc2p-5  /* -5.03919066754519168e-02 */
+#define AT_A9 0x1.37ce1af62bc07p-5   /* 3.80621458619927952e-02 */
+#define AT_A10 -0x1.255b349bee141p-6 /* -1.79050458679921344e-02 */
+#define AT_APOLY(z)                                                                             \
+    (AT_A0 + (z) * (AT_A1 + (z) * (AT_A2 + (z) * (AT_A3 + (z) * (AT_A4 + (z) * (AT_A5 + (z) * (AT_A6 + (z) *     \
+     (AT_A7 + (z) * (AT_A8 + (z) * (AT_A9 + (z) * AT_A10))))))))))
 #else
-#define PI_HI 0x1.921fb6p+1f     /* 3.141592741e+00 */
-#define PI_LO -0x1.777a5cp-24f   /* -8.742277657e-08 */
-#define PIO2_HI 0x1.921fb6p+0f   /* 1.570796371e+00 */
-#define PIO2_LO -0x1.777a5cp-25f /* -4.371138829e-08 */
-#define PIO4_HI 0x1.921fb6p-1f   /* 7.853981853e-01 */
-#define PIO4_LO -0x1.777a5cp-26f /* -2.185569414e-08 */
-#define TAN_PI_8 0x1.a8279ap-2f  /* 4.142135680e-01 */
-/* atan t = t + t^3 (A0 + z A1 + ... + z^4 A4), fit rel err 6.7e-10 */
-#define A0 -0x1.55554ap-2f /* -3.333331645e-01 */
-#define A1 0x1.999196p-3f  /* 1.999847144e-01 */
-#define A2 -0x1.23b522p-3f /* -1.424353272e-01 */
-#define A3 0x1.b1ec3p-4f   /* 1.059381366e-01 */
-#define A4 -0x1.f1ed8ep-5f /* -6.078222021e-02 */
-#define APOLY(z) (A0 + (z) * (A1 + (z) * (A2 + (z) * (A3 + (z) * A4))))
+#define AT_PI_HI 0x1.921fb6p+1f     /* 3.141592741e+00 */
+#define AT_PI_LO -0x1.777a5cp-24f   /* -8.742277657e-08 */
+#define AT_PIO2_HI 0x1.921fb6p+0f   /* 1.570796371e+00 */
+#define AT_PIO2_LO -0x1.777a5cp-25f /* -4.371138829e-08 */
+#define AT_PIO4_HI 0x1.921fb6p-1f   /* 7.853981853e-01 */
+#define AT_PIO4_LO -0x1.777a5cp-26f /* -2.185569414e-08 */
+#define AT_TAN_PI_8 0x1.a8279ap-2f  /* 4.142135680e-01 */
+/* atan t = t + t^3 (AT_A0 + z AT_A1 + ... + z^4 AT_A4), fit rel err 6.7e-10 */
+#define AT_A0 -0x1.55554ap-2f /* -3.333331645e-01 */
+#define AT_A1 0x1.999196p-3f  /* 1.999847144e-01 */
+#define AT_A2 -0x1.23b522p-3f /* -1.424353272e-01 */
+#define AT_A3 0x1.b1ec3p-4f   /* 1.059381366e-01 */
+#define AT_A4 -0x1.f1ed8ep-5f /* -6.078222021e-02 */
+#define AT_APOLY(z) (AT_A0 + (z) * (AT_A1 + (z) * (AT_A2 + (z) * (AT_A3 + (z) * AT_A4))))
 #endif
 
 /* atan2(ay, x) for ay >= 0; halve: form the half-octant fraction from
@@ -81,7 +81,7 @@ static inline lvec_real atan2_upper(lvec_real ay, lvec_real x, bool halve)
     }
     lvec_real t = mn / mx;
     lvec_real a;
-    if (t > TAN_PI_8) {
+    if (t > AT_TAN_PI_8) {
         /* (t - 1)/(t + 1) from the inputs, not from the rounded t */
         if (halve && mx > LVEC_R(1.0)) { /* exact: mn > 0.41 mx > 0.41 */
             t = (LVEC_R(0.5) * mn - LVEC_R(0.5) * mx) / (LVEC_R(0.5) * mn + LVEC_R(0.5) * mx);
@@ -89,16 +89,16 @@ static inline lvec_real atan2_upper(lvec_real ay, lvec_real x, bool halve)
             t = (mn - mx) / (mn + mx);
         }
         const lvec_real z = t * t;
-        a = PIO4_HI + (t + (t * z * APOLY(z) + PIO4_LO));
+        a = AT_PIO4_HI + (t + (t * z * AT_APOLY(z) + AT_PIO4_LO));
     } else {
         const lvec_real z = t * t;
-        a = t + t * z * APOLY(z);
+        a = t + t * z * AT_APOLY(z);
     }
     if (steep) {
-        a = PIO2_HI - (a - PIO2_LO);
+        a = AT_PIO2_HI - (a - AT_PIO2_LO);
     }
     if (x < LVEC_R(0.0)) {
-        a = PI_HI - (a - PI_LO);
+        a = AT_PI_HI - (a - AT_PI_LO);
     }
     return a;
 }
@@ -110,24 +110,3 @@ static lvec_real lvec_atan2(lvec_real y, lvec_real x)
 }
 
 static lvec_real lvec_atan2_hp(lvec_real y, lvec_real x) { return atan2_upper(y, x, false); }
-
-/* this file's constants end here (one translation unit per precision) */
-#undef PI_HI
-#undef PI_LO
-#undef PIO2_HI
-#undef PIO2_LO
-#undef PIO4_HI
-#undef PIO4_LO
-#undef TAN_PI_8
-#undef A0
-#undef A1
-#undef A2
-#undef A3
-#undef A4
-#undef A5
-#undef A6
-#undef A7
-#undef A8
-#undef A9
-#undef A10
-#undef APOLY

@@ -114,6 +114,7 @@ static lvec_real lvec_a1_edge(const lvec_real *e, lvec_real pin, lvec_real pout)
 static void lvec_a1_limits(const lvec_real e[5], lvec_real lo, lvec_real hi, lvec_real *za,
                    lvec_real *zb)
 {
+    /* cppcheck-suppress ctuArrayIndex ; false positive: e has 5 elements, read up to e[4] */
     const lvec_real d3[2] = {LVEC_R(6.0) * e[3], LVEC_R(24.0) * e[4]};
     const lvec_real d2[3] = {LVEC_R(2.0) * e[2], LVEC_R(6.0) * e[3], LVEC_R(12.0) * e[4]};
     const lvec_real d1[4] = {e[1], LVEC_R(2.0) * e[2], LVEC_R(3.0) * e[3],
@@ -417,6 +418,3 @@ static void lvec_a1_eval(const lvec_a1blk *sol, int32_t dN, lvec_real d, lvec_re
     c[1] = y * nrm;
     c[2] = z * nrm;
 }
-
-/* this file's constants end here (one translation unit per precision) */
-#undef LVEC_A1_SEP_M1

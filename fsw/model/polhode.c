@@ -238,7 +238,3 @@ static lvec_status lvec_polhode_avg(const lvec_real inertia_B[3], lvec_real L, l
     *out = r;
     return LVEC_OK;
 }
-
-/* this file's constants end here (one translation unit per precision) */
-#undef LVEC_POLHODE_ROUND
-#undef LVEC_POLHODE_SNAP

@@ -43,45 +43,45 @@
 
 
 #if LVEC_DOUBLE
-/* sin x = x + x^3 (S0 + z S1 + ... + z^7 S7), x in [0, 1.5708], fit rel err 2.8e-19 */
-#define S0 -0x1.5555555555555p-3  /* -1.66666666666666657e-01 */
-#define S1 0x1.11111111110c1p-7   /* 8.33333333333319444e-03 */
-#define S2 -0x1.a01a01a0148bcp-13 /* -1.98412698412092181e-04 */
-#define S3 0x1.71de3a5287c31p-19  /* 2.75573192111369999e-06 */
-#define S4 -0x1.ae6454cb55456p-26 /* -2.50521068727759319e-08 */
-#define S5 0x1.6123cb287cf48p-33  /* 1.60589397045195642e-10 */
-#define S6 -0x1.ae431d748eecep-41 /* -7.64299145221334787e-13 */
-#define S7 0x1.88299f127bb97p-49  /* 2.72117455998277085e-15 */
-/* cos x = 1 - z/2 + z^2 (C0 + z C1 + ... + z^7 C7), fit abs err 9.0e-21 */
-#define C0 0x1.5555555555555p-5   /* 4.16666666666666644e-02 */
-#define C1 -0x1.6c16c16c16bc6p-10 /* -1.38888888888887138e-03 */
-#define C2 0x1.a01a01a015b3ap-16  /* 2.48015873015275620e-05 */
-#define C3 -0x1.27e4fb75a4854p-22 /* -2.75573192134595981e-07 */
-#define C4 0x1.1eed8e07c6f4ep-29  /* 2.08767559133122681e-09 */
-#define C5 -0x1.9396b252db5cfp-37 /* -1.14706795813818995e-11 */
-#define C6 0x1.ae47ad4b484e3p-45  /* 4.77706749721574884e-14 */
-#define C7 -0x1.5d07e159d11fep-53 /* -1.51367972987052833e-16 */
-#define SPOLY(z) (S0 + (z) * (S1 + (z) * (S2 + (z) * (S3 + (z) * (S4 + (z) * (S5 + (z) * (S6 + (z) * S7)))))))
-#define CPOLY(z) (C0 + (z) * (C1 + (z) * (C2 + (z) * (C3 + (z) * (C4 + (z) * (C5 + (z) * (C6 + (z) * C7)))))))
+/* sin x = x + x^3 (KP_S0 + z KP_S1 + ... + z^7 KP_S7), x in [0, 1.5708], fit rel err 2.8e-19 */
+#define KP_S0 -0x1.5555555555555p-3  /* -1.66666666666666657e-01 */
+#define KP_S1 0x1.11111111110c1p-7   /* 8.33333333333319444e-03 */
+#define KP_S2 -0x1.a01a01a0148bcp-13 /* -1.98412698412092181e-04 */
+#define KP_S3 0x1.71de3a5287c31p-19  /* 2.75573192111369999e-06 */
+#define KP_S4 -0x1.ae6454cb55456p-26 /* -2.50521068727759319e-08 */
+#define KP_S5 0x1.6123cb287cf48p-33  /* 1.60589397045195642e-10 */
+#define KP_S6 -0x1.ae431d748eecep-41 /* -7.64299145221334787e-13 */
+#define KP_S7 0x1.88299f127bb97p-49  /* 2.72117455998277085e-15 */
+/* cos x = 1 - z/2 + z^2 (KP_C0 + z KP_C1 + ... + z^7 KP_C7), fit abs err 9.0e-21 */
+#define KP_C0 0x1.5555555555555p-5   /* 4.16666666666666644e-02 */
+#define KP_C1 -0x1.6c16c16c16bc6p-10 /* -1.38888888888887138e-03 */
+#define KP_C2 0x1.a01a01a015b3ap-16  /* 2.48015873015275620e-05 */
+#define KP_C3 -0x1.27e4fb75a4854p-22 /* -2.75573192134595981e-07 */
+#define KP_C4 0x1.1eed8e07c6f4ep-29  /* 2.08767559133122681e-09 */
+#define KP_C5 -0x1.9396b252db5cfp-37 /* -1.14706795813818995e-11 */
+#define KP_C6 0x1.ae47ad4b484e3p-45  /* 4.77706749721574884e-14 */
+#define KP_C7 -0x1.5d07e159d11fep-53 /* -1.51367972987052833e-16 */
+#define KP_SPOLY(z) (KP_S0 + (z) * (KP_S1 + (z) * (KP_S2 + (z) * (KP_S3 + (z) * (KP_S4 + (z) * (KP_S5 + (z) * (KP_S6 + (z) * KP_S7)))))))
+#define KP_CPOLY(z) (KP_C0 + (z) * (KP_C1 + (z) * (KP_C2 + (z) * (KP_C3 + (z) * (KP_C4 + (z) * (KP_C5 + (z) * (KP_C6 + (z) * KP_C7)))))))
 /* smallest b + sqrt(b^2 + a^3) used (reached only at e = 1, m = 0) */
-#define W_MIN LVEC_R(1e-60)
+#define KP_W_MIN LVEC_R(1e-60)
 #else
-/* sin x = x + x^3 (S0 + z S1 + z^2 S2 + z^3 S3), x in [0, 1.5708], fit rel err 6.1e-9 */
-#define S0 -0x1.55554cp-3f  /* -1.666665971e-01 */
-#define S1 0x1.110ed4p-7f   /* 8.333066478e-03 */
-#define S2 -0x1.9f6ffep-13f /* -1.980960224e-04 */
-#define S3 0x1.5dbdeap-19f  /* 2.605779855e-06 */
-/* cos x = 1 - z/2 + z^2 (C0 + z C1 + z^2 C2 + z^3 C3), fit abs err 3.9e-10 */
-#define C0 0x1.55555p-5f    /* 4.166665673e-02 */
-#define C1 -0x1.6c149cp-10f /* -1.388856908e-03 */
-#define C2 0x1.9f8f5ap-16f  /* 2.476930422e-05 */
-#define C3 -0x1.1940fep-22f /* -2.619380837e-07 */
-#define SPOLY(z) (S0 + (z) * (S1 + (z) * (S2 + (z) * S3)))
-#define CPOLY(z) (C0 + (z) * (C1 + (z) * (C2 + (z) * C3)))
-#define W_MIN LVEC_R(1e-20)
+/* sin x = x + x^3 (KP_S0 + z KP_S1 + z^2 KP_S2 + z^3 KP_S3), x in [0, 1.5708], fit rel err 6.1e-9 */
+#define KP_S0 -0x1.55554cp-3f  /* -1.666665971e-01 */
+#define KP_S1 0x1.110ed4p-7f   /* 8.333066478e-03 */
+#define KP_S2 -0x1.9f6ffep-13f /* -1.980960224e-04 */
+#define KP_S3 0x1.5dbdeap-19f  /* 2.605779855e-06 */
+/* cos x = 1 - z/2 + z^2 (KP_C0 + z KP_C1 + z^2 KP_C2 + z^3 KP_C3), fit abs err 3.9e-10 */
+#define KP_C0 0x1.55555p-5f    /* 4.166665673e-02 */
+#define KP_C1 -0x1.6c149cp-10f /* -1.388856908e-03 */
+#define KP_C2 0x1.9f8f5ap-16f  /* 2.476930422e-05 */
+#define KP_C3 -0x1.1940fep-22f /* -2.619380837e-07 */
+#define KP_SPOLY(z) (KP_S0 + (z) * (KP_S1 + (z) * (KP_S2 + (z) * KP_S3)))
+#define KP_CPOLY(z) (KP_C0 + (z) * (KP_C1 + (z) * (KP_C2 + (z) * KP_C3)))
+#define KP_W_MIN LVEC_R(1e-20)
 #endif
 
-/* Cube root of w >= W_MIN (normal, positive). */
+/* Cube root of w >= KP_W_MIN (normal, positive). */
 static inline lvec_real cbrt_pos(lvec_real w)
 {
     union {
@@ -119,7 +119,7 @@ static lvec_real lvec_kepler_nu(lvec_real M, lvec_real e, lvec_real *cos_nu, lve
     const lvec_real a = ome * id;
     const lvec_real b = LVEC_R(0.5) * m * id;
     lvec_real w = b + lvec_sqrt(b * b + a * a * a);
-    w = (w > W_MIN) ? w : W_MIN;
+    w = (w > KP_W_MIN) ? w : KP_W_MIN;
     const lvec_real zc = cbrt_pos(w);
     const lvec_real z2 = zc * zc;
     lvec_real s0 = (LVEC_R(2.0) * b * z2) / (z2 * (z2 + a) + a * a);
@@ -138,8 +138,8 @@ static lvec_real lvec_kepler_nu(lvec_real M, lvec_real e, lvec_real *cos_nu, lve
             const lvec_real z = x * x;
             const lvec_real hz = LVEC_R(0.5) * z;
             const lvec_real cw = LVEC_R(1.0) - hz;
-            s = x + x * z * SPOLY(z);
-            c = cw + (((LVEC_R(1.0) - cw) - hz) + z * z * CPOLY(z));
+            s = x + x * z * KP_SPOLY(z);
+            c = cw + (((LVEC_R(1.0) - cw) - hz) + z * z * KP_CPOLY(z));
         }
         const lvec_real es2 = LVEC_R(2.0) * e * s;
         const lvec_real esinE = es2 * c;            /* e sin E */
@@ -179,24 +179,3 @@ static lvec_real lvec_kepler_nu(lvec_real M, lvec_real e, lvec_real *cos_nu, lve
     }
     return nu;
 }
-
-/* this file's constants end here (one translation unit per precision) */
-#undef S0
-#undef S1
-#undef S2
-#undef S3
-#undef S4
-#undef S5
-#undef S6
-#undef S7
-#undef C0
-#undef C1
-#undef C2
-#undef C3
-#undef C4
-#undef C5
-#undef C6
-#undef C7
-#undef SPOLY
-#undef CPOLY
-#undef W_MIN

@@ -20,15 +20,15 @@
 #define LVEC_PERIOD_TOL LVEC_R(1.0e-3)
 
 /* Generated copies between a configuration and the model block's copy of it. */
-#define LVEC_CFG_TO_MODEL(part, name, count)                                                                    \
-    for (i = 0; i < (count); i++) { /* bound: count <= 3 */                                       \
-        LVEC_FIRST(m->part.name, count)[i] = LVEC_FIRST(cfg->name, count)[i];                      \
-    }
+#define LVEC_CFG_TO_MODEL(part, name, count) LVEC_COPY_##count(m->part.name, cfg->name)
 #define LVEC_CFG_TO_CI(type, name, count, ...) LVEC_CFG_TO_MODEL(ci, name, count)
 #define LVEC_CFG_TO_CR(type, name, count, ...) LVEC_CFG_TO_MODEL(cr, name, count)
-#define LVEC_MODEL_TO_CFG(part, name, count)                                                                    \
-    for (i = 0; i < (count); i++) { /* bound: count <= 3 */                                       \
-        LVEC_FIRST(cfg->name, count)[i] = LVEC_FIRST(m->part.name, count)[i];                      \
+#define LVEC_MODEL_TO_CFG(part, name, count) LVEC_COPY_##count(cfg->name, m->part.name)
+/* a scalar, or the elements of an array (bound: 3) */
+#define LVEC_COPY_1(dst, src) (dst) = (src);
+#define LVEC_COPY_3(dst, src)                                                                      \
+    for (i = 0; i < 3; i++) { /* bound: 3 */                                                    \
+        (dst)[i] = (src)[i];                                                                       \
     }
 #define LVEC_CI_TO_CFG(type, name, count, ...) LVEC_MODEL_TO_CFG(ci, name, count)
 #define LVEC_CR_TO_CFG(type, name, count, ...) LVEC_MODEL_TO_CFG(cr, name, count)
@@ -202,12 +202,3 @@ static lvec_status lvec_build(lvec_state_impl *s, const lvec_cfg *cfg, const lve
     lvec_model_write(cfg, pr, &b, period_nu, &s->model);
     return LVEC_OK;
 }
-
-#undef REV_MS_PER_RAD_S
-#undef LVEC_PERIOD_TOL
-#undef LVEC_CFG_TO_MODEL
-#undef LVEC_CFG_TO_CI
-#undef LVEC_CFG_TO_CR
-#undef LVEC_MODEL_TO_CFG
-#undef LVEC_CI_TO_CFG
-#undef LVEC_CR_TO_CFG

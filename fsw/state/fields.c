@@ -45,7 +45,7 @@ static const lvec_field lvec_prim_fields[] = {
 /* The reals of a field. */
 static const lvec_real *lvec_field_reals(const void *rec, const lvec_field *f)
 {
-    return (const lvec_real *)(const void *)((const uint8_t *)rec + f->off);
+    return (const lvec_real *)(const void *)&((const uint8_t *)rec)[f->off];
 }
 
 /* Every real of the record, in table order: the first that is not finite
@@ -112,10 +112,3 @@ static uint32_t lvec_fields_get(void *rec, const lvec_field *t, size_t n, const 
     }
     return o;
 }
-
-#undef LVEC_INT_ROW
-#undef LVEC_REAL_ROW
-#undef LVEC_CFG_INT_ROW
-#undef LVEC_CFG_REAL_ROW
-#undef LVEC_PRIM_INT_ROW
-#undef LVEC_PRIM_REAL_ROW

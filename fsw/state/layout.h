@@ -147,6 +147,7 @@ typedef struct LVEC_MAY_ALIAS {
 
 /** Identity word of a block: 'L', the block's letter, the layout version, the precision. */
 #define LVEC_BLOCK_ID(tag)                                                                         \
-    (((uint32_t)'L' << 24) | ((uint32_t)(tag) << 16) | (LVEC_LAYOUT_VERSION << 8) | LVEC_PRECISION_ID)
+    (((uint32_t)'L' << 24) | ((uint32_t)(tag) << 16) | ((uint32_t)LVEC_LAYOUT_VERSION << 8) |      \
+     (uint32_t)LVEC_PRECISION_ID)
 
 #endif /* LVEC_LAYOUT_H */

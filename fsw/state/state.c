@@ -28,7 +28,6 @@
 #endif
 LVEC_STATIC_ASSERT(state_size, sizeof(lvec_state_impl) == LVEC_STATE_PUBLIC_SIZE);
 LVEC_STATIC_ASSERT(state_storage, sizeof(lvec_state_impl) == sizeof(lvec_state));
-#undef LVEC_STATE_PUBLIC_SIZE
 
 /* No padding in any block: the size is the sum of the fields' sizes. */
 #define LVEC_FIELD_BYTES(type, name, count, ...) + sizeof(type) * (size_t)(count)
@@ -53,7 +52,6 @@ LVEC_STATIC_ASSERT(orbit_no_pad, sizeof(lvec_orbit) == 0u LVEC_ORBIT_FIELDS(LVEC
 /* the id and check words open every block */
 LVEC_STATIC_ASSERT(core_hdr, offsetof(lvec_core, id) == 0u && offsetof(lvec_core, check) == 4u);
 LVEC_STATIC_ASSERT(model_hdr, offsetof(lvec_model, id) == 0u && offsetof(lvec_model, check) == 4u);
-#undef LVEC_FIELD_BYTES
 
 /* The blocks behind the caller's storage (docs/misra-deviations.md, 11.3). */
 static lvec_state_impl *lvec_impl(lvec_state *st) { return (lvec_state_impl *)(void *)st; }
