@@ -126,5 +126,21 @@ clean:
 # keep objects between runs
 .SECONDARY:
 
+
+# ---- the generated tables of docs/interface.md --------------------------------
+$(HOST)/gen_layout_%: tools/gen_layout.c $(FSW_ALL)
+	@mkdir -p $(@D)
+	$(CC) $(HOST_FLAGS) $(def_$*) tools/gen_layout.c fsw/lvec_common.c -lm -o $@
+.PHONY: layout-doc layout-check
+layout-doc: $(HOST)/gen_layout_f32 $(HOST)/gen_layout_f64
+	@bash tools/layout-doc.sh $^ docs/interface.md docs/interface.md
+	@echo "layout-doc: docs/interface.md tables regenerated"
+layout-check: $(HOST)/gen_layout_f32 $(HOST)/gen_layout_f64
+	@bash tools/layout-doc.sh $^ docs/interface.md $(BUILD)/interface.md.check
+	@diff -q docs/interface.md $(BUILD)/interface.md.check >/dev/null || \
+	  { diff docs/interface.md $(BUILD)/interface.md.check | head -20; \
+	    echo "layout-check: docs/interface.md is stale: run make layout-doc" >&2; exit 1; }
+	@echo "layout-check: docs/interface.md tables match the field tables"
+
 -include $(sort $(wildcard mk/*.mk))
 -include $(shell find $(BUILD) -name '*.d' 2>/dev/null)
