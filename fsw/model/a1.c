@@ -197,7 +197,12 @@ static void lvec_a1_quartic(lvec_real k0, lvec_real k1, const lvec_real c0[3], l
                             lvec_real e[5])
 {
     const lvec_real nrm = lvec_sqrt(lvec_dot3(c0, c0));
-    const lvec_real x0 = c0[0] / nrm, y0 = c0[1] / nrm, z0 = c0[2] / nrm;
+    const lvec_real y0 = c0[1] / nrm, z0 = c0[2] / nrm;
+    /* an x0 whose square underflows is no motion the quartic can see (P(0) =
+     * x0^2 = 0): it is taken as 0, so that the anchor, which may then sit at
+     * a relative equilibrium, is the prediction at the anchor */
+    const lvec_real xr = c0[0] / nrm;
+    const lvec_real x0 = (xr * xr == LVEC_R(0.0)) ? LVEC_R(0.0) : xr;
     const lvec_real w0 = k0 + k1 * z0;
     p->l0[0] = x0;
     p->l0[1] = y0;
@@ -320,7 +325,14 @@ static lvec_status lvec_a1_plan_of(lvec_real k0, lvec_real k1, const lvec_real c
     /* Q = P / ((zeta - za)(zb - zeta)), by division from the top */
     q2 = -e[4];
     q1 = (p->za + p->zb) * q2 - e[3];
-    q0 = (p->za + p->zb) * q1 - p->za * p->zb * q2 - e[2];
+    /* Q(0) = P(0) / (-za zb) = x0^2 / (-za zb) exactly: the deflated form of
+     * q0 cancels when x0^2 is below eps (an anchor next to a saddle of the
+     * averaged motion), and its sign then decides the branch below */
+    if (p->za < LVEC_R(0.0) && p->zb > LVEC_R(0.0)) {
+        q0 = e[0] / (-p->za * p->zb);
+    } else {
+        q0 = (p->za + p->zb) * q1 - p->za * p->zb * q2 - e[2];
+    }
     A2 = q0 + p->za * (q1 + p->za * q2);
     B2 = q0 + p->zb * (q1 + p->zb * q2);
     p->A = lvec_sqrt((A2 < LVEC_REAL_MIN) ? LVEC_REAL_MIN : A2);

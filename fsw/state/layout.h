@@ -77,7 +77,8 @@
     X(Real, l_in, 3, -LVEC_LCOMP_MAX, LVEC_LCOMP_MAX, LVEC_E_RANGE, "-",                             \
       "direction of L at the anchor as given (init: L_O; re-anchor: the propagated l)")          \
     X(Real, L, 1, LVEC_L_MIN, LVEC_L_NORM_MAX, LVEC_E_L_ZERO, "kg m^2/s", "|L|")                     \
-    X(Real, D, 1, LVEC_INERTIA_MIN, LVEC_INERTIA_MAX, LVEC_E_ENERGY, "kg m^2", "|L|^2 / (2 T)")      \
+    X(Real, D, 1, 0.5 * LVEC_INERTIA_MIN, 2.0 * LVEC_INERTIA_MAX, LVEC_E_ENERGY, "kg m^2",         \
+      "|L|^2 / (2 T); the polhode holds it to [Imin, Imax] but for rounding")                   \
     X(Real, cos_lz, 1, -1.0, 1.0, LVEC_E_COSZ, "-", "l.k at the first anchor: sign of F")
 
 /* largest |L| of an accepted L_O: sqrt(3) LVEC_LCOMP_MAX */
