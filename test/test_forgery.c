@@ -40,43 +40,20 @@
 
 #include "ckpt_rule.h"
 
-#define T_DAY 86400000LL
 
 static int g_long; /* LVEC_TEST_LONG set */
 static ck_layout g_lay;
 
-/* ---- the base states -------------------------------------------------- */
+/* ---- the base states (ckpt_rule.h) ----------------------------------------- */
 
-enum { BASE_A0 = 0, BASE_A1 = 1, BASE_BOTH = 2, NBASE = 3 };
-static const char *const base_name[NBASE] = {"a0 only", "a1 only", "a0 and a1"};
-
-/* A valid state of each kind, re-anchored once, and its checkpoint. The
- * "both" base has an integer period (period_ns) as well. */
+/* A reference state of each kind and its checkpoint. */
 static void make_base(int kind, lvec_state *st, uint8_t buf[LVEC_CKPT_SIZE])
 {
-    const lvec_real w[3] = {LVEC_R(0.02), LVEC_R(-0.01), LVEC_R(0.4)};
-    const lvec_real q[4] = {LVEC_R(0.6), LVEC_R(0.0), LVEC_R(0.0), LVEC_R(0.8)};
-    lvec_cfg cfg;
     lvec_diagnostics d;
     size_t used = 0;
-    assert_int_equal(lvec_cfg_defaults(&cfg), LVEC_OK);
-    cfg.inertia_B[0] = LVEC_R(1200.0);
-    cfg.inertia_B[1] = LVEC_R(1700.0);
-    cfg.inertia_B[2] = LVEC_R(2100.0);
-    cfg.a0 = (kind == BASE_A1) ? LVEC_R(0.0) : LVEC_R(3.0e-4);
-    cfg.a1 = (kind == BASE_A0) ? LVEC_R(0.0) : LVEC_R(2.0e-4);
-    cfg.r0 = LVEC_R(1.495978707e11);
-    cfg.mu = LVEC_R(1.32712440018e20);
-    cfg.p = LVEC_R(1.3e11);
-    cfg.e = LVEC_R(0.3);
-    cfg.t_peri = 77 * T_DAY;
-    if (kind == BASE_BOTH) {
-        cfg.period_ns = (uint64_t)(ck_period_ms(&cfg) * 1e6);
-    }
-    assert_int_equal(lvec_init_omega(st, &cfg, w, q, 3 * T_DAY), LVEC_OK);
-    assert_int_equal(lvec_reanchor_epoch(st, 400 * T_DAY + 12345), LVEC_OK);
+    assert_int_equal(ck_base_state(kind, st), LVEC_OK);
     assert_int_equal(lvec_diag(st, &d), LVEC_OK);
-    assert_true(((d.flags & LVEC_FLAG_A1) != 0u) == (kind != BASE_A0));
+    assert_true(((d.flags & LVEC_FLAG_A1) != 0u) == (kind != CK_BASE_A0));
     assert_int_equal(lvec_checkpoint(st, buf, LVEC_CKPT_SIZE, &used), LVEC_OK);
     assert_int_equal(used, LVEC_CKPT_SIZE);
 }
@@ -248,7 +225,7 @@ static void boundary_ints(campaign *c, const uint8_t *good, const ck_elem *e)
     const uint64_t P = (uint64_t)base_period_ns(good);
     const uint64_t vals[] = {0u, 1u, UINT64_MAX, (uint64_t)INT64_MIN, (uint64_t)INT64_MAX,
                              (uint64_t)INT64_MIN + 1u, (uint64_t)INT64_MAX - 1u, o + 1u, o - 1u,
-                             o + 1000u, o - (uint64_t)T_DAY, o + (UINT64_C(1) << 32), o ^ (UINT64_C(1) << 63),
+                             o + 1000u, o - (uint64_t)CK_DAY, o + (UINT64_C(1) << 32), o ^ (UINT64_C(1) << 63),
                              ~o, o * 2u,
                              /* the period's limits: (1 ms, 2^62 ns], and agreement with mu, p, e */
                              1000000u, 1000001u, UINT64_C(1) << 62, (UINT64_C(1) << 62) + 1u, P,
@@ -376,7 +353,7 @@ static void test_layout_and_bases(void **unused)
     (void)unused;
     assert_int_equal(g_lay.end, LVEC_CKPT_SIZE - 4u);
     assert_int_equal(g_lay.n, 2u + 13u + 1u + 6u);
-    for (k = 0; k < NBASE; k++) {
+    for (k = 0; k < CK_NBASE; k++) {
         lvec_state st, back;
         uint8_t buf[LVEC_CKPT_SIZE];
         ck_tally t = {0, 0, 0, 0, 0.0};
@@ -394,14 +371,14 @@ static void run(const char *name, campaign_fn fn)
 {
     unsigned long tried = 0, refused = 0, accepted = 0, bad = 0;
     int k;
-    for (k = 0; k < NBASE; k++) {
+    for (k = 0; k < CK_NBASE; k++) {
         lvec_state st;
         uint8_t buf[LVEC_CKPT_SIZE];
         campaign c;
         memset(&c, 0, sizeof c);
         make_base(k, &st, buf);
         fn(buf, &c);
-        report(base_name[k], name, &c);
+        report(ck_base_name[k], name, &c);
         tried += c.t.tried;
         refused += c.t.refused;
         accepted += c.t.accepted;

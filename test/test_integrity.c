@@ -1,14 +1,28 @@
 /*
- * test_integrity.c - state integrity and checkpoint/restore.
- *   - every single-bit flip of a valid state, one at a time, is refused by
- *     every function that reads a state, and the state is left as it was;
- *   - the state has no padding: two inits with the same inputs into buffers
- *     pre-filled with different bytes are byte-identical;
- *   - checkpoint layout against the documented byte offsets, CRC-32 against
- *     an independent table CRC and the standard check value;
- *   - restore of a checkpoint is byte-identical and predicts bit-identically;
- *   - every truncation and every single-bit flip of a checkpoint is refused
- *     with the state untouched.
+ * test_integrity.c - the state's blocks and their integrity checks, and
+ * checkpoint/restore (layout version 3: three blocks, a checkpoint of the
+ * configuration and the anchor's primary quantities).
+ *   - the state has no padding and one writer: inits into storage pre-filled
+ *     with different bytes are byte-identical, and so are re-anchored and
+ *     restored states; each block opens with its identity; the a1 block is
+ *     all zero when not in use;
+ *   - every single-bit flip of every byte of every block, one at a time:
+ *       core, and a1 when in use: refused by predict, predict_sun, sun_check
+ *         and by every other reader (re-anchoring, diag, checkpoint);
+ *       model: refused by reanchor_epoch, reanchor_l, diag and checkpoint;
+ *         the predictions, which do not read it, are bit-identical;
+ *       a1 not in use (no LVEC_FLAG_A1): changes nothing at all;
+ *     a refusing call leaves the state and its outputs as they were;
+ *   - the checkpoint's layout against hand-written offsets of the documented
+ *     layout, its CRC against an independent table CRC-32 and the standard
+ *     check value;
+ *   - a restored state is byte-identical to the checkpointed one and
+ *     predicts bit-identically (time, angles, sun vector, sun check, diag);
+ *   - every truncation, every single-bit flip, every other length field
+ *     (with a CRC that matches it), another version or precision (also a
+ *     real checkpoint of the other precision) is refused, state untouched;
+ *   - every field element just outside each end of its range, and NaN: the
+ *     build refuses it with the table's status, restore refuses it.
  */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -19,97 +33,239 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "lvec_internal.h"
-#include "lvec_jacobi.h"
+#include "lvec_module.c"
 
-#define T_DAY 86400000LL
+#include "ckpt_rule.h"
 
-static lvec_real g_a1; /* a1 of the next make_state */
+static ck_layout g_lay;
 
-static void make_state(lvec_state *st, lvec_cfg *cfg)
+static int setup(void **unused)
 {
-    const lvec_real w[3] = {LVEC_R(0.02), LVEC_R(-0.01), LVEC_R(0.4)};
-    const lvec_real q[4] = {LVEC_R(0.6), LVEC_R(0.0), LVEC_R(0.0), LVEC_R(0.8)};
-    assert_int_equal(lvec_cfg_defaults(cfg), LVEC_OK);
-    cfg->inertia_B[0] = LVEC_R(1200.0);
-    cfg->inertia_B[1] = LVEC_R(1700.0);
-    cfg->inertia_B[2] = LVEC_R(2100.0);
-    cfg->a0 = LVEC_R(3.0e-4);
-    cfg->a1 = g_a1;
-    cfg->r0 = LVEC_R(1.495978707e11);
-    cfg->mu = LVEC_R(1.32712440018e20);
-    cfg->p = LVEC_R(1.3e11);
-    cfg->e = LVEC_R(0.3);
-    cfg->t_peri = 77 * T_DAY;
-    assert_int_equal(lvec_init_omega(st, cfg, w, q, 3 * T_DAY), LVEC_OK);
+    (void)unused;
+    ck_layout_of(&g_lay);
+    return ck_host_le() ? 0 : -1;
 }
+
+static void make_state(int kind, lvec_state *st)
+{
+    lvec_diagnostics d;
+    assert_int_equal(ck_base_state(kind, st), LVEC_OK);
+    assert_int_equal(lvec_diag(st, &d), LVEC_OK);
+    assert_true(((d.flags & LVEC_FLAG_A1) != 0u) == (kind != CK_BASE_A0));
+}
+
+static uint32_t word(const void *blk) /* a block's first word: its identity */
+{
+    uint32_t w;
+    memcpy(&w, blk, sizeof w);
+    return w;
+}
+
+static int all_zero(const void *p, size_t n)
+{
+    const uint8_t *b = (const uint8_t *)p;
+    size_t i;
+    for (i = 0; i < n; i++) {
+        if (b[i] != 0u) {
+            return 0;
+        }
+    }
+    return 1;
+}
+
+/* ---- layout, no padding, one writer -------------------------------------- */
 
 static void test_no_padding(void **unused)
 {
-    lvec_state a, b;
-    lvec_cfg cfg;
+    int kind;
     (void)unused;
-    memset(&a, 0x00, sizeof a);
-    memset(&b, 0xFF, sizeof b);
-    make_state(&a, &cfg);
-    make_state(&b, &cfg);
-    assert_memory_equal(&a, &b, sizeof a);
-    assert_int_equal(a.magic, 0x4C564543u);
-    assert_int_equal(a.version, LVEC_STATE_VERSION);
-    assert_int_equal(a.precision, LVEC_PRECISION_ID);
-    assert_int_equal(sizeof a, LVEC_DOUBLE ? 824u : 400u);
-    /* re-anchoring writes a sealed state too */
-    assert_int_equal(lvec_reanchor_epoch(&a, 900 * T_DAY), LVEC_OK);
-    assert_int_equal(lvec_predict(&a, 1000 * T_DAY, &(lvec_out){0}), LVEC_OK);
+    assert_int_equal(sizeof(lvec_state), LVEC_STATE_SIZE);
+    assert_int_equal(sizeof(lvec_state), sizeof(lvec_state_impl));
+    assert_int_equal(sizeof(lvec_state), LVEC_DOUBLE ? 912u : 464u); /* lvec.h, LVEC_WITH_A1 1 */
+    assert_int_equal(offsetof(lvec_state_impl, core), 0u);
+    assert_int_equal(offsetof(lvec_state_impl, a1), sizeof(lvec_core));
+    assert_int_equal(offsetof(lvec_state_impl, model), sizeof(lvec_core) + sizeof(lvec_a1blk));
+    for (kind = 0; kind < CK_NBASE; kind++) {
+        lvec_state a, b;
+        const lvec_state_impl *s = lvec_cimpl(&a);
+        const lvec_real L[3] = {LVEC_R(30.0), LVEC_R(-20.0), LVEC_R(800.0)};
+        uint8_t buf[LVEC_CKPT_SIZE];
+        size_t used;
+        memset(&a, 0x00, sizeof a);
+        memset(&b, 0xFF, sizeof b);
+        make_state(kind, &a);
+        make_state(kind, &b);
+        assert_memory_equal(&a, &b, sizeof a);
+        assert_int_equal(word(&s->core), LVEC_BLOCK_ID('C'));
+        assert_int_equal(word(&s->model), LVEC_BLOCK_ID('M'));
+        if (kind == CK_BASE_A0) {
+            assert_true(all_zero(&s->a1, sizeof s->a1)); /* not in use: no identity */
+        } else {
+            assert_int_equal(word(&s->a1), LVEC_BLOCK_ID('A'));
+        }
+        /* re-anchoring and restore write whole states too */
+        assert_int_equal(lvec_reanchor_l(&a, L, 900 * CK_DAY), LVEC_OK);
+        assert_int_equal(lvec_reanchor_l(&b, L, 900 * CK_DAY), LVEC_OK);
+        assert_memory_equal(&a, &b, sizeof a);
+        assert_int_equal(lvec_checkpoint(&a, buf, sizeof buf, &used), LVEC_OK);
+        memset(&b, 0x3C, sizeof b);
+        assert_int_equal(lvec_restore(&b, buf, sizeof buf), LVEC_OK);
+        assert_memory_equal(&a, &b, sizeof a);
+    }
 }
 
-/* Every single-bit flip, caught by every reader; the state stays as flipped. */
-static void test_bit_flips(void **unused)
+/* ---- every single-bit flip ----------------------------------------------- */
+
+/* What each reader of a state gives: statuses, and the outputs (zeroed
+ * first: lvec_out has padding in the double build). */
+typedef struct {
+    lvec_status rc[7];
+    lvec_out o_t, o_s;
+    lvec_sun_chk chk;
+    lvec_diagnostics d;
+    uint8_t ck[LVEC_CKPT_SIZE];
+    size_t used;
+    lvec_state after_epoch, after_l; /* the state after each re-anchor */
+} readers;
+
+enum { R_PREDICT, R_SUN, R_SUNCHK, R_EPOCH, R_L, R_DIAG, R_CKPT, NR };
+static const char *const r_name[NR] = {"predict", "predict_sun", "sun_check", "reanchor_epoch",
+                                       "reanchor_l", "diag", "checkpoint"};
+
+static void read_all(const lvec_state *st, readers *r)
 {
-    lvec_state good, s, copy;
-    lvec_cfg cfg;
-    const lvec_real sun[3] = {LVEC_R(0.0), LVEC_R(0.0), LVEC_R(-1.0)};
+    const lvec_real sun[3] = {LVEC_R(0.6), LVEC_R(0.0), LVEC_R(-0.8)};
     const lvec_real L[3] = {LVEC_R(100.0), LVEC_R(200.0), LVEC_R(700.0)};
-    uint8_t buf[LVEC_CKPT_SIZE];
-    size_t used = 0, bit, nbits = 8u * sizeof(lvec_state);
-    unsigned missed[7] = {0}, corrupt = 0, state = 0;
-    (void)unused;
-    make_state(&good, &cfg);
-    for (bit = 0; bit < nbits; bit++) {
-        lvec_out o;
-        lvec_sun_chk chk;
-        lvec_status r[7];
+    memset(r, 0xE7, sizeof *r);
+    r->rc[R_PREDICT] = lvec_predict(st, 1000 * CK_DAY, &r->o_t);
+    r->rc[R_SUN] = lvec_predict_sun(st, sun, 2, &r->o_s);
+    r->rc[R_SUNCHK] = lvec_sun_check(st, sun, 1000 * CK_DAY, &r->chk);
+    r->rc[R_DIAG] = lvec_diag(st, &r->d);
+    r->rc[R_CKPT] = lvec_checkpoint(st, r->ck, sizeof r->ck, &r->used);
+    r->after_epoch = *st;
+    r->rc[R_EPOCH] = lvec_reanchor_epoch(&r->after_epoch, 1000 * CK_DAY);
+    r->after_l = *st;
+    r->rc[R_L] = lvec_reanchor_l(&r->after_l, L, 1000 * CK_DAY);
+}
+
+/* How a flip in a block must show: refused by every reader, refused by the
+ * model's readers only, or not at all. */
+enum { SHOW_ALL, SHOW_MODEL, SHOW_NONE };
+
+typedef struct {
+    unsigned long flips, refused, corrupt, state, missed[NR], differ;
+} flip_count;
+
+/* Flip every bit of [off, off + n) of good; check each reader against the
+ * unflipped results. */
+static void flip_block(const lvec_state *good, const readers *ok, size_t off, size_t n, int show,
+                       flip_count *c)
+{
+    size_t bit;
+    for (bit = 0; bit < 8u * n; bit++) {
+        lvec_state s = *good, copy;
+        readers r;
         int k;
-        s = good;
-        ((uint8_t *)&s)[bit / 8u] ^= (uint8_t)(1u << (bit % 8u));
+        ((uint8_t *)&s)[off + bit / 8u] ^= (uint8_t)(1u << (bit % 8u));
         copy = s;
-        r[0] = lvec_predict(&s, 100 * T_DAY, &o);
-        r[1] = lvec_predict_sun(&s, sun, 0, &o);
-        r[2] = lvec_sun_check(&s, sun, 100 * T_DAY, &chk);
-        r[3] = lvec_reanchor_epoch(&s, 100 * T_DAY);
-        r[4] = lvec_reanchor_l(&s, L, 100 * T_DAY);
-        r[5] = lvec_checkpoint(&s, buf, sizeof buf, &used);
-        r[6] = lvec_state_check(&s);
-        for (k = 0; k < 7; k++) {
-            if (r[k] != LVEC_E_CORRUPT && r[k] != LVEC_E_STATE) {
-                missed[k]++;
+        read_all(&s, &r);
+        assert_memory_equal(&s, &copy, sizeof s); /* const readers leave it alone */
+        c->flips++;
+        for (k = 0; k < NR; k++) {
+            const int must_refuse = show == SHOW_ALL || (show == SHOW_MODEL && k >= R_EPOCH);
+            if (must_refuse) {
+                if (r.rc[k] == LVEC_E_CORRUPT || r.rc[k] == LVEC_E_STATE) {
+                    c->refused++;
+                    c->corrupt += (r.rc[k] == LVEC_E_CORRUPT);
+                    c->state += (r.rc[k] == LVEC_E_STATE);
+                } else {
+                    c->missed[k]++;
+                }
+            } else if (r.rc[k] != ok->rc[k]) {
+                c->differ++;
             }
         }
-        corrupt += (r[0] == LVEC_E_CORRUPT);
-        state += (r[0] == LVEC_E_STATE);
-        assert_memory_equal(&s, &copy, sizeof s);
+        if (show == SHOW_ALL || show == SHOW_MODEL) {
+            /* refusals leave the state and every output as they were */
+            readers untouched;
+            memset(&untouched, 0xE7, sizeof untouched);
+            assert_memory_equal(&r.after_epoch, &copy, sizeof copy);
+            assert_memory_equal(&r.after_l, &copy, sizeof copy);
+            assert_memory_equal(&r.d, &untouched.d, sizeof r.d);
+            assert_memory_equal(r.ck, untouched.ck, sizeof r.ck);
+            assert_memory_equal(&r.used, &untouched.used, sizeof r.used);
+        }
+        if (show == SHOW_ALL) {
+            readers untouched;
+            memset(&untouched, 0xE7, sizeof untouched);
+            assert_memory_equal(&r.o_t, &untouched.o_t, sizeof r.o_t);
+            assert_memory_equal(&r.o_s, &untouched.o_s, sizeof r.o_s);
+            assert_memory_equal(&r.chk, &untouched.chk, sizeof r.chk);
+        } else {
+            /* predictions do not read the model (or an unused a1 block) */
+            assert_memory_equal(&r.o_t, &ok->o_t, sizeof r.o_t);
+            assert_memory_equal(&r.o_s, &ok->o_s, sizeof r.o_s);
+            assert_memory_equal(&r.chk, &ok->chk, sizeof r.chk);
+        }
+        if (show == SHOW_NONE) {
+            /* nothing else reads it: same telemetry, same checkpoint, and a
+             * re-anchor writes the same state as from the unflipped one */
+            assert_memory_equal(&r.d, &ok->d, sizeof r.d);
+            assert_memory_equal(r.ck, ok->ck, sizeof r.ck);
+            assert_memory_equal(&r.after_epoch, &ok->after_epoch, sizeof r.after_epoch);
+            assert_memory_equal(&r.after_l, &ok->after_l, sizeof r.after_l);
+        }
     }
-    printf("    %u bit flips: predict %u LVEC_E_CORRUPT + %u LVEC_E_STATE (header); missed by "
-           "predict/predict_sun/sun_check/reanchor_epoch/reanchor_l/checkpoint/state_check: "
-           "%u/%u/%u/%u/%u/%u/%u\n",
-           (unsigned)nbits, corrupt, state, missed[0], missed[1], missed[2], missed[3], missed[4],
-           missed[5], missed[6]);
-    assert_int_equal(corrupt + state, nbits);
-    for (bit = 0; bit < 7; bit++) {
-        assert_int_equal(missed[bit], 0);
-    }
-    assert_int_equal(used, 0);
 }
+
+static void test_bit_flips(void **unused)
+{
+    int kind, k;
+    (void)unused;
+    for (kind = 0; kind < CK_NBASE; kind++) {
+        static const char *const blk[3] = {"core", "a1", "model"};
+        const size_t off[3] = {offsetof(lvec_state_impl, core), offsetof(lvec_state_impl, a1),
+                               offsetof(lvec_state_impl, model)};
+        const size_t len[3] = {sizeof(lvec_core), sizeof(lvec_a1blk), sizeof(lvec_model)};
+        const int show[3] = {SHOW_ALL, (kind == CK_BASE_A0) ? SHOW_NONE : SHOW_ALL, SHOW_MODEL};
+        lvec_state good;
+        readers ok;
+        int b;
+        make_state(kind, &good);
+        read_all(&good, &ok);
+        for (k = 0; k < NR; k++) {
+            assert_int_equal(ok.rc[k], LVEC_OK);
+        }
+        for (b = 0; b < 3; b++) {
+            flip_count c;
+            memset(&c, 0, sizeof c);
+            flip_block(&good, &ok, off[b], len[b], show[b], &c);
+            printf("    %-9s %-5s %5lu bit flips (%s): %lu refusals (%lu LVEC_E_CORRUPT, %lu "
+                   "LVEC_E_STATE)",
+                   ck_base_name[kind], blk[b], c.flips,
+                   show[b] == SHOW_ALL ? "every reader refuses"
+                   : show[b] == SHOW_MODEL ? "model readers refuse, predictions unchanged"
+                                           : "not in use, nothing changes",
+                   c.refused, c.corrupt, c.state);
+            for (k = 0; k < NR; k++) {
+                if (c.missed[k] != 0u) {
+                    printf("; MISSED by %s: %lu", r_name[k], c.missed[k]);
+                }
+            }
+            printf("\n");
+            for (k = 0; k < NR; k++) {
+                assert_int_equal(c.missed[k], 0);
+            }
+            assert_int_equal(c.differ, 0);
+            assert_int_equal(c.flips, 8u * len[b]);
+            assert_int_equal(c.refused, c.flips * (show[b] == SHOW_ALL    ? (unsigned long)NR
+                                                   : show[b] == SHOW_MODEL ? 4ul
+                                                                           : 0ul));
+        }
+    }
+}
+
+/* ---- the checkpoint's layout -------------------------------------------- */
 
 /* independent CRC-32 (table made from the polynomial here) */
 static uint32_t crc32_ref(const uint8_t *p, size_t n)
@@ -130,279 +286,326 @@ static uint32_t crc32_ref(const uint8_t *p, size_t n)
     return ~c;
 }
 
-static uint64_t le(const uint8_t *b, int n)
+static lvec_real real_at(const uint8_t *b, size_t off)
 {
-    uint64_t v = 0;
-    int k;
-    for (k = n - 1; k >= 0; k--) {
-        v = (v << 8) | b[k];
-    }
+    lvec_real v;
+    memcpy(&v, &b[off], sizeof v); /* little-endian host */
     return v;
 }
 
 static void test_checkpoint_layout(void **unused)
 {
+    const size_t R = sizeof(lvec_real);
+    const lvec_real L_O[3] = {LVEC_R(360.0), LVEC_R(-10.0), LVEC_R(480.0)};
+    const lvec_real T = LVEC_R(120.0), cz = LVEC_R(0.625);
     lvec_state st;
     lvec_cfg cfg;
-    uint8_t buf[LVEC_CKPT_SIZE + 16];
-    size_t used = 0;
-    const size_t R = sizeof(lvec_real);
-    uint64_t eb;
-    lvec_real e;
+    lvec_diagnostics d;
+    uint8_t buf[LVEC_CKPT_SIZE + 16], small[LVEC_CKPT_SIZE];
+    size_t used = 0, i;
+    double L2, Dref;
     (void)unused;
     assert_int_equal(lvec_crc32((const uint8_t *)"123456789", 9u), 0xCBF43926u);
-    make_state(&st, &cfg);
+    ck_base_cfg(CK_BASE_BOTH, &cfg);
+    cfg.t_peri = -123456789012LL;
+    assert_int_equal(lvec_init_lt(&st, &cfg, L_O, T, cz, 98765432101LL), LVEC_OK);
+    assert_int_equal(lvec_diag(&st, &d), LVEC_OK);
     memset(buf, 0xEE, sizeof buf);
     assert_int_equal(lvec_checkpoint(&st, buf, sizeof buf, &used), LVEC_OK);
     assert_int_equal(used, LVEC_CKPT_SIZE);
-    assert_int_equal(used, sizeof(lvec_state) + 4u);
-    assert_int_equal(used, LVEC_DOUBLE ? 828u : 404u);
+    assert_int_equal(used, LVEC_DOUBLE ? 192u : 116u);
+    assert_int_equal(used, 36u + 19u * R + 4u);
+    /* header */
     assert_memory_equal(buf, "LVCK", 4);
-    assert_int_equal(le(&buf[4], 2), LVEC_STATE_VERSION);
-    assert_int_equal(le(&buf[6], 2), LVEC_PRECISION_ID);
-    assert_int_equal(le(&buf[8], 4), LVEC_CKPT_SIZE);
-    assert_int_equal(le(&buf[12], 4), st.regime);
-    assert_int_equal(le(&buf[16], 4), st.flags);
-    assert_int_equal((int32_t)le(&buf[20], 4), st.rev0);
-    assert_int_equal((int64_t)le(&buf[24], 8), st.t_peri);
-    assert_int_equal(le(&buf[32], 8), st.rate_hi);
-    assert_int_equal(le(&buf[40], 8), st.rate_lo);
-    eb = le(&buf[48], (int)R);
-    memcpy(&e, &eb, R); /* little-endian host */
-    assert_true(e == st.e);
-    assert_int_equal((int64_t)le(&buf[48 + 28 * R], 8), st.t0);
-    assert_int_equal(le(&buf[LVEC_CKPT_SIZE - 4], 4), crc32_ref(buf, LVEC_CKPT_SIZE - 4));
-    assert_int_equal(buf[LVEC_CKPT_SIZE], 0xEE); /* nothing written beyond */
-}
-
-static void roundtrip(lvec_real a1)
-{
-    lvec_state st, back;
-    lvec_cfg cfg;
-    uint8_t buf[LVEC_CKPT_SIZE + 3];
-    size_t used;
-    int k;
-    g_a1 = a1;
-    make_state(&st, &cfg);
-    g_a1 = LVEC_R(0.0);
-    assert_true(((st.flags & LVEC_FLAG_A1) != 0u) == (a1 != LVEC_R(0.0)));
-    assert_int_equal(lvec_reanchor_epoch(&st, 5000 * T_DAY + 17), LVEC_OK);
-    assert_int_equal(lvec_checkpoint(&st, buf, sizeof buf, &used), LVEC_OK);
-    memset(&back, 0x3C, sizeof back);
-    assert_int_equal(lvec_restore(&back, buf, sizeof buf), LVEC_OK); /* longer buffer is fine */
-    assert_memory_equal(&back, &st, sizeof st);
-    for (k = 0; k < 200; k++) {
-        lvec_out a, b;
-        lvec_time_t t = 5000 * T_DAY + (lvec_time_t)k * 37 * T_DAY + 1234567 * k;
-        memset(&a, 0, sizeof a); /* lvec_out has padding in the double build */
-        memset(&b, 0, sizeof b);
-        assert_int_equal(lvec_predict(&st, t, &a), LVEC_OK);
-        assert_int_equal(lvec_predict(&back, t, &b), LVEC_OK);
-        assert_memory_equal(&a, &b, sizeof a);
+    assert_int_equal(ck_le(&buf[4], 2), 3u); /* layout version 3 */
+    assert_int_equal(ck_le(&buf[6], 2), LVEC_DOUBLE ? 64u : 32u);
+    assert_int_equal(ck_le(&buf[8], 4), LVEC_CKPT_SIZE);
+    /* configuration: integers, then reals, in table order */
+    assert_int_equal((int64_t)ck_le(&buf[12], 8), cfg.t_peri);
+    assert_int_equal(ck_le(&buf[20], 8), cfg.period_ns);
+    assert_true(cfg.period_ns != 0u);
+    for (i = 0; i < 3; i++) {
+        assert_true(real_at(buf, 28u + i * R) == cfg.inertia_B[i]);
+    }
+    assert_true(real_at(buf, 28u + 3u * R) == cfg.a0);
+    assert_true(real_at(buf, 28u + 4u * R) == cfg.a1);
+    assert_true(real_at(buf, 28u + 5u * R) == cfg.r0);
+    assert_true(real_at(buf, 28u + 6u * R) == cfg.mu);
+    assert_true(real_at(buf, 28u + 7u * R) == cfg.p);
+    assert_true(real_at(buf, 28u + 8u * R) == cfg.e);
+    assert_true(real_at(buf, 28u + 9u * R) == cfg.sep_tol);
+    assert_true(real_at(buf, 28u + 10u * R) == cfg.sun_nu_tol);
+    assert_true(real_at(buf, 28u + 11u * R) == cfg.sun_unit_tol);
+    assert_true(real_at(buf, 28u + 12u * R) == cfg.quat_unit_tol);
+    /* the anchor: t0, l_in (L_O as given), |L|, D = |L|^2 / (2 T), cos_lz */
+    assert_int_equal((int64_t)ck_le(&buf[28u + 13u * R], 8), 98765432101LL);
+    for (i = 0; i < 3; i++) {
+        assert_true(real_at(buf, 36u + 13u * R + i * R) == L_O[i]);
+    }
+    L2 = (double)L_O[0] * (double)L_O[0] + (double)L_O[1] * (double)L_O[1] + (double)L_O[2] * (double)L_O[2];
+    Dref = L2 / (2.0 * (double)T);
+    assert_true(real_at(buf, 36u + 16u * R) == d.L);
+    assert_true(__builtin_fabs((double)d.L - __builtin_sqrt(L2)) <= 2.0 * (double)LVEC_EPS * __builtin_sqrt(L2));
+    assert_true(real_at(buf, 36u + 17u * R) == d.D);
+    assert_true(__builtin_fabs((double)d.D - Dref) <= 4.0 * (double)LVEC_EPS * Dref);
+    assert_true(real_at(buf, 36u + 18u * R) == cz);
+    /* the table walk of ckpt_rule.h agrees with these offsets */
+    assert_int_equal(g_lay.end, 36u + 19u * R);
+    assert_int_equal(ck_find(&g_lay, "t0", 0)->off, 28u + 13u * R);
+    assert_int_equal(ck_find(&g_lay, "cos_lz", 0)->off, 36u + 18u * R);
+    /* CRC, and nothing written beyond */
+    assert_int_equal(ck_le(&buf[LVEC_CKPT_SIZE - 4], 4), crc32_ref(buf, LVEC_CKPT_SIZE - 4));
+    for (i = LVEC_CKPT_SIZE; i < sizeof buf; i++) {
+        assert_int_equal(buf[i], 0xEE);
+    }
+    /* too small a buffer: LVEC_E_RANGE, buffer and *used untouched */
+    memset(small, 0xEE, sizeof small);
+    used = 7;
+    assert_int_equal(lvec_checkpoint(&st, small, sizeof small - 1u, &used), LVEC_E_RANGE);
+    assert_int_equal(used, 7);
+    for (i = 0; i < sizeof small; i++) {
+        assert_int_equal(small[i], 0xEE);
     }
 }
 
-/* with and without the a1 solution in the state */
+/* ---- round trip ------------------------------------------------------------- */
+
+static void same_readers(const lvec_state *a, const lvec_state *b, lvec_time_t t0)
+{
+    int k;
+    for (k = 0; k < 200; k++) {
+        const lvec_time_t t = t0 + (lvec_time_t)k * 37 * CK_DAY + 1234567 * k;
+        lvec_out oa, ob;
+        lvec_angles aa, ab;
+        lvec_sun_chk ca, cb;
+        lvec_real s[3];
+        int32_t rev;
+        memset(&oa, 0, sizeof oa);
+        memset(&ob, 0, sizeof ob);
+        assert_int_equal(lvec_predict_angles(a, t, &oa, &aa), LVEC_OK);
+        assert_int_equal(lvec_predict_angles(b, t, &ob, &ab), LVEC_OK);
+        assert_memory_equal(&oa, &ob, sizeof oa);
+        assert_memory_equal(&aa, &ab, sizeof aa);
+        s[0] = (lvec_real)(-__builtin_sin((double)oa.nu_frac + 1e-3));
+        s[1] = LVEC_R(0.01);
+        s[2] = (lvec_real)(-__builtin_cos((double)oa.nu_frac + 1e-3));
+        rev = oa.rev + k % 3 - 1;
+        memset(&oa, 0, sizeof oa);
+        memset(&ob, 0, sizeof ob);
+        assert_int_equal(lvec_predict_sun(a, s, rev, &oa), LVEC_OK);
+        assert_int_equal(lvec_predict_sun(b, s, rev, &ob), LVEC_OK);
+        assert_memory_equal(&oa, &ob, sizeof oa);
+        memset(&ca, 0, sizeof ca);
+        memset(&cb, 0, sizeof cb);
+        assert_int_equal(lvec_sun_check(a, s, t, &ca), LVEC_OK);
+        assert_int_equal(lvec_sun_check(b, s, t, &cb), LVEC_OK);
+        assert_memory_equal(&ca, &cb, sizeof ca);
+    }
+    {
+        lvec_diagnostics da, db;
+        memset(&da, 0, sizeof da);
+        memset(&db, 0, sizeof db);
+        assert_int_equal(lvec_diag(a, &da), LVEC_OK);
+        assert_int_equal(lvec_diag(b, &db), LVEC_OK);
+        assert_memory_equal(&da, &db, sizeof da);
+    }
+}
+
 static void test_restore_roundtrip(void **unused)
 {
+    int kind;
     (void)unused;
-    roundtrip(LVEC_R(0.0));
-    roundtrip(LVEC_R(2.0e-4));
-    roundtrip(LVEC_R(-5.0e-5));
+    for (kind = 0; kind < CK_NBASE; kind++) {
+        const lvec_real L[3] = {LVEC_R(-30.0), LVEC_R(120.0), LVEC_R(790.0)};
+        lvec_state st, back;
+        uint8_t buf[LVEC_CKPT_SIZE + 3];
+        size_t used;
+        int step;
+        make_state(kind, &st);
+        for (step = 0; step < 3; step++) {
+            if (step == 1) {
+                assert_int_equal(lvec_reanchor_epoch(&st, 5000 * CK_DAY + 17), LVEC_OK);
+            } else if (step == 2) {
+                assert_int_equal(lvec_reanchor_l(&st, L, 6000 * CK_DAY - 3), LVEC_OK);
+            }
+            assert_int_equal(lvec_checkpoint(&st, buf, sizeof buf, &used), LVEC_OK);
+            memset(&back, 0x3C, sizeof back);
+            assert_int_equal(lvec_restore(&back, buf, sizeof buf), LVEC_OK); /* longer buffer */
+            assert_memory_equal(&back, &st, sizeof st);
+            same_readers(&st, &back, 5000 * CK_DAY);
+        }
+    }
 }
 
-/* Every truncation and every single-bit flip of a checkpoint is refused. */
+/* ---- refusals --------------------------------------------------------------- */
+
 static void test_restore_refuses(void **unused)
 {
-    lvec_state st, tgt, before;
-    lvec_cfg cfg;
-    uint8_t buf[LVEC_CKPT_SIZE], bad[LVEC_CKPT_SIZE];
-    size_t used, n, bit;
-    unsigned flips = 0;
+    int kind;
+    unsigned long trunc = 0, flips = 0, lens = 0, hdr = 0;
     (void)unused;
-    make_state(&st, &cfg);
-    assert_int_equal(lvec_checkpoint(&st, buf, sizeof buf, &used), LVEC_OK);
-    make_state(&tgt, &cfg);
-    assert_int_equal(lvec_reanchor_epoch(&tgt, 42 * T_DAY), LVEC_OK);
-    before = tgt;
-    for (n = 0; n < LVEC_CKPT_SIZE; n++) {
-        assert_int_equal(lvec_restore(&tgt, buf, n), LVEC_E_CORRUPT);
-    }
-    for (bit = 0; bit < 8u * LVEC_CKPT_SIZE; bit++) {
-        lvec_status r;
-        memcpy(bad, buf, sizeof bad);
-        bad[bit / 8u] ^= (uint8_t)(1u << (bit % 8u));
-        r = lvec_restore(&tgt, bad, sizeof bad);
-        assert_true(r == LVEC_E_CORRUPT || r == LVEC_E_STATE);
-        flips++;
-    }
-    assert_memory_equal(&tgt, &before, sizeof tgt);
-    printf("    %u truncations and %u single-bit flips of a checkpoint refused\n",
-           (unsigned)LVEC_CKPT_SIZE, flips);
-}
-
-/* ---- restore's content checks: a sealed checkpoint with one field spoiled */
-static void put_le(uint8_t *b, uint64_t v, size_t n)
-{
-    size_t k;
-    for (k = 0; k < n; k++) {
-        b[k] = (uint8_t)(v >> (8u * k));
-    }
-}
-
-static void reseal(uint8_t *buf)
-{
-    put_le(&buf[LVEC_CKPT_SIZE - 4], crc32_ref(buf, LVEC_CKPT_SIZE - 4), 4);
-}
-
-/* payload offsets: run 3 reals from 48, run 5 reals after t0 */
-#define R3(j) (48u + (j) * sizeof(lvec_real))
-#define R5(j) (48u + 28u * sizeof(lvec_real) + 8u + (j) * sizeof(lvec_real))
-
-static void poke_real(uint8_t *buf, size_t off, lvec_real v)
-{
-    memcpy(&buf[off], &v, sizeof v); /* little-endian host */
-}
-
-static lvec_real peek_real(const uint8_t *buf, size_t off)
-{
-    lvec_real v;
-    memcpy(&v, &buf[off], sizeof v);
-    return v;
-}
-
-typedef struct {
-    const char *what;
-    size_t off;
-    int how; /* 0: set to v, 1: multiply by (1 + v), 2: u32 set, 3: zero 16 bytes */
-    double v;
-} sane_row;
-
-static void test_restore_content(void **unused)
-{
-    static const sane_row rows[] = {
-        {"regime 4", 12, 2, 4}, {"flags 0x100", 16, 2, 256}, {"rate 0", 32, 3, 0},
-        {"e < 0", R3(0), 0, -0.1}, {"e = 1", R3(0), 0, 1.0}, {"p < 1", R3(1), 0, 0.5},
-        {"p > 1e15", R3(1), 0, 2e15}, {"sq1pe", R3(2), 1, 1e-6}, {"sq1me", R3(3), 1, 1e-6},
-        {"sq1pe < 1", R3(2), 0, 0.9}, {"sq1me > 1", R3(3), 0, 1.1},
-        {"I0 tiny", R3(4), 0, 1e-7}, {"I1 huge", R3(5), 0, 2e9}, {"I2 < 0", R3(6), 0, -1.0},
-        {"a0 > 1e3", R3(7), 0, 2e3}, {"a1 < -1e3", R3(8), 0, -2e3}, {"kscale 0", R3(9), 0, 0.0},
-        {"kscale > max", R3(9), 0, 1e35}, {"L tiny", R3(10), 0, 1e-10}, {"L huge", R3(10), 0, 1e13},
-        {"L small: kappa0 > 1000", R3(10), 0, 2e-9}, {"D 0", R3(11), 0, 0.0},
-        {"F > 1", R3(12), 0, 1.5}, {"F < -1", R3(12), 0, -1.5}, {"G < -0.5", R3(13), 0, -0.6},
-        {"G > 1", R3(13), 0, 1.1}, {"k2 < 0", R3(14), 0, -0.1}, {"k2 > 1", R3(14), 0, 1.1},
-        {"t_nut < 0", R3(16), 0, -1.0}, {"kappa0 changed", R3(17), 1, 1e-5},
-        {"kappa1 != 0", R3(18), 0, 1e-9}, {"w_mag changed", R3(19), 1, 1e-5},
-        {"w_m1 changed", R3(20), 1, 1e-3}, {"w_hat[2] changed", R3(23), 1, 1e-5},
-        {"period_nu changed", R3(24), 1, 1e-5}, {"spare != 0", R3(27), 0, 1e-3},
-        {"sun_nu_tol < 0", R3(25), 0, -0.1}, {"sun_nu_tol > pi", R3(25), 0, 4.0},
-        {"sun_unit_tol < 0", R3(26), 0, -0.1}, {"sun_unit_tol 0.5", R3(26), 0, 0.5},
-        {"nu0 > pi", R5(0), 0, 3.2}, {"nu0 < -pi", R5(0), 0, -3.2}, {"cA[1] > 2", R5(2), 0, 3.0},
-        {"cB[0] < -2", R5(4), 0, -3.0}, {"cC[2] > 2", R5(9), 0, 3.0},
-        {"cB[1] off", R5(5), 0, 0.5}, {"cC[0] off", R5(7), 1, 1e-3},
-        {"inertia NaN", R3(5), 4, 0}, {"cB[2] NaN", R5(6), 4, 0},
-    };
-    lvec_state st, tgt, before;
-    lvec_cfg cfg;
-    uint8_t buf[LVEC_CKPT_SIZE], bad[LVEC_CKPT_SIZE];
-    size_t used, i;
-    int wrong = 0;
-    (void)unused;
-    make_state(&st, &cfg);
-    assert_int_equal(lvec_checkpoint(&st, buf, sizeof buf, &used), LVEC_OK);
-    make_state(&tgt, &cfg);
-    before = tgt;
-    for (i = 0; i < sizeof rows / sizeof rows[0]; i++) {
-        const sane_row *r = &rows[i];
-        lvec_status rc;
-        memcpy(bad, buf, sizeof bad);
-        switch (r->how) {
-        case 0: poke_real(bad, r->off, (lvec_real)r->v); break;
-        case 1: poke_real(bad, r->off, peek_real(bad, r->off) * (lvec_real)(1.0 + r->v)); break;
-        case 2: put_le(&bad[r->off], (uint64_t)r->v, 4); break;
-        case 3: memset(&bad[r->off], 0, 16); break;
-        default: {
-            const uint64_t nan64 = 0x7ff8000000000000ull;
-            const uint32_t nan32 = 0x7fc00000u;
-            if (sizeof(lvec_real) == 8u) {
-                memcpy(&bad[r->off], &nan64, 8);
-            } else {
-                memcpy(&bad[r->off], &nan32, 4);
+    for (kind = 0; kind < CK_NBASE; kind++) {
+        lvec_state st, tgt, before;
+        uint8_t buf[LVEC_CKPT_SIZE], bad[LVEC_F64_CKPT_SIZE + 64];
+        size_t used, n, bit;
+        make_state(kind, &st);
+        assert_int_equal(lvec_checkpoint(&st, buf, sizeof buf, &used), LVEC_OK);
+        make_state(CK_BASE_A0, &tgt);
+        assert_int_equal(lvec_reanchor_epoch(&tgt, 42 * CK_DAY), LVEC_OK);
+        before = tgt;
+        for (n = 0; n < LVEC_CKPT_SIZE; n++) {
+            assert_int_equal(lvec_restore(&tgt, buf, n), LVEC_E_CORRUPT);
+            trunc++;
+        }
+        for (bit = 0; bit < 8u * LVEC_CKPT_SIZE; bit++) {
+            lvec_status r;
+            memcpy(bad, buf, sizeof buf);
+            bad[bit / 8u] ^= (uint8_t)(1u << (bit % 8u));
+            r = lvec_restore(&tgt, bad, sizeof buf);
+            assert_true(r == LVEC_E_CORRUPT || r == LVEC_E_STATE);
+            flips++;
+        }
+        /* every other length field, with a CRC at its n - 4 over what precedes */
+        for (n = 0; n < sizeof bad; n++) {
+            size_t k;
+            if (n == LVEC_CKPT_SIZE) {
+                continue;
+            }
+            memset(bad, 0, sizeof bad);
+            memcpy(bad, buf, sizeof buf);
+            ck_put_le(&bad[8], n, 4);
+            if (n >= 16u) {
+                ck_put_le(&bad[n - 4u], lvec_crc32(bad, n - 4u), 4);
+            }
+            for (k = 0; k < 2; k++) { /* the exact length and a longer buffer */
+                const lvec_status r = lvec_restore(&tgt, bad, (k == 0) ? n : sizeof bad);
+                assert_int_equal(r, LVEC_E_CORRUPT);
+                lens++;
             }
         }
-        }
-        reseal(bad);
-        rc = lvec_restore(&tgt, bad, sizeof bad);
-        if (rc != LVEC_E_CORRUPT) {
-            printf("    restore %-24s: %s\n", r->what, lvec_status_name(rc));
-            wrong++;
-        }
-    }
-    assert_memory_equal(&tgt, &before, sizeof tgt);
-    printf("    %u spoiled-content checkpoints, %d accepted\n",
-           (unsigned)(sizeof rows / sizeof rows[0]), wrong);
-    assert_int_equal(wrong, 0);
-    /* an a1 state: its solution checked for identity, copies, flags, finiteness, |l0| */
-    {
-        static const sane_row a1rows[] = {
-            {"sol_a1.magic", R5(10), 2, 0x12345678}, {"sol_a1.flags", R5(10) + 4u, 2, 1},
-            {"sol_a1.k0 != kappa0", R5(10) + 8u, 1, 1e-5},
-            {"sol_a1.k1 != kappa1", R5(10) + 8u + sizeof(lvec_real), 1, 1e-5},
-            {"sol_a1.l0 not unit", R5(10) + 8u + 3u * sizeof(lvec_real), 0, 0.9},
-            {"sol_a1.period_nu", R5(10) + 8u + 15u * sizeof(lvec_real), 1, 1e-5},
-            {"sol_a1.A NaN", R5(10) + 8u + 9u * sizeof(lvec_real), 4, 0},
-            {"sol_a1.jp.K NaN", R5(10) + 16u + (18u + 3u * LVEC_JACOBI_ITER) * sizeof(lvec_real), 4, 0},
-        };
-        uint8_t b1[LVEC_CKPT_SIZE];
-        g_a1 = LVEC_R(2.0e-4);
-        make_state(&st, &cfg);
-        g_a1 = LVEC_R(0.0);
-        assert_true((st.flags & LVEC_FLAG_A1) != 0u);
-        assert_int_equal(lvec_checkpoint(&st, b1, sizeof b1, &used), LVEC_OK);
-        for (i = 0; i < sizeof a1rows / sizeof a1rows[0]; i++) {
-            const sane_row *r = &a1rows[i];
-            lvec_status rc;
-            memcpy(bad, b1, sizeof bad);
-            switch (r->how) {
-            case 0: poke_real(bad, r->off, (lvec_real)r->v); break;
-            case 1: poke_real(bad, r->off, peek_real(bad, r->off) * (lvec_real)(1.0 + r->v)); break;
-            case 2: put_le(&bad[r->off], (uint64_t)r->v, 4); break;
-            default: {
-                const uint64_t nan64 = 0x7ff8000000000000ull;
-                const uint32_t nan32 = 0x7fc00000u;
-                if (sizeof(lvec_real) == 8u) {
-                    memcpy(&bad[r->off], &nan64, 8);
-                } else {
-                    memcpy(&bad[r->off], &nan32, 4);
+        /* another version or precision, CRC valid: LVEC_E_STATE; wrong magic: CORRUPT */
+        {
+            static const size_t at[3] = {4u, 6u, 0u};
+            static const uint16_t val[3][3] = {{2u, 4u, 0xFFFFu}, {16u, LVEC_DOUBLE ? 32u : 64u, 0u},
+                                               {0x4C56u, 0u, 0xFFFFu}};
+            int f, v;
+            for (f = 0; f < 3; f++) {
+                for (v = 0; v < 3; v++) {
+                    memcpy(bad, buf, sizeof buf);
+                    ck_put_le(&bad[at[f]], val[f][v], 2);
+                    ck_reseal(bad);
+                    assert_int_equal(lvec_restore(&tgt, bad, sizeof buf),
+                                     (f < 2) ? LVEC_E_STATE : LVEC_E_CORRUPT);
+                    hdr++;
                 }
-            }
-            }
-            reseal(bad);
-            rc = lvec_restore(&tgt, bad, sizeof bad);
-            if (rc != LVEC_E_CORRUPT) {
-                printf("    restore a1 %-21s: %s\n", r->what, lvec_status_name(rc));
-                wrong++;
             }
         }
         assert_memory_equal(&tgt, &before, sizeof tgt);
-        assert_int_equal(wrong, 0);
-        assert_int_equal(lvec_restore(&tgt, b1, sizeof b1), LVEC_OK);
-        make_state(&tgt, &cfg);
     }
-    /* and the unspoiled one, resealed, is accepted */
-    memcpy(bad, buf, sizeof bad);
-    reseal(bad);
-    assert_int_equal(lvec_restore(&tgt, bad, sizeof bad), LVEC_OK);
+    /* a real checkpoint of the other precision (lvec_f32_* / lvec_f64_* from liblvec.a) */
+    {
+#if LVEC_DOUBLE
+#define OTHER(name) lvec_f32_##name
+#define OR(x) (x##f)
+        typedef float oreal;
+#else
+#define OTHER(name) lvec_f64_##name
+#define OR(x) (x)
+        typedef double oreal;
+#endif
+        const oreal L[3] = {OR(300.0), OR(100.0), OR(500.0)};
+        OTHER(cfg) oc;
+        OTHER(state) os;
+        uint8_t ob[LVEC_F64_CKPT_SIZE + 8];
+        lvec_state tgt, before;
+        size_t used;
+        assert_int_equal(OTHER(cfg_defaults)(&oc), LVEC_OK);
+        oc.inertia_B[0] = OR(1200.0);
+        oc.inertia_B[1] = OR(1700.0);
+        oc.inertia_B[2] = OR(2100.0);
+        oc.a0 = OR(3.0e-4);
+        oc.r0 = OR(1.495978707e11);
+        oc.mu = OR(1.32712440018e20);
+        oc.p = OR(1.3e11);
+        oc.e = OR(0.3);
+        assert_int_equal(OTHER(init_lt)(&os, &oc, L, OR(120.0), OR(0.5), 0), LVEC_OK);
+        assert_int_equal(OTHER(checkpoint)(&os, ob, sizeof ob, &used), LVEC_OK);
+        assert_int_equal(used, LVEC_DOUBLE ? LVEC_F32_CKPT_SIZE : LVEC_F64_CKPT_SIZE);
+        make_state(CK_BASE_A1, &tgt);
+        before = tgt;
+        assert_int_equal(lvec_restore(&tgt, ob, sizeof ob), LVEC_E_STATE);
+        assert_memory_equal(&tgt, &before, sizeof tgt);
+        hdr++;
+#undef OTHER
+#undef OR
+    }
+    printf("    refused with the state untouched: %lu truncations, %lu single-bit flips, %lu "
+           "length fields, %lu other versions/precisions/magics\n",
+           trunc, flips, lens, hdr);
 }
 
+/* ---- contents outside the tables' ranges ---------------------------------------- */
+
+/* Every element just outside each end of its range, and NaN, with the other
+ * fields as checkpointed: lvec_build returns the table's status (NaN:
+ * LVEC_E_NONFINITE), restore refuses with the state untouched. */
+static void test_restore_content(void **unused)
+{
+    int kind;
+    unsigned long rows = 0;
+    (void)unused;
+    for (kind = 0; kind < CK_NBASE; kind++) {
+        lvec_state st, tgt, before, scratch;
+        uint8_t buf[LVEC_CKPT_SIZE];
+        size_t used;
+        unsigned i;
+        make_state(kind, &st);
+        assert_int_equal(lvec_checkpoint(&st, buf, sizeof buf, &used), LVEC_OK);
+        make_state(CK_BASE_A0, &tgt);
+        before = tgt;
+        for (i = 0; i < g_lay.n; i++) {
+            const ck_elem *e = &g_lay.e[i];
+            const lvec_real v[3] = {ck_next((lvec_real)e->lo, 0), ck_next((lvec_real)e->hi, 1),
+                                    ck_real(CK_QNAN)};
+            int j;
+            if (e->kind != CK_REAL) {
+                continue;
+            }
+            for (j = 0; j < 3; j++) {
+                uint8_t bad[LVEC_CKPT_SIZE];
+                lvec_cfg cfg;
+                lvec_prim pr;
+                lvec_status rc;
+                memcpy(bad, buf, sizeof bad);
+                ck_set_real(bad, e, v[j]);
+                ck_reseal(bad);
+                ck_decode(&g_lay, bad, &cfg, &pr);
+                rc = lvec_build(lvec_impl(&scratch), &cfg, &pr);
+                if (rc != ((j == 2) ? LVEC_E_NONFINITE : e->st)) {
+                    printf("    %s[%u] %s: build gives %s, the table says %s\n", e->name, e->elem,
+                           j == 0 ? "below lo" : j == 1 ? "above hi" : "NaN", lvec_status_name(rc),
+                           lvec_status_name((j == 2) ? LVEC_E_NONFINITE : e->st));
+                }
+                assert_int_equal(rc, (j == 2) ? LVEC_E_NONFINITE : e->st);
+                assert_int_equal(lvec_restore(&tgt, bad, sizeof bad), LVEC_E_CORRUPT);
+                rows++;
+            }
+        }
+        assert_memory_equal(&tgt, &before, sizeof tgt);
+    }
+    printf("    %lu out-of-range checkpoints refused with the table's status\n", rows);
+}
+
+#if LVEC_WITH_A1
 /* jacobi_theta_inv depends only on the direction of (s, c): huge values
  * (near a separatrix) give the angle of the scaled-down vector, no overflow */
 static void test_theta_inv_huge(void **unused)
 {
     lvec_jacobi_prep jp;
-    lvec_real a, b;
+    lvec_real a, b, agm, s;
     (void)unused;
-    assert_int_equal(lvec_jacobi_init(LVEC_R(0.3), LVEC_R(0.7), &jp, NULL), LVEC_OK);
+    lvec_ellip_agm(LVEC_R(0.3), LVEC_R(0.7), &agm, &s);
+    lvec_jacobi_init(LVEC_R(0.3), LVEC_R(0.7), agm, &jp);
     a = lvec_jacobi_theta_inv(&jp, LVEC_R(-3.0e23), LVEC_R(1.0));
     b = lvec_jacobi_theta_inv(&jp, LVEC_R(-1.0), LVEC_R(1.0) / LVEC_R(3.0e23));
     assert_true(a == b);
@@ -410,14 +613,17 @@ static void test_theta_inv_huge(void **unused)
     b = lvec_jacobi_theta_inv(&jp, LVEC_R(2.0) / LVEC_R(4.0e20), LVEC_R(1.0));
     assert_true(a == b);
 }
+#endif
 
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_no_padding),        cmocka_unit_test(test_bit_flips),
         cmocka_unit_test(test_checkpoint_layout), cmocka_unit_test(test_restore_roundtrip),
-        cmocka_unit_test(test_restore_refuses), cmocka_unit_test(test_restore_content),
+        cmocka_unit_test(test_restore_refuses),   cmocka_unit_test(test_restore_content),
+#if LVEC_WITH_A1
         cmocka_unit_test(test_theta_inv_huge),
+#endif
     };
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    return cmocka_run_group_tests(tests, setup, NULL);
 }

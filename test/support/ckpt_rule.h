@@ -28,6 +28,47 @@
 #include <stdint.h>
 #include <string.h>
 
+/* ---- the reference states of the tests ------------------------------------ */
+
+enum { CK_BASE_A0 = 0, CK_BASE_A1 = 1, CK_BASE_BOTH = 2, CK_NBASE = 3 };
+static const char *const ck_base_name[CK_NBASE] = {"a0 only", "a1 only", "a0 and a1"};
+
+#define CK_DAY 86400000LL
+
+static inline double ck_period_ms(const lvec_cfg *c);
+
+/** The configuration of a reference state: a0 only, a1 only, or both (with
+ *  an integer period_ns as well). */
+static inline void ck_base_cfg(int kind, lvec_cfg *cfg)
+{
+    (void)lvec_cfg_defaults(cfg);
+    cfg->inertia_B[0] = LVEC_R(1200.0);
+    cfg->inertia_B[1] = LVEC_R(1700.0);
+    cfg->inertia_B[2] = LVEC_R(2100.0);
+    cfg->a0 = (kind == CK_BASE_A1) ? LVEC_R(0.0) : LVEC_R(3.0e-4);
+    cfg->a1 = (kind == CK_BASE_A0) ? LVEC_R(0.0) : LVEC_R(2.0e-4);
+    cfg->r0 = LVEC_R(1.495978707e11);
+    cfg->mu = LVEC_R(1.32712440018e20);
+    cfg->p = LVEC_R(1.3e11);
+    cfg->e = LVEC_R(0.3);
+    cfg->t_peri = 77 * CK_DAY;
+    if (kind == CK_BASE_BOTH) {
+        cfg->period_ns = (uint64_t)(ck_period_ms(cfg) * 1e6);
+    }
+}
+
+/** A reference state: init from a body rate at day 3, re-anchored once. */
+static inline lvec_status ck_base_state(int kind, lvec_state *st)
+{
+    const lvec_real w[3] = {LVEC_R(0.02), LVEC_R(-0.01), LVEC_R(0.4)};
+    const lvec_real q[4] = {LVEC_R(0.6), LVEC_R(0.0), LVEC_R(0.0), LVEC_R(0.8)};
+    lvec_cfg cfg;
+    lvec_status rc;
+    ck_base_cfg(kind, &cfg);
+    rc = lvec_init_omega(st, &cfg, w, q, 3 * CK_DAY);
+    return (rc == LVEC_OK) ? lvec_reanchor_epoch(st, 400 * CK_DAY + 12345) : rc;
+}
+
 /* ---- the payload layout, from the tables ---------------------------------- */
 
 enum { CK_CFG = 0, CK_PRIM = 1 };
