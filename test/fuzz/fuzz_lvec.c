@@ -1,20 +1,35 @@
 /*
  * fuzz_lvec.c - libFuzzer harness over init, predict, the sun path,
- * re-anchoring and restore, driven by arbitrary bytes (mk/robust.mk:
- * make fuzz, make fuzz-short). Built per precision with clang
- * -fsanitize=fuzzer,address,undefined, and run with the floating-point
- * traps FE_DIVBYZERO | FE_INVALID | FE_OVERFLOW on, so an exception inside
- * the module is a crash too.
+ * re-anchoring, checkpoint and restore, driven by arbitrary bytes
+ * (mk/robust.mk: make fuzz, make fuzz-short). Built per precision with clang
+ * -fsanitize=fuzzer,address,undefined -DLVEC_DOUBLE=0/1 from this file and
+ * fsw/lvec_common.c: it includes the module of its precision
+ * (fsw/lvec_module.c), so the internals are at hand. Run with the
+ * floating-point traps FE_DIVBYZERO | FE_INVALID | FE_OVERFLOW on, so an
+ * exception inside the module is a crash too.
  *
  * Input: byte 0 picks the entry point; the rest feeds the arguments. Each
  * real is either a raw bit pattern (any NaN, Inf, subnormal, huge value) or
  * a nominal value scaled by 2^(k/8), k a signed byte, so that most inputs
- * also reach the deep paths. Mode 3 gives restore a buffer whose header and
- * CRC the harness makes valid, so that the content checks are exercised.
+ * also reach the deep paths.
+ *   mode 0, 1  init_omega, init_lt from a fuzzed configuration
+ *   mode 2     restore of the raw bytes
+ *   mode 3     restore of a checkpoint whose header and CRC the harness makes
+ *              valid around fuzzed contents
+ * then a few calls on the state (predict, the sun path, re-anchoring, a
+ * checkpoint round trip, a restore of the state's checkpoint with fuzzed
+ * bytes, resealed).
  *
- * Invariant (aborts otherwise): a call that returns LVEC_OK gives finite
- * outputs and |l| = 1 within 1e-5 (float) or 1e-12 (double); a call that
- * fails leaves the state byte-identical.
+ * Invariants (abort otherwise):
+ *   - every restore follows the rule of test/support/ckpt_rule.h: refused
+ *     with the state untouched exactly when the header is not this build's
+ *     or lvec_build refuses the decoded configuration and anchor, else the
+ *     state lvec_build writes from them, byte for byte, with finite unit
+ *     predictions over a spread of times and finite telemetry;
+ *   - a call that returns LVEC_OK gives finite outputs and | |l| - 1 | <=
+ *     CK_UNIT_BAR eps; a call that fails leaves the state byte-identical;
+ *   - every state passes its integrity check (every block in use) after
+ *     every call, and a valid state's checkpoint restores byte-identically.
  */
 #define _GNU_SOURCE
 #include <fenv.h>
@@ -22,13 +37,11 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "lvec_internal.h"
+#include "lvec_module.c"
 
-#if LVEC_DOUBLE
-#define UNIT_TOL 1e-12
-#else
-#define UNIT_TOL 1e-5
-#endif
+#include "../support/ckpt_rule.h"
+
+static ck_layout g_lay;
 
 typedef struct {
     const uint8_t *p;
@@ -118,28 +131,19 @@ static void fill_cfg(src *s, lvec_cfg *c)
     }
 }
 
-static int finite(lvec_real x) { return x == x && x <= LVEC_REAL_MAX && x >= -LVEC_REAL_MAX; }
+static ck_tally g_tally; /* counts of the rule (not reported; the rule aborts) */
 
-static void check_out(const lvec_out *o)
+static void check(const char *why)
 {
-    double n;
-    if (!finite(o->l_O[0]) || !finite(o->l_O[1]) || !finite(o->l_O[2]) || !finite(o->rho) ||
-        !finite(o->sigma) || !finite(o->chi) || !finite(o->eps_L) || !finite(o->nu) ||
-        !finite(o->nu_frac) || !finite(o->R)) {
-        abort();
-    }
-    n = __builtin_sqrt((double)o->l_O[0] * o->l_O[0] + (double)o->l_O[1] * o->l_O[1] +
-                       (double)o->l_O[2] * o->l_O[2]);
-    if (!(__builtin_fabs(n - 1.0) <= UNIT_TOL)) {
+    if (why != NULL) {
         abort();
     }
 }
 
-static void check_chk(const lvec_sun_chk *c)
+/* A restore of buf into junk-filled storage, judged by the rule. */
+static void restore_judged(const uint8_t *buf, size_t len)
 {
-    if (!finite(c->nu_sun) || !finite(c->nu_kepler) || !finite(c->dnu)) {
-        abort();
-    }
+    check(ck_try(&g_lay, buf, len, &g_tally));
 }
 
 /* A few calls on an initialised (or restored) state. */
@@ -148,30 +152,42 @@ static void exercise(src *s, lvec_state *st)
     int k;
     for (k = 0; k < 4 && s->n > 0; k++) {
         lvec_state before = *st;
+        lvec_diagnostics d;
         lvec_out o;
+        lvec_angles an;
         lvec_sun_chk chk;
         lvec_real v[3];
         lvec_status rc;
-        uint8_t op = byte(s);
-        lvec_time_t t = i64(s, st->t0);
-        switch (op % 5u) {
+        uint8_t op;
+        lvec_time_t t;
+        if (lvec_diag(st, &d) != LVEC_OK) {
+            abort();
+        }
+        op = byte(s);
+        t = i64(s, d.t0);
+        switch (op % 6u) {
         case 0:
-            rc = lvec_predict(st, t, &o);
+            rc = lvec_predict_angles(st, t, &o, &an);
             if (rc == LVEC_OK) {
-                check_out(&o);
+                check(ck_out_ok(&o, &g_tally));
+                if (!ck_finite(an.rho) || !ck_finite(an.sigma) || !ck_finite(an.chi) ||
+                    !ck_finite(an.eps_L)) {
+                    abort();
+                }
             }
             break;
         case 1:
             v[0] = real(s, 0.6);
             v[1] = real(s, 0.01);
             v[2] = real(s, -0.8);
-            rc = lvec_predict_sun(st, v, (int32_t)(int8_t)byte(s) + st->rev0, &o);
+            rc = lvec_predict_sun(st, v, (int32_t)(int8_t)byte(s) + d.rev0, &o);
             if (rc == LVEC_OK) {
-                check_out(&o);
+                check(ck_out_ok(&o, &g_tally));
             }
             rc = lvec_sun_check(st, v, t, &chk);
-            if (rc == LVEC_OK) {
-                check_chk(&chk);
+            if (rc == LVEC_OK &&
+                (!ck_finite(chk.nu_sun) || !ck_finite(chk.nu_kepler) || !ck_finite(chk.dnu))) {
+                abort();
             }
             break;
         case 2:
@@ -183,21 +199,37 @@ static void exercise(src *s, lvec_state *st)
             v[2] = real(s, 500.0);
             rc = lvec_reanchor_l(st, v, t);
             break;
-        default: {
+        case 4: { /* a valid state always round-trips */
             uint8_t buf[LVEC_CKPT_SIZE];
             size_t used;
             rc = lvec_checkpoint(st, buf, sizeof buf, &used);
             if (rc != LVEC_OK || lvec_restore(st, buf, used) != LVEC_OK ||
                 memcmp(st, &before, sizeof before) != 0) {
-                abort(); /* a valid state always round-trips */
+                abort();
             }
+            break;
+        }
+        default: { /* the state's checkpoint with fuzzed bytes, resealed */
+            uint8_t buf[LVEC_CKPT_SIZE];
+            size_t used;
+            unsigned j, n = 1u + byte(s) % 4u;
+            rc = lvec_checkpoint(st, buf, sizeof buf, &used);
+            if (rc != LVEC_OK) {
+                abort();
+            }
+            for (j = 0; j < n; j++) {
+                const size_t at = 12u + byte(s) % (LVEC_CKPT_SIZE - 16u);
+                buf[at] = byte(s);
+            }
+            ck_reseal(buf);
+            restore_judged(buf, sizeof buf);
             break;
         }
         }
         if (rc != LVEC_OK && memcmp(st, &before, sizeof before) != 0) {
             abort();
         }
-        if (lvec_state_check(st) != LVEC_OK) {
+        if (lvec_check_all(lvec_cimpl(st)) != LVEC_OK) {
             abort();
         }
     }
@@ -207,6 +239,10 @@ int LLVMFuzzerInitialize(int *argc, char ***argv)
 {
     (void)argc;
     (void)argv;
+    ck_layout_of(&g_lay);
+    if (!ck_host_le()) {
+        abort();
+    }
     feenableexcept(FE_DIVBYZERO | FE_INVALID | FE_OVERFLOW);
     return 0;
 }
@@ -248,30 +284,23 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     }
     case 2:
         rc = lvec_restore(&st, s.p, s.n);
+        check(ck_judge(&g_lay, s.p, s.n, rc, &st, &before, &g_tally));
         s.n = 0;
         break;
     default: {
         /* a checkpoint with a valid header and CRC around fuzzed contents */
         uint8_t buf[LVEC_CKPT_SIZE];
         size_t i;
-        uint32_t crc;
         for (i = 0; i < sizeof buf; i++) {
             buf[i] = byte(&s);
         }
         memcpy(buf, "LVCK", 4);
-        buf[4] = (uint8_t)LVEC_STATE_VERSION;
-        buf[5] = 0;
-        buf[6] = (uint8_t)LVEC_PRECISION_ID;
-        buf[7] = 0;
-        buf[8] = (uint8_t)LVEC_CKPT_SIZE;
-        buf[9] = (uint8_t)(LVEC_CKPT_SIZE >> 8);
-        buf[10] = 0;
-        buf[11] = 0;
-        crc = lvec_crc32(buf, LVEC_CKPT_SIZE - 4u);
-        for (i = 0; i < 4; i++) {
-            buf[LVEC_CKPT_SIZE - 4u + i] = (uint8_t)(crc >> (8u * i));
-        }
+        ck_put_le(&buf[4], LVEC_LAYOUT_VERSION, 2);
+        ck_put_le(&buf[6], LVEC_PRECISION_ID, 2);
+        ck_put_le(&buf[8], LVEC_CKPT_SIZE, 4);
+        ck_reseal(buf);
         rc = lvec_restore(&st, buf, sizeof buf);
+        check(ck_judge(&g_lay, buf, sizeof buf, rc, &st, &before, &g_tally));
         break;
     }
     }
@@ -281,7 +310,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         }
         return 0;
     }
-    if (lvec_state_check(&st) != LVEC_OK) {
+    if (lvec_check_all(lvec_cimpl(&st)) != LVEC_OK) {
         abort();
     }
     exercise(&s, &st);
