@@ -8,7 +8,9 @@
 #   make coverage     gcov/lcov over fsw/ from the host tests; fails below
 #                     COV_BRANCH_MIN % branches or COV_FUNC_MIN % functions
 #   make fuzz         libFuzzer harnesses (clang, ASan+UBSan), both precisions,
-#                     FUZZ_TIME seconds each (default 600)
+#                     FUZZ_TIME seconds each (default 600); then the long modes
+#                     (LVEC_TEST_LONG=1) of test_forgery and test_endurance
+#                     (-san variants, both precisions; a few minutes in all)
 #   make fuzz-short   the same, ~60 s in all (part of make test)
 
 # ---- floating-point traps ----------------------------------------------------
@@ -47,9 +49,13 @@ fuzz_run = rm -rf $(BUILD)/fuzz/corpus-$(notdir $(1)) && mkdir -p $(BUILD)/fuzz/
     $(BUILD)/fuzz/corpus-$(notdir $(1)) test/fuzz/corpus 2>&1 | \
     grep -E "stat::number_of_executed_units|ERROR|SUMMARY|crash-" ; \
   test $${PIPESTATUS[0]} -eq 0
+# the long modes of the forged-checkpoint campaign and the re-anchor chains
+FUZZ_LONG := $(foreach p,$(PRECISIONS),$(HOST)/$(p)-san/test_forgery $(HOST)/$(p)-san/test_endurance)
 .PHONY: fuzz fuzz-short
-fuzz: $(FUZZ_BINS)
+fuzz: $(FUZZ_BINS) $(FUZZ_LONG)
 	@for b in $(FUZZ_BINS); do echo "fuzz: $$b, $(FUZZ_TIME) s"; $(call fuzz_run,$$b,$(FUZZ_TIME)) || exit 1; done
+	@set -o pipefail; for t in $(FUZZ_LONG); do echo "fuzz: $$t, LVEC_TEST_LONG=1"; \
+	  LVEC_TEST_LONG=1 $$t 2>&1 | grep -E "mode:|anchors|in double|FAIL|ERROR|runtime error" || exit 1; done
 fuzz-short: $(FUZZ_BINS)
 	@for b in $(FUZZ_BINS); do echo "fuzz: $$b, $(FUZZ_SHORT) s"; $(call fuzz_run,$$b,$(FUZZ_SHORT)) || exit 1; done
 
