@@ -21,7 +21,11 @@
  *       fields nominal: where init accepts, checkpoint and restore give the
  *       same state and bit-identical predictions, and a nominal checkpoint
  *       forged with the value is that init's checkpoint byte for byte;
- *       where init refuses, restore of the forged checkpoint refuses too.
+ *       where init refuses, restore of the forged checkpoint refuses too;
+ *   (e) found while porting (fails until fixed in fsw/state/layout.h): a pure
+ *       spin about the axis of smallest moment at I1 = LVEC_INERTIA_MIN, or
+ *       largest at I3 = LVEC_INERTIA_MAX, is refused by init when its D
+ *       rounds past the end of D's range.
  */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -389,6 +393,61 @@ static void test_cfg_extremes(void **unused)
     assert_true(accepted > 0u && refused > 0u);
 }
 
+/* ---- (e) found while porting: the energy at the ends of the moment domain ---- */
+
+/* A pure spin about the axis of smallest moment with I1 = LVEC_INERTIA_MIN
+ * (T = L^2 / (2 Imin)), or of largest with I3 = LVEC_INERTIA_MAX
+ * (T = L^2 / (2 Imax)), is inside every documented range (lvec_fields.h:
+ * LVEC_E_ENERGY is T outside [L^2/(2 Imax), L^2/(2 Imin)], inclusive), and
+ * the polhode accepts D within 8 eps of I1 or I3 (model/polhode.c,
+ * LVEC_POLHODE_ROUND). Init must accept every such body; the range of the
+ * primary quantity D in state/layout.h, [LVEC_INERTIA_MIN, LVEC_INERTIA_MAX]
+ * without that allowance, refuses those whose D = (L/2)(L/T) rounds past
+ * the end (measured: 4 to 6 % and 12 to 13 % of them). Fix: D's range
+ * [LVEC_INERTIA_MIN / 2, 2 LVEC_INERTIA_MAX]; the polhode bounds D tightly. */
+static void test_energy_at_domain_end(void **unused)
+{
+    const lvec_real q[4] = {LVEC_R(1.0), LVEC_R(0.0), LVEC_R(0.0), LVEC_R(0.0)};
+    int j, k;
+    unsigned refused[2] = {0, 0}, tried = 0;
+    (void)unused;
+    for (j = 0; j < 2; j++) {
+        for (k = 0; k < 500; k++) {
+            lvec_cfg cfg;
+            lvec_state st;
+            lvec_real w[3] = {LVEC_R(0.0), LVEC_R(0.0), LVEC_R(0.0)};
+            lvec_status rc;
+            ck_base_cfg(CK_BASE_A0, &cfg);
+            cfg.a0 = LVEC_R(0.0);
+            if (j == 0) { /* about x, the smallest moment, at the domain's lower end */
+                cfg.inertia_B[0] = (lvec_real)LVEC_INERTIA_MIN;
+                cfg.inertia_B[1] = (lvec_real)1.5e-6;
+                cfg.inertia_B[2] = (lvec_real)2.0e-6;
+                w[0] = (lvec_real)(10.0 + 0.0137 * k);
+            } else { /* about z, the largest moment, at the domain's upper end */
+                cfg.inertia_B[0] = (lvec_real)5.0e8;
+                cfg.inertia_B[1] = (lvec_real)7.0e8;
+                cfg.inertia_B[2] = (lvec_real)LVEC_INERTIA_MAX;
+                w[2] = (lvec_real)(1.0e-3 + 1.37e-6 * k);
+            }
+            rc = lvec_init_omega(&st, &cfg, w, q, 0);
+            tried++;
+            if (rc != LVEC_OK) {
+                if (refused[j] == 0u) {
+                    printf("    (e) pure spin about the %s axis, moment %g, w %.9g: %s\n",
+                           j == 0 ? "smallest" : "largest", j == 0 ? LVEC_INERTIA_MIN : LVEC_INERTIA_MAX,
+                           (double)(w[0] + w[2]), lvec_status_name(rc));
+                }
+                refused[j]++;
+            }
+        }
+    }
+    printf("    (e) %u pure spins at the ends of the moment domain: %u (smallest axis) + %u "
+           "(largest axis) refused by init\n",
+           tried, refused[0], refused[1]);
+    assert_int_equal(refused[0] + refused[1], 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -396,6 +455,7 @@ int main(void)
         cmocka_unit_test(test_derived_not_stored),
         cmocka_unit_test(test_unit_tol_limits),
         cmocka_unit_test(test_cfg_extremes),
+        cmocka_unit_test(test_energy_at_domain_end),
     };
     return cmocka_run_group_tests(tests, setup, NULL);
 }
