@@ -1,6 +1,6 @@
 /*
  * test_endurance.c - long chains of re-anchors (issue 14, item 3), public API.
- *   - 1e4 (LVEC_TEST_LONG: 1e5) chained lvec_*_reanchor_epoch calls with
+ *   - 1e5 (LVEC_TEST_LONG: 1e6) chained lvec_*_reanchor_epoch calls with
  *     daily steps on the demo orbit (sim_host/scenarios/demo.scn), and with
  *     weekly steps with a0 scaled to kappa0 = 28.6;
  *   - as many lvec_*_reanchor_l calls with daily steps, L measured with
@@ -14,8 +14,8 @@
  * propagation (from the first anchor for an epoch chain; from a fresh init at
  * the last measured L for an L chain) to the precision's floor, and in the
  * float build with the same chain in double, fed the same (float) inputs.
- * The floors (run_and_check) are a model of the rounding, checked against
- * the measurements (printed: 0.3 to 2 times the model); the bars are 4 times
+ * The floor (chain_floor) is a model of the rounding, checked against the
+ * measurements (printed: up to 1.2 times the model); the bars are 4 times
  * the model.
  */
 #include <setjmp.h>
@@ -158,7 +158,7 @@ static void demo_spec(chain_spec *sp)
     sp->t_peri = 0;
     sp->t0 = 0;
     sp->step = DAY;
-    sp->n = g_long ? 100000L : 10000L;
+    sp->n = g_long ? 1000000L : 100000L;
     sp->seed = UINT64_C(0x5EED14);
     assert_true(ch_init_f64(sp, &g_truth));
     {
@@ -179,19 +179,29 @@ static void scale_kappa0(chain_spec *sp, double k)
 }
 
 /*
- * The floors. An epoch chain differs from direct propagation by a random
- * walk: each anchor rounds the anomaly (|nu| <= pi) to eps, which turns l by
- * |Omega| pi eps, |Omega| = sqrt(1 + kappa0^2) <= 1 + |kappa0|:
- *   floor_chain = (1 + |kappa0|) pi eps sqrt(N).
- * An L chain keeps nothing of its past but the polhode: its last anchor is a
- * fresh init at the last L (measured: bit-identical), bar 4 eps.
- * The float chain against the double one adds float's own secular error, its
- * rate rounded to eps / 2 over the 2 pi revs of the horizon:
- *   floor_float = (1 + |kappa0|) eps_f pi (revs + sqrt(N)),
- * with N = 1 and revs = 0 for an L chain (only the last anchor counts).
- * Measured ratios of the angle to its floor: 0.1 to 2.0 (printed); bar 4.
+ * The floor of a chain, measured and modelled. With a constant step every
+ * anchor turns l by nearly the same angle phi = |Omega| dnu, so the rounding
+ * of that rotation (eps relative, the same sign each time) adds up linearly:
+ * over the chain, eps times the whole angle turned, |Omega| 2 pi revs; the
+ * anomaly's own rounding telescopes (each nu is the next anchor's nu0) and
+ * what is left of it walks at random, ~ eps pi sqrt(N). With
+ * |Omega| = sqrt(1 + kappa0^2) <= 1 + |kappa0|:
+ *   floor = (1 + |kappa0|) eps pi (revs + sqrt(N)).
+ * The same model bounds the float chain against the double one (float's rate
+ * rounded to eps over the horizon), with eps the float's. An L chain keeps
+ * nothing of its past but the polhode: N = 1 and revs = 0 (only the last
+ * anchor counts; measured against a fresh init there: bit-identical).
+ * Measured ratios of the angle to the floor, 1e4 to 1e6 anchors, both
+ * precisions: 0.0 to 1.2 (printed); the bar is 4.
  */
 #define FLOOR_BAR 4.0
+
+static double chain_floor(const chain_spec *sp, const chain_res *r, double eps)
+{
+    const double revs = sp->noisy ? 0.0 : fabs((double)r->revs);
+    const double nn = sp->noisy ? 1.0 : (double)sp->n;
+    return (1.0 + fabs(r->kappa0)) * eps * M_PI * (revs + sqrt(nn));
+}
 
 static void run_and_check(const char *name, const chain_spec *sp)
 {
@@ -202,8 +212,7 @@ static void run_and_check(const char *name, const chain_spec *sp)
         printf("    %s: failed at %s\n", name, r.why);
     }
     assert_true(ok);
-    floor_chain = sp->noisy ? (double)EPS
-                            : (1.0 + fabs(r.kappa0)) * M_PI * (double)EPS * sqrt((double)sp->n);
+    floor_chain = chain_floor(sp, &r, (double)EPS);
     ratio = r.angle / floor_chain;
     printf("    %s, %s, %ld anchors (%d orbits, kappa0 %.4g): max | |l|-1 | %.2f eps (diag l0_O), "
            "%.2f eps (prediction); %ld restores byte-identical; final vs %s %.3g rad = %.2f x floor "
@@ -219,9 +228,7 @@ static void run_and_check(const char *name, const chain_spec *sp)
 #if !LVEC_DOUBLE
     {
         chain_res rd;
-        const double revs = sp->noisy ? 0.0 : fabs((double)r.revs);
-        const double nn = sp->noisy ? 1.0 : (double)sp->n;
-        const double floor_float = (1.0 + fabs(r.kappa0)) * (double)FLT_EPSILON * M_PI * (revs + sqrt(nn));
+        const double floor_float = chain_floor(sp, &r, (double)FLT_EPSILON);
         double a;
         assert_true(run_chain_f64(sp, &rd));
         a = ch_angle(r.l, rd.l);
