@@ -225,7 +225,7 @@ static void test_derived_not_stored(void **unused)
                 assert_int_equal(lvec_restore(&back, b, sizeof b), LVEC_OK);
                 p2.t0 = ts[k];
                 memset(&ref, 0x22, sizeof ref);
-                assert_int_equal(lvec_build(lvec_impl(&ref), &cfg, &p2), LVEC_OK);
+                assert_int_equal(lvec_rebuild(lvec_impl(&ref), &cfg, &p2), LVEC_OK);
                 assert_memory_equal(&back, &ref, sizeof ref);
                 /* rev0, nu0: the anomaly at t0, the same as the original state's at t0 */
                 assert_int_equal(lvec_diag(&back, &d), LVEC_OK);

@@ -81,7 +81,6 @@ static void test_no_padding(void **unused)
     (void)unused;
     assert_int_equal(sizeof(lvec_state), LVEC_STATE_SIZE);
     assert_int_equal(sizeof(lvec_state), sizeof(lvec_state_impl));
-    assert_int_equal(sizeof(lvec_state), LVEC_DOUBLE ? 912u : 464u); /* lvec.h, LVEC_WITH_A1 1 */
     assert_int_equal(offsetof(lvec_state_impl, core), 0u);
     assert_int_equal(offsetof(lvec_state_impl, a1), sizeof(lvec_core));
     assert_int_equal(offsetof(lvec_state_impl, model), sizeof(lvec_core) + sizeof(lvec_a1blk));
@@ -580,7 +579,7 @@ static void test_restore_content(void **unused)
                 ck_set_real(bad, e, v[j]);
                 ck_reseal(bad);
                 ck_decode(&g_lay, bad, &cfg, &pr);
-                rc = lvec_build(lvec_impl(&scratch), &cfg, &pr);
+                rc = lvec_rebuild(lvec_impl(&scratch), &cfg, &pr);
                 if (rc != ((j == 2) ? LVEC_E_NONFINITE : e->st)) {
                     printf("    %s[%u] %s: build gives %s, the table says %s\n", e->name, e->elem,
                            j == 0 ? "below lo" : j == 1 ? "above hi" : "NaN", lvec_status_name(rc),

@@ -123,8 +123,5 @@ lvec_status LVEC_API(restore)(lvec_state *st, const uint8_t *buf, size_t len)
     (void)lvec_fields_get(&pr, lvec_prim_fields, LVEC_NFIELDS(lvec_prim_fields), buf,
                           lvec_fields_get(&cfg, lvec_cfg_fields, LVEC_NFIELDS(lvec_cfg_fields), buf,
                                           CKPT_HDR));
-    if (lvec_cfg_check(&cfg) != LVEC_OK || lvec_build(lvec_impl(st), &cfg, &pr) != LVEC_OK) {
-        return LVEC_E_CORRUPT;
-    }
-    return LVEC_OK;
+    return (lvec_rebuild(lvec_impl(st), &cfg, &pr) == LVEC_OK) ? LVEC_OK : LVEC_E_CORRUPT;
 }

@@ -325,13 +325,17 @@ static lvec_status lvec_a1_plan_of(lvec_real k0, lvec_real k1, const lvec_real c
     /* Q = P / ((zeta - za)(zb - zeta)), by division from the top */
     q2 = -e[4];
     q1 = (p->za + p->zb) * q2 - e[3];
-    /* Q(0) = P(0) / (-za zb) = x0^2 / (-za zb) exactly: the deflated form of
-     * q0 cancels when x0^2 is below eps (an anchor next to a saddle of the
-     * averaged motion), and its sign then decides the branch below */
-    if (p->za < LVEC_R(0.0) && p->zb > LVEC_R(0.0)) {
+    q0 = (p->za + p->zb) * q1 - p->za * p->zb * q2 - e[2];
+    /* The deflated q0 cancels when x0^2 is small against its terms (an
+     * anchor next to a saddle of the averaged motion), and its sign then
+     * decides the branch below. Q(0) = P(0) / (-za zb) = x0^2 / (-za zb) is
+     * exact but for the rounding of za and zb (a few eps absolute, so a
+     * relative eps/|za| + eps/|zb|); the deflation's is eps times its terms
+     * over |q0|. The smaller one is taken. */
+    if (p->za < LVEC_R(0.0) && p->zb > LVEC_R(0.0) &&
+        lvec_abs(q0) * (p->zb - p->za) <
+            (-p->za * p->zb) * (lvec_abs(p->za * p->zb * q2) + lvec_abs(e[2]) + lvec_abs((p->za + p->zb) * q1))) {
         q0 = e[0] / (-p->za * p->zb);
-    } else {
-        q0 = (p->za + p->zb) * q1 - p->za * p->zb * q2 - e[2];
     }
     A2 = q0 + p->za * (q1 + p->za * q2);
     B2 = q0 + p->zb * (q1 + p->zb * q2);

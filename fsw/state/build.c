@@ -202,3 +202,11 @@ static lvec_status lvec_build(lvec_state_impl *s, const lvec_cfg *cfg, const lve
     lvec_model_write(cfg, pr, &b, period_nu, &s->model);
     return LVEC_OK;
 }
+
+/* The build of a configuration that has not been checked yet (restore): the
+ * configuration's checks (api/cfg.c), then lvec_build. */
+static lvec_status lvec_rebuild(lvec_state_impl *s, const lvec_cfg *cfg, const lvec_prim *pr)
+{
+    const lvec_status rc = lvec_cfg_check(cfg);
+    return (rc == LVEC_OK) ? lvec_build(s, cfg, pr) : rc;
+}

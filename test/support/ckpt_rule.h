@@ -7,7 +7,7 @@
  * The rule, for any buffer given to restore:
  *   - the header is not exactly this build's (magic "LVCK", version, the
  *     precision, length LVEC_CKPT_SIZE, CRC-32), or the one build path
- *     (lvec_build) refuses the decoded configuration and anchor: restore
+ *     (lvec_rebuild) refuses the decoded configuration and anchor: restore
  *     refuses (LVEC_E_CORRUPT, or LVEC_E_STATE for another version or
  *     precision) and the state is byte-identical to what it was;
  *   - otherwise restore returns LVEC_OK with a state byte-identical to the
@@ -411,7 +411,7 @@ static inline const char *ck_judge(const ck_layout *L, const uint8_t *buf, size_
     if (ck_header_ok(buf, len)) {
         ck_decode(L, buf, &cfg, &pr);
         memset(&ref, 0xA5, sizeof ref);
-        brc = lvec_build(lvec_impl(&ref), &cfg, &pr);
+        brc = lvec_rebuild(lvec_impl(&ref), &cfg, &pr);
     }
     if (brc != LVEC_OK) {
         t->refused++;
