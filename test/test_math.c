@@ -1,11 +1,13 @@
 /*
- * test_math.c - the in-house math kernels (fsw/lvec_math.h) against host libm.
+ * test_math.c - the in-house math kernels (fsw/math/sincos.c, atan2.c and
+ * the angle wrap of fsw/lvec_internal.h) against host libm.
  *
- * Truth: glibc's long double functions (sinl, cosl, atan2l, asinl, acosl),
- * which are independent of the kernels and far more precise than either
- * build. Every sweep asserts the error bound documented in the kernel's file
- * header and docs/math.md, and prints the measured maximum.
- * Run in the f32 and the f64 build.
+ * Truth: glibc's long double functions (sinl, cosl, atan2l), which are
+ * independent of the kernels and far more precise than either build; for
+ * the wrap, exact long double arithmetic. Every sweep asserts the error bound
+ * documented in the kernel's file header and docs/math.md, and prints the
+ * measured maximum. Run in the f32 and the f64 build. The kernels are static
+ * in the module's translation unit: this test includes it.
  */
 #include <stdarg.h>
 #include <stddef.h>
@@ -17,7 +19,7 @@
 #include <math.h>
 #include <stdio.h>
 
-#include "lvec_math.h"
+#include "lvec_module.c"
 
 #if LVEC_DOUBLE
 #define MANT_BITS 53
@@ -27,9 +29,6 @@
 #define SINCOS_ULP 1.0        /* |x| <= XMAX, plus SINCOS_ABS */
 #define SINCOS_ABS 1e-26L
 #define ATAN2_ULP 2.0
-#define ASIN_ULP 1.0
-#define ACOS_ULP 1.0
-#define WRAP_ABS 4.5e-16L     /* 1 ulp of pi */
 #else
 #define MANT_BITS 24
 #define TRUE_MIN 0x1p-149f
@@ -37,9 +36,6 @@
 #define SINCOS_ULP 1.0
 #define SINCOS_ABS 3e-11L
 #define ATAN2_ULP 2.0
-#define ASIN_ULP 1.0
-#define ACOS_ULP 1.0
-#define WRAP_ABS 2.4e-7L      /* 1 ulp of pi */
 #endif
 
 /* 2 pi in two long double parts (40 + 64 bits), for references at large x. */
@@ -196,17 +192,23 @@ static void test_sincos_special(void **state)
 static long double atan2_max;
 static lvec_real atan2_wy, atan2_wx;
 
-static void at_check(lvec_real y, lvec_real x)
+/* a = atan2(y, x) from a kernel: finite, its error recorded */
+static void at_record(lvec_real y, lvec_real x, lvec_real a)
 {
-    const lvec_real a = lvec_atan2(y, x);
     assert_true(lvec_finite(a));
-    assert_true(lvec_abs(a) <= LVEC_PI);
     const long double e = ulp_err(a, atan2l((long double)y, (long double)x));
     if (e > atan2_max) {
         atan2_max = e;
         atan2_wy = y;
         atan2_wx = x;
     }
+}
+
+static void at_check(lvec_real y, lvec_real x)
+{
+    const lvec_real a = lvec_atan2(y, x);
+    at_record(y, x, a);
+    assert_true(lvec_abs(a) <= LVEC_PI);
 }
 
 static void test_atan2_sweep(void **state)
@@ -282,116 +284,150 @@ static void test_atan2_special(void **state)
     assert_true(atan2_max <= ATAN2_ULP);
 }
 
-/* ---- asin / acos ---------------------------------------------------------- */
+/* ---- atan2, upper half plane ---------------------------------------------- */
 
-static long double asin_max, acos_max;
-static lvec_real asin_w, acos_w;
+/* The domain of lvec_atan2_hp (fsw/math/atan2.c, docs/math.md): y >= 0 and
+ * |x|, y up to a quarter of the largest finite number. */
+#define HP_MAX (LVEC_REAL_MAX / LVEC_R(4.0))
 
-static void as_check(lvec_real x)
+static void hp_check(lvec_real y, lvec_real x)
 {
-    /* outside [-1, 1] the kernels clamp (lvec_math.h): compare with the end
-       point, and make no NaN in the reference (the fpe variants trap it) */
-    const long double xr = fabsl((long double)x) > 1.0L ? copysignl(1.0L, (long double)x)
-                                                         : (long double)x;
-    const long double ea = ulp_err(lvec_asin(x), asinl(xr));
-    const long double ec = ulp_err(lvec_acos(x), acosl(xr));
-    if (ea > asin_max) {
-        asin_max = ea;
-        asin_w = x;
-    }
-    if (ec > acos_max) {
-        acos_max = ec;
-        acos_w = x;
-    }
+    const lvec_real a = lvec_atan2_hp(y, x);
+    at_record(y, x, a);
+    assert_true(a >= LVEC_R(0.0) && a <= LVEC_PI);
 }
 
-static void test_asin_sweep(void **state)
+static void test_atan2_hp(void **state)
 {
     (void)state;
-    asin_max = acos_max = 0;
-    for (int i = -1000000; i <= 1000000; i++) {
-        as_check(to_real((long double)i / 1000000.0L));
+    atan2_max = 0;
+    const long double lg_max = log10l((long double)HP_MAX);
+    /* every direction of the upper half plane, radius 1 and the exponent range */
+    for (int i = 0; i < 300000; i++) {
+        const long double th = 3.14159265358979323846L * urand();
+        const long double rho = (i < 100000) ? 1.0L : powl(10.0L, lg_max * (2.0L * urand() - 1.0L));
+        hp_check(to_real(rho * sinl(th)), to_real(rho * cosl(th)));
     }
-    /* near +-1, near the switch at 1/2, near 0 */
-    for (int k = 1; k < MANT_BITS + 10; k++) {
-        for (int j = 0; j < 200; j++) {
-            const long double d = ldexpl(1.0L + (long double)j / 200.0L, -k);
-            as_check(to_real(1.0L - d));
-            as_check(to_real(-1.0L + d));
-            as_check(to_real(0.5L + d));
-            as_check(to_real(0.5L - d));
-            as_check(to_real(-0.5L - d));
-            as_check(to_real(d * 1e-3L));
+    /* the half-octant switch and the diagonals */
+    for (int i = -20000; i <= 20000; i++) {
+        const long double t = 0.41421356237309504880L * (1.0L + 1e-3L * (long double)i / 20000.0L);
+        hp_check(to_real(t), LVEC_R(1.0));
+        hp_check(LVEC_R(1.0), to_real(-t));
+        hp_check(to_real(1.0L + 1e-3L * (long double)i / 20000.0L), LVEC_R(-1.0));
+    }
+    /* independent exponents */
+    for (int i = 0; i < 100000; i++) {
+        const long double ey = lg_max * (2.0L * urand() - 1.0L);
+        const long double ex = lg_max * (2.0L * urand() - 1.0L);
+        const long double sx = (urand() < 0.5L) ? -1.0L : 1.0L;
+        hp_check(to_real(powl(10.0L, ey)), to_real(sx * powl(10.0L, ex)));
+    }
+    /* the ends of the domain */
+    const lvec_real ex[5] = {HP_MAX, to_real(TRUE_MIN), LVEC_REAL_MIN, LVEC_R(1.0), LVEC_R(0.0)};
+    for (int i = 0; i < 5; i++) {
+        for (int j = 0; j < 5; j++) {
+            if (ex[i] != LVEC_R(0.0) || ex[j] != LVEC_R(0.0)) {
+                hp_check(ex[i], ex[j]);
+                hp_check(ex[i], -ex[j]);
+            }
         }
     }
-    print_message("asin: max %.3Lf ulp at %.17Lg, acos: max %.3Lf ulp at %.17Lg\n", asin_max,
-                  (long double)asin_w, acos_max, (long double)acos_w);
-    assert_true(asin_max <= ASIN_ULP);
-    assert_true(acos_max <= ACOS_ULP);
-}
-
-static void test_asin_special(void **state)
-{
-    (void)state;
-    assert_true(lvec_asin(LVEC_R(0.0)) == LVEC_R(0.0));
-    assert_true(lvec_asin(-LVEC_R(0.0)) == LVEC_R(0.0) && signbit(lvec_asin(-LVEC_R(0.0))));
-    assert_true(lvec_asin(LVEC_R(1.0)) == LVEC_PI_2);
-    assert_true(lvec_asin(LVEC_R(-1.0)) == -LVEC_PI_2);
-    assert_true(lvec_acos(LVEC_R(1.0)) == LVEC_R(0.0));
-    assert_true(lvec_acos(LVEC_R(-1.0)) == LVEC_PI);
-    assert_true(lvec_acos(LVEC_R(0.0)) == LVEC_PI_2);
-    assert_true(ulp_err(lvec_asin(LVEC_R(0.5)), asinl(0.5L)) <= 0.5L);
-    assert_true(ulp_err(lvec_acos(LVEC_R(0.5)), acosl(0.5L)) <= 0.5L);
-    assert_true(ulp_err(lvec_acos(LVEC_R(-0.5)), acosl(-0.5L)) <= 0.5L);
-    /* clamped outside [-1, 1] */
-    assert_true(lvec_asin(LVEC_R(1.5)) == lvec_asin(LVEC_R(1.0)));
-    assert_true(lvec_asin(-LVEC_REAL_MAX) == lvec_asin(LVEC_R(-1.0)));
-    assert_true(lvec_acos(LVEC_R(1.0) + LVEC_EPS) == LVEC_R(0.0));
-    assert_true(lvec_acos(LVEC_R(-2.0)) == lvec_acos(LVEC_R(-1.0)));
-    assert_true(isnan(lvec_asin(to_real(NAN))) && isnan(lvec_acos(to_real(NAN))));
+    print_message("atan2_hp: max %.3Lf ulp at (y, x) = (%.17Lg, %.17Lg)\n", atan2_max,
+                  (long double)atan2_wy, (long double)atan2_wx);
+    assert_true(atan2_max <= ATAN2_ULP);
+    /* zeros and axes as lvec_atan2 (-0 acts as +0) */
+    assert_true(lvec_atan2_hp(LVEC_R(0.0), LVEC_R(0.0)) == LVEC_R(0.0));
+    assert_true(lvec_atan2_hp(LVEC_R(0.0), LVEC_R(-2.0)) == LVEC_PI);
+    assert_true(lvec_atan2_hp(-LVEC_R(0.0), LVEC_R(-2.0)) == LVEC_PI);
+    assert_true(lvec_atan2_hp(LVEC_R(3.0), LVEC_R(0.0)) == LVEC_PI_2);
+    assert_true(lvec_atan2_hp(LVEC_R(3.0), -LVEC_R(0.0)) == LVEC_PI_2);
 }
 
 /* ---- wrap ----------------------------------------------------------------- */
 
+/* The real next to x towards +-inf (dir > 0 or < 0). */
+static lvec_real step_real(lvec_real x, int dir)
+{
+#if LVEC_DOUBLE
+    return nextafter(x, dir > 0 ? INFINITY : -INFINITY);
+#else
+    return nextafterf(x, dir > 0 ? INFINITY : -INFINITY);
+#endif
+}
+
+/* lvec_wrap_pi (fsw/lvec_internal.h) maps [-3 pi, 3 pi) to [-pi, pi) with at
+ * most one add of +-LVEC_2PI. That add is exact (|x| and 2 pi lie within a
+ * factor 2 of each other), so the contract is: r is x, x - LVEC_2PI or
+ * x + LVEC_2PI exactly (compared in long double, where these sums are exact)
+ * and lies in [-LVEC_PI, LVEC_PI); only one of the three can. Against the
+ * true 2 pi the result is then off by LVEC_2PI's own rounding, per turn. */
+static long double wrap_max;
+static long wrap_turns[3]; /* results with k = -1, 0, 1 turns removed */
+
+static void wrap_check(lvec_real x)
+{
+    const long double two_pi = TWOPI_1L + TWOPI_2L;
+    const lvec_real r = lvec_wrap_pi(x);
+    const long double xl = (long double)x, rl = (long double)r, tp = (long double)LVEC_2PI;
+    int k;
+    assert_true(r >= -LVEC_PI && r < LVEC_PI);
+    if (rl == xl) {
+        k = 0;
+    } else if (rl == xl - tp) {
+        k = 1;
+    } else {
+        assert_true(rl == xl + tp);
+        k = -1;
+    }
+    wrap_turns[k + 1]++;
+    const long double e = fabsl(rl - (xl - (long double)k * two_pi));
+    if (e > wrap_max) wrap_max = e;
+}
+
 static void test_wrap(void **state)
 {
     (void)state;
-    long double emax = 0;
-    const long double xmax = (long double)LVEC_SINCOS_XMAX;
-    for (int i = 0; i < 1200000; i++) {
-        long double xl;
-        if (i < 400000) {
-            xl = xmax * (2.0L * urand() - 1.0L);
-        } else if (i < 800000) {
-            xl = powl(10.0L, -20.0L + 20.0L * urand()) * xmax * ((i & 1) ? -1.0L : 1.0L);
-        } else { /* odd multiples of pi, +- a few ulp: the range edges */
-            const long k = 2 * (long)(urand() * xmax / 6.4L) + 1;
-            xl = (long double)k * (TWOPI_1L / 2.0L) + (long double)k * (TWOPI_2L / 2.0L);
-            xl *= ((i & 1) ? -1.0L : 1.0L) * (1.0L + (long double)((i % 7) - 3) * (long double)LVEC_EPS);
-        }
-        const lvec_real x = to_real(xl);
-        const lvec_real r = lvec_wrap_pi(x);
-        assert_true(r >= -LVEC_PI && r < LVEC_PI);
-        const long double xx = (long double)x;
-        const long double k = nearbyintl(xx / (TWOPI_1L + TWOPI_2L));
-        long double ref = (xx - k * TWOPI_1L) - k * TWOPI_2L;
-        /* the same angle: compare modulo 2 pi (r may sit at the other edge) */
-        long double d = (long double)r - ref;
-        if (d > 3.0L) d -= TWOPI_1L + TWOPI_2L;
-        if (d < -3.0L) d += TWOPI_1L + TWOPI_2L;
-        if (fabsl(d) > emax) emax = fabsl(d);
+    const long double pi3 = 3.0L * (long double)LVEC_PI; /* the domain's ends, exact */
+    /* the smallest real >= -3 pi and the largest below 3 pi */
+    lvec_real lo = to_real(-pi3), hi = to_real(pi3);
+    if ((long double)lo < -pi3) lo = step_real(lo, 1);
+    if ((long double)hi >= pi3) hi = step_real(hi, -1);
+    wrap_max = 0;
+    wrap_turns[0] = wrap_turns[1] = wrap_turns[2] = 0;
+    for (int i = 0; i < 1000000; i++) {
+        wrap_check(to_real(pi3 * (2.0L * urand() - 1.0L)));
     }
-    print_message("wrap_pi: max abs err %.3Le\n", emax);
-    assert_true(emax <= WRAP_ABS);
+    /* tiny magnitudes, both signs */
+    for (int i = 0; i < 10000; i++) {
+        const lvec_real x = to_real(powl(10.0L, -30.0L * urand()));
+        wrap_check(x);
+        wrap_check(-x);
+    }
+    /* 2000 reals on either side of every edge: +-LVEC_PI, +-3 pi, 0, +-LVEC_2PI */
+    const lvec_real edge[7] = {LVEC_PI, -LVEC_PI, lo, hi, LVEC_R(0.0), LVEC_2PI, -LVEC_2PI};
+    for (int j = 0; j < 7; j++) {
+        for (int dir = -1; dir <= 1; dir += 2) {
+            lvec_real x = edge[j];
+            for (int i = 0; i < 2000 && x >= lo && x <= hi; i++) {
+                wrap_check(x);
+                x = step_real(x, dir);
+            }
+        }
+    }
+    const long double bound = fabsl((long double)LVEC_2PI - (TWOPI_1L + TWOPI_2L)) + 1e-18L;
+    print_message("wrap_pi on [-3 pi, 3 pi): %ld/%ld/%ld results with -1/0/+1 turns, "
+                  "max err vs the true 2 pi %.3Le (LVEC_2PI's rounding %.3Le)\n",
+                  wrap_turns[0], wrap_turns[1], wrap_turns[2], wrap_max, bound - 1e-18L);
+    assert_true(wrap_turns[0] > 0 && wrap_turns[1] > 0 && wrap_turns[2] > 0);
+    assert_true(wrap_max <= bound);
+    /* named values */
     assert_true(lvec_wrap_pi(LVEC_R(0.0)) == LVEC_R(0.0));
-    assert_true(fabsl((long double)lvec_wrap_pi(LVEC_PI) -
-                      ((long double)LVEC_PI - 6.28318530717958647693L)) <= 2.0L * (long double)LVEC_EPS);
-    assert_true(lvec_wrap_pi(-LVEC_PI) >= -LVEC_PI);
     assert_true(lvec_wrap_pi(LVEC_R(1.0)) == LVEC_R(1.0));
-    assert_true(lvec_abs(lvec_wrap_pi(LVEC_2PI)) <= LVEC_R(4.0) * LVEC_EPS);
-    const lvec_real big = lvec_wrap_pi(LVEC_REAL_MAX);
-    assert_true(big >= -LVEC_PI && big < LVEC_PI);
-    assert_true(isnan(lvec_wrap_pi(to_real(NAN))));
+    assert_true(lvec_wrap_pi(LVEC_PI) == -LVEC_PI);
+    assert_true(lvec_wrap_pi(-LVEC_PI) == -LVEC_PI);
+    assert_true(lvec_wrap_pi(LVEC_2PI) == LVEC_R(0.0));
+    assert_true(lvec_wrap_pi(-LVEC_2PI) == LVEC_R(0.0));
+    assert_true(lvec_wrap_pi(lo) >= -LVEC_PI && lvec_wrap_pi(hi) < LVEC_PI);
 }
 
 int main(void)
@@ -399,8 +435,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_sincos_sweep), cmocka_unit_test(test_sincos_special),
         cmocka_unit_test(test_atan2_sweep),  cmocka_unit_test(test_atan2_special),
-        cmocka_unit_test(test_asin_sweep),   cmocka_unit_test(test_asin_special),
-        cmocka_unit_test(test_wrap),
+        cmocka_unit_test(test_atan2_hp),     cmocka_unit_test(test_wrap),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
