@@ -9,8 +9,11 @@
  * returned cos nu, sin nu (tan(E/2) = sqrt((1-e)/(1+e)) tan(nu/2), with
  * tan(nu/2) = sin nu/(1 + cos nu) or (1 - cos nu)/sin nu, whichever is
  * well conditioned): the M for which the returned pair is exact.
- * Every bound asserted here is the one stated in docs/math.md; the measured
- * maxima are printed. Run in the f32 and the f64 build.
+ * The bounds of e <= 0.99 are those stated in docs/math.md; those of
+ * 0.99 <= e <= 0.999 are this test's own (docs/math.md gives that range "for
+ * information", from a sweep without the small |M|). The measured maxima are
+ * printed. Run in the f32 and the f64 build; the solver is static in the
+ * module's translation unit, which this test includes.
  */
 #include <stdarg.h>
 #include <stddef.h>
@@ -21,8 +24,7 @@
 #include <math.h>
 #include <stdio.h>
 
-#include "lvec_kepler.h"
-#include "lvec_math.h"
+#include "lvec_module.c"
 
 #define PI_L 3.14159265358979323846264338327950288L
 
@@ -31,11 +33,15 @@
 #define NU_MAX 1.5e-14L     /* |nu - nu_ref| [rad], e <= 0.99 (9.7e-15) */
 #define NU_MAX_E09 3.0e-15L /* e <= 0.9 (1.4e-15) */
 #define CS_MAX 1.2e-14L     /* |cos_nu - cos nu_ref|, |sin_nu - sin nu_ref| (7.5e-15) */
+#define NU_MAX_HIGH_E 1.2e-13L /* 0.99 <= e <= 0.999 (7.0e-14) */
+#define CS_MAX_HIGH_E 1.0e-13L /* (5.3e-14) */
 #else
 #define RESID_MAX 6.0e-7L   /* measured 4.9e-7 */
 #define NU_MAX 1.0e-5L      /* 5.9e-6 */
 #define NU_MAX_E09 1.5e-6L  /* 8.2e-7 */
 #define CS_MAX 1.0e-5L      /* 5.6e-6 */
+#define NU_MAX_HIGH_E 1.2e-4L  /* 0.99 <= e <= 0.999 (6.9e-5) */
+#define CS_MAX_HIGH_E 1.2e-4L  /* (6.6e-5) */
 #endif
 
 static long double kepler_E_ref(long double M, long double e)
@@ -93,19 +99,17 @@ static void k_check(lvec_real M, lvec_real e, kstats *st, long double *nu_out)
     if (nu_out) *nu_out = nul;
 }
 
-static void sweep(long double e_max, int ne, int nm, kstats *st, bool check_monotone)
+static void sweep(long double e_lo, long double e_hi, int ne, int nm, kstats *st)
 {
     for (int ie = 0; ie <= ne; ie++) {
-        const lvec_real e = (lvec_real)(e_max * (long double)ie / (long double)ne);
+        const lvec_real e = (lvec_real)(e_lo + (e_hi - e_lo) * (long double)ie / (long double)ne);
         long double prev = -10.0L;
         for (int im = 0; im < nm; im++) {
             const lvec_real M = (lvec_real)(-PI_L + 2.0L * PI_L * (long double)im / (long double)nm);
             if ((long double)M >= PI_L) continue;
             long double nu;
             k_check(M, e, st, &nu);
-            if (check_monotone) {
-                assert_true(nu >= prev);
-            }
+            assert_true(nu >= prev); /* monotone in M */
             prev = nu;
         }
         /* small |M| on a log scale, both signs */
@@ -121,7 +125,7 @@ static void test_kepler_sweep(void **state)
 {
     (void)state;
     kstats st = {0, 0, 0, 0, 0, 0};
-    sweep(0.99L, 198, 4000, &st, true);
+    sweep(0.0L, 0.99L, 198, 4000, &st);
     print_message("kepler (ITER=%d), e <= 0.99: max residual %.3Le, max |nu err| %.3Le rad "
                   "(at M=%.9Lg e=%.4Lg), e <= 0.9: %.3Le rad, max cos/sin nu err %.3Le\n",
                   LVEC_KEPLER_ITER, st.resid, st.nu, st.w_M, st.w_e, st.nu_e09, st.cs);
@@ -131,24 +135,21 @@ static void test_kepler_sweep(void **state)
     assert_true(st.cs <= CS_MAX);
 }
 
-static void test_kepler_high_e_info(void **state)
+/* 0.99 <= e <= 0.999, the same sweep (uniform and small |M|): the residual
+ * keeps the bound of e <= 0.99; nu near perihelion is conditioned by
+ * dnu/dM = sqrt((1+e)/(1-e)^3) (4.5e4 at e = 0.999), so nu and its cosine and
+ * sine have bars of their own, about 1.7x the measured maxima. */
+static void test_kepler_high_e(void **state)
 {
     (void)state;
     kstats st = {0, 0, 0, 0, 0, 0};
-    for (int ie = 0; ie <= 9; ie++) {
-        const lvec_real e = (lvec_real)(0.99L + 0.001L * (long double)ie);
-        long double prev = -10.0L;
-        for (int im = 0; im < 4000; im++) {
-            const lvec_real M = (lvec_real)(-PI_L + 2.0L * PI_L * (long double)im / 4000.0L);
-            long double nu;
-            k_check(M, e, &st, &nu);
-            assert_true(nu >= prev);
-            prev = nu;
-        }
-    }
-    print_message("kepler (information) 0.99 <= e <= 0.999: max residual %.3Le, "
-                  "max |nu err| %.3Le rad (at M=%.9Lg e=%.4Lg)\n",
-                  st.resid, st.nu, st.w_M, st.w_e);
+    sweep(0.99L, 0.999L, 18, 4000, &st);
+    print_message("kepler 0.99 <= e <= 0.999: max residual %.3Le, max |nu err| %.3Le rad "
+                  "(at M=%.9Lg e=%.4Lg), max cos/sin nu err %.3Le\n",
+                  st.resid, st.nu, st.w_M, st.w_e, st.cs);
+    assert_true(st.resid <= RESID_MAX);
+    assert_true(st.nu <= NU_MAX_HIGH_E);
+    assert_true(st.cs <= CS_MAX_HIGH_E);
 }
 
 static void test_kepler_special(void **state)
@@ -188,7 +189,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_kepler_sweep),
-        cmocka_unit_test(test_kepler_high_e_info),
+        cmocka_unit_test(test_kepler_high_e),
         cmocka_unit_test(test_kepler_special),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
