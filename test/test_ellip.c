@@ -1,8 +1,11 @@
 /*
- * test_ellip.c - lvec_ellip_agm / lvec_ellip_ke against independent truth:
- * the tabulated K, E (test/vectors, scipy/Cephes), Legendre's relation,
- * the Maclaurin series of s = (K - E)/(m K), and the logarithmic asymptote
- * of K as m -> 1 (host libm). Built for f32 and f64.
+ * test_ellip.c - lvec_ellip_agm (fsw/math/ellip.c) against independent
+ * truth: the tabulated K, E (test/vectors, scipy/Cephes), Legendre's
+ * relation, the Maclaurin series of s = (K - E)/(m K), and the logarithmic
+ * asymptote of K as m -> 1 (host libm). K and E are formed from the kernel's
+ * outputs as its users form them, in the build's precision:
+ * K = pi/(2 agm), E = K (1 - m s). Built for f32 and f64; the kernel is
+ * static in the module's translation unit, which this test includes.
  */
 #include <stdarg.h>
 #include <stddef.h>
@@ -13,7 +16,7 @@
 #include <math.h>
 #include <stdio.h>
 
-#include "lvec_ellip.h"
+#include "lvec_module.c"
 #include "vectors/ellip_vectors.h"
 
 #define PI_D 3.14159265358979323846
@@ -38,6 +41,17 @@
 
 static double rel(double x, double ref) { return fabs(x - ref) / fabs(ref); }
 
+/* K and E of m (complement m1 > 0) from the AGM kernel, in the build's precision. */
+static void ke_of(lvec_real m, lvec_real m1, lvec_real *K, lvec_real *E)
+{
+    lvec_real agm, s;
+    assert_true(m1 > LVEC_R(0.0));
+    lvec_ellip_agm(m, m1, &agm, &s);
+    *K = LVEC_PI_2 / agm;
+    *E = *K * (LVEC_R(1.0) - m * s);
+    assert_true(lvec_finite(*K) && lvec_finite(*E));
+}
+
 static void test_table(void **state)
 {
     (void)state;
@@ -45,7 +59,7 @@ static void test_table(void **state)
     for (size_t i = 0; i < ELLIP_NVEC; i++) {
         const ellip_vec *v = &ellip_vectors[i];
         lvec_real K = -1, E = -1;
-        assert_true(lvec_ellip_ke((lvec_real)v->m, (lvec_real)v->m1, &K, &E));
+        ke_of((lvec_real)v->m, (lvec_real)v->m1, &K, &E);
         double ek = rel((double)K, v->K), ee = rel((double)E, v->E);
         if (ek > emax_k) emax_k = ek;
         if (ee > emax_e) emax_e = ee;
@@ -64,7 +78,7 @@ static void test_named_values(void **state)
 {
     (void)state;
     lvec_real K, E;
-    assert_true(lvec_ellip_ke(LVEC_R(0.5), LVEC_R(0.5), &K, &E));
+    ke_of(LVEC_R(0.5), LVEC_R(0.5), &K, &E);
     assert_true(rel((double)K, 1.8540746773013719) <= TOL_K);
     assert_true(rel((double)E, 1.3506438810476755) <= TOL_E_LOW);
 }
@@ -89,8 +103,8 @@ static void test_legendre(void **state)
             m = LVEC_R(1.0) - m1;
         }
         lvec_real K, E, Kp, Ep;
-        assert_true(lvec_ellip_ke(m, m1, &K, &E));
-        assert_true(lvec_ellip_ke(m1, m, &Kp, &Ep));
+        ke_of(m, m1, &K, &E);
+        ke_of(m1, m, &Kp, &Ep);
         double lhs = (double)E * (double)Kp + (double)Ep * (double)K - (double)K * (double)Kp;
         double e = rel(lhs, PI_D / 2.0);
         if (e > emax) emax = e;
@@ -164,11 +178,9 @@ static void test_m1_zero(void **state)
     lvec_real agm = -1, s = -1;
     lvec_ellip_agm(LVEC_R(1.0), LVEC_R(0.0), &agm, &s);
     assert_true(agm == LVEC_R(0.0) && s == LVEC_R(1.0));
-    lvec_real K = LVEC_R(7.0), E = LVEC_R(8.0);
-    assert_false(lvec_ellip_ke(LVEC_R(1.0), LVEC_R(0.0), &K, &E));
-    assert_true(K == LVEC_R(7.0) && E == LVEC_R(8.0));
-    /* m = 0 exactly: K = E = pi/2 */
-    assert_true(lvec_ellip_ke(LVEC_R(0.0), LVEC_R(1.0), &K, &E));
+    /* m = 0 exactly: K = E = pi/2 (agm = 1, s = 1/2: test_s_series) */
+    lvec_real K, E;
+    ke_of(LVEC_R(0.0), LVEC_R(1.0), &K, &E);
     assert_true(rel((double)K, PI_D / 2) <= TOL_K && K == E);
 }
 
