@@ -1,9 +1,13 @@
 /*
- * test_jacobi.c - lvec_jacobi (sn, cn, dn by descending Landen) against an
- * mpmath table (test/vectors/jacobi_vectors.h, 60 digits), the inverse
- * against the table's arguments, the algebraic identities on a sweep, the
- * trigonometric and hyperbolic limits (host libm), and bad inputs.
- * Built for f32 and f64.
+ * test_jacobi.c - sn, cn, dn by descending Landen (fsw/math/jacobi.c)
+ * against an mpmath table (test/vectors/jacobi_vectors.h, 60 digits), the
+ * inverse against the table's arguments, the algebraic identities on a
+ * sweep, the trigonometric and hyperbolic limits (host libm), and m1 = 0.
+ * The parameter is prepared as the module's caller (model/a1.c) does: m1
+ * clamped to at least LVEC_REAL_MIN, the AGM of lvec_ellip_agm(1 - m1, m1);
+ * a function of u is lvec_jacobi_theta at theta = u pi/(2K).
+ * Built for f32 and f64; the kernels are static in the module's translation
+ * unit, which this test includes.
  */
 #include <stdarg.h>
 #include <stddef.h>
@@ -13,9 +17,8 @@
 
 #include <math.h>
 #include <stdio.h>
-#include <string.h>
 
-#include "lvec_jacobi.h"
+#include "lvec_module.c"
 #include "vectors/jacobi_vectors.h"
 
 #define PI_D 3.14159265358979323846
@@ -44,9 +47,22 @@ static double wrap(double a)
     return a;
 }
 
-static void prep(double m1, lvec_jacobi_prep *jp, bool *cl)
+/* The Landen moduli of m = 1 - m1, as the caller prepares them. */
+static void prep(double m1, lvec_jacobi_prep *jp)
 {
-    assert_int_equal(lvec_jacobi_init((lvec_real)(1.0 - m1), (lvec_real)m1, jp, cl), LVEC_OK);
+    lvec_real m1r = (lvec_real)m1, agm, s;
+    if (m1r < LVEC_REAL_MIN) {
+        m1r = LVEC_REAL_MIN; /* the caller's clamp */
+    }
+    lvec_ellip_agm(LVEC_R(1.0) - m1r, m1r, &agm, &s);
+    lvec_jacobi_init((lvec_real)(1.0 - m1), m1r, agm, jp);
+}
+
+/* sn, cn, dn of u: theta = u pi/(2K) */
+static void jac_u(const lvec_jacobi_prep *jp, lvec_real u, lvec_real *sn, lvec_real *cn,
+                  lvec_real *dn)
+{
+    lvec_jacobi_theta(jp, u * jp->th_per_u, sn, cn, dn);
 }
 
 static void test_table(void **state)
@@ -56,14 +72,13 @@ static void test_table(void **state)
     for (size_t i = 0; i < JACOBI_NVEC; i++) {
         const jacobi_vec *v = &jacobi_vectors[i];
         lvec_jacobi_prep jp;
-        bool cl = true;
         lvec_real sn, cn, dn;
-        prep(v->m1, &jp, &cl);
-        assert_false(cl);
+        assert_true((lvec_real)v->m1 >= LVEC_REAL_MIN); /* every row without the clamp */
+        prep(v->m1, &jp);
         double e = fabs((double)jp.K - v->K) / v->K;
         if (e > ek) ek = e;
         assert_true(e <= TOL_K);
-        lvec_jacobi_u(&jp, (lvec_real)v->u, &sn, &cn, &dn);
+        jac_u(&jp, (lvec_real)v->u, &sn, &cn, &dn);
         /* absolute error per unit of (1 + |u|): the argument's rounding, eps u,
          * moves the functions by up to eps u */
         e = fmax(fabs((double)sn - v->sn), fmax(fabs((double)cn - v->cn), fabs((double)dn - v->dn)));
@@ -109,7 +124,7 @@ static void test_identities(void **state)
     double emax = 0;
     for (size_t j = 0; j < sizeof m1s / sizeof m1s[0]; j++) {
         lvec_jacobi_prep jp;
-        prep(m1s[j], &jp, NULL);
+        prep(m1s[j], &jp);
         for (int i = -400; i <= 400; i++) {
             lvec_real sn, cn, dn;
             lvec_jacobi_theta(&jp, (lvec_real)(i * (PI_D / 400.0)), &sn, &cn, &dn);
@@ -129,19 +144,19 @@ static void test_limits(void **state)
     (void)state;
     lvec_jacobi_prep jp;
     double e0 = 0, e1 = 0;
-    prep(1.0, &jp, NULL);
+    prep(1.0, &jp);
     assert_true(fabs((double)jp.K - PI_D / 2) <= TOL_K);
     for (int i = -50; i <= 50; i++) {
         double u = 0.07 * i;
         lvec_real sn, cn, dn;
-        lvec_jacobi_u(&jp, (lvec_real)u, &sn, &cn, &dn);
+        jac_u(&jp, (lvec_real)u, &sn, &cn, &dn);
         e0 = fmax(e0, fmax(fabs((double)sn - sin(u)), fmax(fabs((double)cn - cos(u)), fabs((double)dn - 1.0))));
     }
-    prep(1e-30, &jp, NULL); /* K = 35.9; sn - tanh = O(m1 sinh^2 u) there */
+    prep(1e-30, &jp); /* K = 35.9; sn - tanh = O(m1 sinh^2 u) there */
     for (int i = -50; i <= 50; i++) {
         double u = 0.05 * i;
         lvec_real sn, cn, dn;
-        lvec_jacobi_u(&jp, (lvec_real)u, &sn, &cn, &dn);
+        jac_u(&jp, (lvec_real)u, &sn, &cn, &dn);
         e1 = fmax(e1, fmax(fabs((double)sn - tanh(u)),
                             fmax(fabs((double)cn - 1 / cosh(u)), fabs((double)dn - 1 / cosh(u)))));
     }
@@ -150,27 +165,25 @@ static void test_limits(void **state)
     assert_true(e1 <= TOL_F);
 }
 
-static void test_bad(void **state)
+/* m1 = 0 (on a separatrix): clamped by the caller to LVEC_REAL_MIN, K finite
+ * (the largest the build holds: ln(4/sqrt(REAL_MIN)), 45.1 / 355.6), and for
+ * |u| << K the functions are tanh and sech. */
+static void test_m1_zero(void **state)
 {
     (void)state;
-    lvec_jacobi_prep jp, keep;
-    bool cl = false;
-    memset(&keep, 0x5a, sizeof keep);
-    jp = keep;
-    assert_int_equal(lvec_jacobi_init(LVEC_R(0.5), LVEC_R(0.5), NULL, NULL), LVEC_E_NULL);
-    assert_int_equal(lvec_jacobi_init(LVEC_R(-0.1), LVEC_R(1.1), &jp, NULL), LVEC_E_RANGE);
-    assert_int_equal(lvec_jacobi_init(LVEC_R(1.1), LVEC_R(-0.1), &jp, NULL), LVEC_E_RANGE);
-    assert_int_equal(lvec_jacobi_init(LVEC_R(0.5), LVEC_R(0.4), &jp, NULL), LVEC_E_RANGE);
-    assert_int_equal(lvec_jacobi_init((lvec_real)NAN, LVEC_R(0.5), &jp, NULL), LVEC_E_RANGE);
-    assert_int_equal(lvec_jacobi_init(LVEC_R(0.5), (lvec_real)INFINITY, &jp, NULL), LVEC_E_RANGE);
-    assert_memory_equal(&jp, &keep, sizeof jp);
-    /* m1 = 0: clamped, finite K */
-    assert_int_equal(lvec_jacobi_init(LVEC_R(1.0), LVEC_R(0.0), &jp, &cl), LVEC_OK);
-    assert_true(cl);
-    assert_true(isfinite((double)jp.K) && jp.K > LVEC_R(30.0));
+    lvec_jacobi_prep jp;
     lvec_real sn, cn, dn;
-    lvec_jacobi_u(&jp, LVEC_R(1.0), &sn, &cn, &dn);
-    assert_true(fabs((double)sn - tanh(1.0)) <= TOL_F);
+    prep(0.0, &jp);
+    const double Kasy = log(4.0) - 0.5 * log((double)LVEC_REAL_MIN);
+    print_message("m1 = 0 -> REAL_MIN: K %.17g (asymptote %.17g)\n", (double)jp.K, Kasy);
+    assert_true(isfinite((double)jp.K) && fabs((double)jp.K - Kasy) <= TOL_K * Kasy);
+    for (int i = -20; i <= 20; i++) {
+        const double u = 0.1 * i;
+        jac_u(&jp, (lvec_real)u, &sn, &cn, &dn);
+        assert_true(fabs((double)sn - tanh(u)) <= TOL_F * (1.0 + fabs(u)));
+        assert_true(fabs((double)cn - 1.0 / cosh(u)) <= TOL_F * (1.0 + fabs(u)));
+        assert_true(fabs((double)dn - 1.0 / cosh(u)) <= TOL_F * (1.0 + fabs(u)));
+    }
 }
 
 int main(void)
@@ -179,7 +192,7 @@ int main(void)
         cmocka_unit_test(test_table),
         cmocka_unit_test(test_identities),
         cmocka_unit_test(test_limits),
-        cmocka_unit_test(test_bad),
+        cmocka_unit_test(test_m1_zero),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
