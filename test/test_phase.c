@@ -1,6 +1,9 @@
 /*
- * test_phase.c - the fixed-point orbital phase (fsw/lvec_phase.c) against
- * long-double arithmetic, and the integer-time helpers at the int64 edges.
+ * test_phase.c - the fixed-point orbital phase (fsw/orbit/phase.c) against
+ * long-double arithmetic, the whole-orbit turns (lvec_turn_q64,
+ * lvec_turn_frac) against exact 128-bit integer arithmetic, and the
+ * integer-time helpers at the int64 edges. The functions are static in the
+ * module's translation unit, which this test includes.
  */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -10,7 +13,7 @@
 
 #include <math.h>
 
-#include "lvec_phase.h"
+#include "lvec_module.c"
 
 /* the phase as a long double number of revolutions */
 static long double phase_rev(uint64_t hi, uint64_t lo, int64_t dt)
@@ -35,7 +38,7 @@ static void test_rate_from_period(void **unused)
     size_t i;
     (void)unused;
     for (i = 0; i < sizeof periods / sizeof periods[0]; i++) {
-        uint64_t hi, lo;
+        uint64_t hi = 0u, lo = 0u; /* written on success only */
         long double exact = 1.0e6L / (long double)periods[i];
         long double got;
         assert_true(lvec_phase_rate_period(periods[i], &hi, &lo));
@@ -89,7 +92,7 @@ static void test_rate_period_exact(void **unused)
     int k;
     (void)unused;
     for (i = 0; i < sizeof edge / sizeof edge[0]; i++) {
-        uint64_t hi, lo, rh, rl;
+        uint64_t hi = 0u, lo = 0u, rh, rl;
         assert_true(lvec_phase_rate_period(edge[i], &hi, &lo));
         rate_bitwise(edge[i], &rh, &rl);
         assert_true(hi == rh && lo == rl);
@@ -149,6 +152,139 @@ static void test_phase_angle(void **unused)
     }
 }
 
+/* ---- whole-orbit turns ------------------------------------------------------ */
+
+/* Exact truth: 128-bit integers (a GCC extension; __extension__ keeps
+ * -Wpedantic quiet). A fraction of a turn phi in [0, 1) whose bits all lie at
+ * or above 2^-128 is held exactly as A = phi 2^128. */
+__extension__ typedef unsigned __int128 u128;
+
+#define TWO64L 18446744073709551616.0L
+
+/* Q0.128 turns, taken as signed, in [-1/2, 1/2) as long double (rounds at 2^-64 relative). */
+static long double q128_turns(u128 p)
+{
+    const u128 half = (u128)1 << 127;
+    if (p >= half) {
+        const u128 m = (u128)0 - p;
+        return -((long double)(uint64_t)(m >> 64) + (long double)(uint64_t)m / TWO64L) / TWO64L;
+    }
+    return ((long double)(uint64_t)(p >> 64) + (long double)(uint64_t)p / TWO64L) / TWO64L;
+}
+
+/* |a - b| taken modulo whole turns */
+static long double turn_dist(long double a, long double b)
+{
+    long double d = a - b;
+    d -= roundl(d);
+    return fabsl(d);
+}
+
+/*
+ * lvec_turn_q64(f) is frac(f) truncated to Q0.64, exactly; lvec_turn_frac(dN, q)
+ * is frac(dN f) in [-1/2, 1/2] from the exact product dN q mod 2^64. Its error
+ * against the exact frac(dN f) is then |dN| times the truncation of f (zero
+ * for every float f here and for the double f with no bits below 2^-64; below
+ * 2^-64 otherwise) plus the rounding of the result to a real, which keeps
+ * full relative precision near 0 (both 32-bit words, also in float):
+ * EPS |t| + 2^-56. Asserted per point, and the excess over the result's own
+ * rounding: below 2^-32 turn (float) and 2^-60 (double) where f is exact in
+ * Q0.64, below 1e6 2^-64 = 2^-44 for the double f that are not. (A fixed
+ * absolute bar of 2^-32 / 2^-60 on the result itself would lie below the
+ * precision's resolution of a result near 1/2: ulp 2^-24 / 2^-53.)
+ * Between dN and dN + 1 the result steps by frac(f) as held, up to the two
+ * roundings, and exactly (as every result) where f has few bits.
+ */
+static void test_turn_frac(void **unused)
+{
+    static const double fs[] = {1e-10, 3e-12, 1.2345678e-3, 0.4999999, 0.5123456789,
+                                0.9999999, 1000.123456789, 1999.87654321,
+                                /* dyadic, few bits: every result exact */
+                                1000.375, 0.25, 0.5, 0x1p-30, 0.5 + 0x1p-20};
+    const int n_exact = 5;
+    const int n_f = (int)(sizeof fs / sizeof fs[0]);
+    int32_t dns[64];
+    int n_dn = 0;
+    long double worst_ratio = 0.0L, worst_abs = 0.0L;
+    long double excess_exact = 0.0L, excess_trunc = 0.0L; /* over the result's rounding */
+    uint32_t x = 2463534242u;
+    (void)unused;
+    {
+        static const int32_t fixed[] = {0, 1, 2, 3, 10, 1000, 4097, 65536, 123457, 999999, 1000000};
+        for (size_t i = 0; i < sizeof fixed / sizeof fixed[0]; i++) {
+            dns[n_dn++] = fixed[i];
+            if (fixed[i] != 0) dns[n_dn++] = -fixed[i];
+        }
+        while (n_dn < 64) { /* and some pseudo-random ones in [-1e6, 1e6] */
+            x ^= x << 13;
+            x ^= x >> 17;
+            x ^= x << 5;
+            dns[n_dn++] = (int32_t)(x % 2000001u) - 1000000;
+        }
+    }
+    for (int i = 0; i < n_f; i++) {
+        const lvec_real f = (lvec_real)fs[i];
+        const bool exact = i >= n_f - n_exact;
+        /* phi = frac(f) exactly in long double, then A = phi 2^128 (all bits above 2^-128) */
+        const long double fl = (long double)f;
+        const long double phi = fl - floorl(fl);
+        const long double a_ld = ldexpl(phi, 128);
+        assert_true(floorl(a_ld) == a_ld);
+        const u128 A = (u128)a_ld;
+        const uint64_t q = lvec_turn_q64(f);
+        /* the Q0.64 of f is frac(f) truncated, to the bit */
+        assert_true(q == (uint64_t)(A >> 64));
+        const long double trunc = (long double)(uint64_t)A / TWO64L / TWO64L; /* phi - q 2^-64 */
+        const long double qc = q128_turns((u128)q << 64); /* frac(f) as held, centred */
+        if (exact) {
+            assert_true(trunc == 0.0L);
+        }
+        for (int j = 0; j < n_dn; j++) {
+            const int32_t dN = dns[j];
+            const long double t_ex = q128_turns((u128)(__extension__(__int128)dN) * A);
+            const lvec_real t = lvec_turn_frac(dN, q);
+            const long double err = turn_dist((long double)t, t_ex);
+            const long double fix = fabsl((long double)dN) * trunc; /* the fixed-point part */
+            const long double bound = fix + (long double)LVEC_EPS * fabsl(t_ex) + 0x1p-56L;
+            assert_true(t >= LVEC_R(-0.5) && t <= LVEC_R(0.5));
+            if (err > bound) {
+                print_error("f %.17g dN %d: frac %.21Lg, exact %.21Lg (err %.3Le > %.3Le)\n",
+                            (double)f, (int)dN, (long double)t, t_ex, err, bound);
+                fail();
+            }
+            if (err / bound > worst_ratio) worst_ratio = err / bound;
+            if (err > worst_abs) worst_abs = err;
+            {
+                const long double ex = fmaxl(err - (long double)LVEC_EPS * fabsl(t_ex), 0.0L);
+                if (trunc == 0.0L) {
+                    excess_exact = fmaxl(excess_exact, ex);
+                } else {
+                    excess_trunc = fmaxl(excess_trunc, ex);
+                }
+            }
+            /* the step to dN + 1 is frac(f) as held, up to the two roundings */
+            const lvec_real t1 = lvec_turn_frac(dN + 1, q);
+            const long double step = turn_dist((long double)t1 - (long double)t, qc);
+            assert_true(step <= (long double)LVEC_EPS * (fabsl((long double)t) + fabsl((long double)t1)) +
+                                    0x1p-55L);
+            if (exact) { /* few bits: no rounding anywhere */
+                assert_true((long double)t == t_ex || turn_dist((long double)t, t_ex) == 0.0L);
+                assert_true(step == 0.0L);
+            }
+        }
+    }
+    print_message("turns: %d reals x %d dN (|dN| <= 1e6): max error %.3Le turn, max error / bound %.3Lf; "
+                  "beyond the result's rounding: %.3Le (f exact in Q0.64), %.3Le (f truncated)\n",
+                  n_f, n_dn, worst_abs, worst_ratio, excess_exact, excess_trunc);
+    assert_true(excess_exact <= (LVEC_DOUBLE ? 0x1p-60L : 0x1p-32L));
+    assert_true(excess_trunc <= 0x1p-44L);
+#if !LVEC_DOUBLE
+    /* tiny f: the low word carries it (the high word alone would give 0) */
+    assert_true(lvec_turn_frac(1, lvec_turn_q64(1e-10f)) == 1e-10f);
+    assert_true(lvec_turn_frac(-1, lvec_turn_q64(1e-10f)) == -1e-10f);
+#endif
+}
+
 static void test_time_diff_edges(void **unused)
 {
     int64_t d = 42;
@@ -171,6 +307,7 @@ int main(void)
         cmocka_unit_test(test_rate_period_exact),
         cmocka_unit_test(test_phase_vs_long_double),
         cmocka_unit_test(test_phase_angle),
+        cmocka_unit_test(test_turn_frac),
         cmocka_unit_test(test_time_diff_edges),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
