@@ -1,6 +1,7 @@
 /*
- * test_a1.c - lvec_a1 (closed-form a0 + a1 cos(eps) motion) against a
- * brute-force truth: the averaged equation integrated in the INERTIAL orbit
+ * test_a1.c - the a1 solution (fsw/model/a1.c: closed-form a0 + a1 cos(eps)
+ * motion; lvec_a1_plan_of, lvec_a1_write, lvec_a1_eval, lvec_a1_period)
+ * against a brute-force truth: the averaged equation integrated in the INERTIAL orbit
  * frame, dl_O/dnu = (k0 + k1 l.e_r) e_r x l_O, e_r = (sin nu, 0, cos nu), by
  * the 3-stage Gauss-Legendre method (order 6, double, 2048 steps per orbit;
  * its own step-halving error is checked), then projected on (tau, n, e_r).
@@ -8,9 +9,12 @@
  * phase bookkeeping are all tested at once. Regimes: two and four real
  * roots, pure a1 (k0 = 0), k1 of both signs, near a relative equilibrium (and
  * on one), near and on a separatrix, k1 -> 0 against the rigid rotation
- * (host libm closed form), horizon independence, conservation, bad inputs.
- * Built for f32 and f64; the f32 build is held against the same double truth
- * over 10 orbits.
+ * (host libm closed form), horizon independence, conservation, extreme
+ * inputs. The inputs are those the module's caller guarantees (|k0|, |k1| <=
+ * 1e3, c0 unit to rounding, |dnu_frac| < 2 pi). Built for f32 and f64; the
+ * f32 build is held against the same double truth over 10 orbits. The
+ * functions are static in the module's translation unit, which this test
+ * includes.
  */
 #include <stdarg.h>
 #include <stddef.h>
@@ -22,7 +26,22 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "lvec_a1.h"
+#include "lvec_module.c"
+
+/* A solution as the module keeps it: the plan, and the block written from it. */
+typedef struct {
+    lvec_a1_plan p;
+    lvec_a1blk b;
+} a1sol;
+
+static lvec_status a1_setup(lvec_real k0, lvec_real k1, const lvec_real c0[3], a1sol *s)
+{
+    const lvec_status rc = lvec_a1_plan_of(k0, k1, c0, &s->p);
+    if (rc == LVEC_OK) {
+        lvec_a1_write(&s->p, &s->b);
+    }
+    return rc;
+}
 
 #define PI_D 3.14159265358979323846
 #define NSTEP 1024 /* truth steps per orbit (the truth runs at half this step) */
@@ -124,11 +143,11 @@ static run_res run(double k0_in, double k1_in, const double c0_in[3], int orbits
 {
     double c0[3] = {c0_in[0], c0_in[1], c0_in[2]};
     unit(c0);
-    lvec_a1 sol;
+    a1sol sol;
     lvec_real c0r[3] = {(lvec_real)c0[0], (lvec_real)c0[1], (lvec_real)c0[2]};
     lvec_real k0r = (lvec_real)k0_in, k1r = (lvec_real)k1_in;
-    assert_int_equal(lvec_a1_setup(k0r, k1r, c0r, &sol), LVEC_OK);
-    if (flags) *flags = sol.flags;
+    assert_int_equal(a1_setup(k0r, k1r, c0r, &sol), LVEC_OK);
+    if (flags) *flags = sol.p.flags;
     double k0 = (double)k0r, k1 = (double)k1r;
     for (int j = 0; j < 3; j++) c0[j] = (double)c0r[j];
     unit(c0);
@@ -136,15 +155,15 @@ static run_res run(double k0_in, double k1_in, const double c0_in[3], int orbits
     double H0 = c0[1] - k0 * c0[2] - 0.5 * k1 * c0[2] * c0[2];
     ld l[3] = {c0[0], c0[1], c0[2]}, l2[3] = {c0[0], c0[1], c0[2]};
     const ld h = 2 * 3.141592653589793238462643383279503L / NSTEP;
-    run_res r = {0, 0, 0, 0, (double)sol.m1, 0};
+    run_res r = {0, 0, 0, 0, (double)sol.p.m1, 0};
     /* conditioning: the same module from y0 shifted by 30 eps */
-    lvec_a1 solp;
+    a1sol solp;
     const double dlt = 30.0 * (double)LVEC_EPS;
     {
         double cp[3] = {c0[0], c0[1] + dlt, c0[2]};
         unit(cp);
         lvec_real cpr[3] = {(lvec_real)cp[0], (lvec_real)cp[1], (lvec_real)cp[2]};
-        assert_int_equal(lvec_a1_setup(k0r, k1r, cpr, &solp), LVEC_OK);
+        assert_int_equal(a1_setup(k0r, k1r, cpr, &solp), LVEC_OK);
     }
     for (long i = 1; i <= (long)orbits * NSTEP; i++) {
         gl6_step(&p, (ld)(i - 1) * h, h, l);
@@ -158,10 +177,10 @@ static run_res run(double k0_in, double k1_in, const double c0_in[3], int orbits
         lvec_real c[3];
         to_turning(nu, l2, t);
         to_turning(nu, l, t1);
-        assert_int_equal(lvec_a1_eval(&sol, dN, (lvec_real)frac, c), LVEC_OK);
+        lvec_a1_eval(&sol.b, dN, (lvec_real)frac, c);
         {
             lvec_real cq[3];
-            assert_int_equal(lvec_a1_eval(&solp, dN, (lvec_real)frac, cq), LVEC_OK);
+            lvec_a1_eval(&solp.b, dN, (lvec_real)frac, cq);
             for (int j = 0; j < 3; j++)
                 r.cond = fmax(r.cond, fabs((double)cq[j] - (double)c[j]) / dlt * (double)LVEC_EPS);
         }
@@ -182,10 +201,12 @@ static run_res run(double k0_in, double k1_in, const double c0_in[3], int orbits
 #define TOL_L 1e-9
 #define TOL_NORM 4e-16
 #define TOL_H 2e-15
+#define TOL_PER 4.5e-16 /* period of the rigid rotation, relative (measured 0) */
 #else
 #define TOL_L 1e-4
 #define TOL_NORM 2.5e-7
 #define TOL_H 2e-6
+#define TOL_PER 2.4e-7 /* (measured 3.3e-8) */
 #endif
 
 static void check(const char *name, run_res r, double tol)
@@ -196,6 +217,17 @@ static void check(const char *name, run_res r, double tol)
     assert_true(r.err <= tol);
     assert_true(r.dnorm <= TOL_NORM);
     assert_true(r.dH <= TOL_H);
+}
+
+/* l finite and unit to rounding */
+static void check_unit(const lvec_real c[3])
+{
+    double n = 0;
+    for (int i = 0; i < 3; i++) {
+        assert_true(isfinite((double)c[i]));
+        n += (double)c[i] * (double)c[i];
+    }
+    assert_true(fabs(sqrt(n) - 1.0) <= TOL_NORM);
 }
 
 /* ---- regimes ------------------------------------------------------------- */
@@ -232,11 +264,11 @@ static void test_four_roots(void **state)
             double a = 0.37 + 2 * PI_D * i / 400.0, b = 0.11 + PI_D * (i % 17) / 17.0;
             double c[3] = {sin(b) * cos(a), sin(b) * sin(a), cos(b)};
             lvec_real cr[3] = {(lvec_real)c[0], (lvec_real)c[1], (lvec_real)c[2]};
-            lvec_a1 sol;
-            assert_int_equal(lvec_a1_setup((lvec_real)ks[kk][0], (lvec_real)ks[kk][1], cr, &sol),
+            a1sol sol;
+            assert_int_equal(a1_setup((lvec_real)ks[kk][0], (lvec_real)ks[kk][1], cr, &sol),
                              LVEC_OK);
-            if (!(sol.flags & LVEC_A1_F_ROOTS4) || (sol.flags & LVEC_A1_F_NEAR_SEP) ||
-                sol.m1 < LVEC_R(0.01))
+            if (!(sol.p.flags & LVEC_A1_F_ROOTS4) || (sol.p.flags & LVEC_A1_F_NEAR_SEP) ||
+                sol.p.m1 < LVEC_R(0.01))
                 continue;
             taken++;
             char name[64];
@@ -299,16 +331,16 @@ static void test_equilibrium(void **state)
         if (e2_at(k0, k1, al[i]) >= 0) continue;
         found++;
         double le[3] = {0.0, sin(al[i]), cos(al[i])};
-        lvec_a1 sol;
+        a1sol sol;
         lvec_real c0[3] = {(lvec_real)le[0], (lvec_real)le[1], (lvec_real)le[2]}, c[3];
-        assert_int_equal(lvec_a1_setup((lvec_real)k0, (lvec_real)k1, c0, &sol), LVEC_OK);
+        assert_int_equal(a1_setup((lvec_real)k0, (lvec_real)k1, c0, &sol), LVEC_OK);
         double emax = 0;
         for (int j = 0; j <= 200; j++) {
-            assert_int_equal(lvec_a1_eval(&sol, j / 2, (lvec_real)(0.37 * j), c), LVEC_OK);
+            lvec_a1_eval(&sol.b, j / 2, (lvec_real)(0.37 * (j % 17)), c);
             emax = fmax(emax, dist3(le, c));
         }
         print_message("on the centre at alpha %.4f: flags %#x, max drift %.2e\n", al[i],
-                      sol.flags, emax);
+                      sol.p.flags, emax);
         assert_true(emax <= 8.0 * (double)LVEC_EPS);
         /* near it: amplitudes 1e-3 and 1e-7 */
         const double amp[2] = {1e-3, 1e-7};
@@ -380,16 +412,16 @@ static void test_separatrix(void **state)
     {
         assert_true(sep_point(k0, k1, 1e-7, c0, &as));
         run_res r = run(k0, k1, c0, ORBITS, 97, &f, NULL);
-        lvec_a1 s1, s2;
+        a1sol s1, s2;
         lvec_real a[3], b[3];
         double c1[3] = {c0[0], c0[1], c0[2]}, c2[3] = {c0[0], c0[1] + 1e-9, c0[2]}, sens = 0;
         unit(c1);
         unit(c2);
-        assert_int_equal(lvec_a1_setup(0, 3, (lvec_real[3]){c1[0], c1[1], c1[2]}, &s1), LVEC_OK);
-        assert_int_equal(lvec_a1_setup(0, 3, (lvec_real[3]){c2[0], c2[1], c2[2]}, &s2), LVEC_OK);
+        assert_int_equal(a1_setup(0, 3, (lvec_real[3]){c1[0], c1[1], c1[2]}, &s1), LVEC_OK);
+        assert_int_equal(a1_setup(0, 3, (lvec_real[3]){c2[0], c2[1], c2[2]}, &s2), LVEC_OK);
         for (int i = 0; i <= ORBITS * 8; i++) {
-            lvec_a1_eval(&s1, i / 8, 0.785 * (i % 8), a);
-            lvec_a1_eval(&s2, i / 8, 0.785 * (i % 8), b);
+            lvec_a1_eval(&s1.b, i / 8, 0.785 * (i % 8), a);
+            lvec_a1_eval(&s2.b, i / 8, 0.785 * (i % 8), b);
             for (int j = 0; j < 3; j++) sens = fmax(sens, fabs(a[j] - b[j]) / 1e-9);
         }
         print_message("near separatrix, dH +1e-07: |dl| %.2e, m1 %.1e, eps x sensitivity %.1e\n",
@@ -397,28 +429,70 @@ static void test_separatrix(void **state)
         assert_true(r.err <= 50 * sens * 2.2e-16 + TOL_L);
     }
 #endif
-    /* on it: finite, flagged, follows the truth for one orbit and approaches the saddle */
+    /* on it: solved, flagged, finite, and it follows the truth for one orbit.
+     * binary32 may refuse it instead: its rounding of this anchor lands just
+     * outside the separatrix, where lvec_a1_plan_of finds the discriminant of
+     * Q with the wrong sign and returns LVEC_E_RANGE (test_sep_band bounds
+     * where that happens). Any other outcome fails. */
     assert_true(sep_point(k0, k1, 0.0, c0, &as));
-    lvec_a1 sol;
+    a1sol sol;
     lvec_real c0r[3] = {(lvec_real)c0[0], (lvec_real)c0[1], (lvec_real)c0[2]}, c[3];
-    lvec_status st = lvec_a1_setup((lvec_real)k0, (lvec_real)k1, c0r, &sol);
-    /* exactly on it the answer is finite or the status says so (binary32
-     * rounds this anchor to LVEC_E_RANGE; binary64 solves it) */
+    lvec_status st = a1_setup((lvec_real)k0, (lvec_real)k1, c0r, &sol);
     if (!LVEC_DOUBLE && st == LVEC_E_RANGE) {
-        print_message("on separatrix: LVEC_E_RANGE (binary32)\n");
+        print_message("on separatrix: LVEC_E_RANGE (binary32, see test_sep_band)\n");
         return;
     }
     assert_int_equal(st, LVEC_OK);
-    print_message("on separatrix: flags %#x, m1 %.2e, period %.1f rad\n", sol.flags,
-                  (double)sol.m1, (double)sol.period_nu);
-    assert_true(sol.flags & LVEC_A1_F_NEAR_SEP);
+    print_message("on separatrix: flags %#x, m1 %.2e, period %.1f rad\n", sol.p.flags,
+                  (double)sol.p.m1, (double)lvec_a1_period(&sol.p));
+    assert_true(sol.p.flags & LVEC_A1_F_NEAR_SEP);
     run_res r = run(k0, k1, c0, 1, 16, NULL, NULL);
     print_message("on separatrix, 1 orbit: |dl| %.2e\n", r.err);
     assert_true(r.err <= (LVEC_DOUBLE ? 1e-6 : 1e-3));
     for (int j = 0; j < 1000; j += 7) {
-        assert_int_equal(lvec_a1_eval(&sol, j, LVEC_R(0.5), c), LVEC_OK);
+        lvec_a1_eval(&sol.b, j, LVEC_R(0.5), c);
         for (int i = 0; i < 3; i++) assert_true(isfinite((double)c[i]));
     }
+}
+
+/* Anchors across the separatrix level, y0 shifted by dy in [-2e-5, 2e-5]
+ * (step 1e-8): each is planned (finite, unit l over an orbit) or, in binary32
+ * only and only within SEP_BAND of the separatrix, refused with LVEC_E_RANGE
+ * (measured: 64 of 4001, all within 1.27e-6, on the outer side). */
+#if LVEC_DOUBLE
+#define SEP_BAND 0.0
+#else
+#define SEP_BAND 2e-6
+#endif
+static void test_sep_band(void **state)
+{
+    (void)state;
+    double c0[3], as;
+    int refused = 0;
+    double dmax = 0;
+    assert_true(sep_point(0.0, 3.0, 0.0, c0, &as));
+    for (int k = -2000; k <= 2000; k++) {
+        const double dy = 1e-8 * k;
+        double cd[3] = {c0[0], c0[1] + dy, c0[2]};
+        unit(cd);
+        const lvec_real cr[3] = {(lvec_real)cd[0], (lvec_real)cd[1], (lvec_real)cd[2]};
+        a1sol sol;
+        const lvec_status st = a1_setup(LVEC_R(0.0), LVEC_R(3.0), cr, &sol);
+        if (st != LVEC_OK) {
+            assert_int_equal(st, LVEC_E_RANGE);
+            refused++;
+            dmax = fmax(dmax, fabs(dy));
+            continue;
+        }
+        for (int j = 0; j < 8; j++) {
+            lvec_real c[3];
+            lvec_a1_eval(&sol.b, j, LVEC_R(0.785) * (lvec_real)j, c);
+            check_unit(c);
+        }
+    }
+    print_message("separatrix band: %d of 4001 anchors refused (LVEC_E_RANGE), up to |dy| %.2e\n",
+                  refused, dmax);
+    assert_true(dmax <= SEP_BAND);
 }
 
 /* Rigid rotation about Omega = (0, -1, k0) by |Omega| nu (Rodrigues, libm). */
@@ -441,16 +515,23 @@ static void test_rigid_limit(void **state)
     lvec_real c0r[3] = {(lvec_real)c0[0], (lvec_real)c0[1], (lvec_real)c0[2]};
     const double k1s[4] = {0.0, 1e-13, -1e-13, 1e-7};
     for (int j = 0; j < 4; j++) {
-        lvec_a1 sol;
+        a1sol sol;
         lvec_real c[3];
-        assert_int_equal(lvec_a1_setup((lvec_real)k0, (lvec_real)k1s[j], c0r, &sol), LVEC_OK);
-        if (k1s[j] == 0.0) assert_true(sol.flags & LVEC_A1_F_DEG2);
+        assert_int_equal(a1_setup((lvec_real)k0, (lvec_real)k1s[j], c0r, &sol), LVEC_OK);
+        /* k1 = 0: P is quadratic, two roots; the period is that of the rotation, 2 pi/|Omega| */
+        assert_true((sol.p.flags & (LVEC_A1_F_ROOTS4 | LVEC_A1_F_FIXED)) == 0u);
+        if (k1s[j] == 0.0) {
+            const double P = (double)lvec_a1_period(&sol.p), Pr = 2 * PI_D / sqrt(1 + k0 * k0);
+            print_message("k1 = 0: period %.17g rad, 2 pi/|Omega| %.17g (rel %.1e)\n", P, Pr,
+                          fabs(P - Pr) / Pr);
+            assert_true(fabs(P - Pr) <= TOL_PER * Pr);
+        }
         double emax = 0;
         for (int i = 0; i <= 1000; i++) {
             int32_t dN = (int32_t)(i / 10);
             double fr = 0.6283 * (i % 10), ref[3];
             rigid(k0, c0, 2 * PI_D * dN + fr, ref);
-            assert_int_equal(lvec_a1_eval(&sol, dN, (lvec_real)fr, c), LVEC_OK);
+            lvec_a1_eval(&sol.b, dN, (lvec_real)fr, c);
             emax = fmax(emax, dist3(ref, c));
         }
         /* the a1 term itself moves l by ~ |k1| nu: allow that on top of rounding */
@@ -463,20 +544,21 @@ static void test_rigid_limit(void **state)
     check("k1 = 1e-13 vs truth", run(k0, 1e-13, c0, ORBITS, 97, NULL, NULL), TOL_L);
 }
 
-/* The same Delta nu split differently over dN gives the same l; far horizons stay finite. */
+/* The same Delta nu split differently over dN (|dnu_frac| < 2 pi either way)
+ * gives the same l; far horizons stay finite; lvec_a1_period brings l back. */
 static void test_horizon(void **state)
 {
     (void)state;
-    lvec_a1 sol;
+    a1sol sol;
     lvec_real c0[3] = {LVEC_R(0.6), LVEC_R(0.0), LVEC_R(0.8)}, a[3], b[3];
-    assert_int_equal(lvec_a1_setup(LVEC_R(0.3), LVEC_R(-0.8), c0, &sol), LVEC_OK);
+    assert_int_equal(a1_setup(LVEC_R(0.3), LVEC_R(-0.8), c0, &sol), LVEC_OK);
     double emax = 0;
     const int32_t dNs[5] = {1, 1000, 1000000, 2000000000, -2000000000};
     for (int j = 0; j < 5; j++) {
-        assert_int_equal(lvec_a1_eval(&sol, dNs[j], LVEC_R(0.25), a), LVEC_OK);
-        assert_int_equal(lvec_a1_eval(&sol, dNs[j] - (dNs[j] > 0 ? 1 : -1),
-                                      (lvec_real)(0.25 + (dNs[j] > 0 ? 2 : -2) * PI_D), b),
-                         LVEC_OK);
+        const int sg = (dNs[j] > 0) ? 1 : -1;
+        /* 2 pi dN - 3 sg = 2 pi (dN - sg) + (2 pi - 3) sg */
+        lvec_a1_eval(&sol.b, dNs[j], (lvec_real)(-3.0 * sg), a);
+        lvec_a1_eval(&sol.b, dNs[j] - sg, (lvec_real)((2 * PI_D - 3.0) * sg), b);
         double d = 0;
         for (int i = 0; i < 3; i++) {
             assert_true(isfinite((double)a[i]));
@@ -486,60 +568,43 @@ static void test_horizon(void **state)
     }
     print_message("horizon: split dN vs dN -/+ 1: %.2e\n", emax);
     assert_true(emax <= (LVEC_DOUBLE ? 1e-14 : 4e-6));
-    /* one full period of l, in nu, brings l back */
-    lvec_real P = sol.period_nu;
-    assert_true(P > LVEC_R(0.0));
-    assert_int_equal(lvec_a1_eval(&sol, 0, LVEC_R(0.1), a), LVEC_OK);
-    assert_int_equal(lvec_a1_eval(&sol, 0, LVEC_R(0.1) + P, b), LVEC_OK);
+    /* one full period of l, in nu, brings l back: nu = 0.1 and 0.1 + P split
+     * into whole orbits and the rest */
+    const double P = (double)lvec_a1_period(&sol.p);
+    assert_true(P > 0.0);
+    const double nu2 = 0.1 + P;
+    const int32_t n2 = (int32_t)floor(nu2 / (2 * PI_D));
+    lvec_a1_eval(&sol.b, 0, LVEC_R(0.1), a);
+    lvec_a1_eval(&sol.b, n2, (lvec_real)(nu2 - 2 * PI_D * n2), b);
     double d = 0;
     for (int i = 0; i < 3; i++) d = fmax(d, fabs((double)a[i] - (double)b[i]));
-    print_message("period %.15g rad: l(nu + P) - l(nu) %.2e\n", (double)P, d);
+    print_message("period %.15g rad: l(nu + P) - l(nu) %.2e\n", P, d);
     assert_true(d <= (LVEC_DOUBLE ? 1e-14 : 2e-6));
 }
 
-static void test_bad_inputs(void **state)
+/* The ends of what the caller passes (|k0|, |k1| = 1e3, c0 on the poles, far
+ * dN): a plan, and finite unit l. */
+static void test_extremes(void **state)
 {
     (void)state;
-    lvec_a1 sol, keep;
-    lvec_real good[3] = {LVEC_R(0.6), LVEC_R(0.0), LVEC_R(0.8)}, c[3];
-    memset(&keep, 0x3c, sizeof keep);
-    sol = keep;
-    assert_int_equal(lvec_a1_setup(LVEC_R(0.1), LVEC_R(0.2), NULL, &sol), LVEC_E_NULL);
-    assert_int_equal(lvec_a1_setup(LVEC_R(0.1), LVEC_R(0.2), good, NULL), LVEC_E_NULL);
-    assert_int_equal(lvec_a1_setup((lvec_real)NAN, LVEC_R(0.2), good, &sol), LVEC_E_NONFINITE);
-    assert_int_equal(lvec_a1_setup(LVEC_R(0.1), (lvec_real)INFINITY, good, &sol),
-                     LVEC_E_NONFINITE);
-    lvec_real bad[3] = {LVEC_R(0.6), (lvec_real)NAN, LVEC_R(0.8)};
-    assert_int_equal(lvec_a1_setup(LVEC_R(0.1), LVEC_R(0.2), bad, &sol), LVEC_E_NONFINITE);
-    assert_int_equal(lvec_a1_setup(LVEC_R(2e3), LVEC_R(0.2), good, &sol), LVEC_E_RANGE);
-    assert_int_equal(lvec_a1_setup(LVEC_R(0.1), LVEC_R(-2e3), good, &sol), LVEC_E_RANGE);
-    lvec_real zero[3] = {0, 0, 0}, big[3] = {LVEC_R(0.6), LVEC_R(0.1), LVEC_R(0.8)};
-    assert_int_equal(lvec_a1_setup(LVEC_R(0.1), LVEC_R(0.2), zero, &sol), LVEC_E_RANGE);
-    assert_int_equal(lvec_a1_setup(LVEC_R(0.1), LVEC_R(0.2), big, &sol), LVEC_E_RANGE);
-    assert_memory_equal(&sol, &keep, sizeof sol);
-    /* eval */
-    lvec_real cc[3] = {7, 7, 7};
-    assert_int_equal(lvec_a1_eval(&sol, 0, LVEC_R(0.0), cc), LVEC_E_STATE); /* not set up */
-    assert_int_equal(lvec_a1_setup(LVEC_R(0.1), LVEC_R(0.2), good, &sol), LVEC_OK);
-    assert_int_equal(lvec_a1_eval(NULL, 0, LVEC_R(0.0), cc), LVEC_E_NULL);
-    assert_int_equal(lvec_a1_eval(&sol, 0, LVEC_R(0.0), NULL), LVEC_E_NULL);
-    assert_int_equal(lvec_a1_eval(&sol, 0, (lvec_real)NAN, cc), LVEC_E_NONFINITE);
-    assert_int_equal(lvec_a1_eval(&sol, 0, (lvec_real)-INFINITY, cc), LVEC_E_NONFINITE);
-    assert_int_equal(lvec_a1_eval(&sol, 0, LVEC_R(2e4), cc), LVEC_E_RANGE);
-    for (int i = 0; i < 3; i++) assert_true(cc[i] == 7);
-    /* unit-within-tolerance input is accepted and normalised; extreme k accepted */
-    lvec_real near[3] = {LVEC_R(0.6003), LVEC_R(0.0), LVEC_R(0.8)};
-    assert_int_equal(lvec_a1_setup(LVEC_R(0.1), LVEC_R(0.2), near, &sol), LVEC_OK);
-    assert_int_equal(lvec_a1_setup(LVEC_R(1e3), LVEC_R(-1e3), good, &sol), LVEC_OK);
-    assert_int_equal(lvec_a1_eval(&sol, 123456, LVEC_R(1.0), c), LVEC_OK);
-    for (int i = 0; i < 3; i++) assert_true(isfinite((double)c[i]));
+    a1sol sol;
+    const lvec_real good[3] = {LVEC_R(0.6), LVEC_R(0.0), LVEC_R(0.8)};
+    lvec_real c[3];
+    const lvec_real ks[4][2] = {{1e3, -1e3}, {-1e3, 1e3}, {1e3, 1e3}, {0, -1e3}};
+    for (int j = 0; j < 4; j++) {
+        assert_int_equal(a1_setup(ks[j][0], ks[j][1], good, &sol), LVEC_OK);
+        lvec_a1_eval(&sol.b, 123456, LVEC_R(1.0), c);
+        check_unit(c);
+        lvec_a1_eval(&sol.b, -2000000000, LVEC_R(-6.28), c);
+        check_unit(c);
+    }
     /* poles: l = +-e_r and l = +-n */
     const lvec_real poles[4][3] = {{0, 0, 1}, {0, 0, -1}, {0, 1, 0}, {0, -1, 0}};
     for (int j = 0; j < 4; j++) {
-        assert_int_equal(lvec_a1_setup(LVEC_R(0.3), LVEC_R(1.1), poles[j], &sol), LVEC_OK);
+        assert_int_equal(a1_setup(LVEC_R(0.3), LVEC_R(1.1), poles[j], &sol), LVEC_OK);
         for (int k = 0; k < 50; k++) {
-            assert_int_equal(lvec_a1_eval(&sol, k, LVEC_R(0.3) * (lvec_real)k, c), LVEC_OK);
-            for (int i = 0; i < 3; i++) assert_true(isfinite((double)c[i]));
+            lvec_a1_eval(&sol.b, k, LVEC_R(0.3) * (lvec_real)(k % 20), c);
+            check_unit(c);
         }
     }
 }
@@ -570,9 +635,9 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_two_roots),    cmocka_unit_test(test_four_roots),
         cmocka_unit_test(test_pure_a1),      cmocka_unit_test(test_equilibrium),
-        cmocka_unit_test(test_separatrix),   cmocka_unit_test(test_rigid_limit),
-        cmocka_unit_test(test_horizon),      cmocka_unit_test(test_bad_inputs),
-        cmocka_unit_test(test_sweep),
+        cmocka_unit_test(test_separatrix),   cmocka_unit_test(test_sep_band),
+        cmocka_unit_test(test_rigid_limit),  cmocka_unit_test(test_horizon),
+        cmocka_unit_test(test_extremes),     cmocka_unit_test(test_sweep),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
