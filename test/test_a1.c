@@ -24,7 +24,6 @@
 
 #include <math.h>
 #include <stdio.h>
-#include <string.h>
 
 #include "lvec_module.c"
 
