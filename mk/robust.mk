@@ -88,6 +88,8 @@ $(foreach v,$(COV_VARIANTS),$(eval $(call VARIANT_RULES,$(v))))
 # fsw at -O0 with coverage; the rest as usual, linked with the gcov runtime
 $(foreach v,$(COV_VARIANTS),$(HOST)/$(v)/%): FSW_FLAGS := $(filter-out -O2,$(FSW_FLAGS)) -O0 --coverage
 $(foreach v,$(COV_VARIANTS),$(HOST)/$(v)/%): CC := $(CC) --coverage
+# the tests that include the module (fsw/lvec_module.c) carry its counts too, at -O0
+$(foreach v,$(COV_VARIANTS),$(HOST)/$(v)/obj/test/%): HOST_FLAGS := $(filter-out -O2,$(HOST_FLAGS)) -O0
 COV_BINS := $(foreach v,$(COV_VARIANTS),$(addprefix $(HOST)/$(v)/,$(call tests_of,$(v))))
 COV_DEPS := $(DEPS_STAMP)
 LCOV := lcov --quiet --rc lcov_branch_coverage=1
@@ -95,7 +97,7 @@ LCOV := lcov --quiet --rc lcov_branch_coverage=1
 coverage: $(COV_BINS) | $(COV_DEPS)
 	@find $(HOST)/f32-cov $(HOST)/f64-cov -name '*.gcda' -delete
 	@bash tools/run-tests.sh $(COV_BINS) >$(BUILD)/coverage-tests.log || { cat $(BUILD)/coverage-tests.log; exit 1; }
-	@$(LCOV) --capture $(foreach v,$(COV_VARIANTS),--directory $(HOST)/$(v)/fsw) \
+	@$(LCOV) --capture $(foreach v,$(COV_VARIANTS),--directory $(HOST)/$(v)/fsw --directory $(HOST)/$(v)/obj/test) \
 	  --output-file $(BUILD)/coverage.info 2>/dev/null
 	@$(LCOV) --extract $(BUILD)/coverage.info '*/fsw/*' --output-file $(BUILD)/coverage-fsw.info
 	@lcov --rc lcov_branch_coverage=1 --summary $(BUILD)/coverage-fsw.info 2>&1 | \

@@ -28,6 +28,9 @@
  * Error (measured by test/test_math.c against host atan2l): see docs/math.md.
  */
 
+/* Domain of lvec_atan2_hp: |x|, y <= LVEC_ATAN2_HP_MAX, so mn + mx stays finite. */
+#define LVEC_ATAN2_HP_MAX (LVEC_REAL_MAX * LVEC_R(0.25))
+
 #if LVEC_DOUBLE
 #define AT_PI_HI 0x1.921fb54442d18p+1     /* 3.14159265358979312e+00 */
 #define AT_PI_LO 0x1.1a62633145c07p-53    /* 1.22464679914735321e-16 */

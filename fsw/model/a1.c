@@ -242,18 +242,22 @@ static lvec_status lvec_a1_param(lvec_a1_plan *p, lvec_real AB, lvec_real Qt, lv
 {
     const lvec_real ba = p->zb - p->za;
     lvec_real S, m, m1;
-    S = (Qt >= LVEC_R(0.0)) ? AB + Qt : -ba * ba * dl / (LVEC_R(4.0) * (AB - Qt));
+    /* Q > 0 at both ends of [za, zb] and q2 = k1^2/4 > 0: real roots of Q lie
+     * on one side of the interval, where Qt > 0. dl > 0 with Qt < 0 is
+     * rounding on the separatrix: there Q has no real roots. */
+    const lvec_real dlq = (dl > LVEC_R(0.0) && Qt < LVEC_R(0.0)) ? LVEC_R(0.0) : dl;
+    S = (Qt >= LVEC_R(0.0)) ? AB + Qt : -ba * ba * dlq / (LVEC_R(4.0) * (AB - Qt));
     if (!(S >= LVEC_REAL_MIN)) {
         S = LVEC_REAL_MIN; /* on the separatrix (or rounding past it) */
     }
-    if (dl <= LVEC_R(0.0)) {
+    if (dlq <= LVEC_R(0.0)) {
         m1 = S / (LVEC_R(2.0) * AB);
-        m = lvec_a1_ratio_cap2(-ba * ba * dl, LVEC_R(8.0) * AB * S);
+        m = lvec_a1_ratio_cap2(-ba * ba * dlq, LVEC_R(8.0) * AB * S);
         p->rho = lvec_sqrt(AB);
     } else {
         p->flags |= LVEC_A1_F_ROOTS4;
         m1 = lvec_a1_ratio_cap2(LVEC_R(2.0) * AB, S);
-        m = lvec_a1_ratio_cap2(ba * ba * dl, LVEC_R(4.0) * S * S);
+        m = lvec_a1_ratio_cap2(ba * ba * dlq, LVEC_R(4.0) * S * S);
         p->rho = lvec_sqrt(LVEC_R(0.5) * S);
     }
     /* the smaller one by its own formula, the other as its complement */

@@ -218,7 +218,7 @@ static lvec_status lvec_polhode_avg(const lvec_real inertia_B[3], lvec_real L, l
         const lvec_real sgn = (cos_lz < LVEC_R(0.0)) ? LVEC_R(-1.0) : LVEC_R(1.0);
         const int c = (in.D > in.I[1]) ? 2 : 0;
         lvec_polhode_circ(&in, L, sgn, &r, &mean_c, mean2);
-        F = in.k[c] * mean_c;
+        F = (in.k[c] != LVEC_R(0.0)) ? in.k[c] * mean_c : LVEC_R(0.0); /* +0, never -0 */
         if (in.k[c] != LVEC_R(0.0)) {
             r.flags |= LVEC_FLAG_Z_CIRCULATES;
         }
