@@ -85,9 +85,9 @@ $(BUILD)/$(1)/$(2)/pobj/%.o: %.S | $(X_DEPS)
 	$(XCC_$(1)) $(XARCH_$(1)) -g -c $$< -o $$@
 $(BUILD)/$(1)/$(2)/libport.a: $$(patsubst %,$(BUILD)/$(1)/$(2)/pobj/%.o,$$(basename $$(X_PSRC_$(1))))
 	@rm -f $$@ && $(XAR_$(1)) rcs $$@ $$^
-$(BUILD)/$(1)/$(2)/obj/%.o: %.c $(X_HDRS) | $(X_DEPS)
+$(BUILD)/$(1)/$(2)/obj/%.o: %.c $(X_HDRS) $(wildcard test/support/*.h) | $(X_DEPS)
 	@mkdir -p $$(@D)
-	$(XCC_$(1)) $(XARCH_$(1)) $(XPORT_FLAGS) -I$(XPORT_$(1)) $(def_$(2)) -c $$< -o $$@
+	$(XCC_$(1)) $(XARCH_$(1)) $(XPORT_FLAGS) -I$(XPORT_$(1)) -Itest/support $(def_$(2)) -c $$< -o $$@
 X_START_$(1)_$(2) := $(BUILD)/$(1)/$(2)/pobj/$(basename $(XSTART_$(1))).o
 $(BUILD)/$(1)/$(2)/bin/%.elf: $(BUILD)/$(1)/$(2)/obj/%.o $$(X_START_$(1)_$(2)) \
                               $(BUILD)/$(1)/$(2)/libport.a $(BUILD)/$(1)/$(2)/liblvec.a $(XPORT_$(1))/link.ld
@@ -129,7 +129,8 @@ target-run:
 	@$(MAKE) --no-print-directory $(call cross_elf,$(T),$(P),$(MAIN))
 	@bash tools/qemu-run.sh $(T) $(call cross_elf,$(T),$(P),$(MAIN)) $(TIMEOUT)
 
-# The example firmware main (port/example/firmware_main.c), both targets, both precisions.
-EXAMPLE_LOGS := $(foreach t,$(CROSS_TARGETS),$(foreach p,$(PRECISIONS),$(call cross_log,$(t),$(p),port/example/firmware_main.c)))
+# The example firmware main (port/example/firmware_main.c) on both targets: a
+# float image (the application step, hal/lvec_app.h, is the float module).
+EXAMPLE_LOGS := $(foreach t,$(CROSS_TARGETS),$(call cross_log,$(t),f32,port/example/firmware_main.c))
 .PHONY: target-example
 target-example: $(EXAMPLE_LOGS)

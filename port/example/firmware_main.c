@@ -2,11 +2,12 @@
  * firmware_main.c - example flight-software main for the QEMU ports:
  * the module initialised once, then driven by lvec_app_step() from a
  * periodic loop paced by the HAL's clock, with the sun sensor played back
- * through the HAL. Build and run: make target-example (both targets, both
- * precisions). What a real OBC would do differently is marked "flight:".
+ * through the HAL. The application step is the float module (hal/lvec_app.h),
+ * so this is a float image: make target-example builds it against the float
+ * library and runs it on both targets. What a real OBC would do differently
+ * is marked "flight:".
  */
 #include "lvec_app.h"
-#include "lvec_math.h" /* the module's own sqrt and sincos, for the simulated sensor */
 #include "lvec_port.h"
 #include "tgt.h"
 
@@ -16,18 +17,35 @@
 
 /* The demo body and orbit of sim_host/scenarios/demo.scn. flight: from the
  * parameter table uplinked by ground. */
-static void demo_cfg(lvec_cfg *cfg)
+static void demo_cfg(lvec_f32_cfg *cfg)
 {
-    (void)lvec_cfg_defaults(cfg);
-    cfg->inertia_B[0] = LVEC_R(2000.0);
-    cfg->inertia_B[1] = LVEC_R(1500.0);
-    cfg->inertia_B[2] = LVEC_R(1000.0);
-    cfg->a0 = LVEC_R(2.3e-5);
-    cfg->r0 = LVEC_R(1.495978707e11);
-    cfg->mu = LVEC_R(1.32712440018e20);
-    cfg->p = LVEC_R(1.4915e11);
-    cfg->e = LVEC_R(0.0167);
+    (void)lvec_f32_cfg_defaults(cfg);
+    cfg->inertia_B[0] = 2000.0f;
+    cfg->inertia_B[1] = 1500.0f;
+    cfg->inertia_B[2] = 1000.0f;
+    cfg->a0 = 2.3e-5f;
+    cfg->r0 = 1.495978707e11f;
+    cfg->mu = 1.32712440018e20f;
+    cfg->p = 1.4915e11f;
+    cfg->e = 0.0167f;
     cfg->t_peri = 0;
+}
+
+/* sin and cos of x in [-pi, pi] for the simulated sensor (harness code, not
+ * the module's): their series in double, 12 terms (error below 1e-10). */
+static void sim_sincos(float x, float *s, float *c)
+{
+    const double xd = (double)x, x2 = xd * xd;
+    double ts = xd, tc = 1.0, ss = 0.0, sc = 0.0;
+    int k;
+    for (k = 1; k <= 24; k += 2) { /* bound: 12 terms */
+        ss += ts;
+        sc += tc;
+        ts *= -x2 / (double)((k + 1) * (k + 2));
+        tc *= -x2 / (double)(k * (k + 1));
+    }
+    *s = (float)ss;
+    *c = (float)sc;
 }
 
 static lvec_app app;                               /* the caller owns the state */
@@ -35,25 +53,25 @@ static lvec_port_sun_sample sun_table[N_CYCLES / 4]; /* flight: the sun-sensor d
 
 int main(void)
 {
-    static const lvec_real omega_B[3] = {LVEC_R(0.05), LVEC_R(0.04), LVEC_R(0.95)};
-    static const lvec_real q_BO[4] = {LVEC_R(0.9), LVEC_R(0.3), LVEC_R(0.2), LVEC_R(0.1)};
-    lvec_cfg cfg;
-    lvec_real q[4];
+    static const float omega_B[3] = {0.05f, 0.04f, 0.95f};
+    static const float q_BO[4] = {0.9f, 0.3f, 0.2f, 0.1f};
+    lvec_f32_cfg cfg;
+    float q[4];
     lvec_time_t t_next;
     lvec_status rc;
     int i, k, fails = 0;
-    lvec_real qn = LVEC_R(0.0);
+    float qn = 0.0f;
 
     for (i = 0; i < 4; i++) {
         qn += q_BO[i] * q_BO[i];
     }
-    qn = lvec_sqrt(qn);
+    qn = __builtin_sqrtf(qn); /* the FPU's square root (-fno-math-errno) */
     for (i = 0; i < 4; i++) {
         q[i] = q_BO[i] / qn;
     }
     demo_cfg(&cfg);
     lvec_port_set_time(EPOCH_MS);
-    rc = lvec_init_omega(&app.st, &cfg, omega_B, q, EPOCH_MS);
+    rc = lvec_f32_init_omega(&app.st, &cfg, omega_B, q, EPOCH_MS);
     if (rc != LVEC_OK) {
         tgt_puts("example: init failed ");
         tgt_puts(lvec_status_name(rc));
@@ -63,16 +81,16 @@ int main(void)
     /* A perfect sun sensor sampled every 4 cycles (flight: real measurements).
      * Its direction is the Kepler one, so the consistency check must pass. */
     for (k = 0; k < N_CYCLES / 4; k++) {
-        lvec_out o;
-        lvec_real s, c;
+        lvec_f32_out o;
+        float s, c;
         lvec_time_t ts = EPOCH_MS + (lvec_time_t)(4 * k + 1) * PERIOD_MS;
-        if (lvec_predict(&app.st, ts, &o) != LVEC_OK) {
+        if (lvec_f32_predict(&app.st, ts, &o) != LVEC_OK) {
             return 2;
         }
-        lvec_sincos(o.nu_frac, &s, &c); /* e_r = (sin nu, 0, cos nu); the sensor sees -e_r */
+        sim_sincos(o.nu_frac, &s, &c); /* e_r = (sin nu, 0, cos nu); the sensor sees -e_r */
         sun_table[k].t_ms = ts;
         sun_table[k].s_O[0] = -s;
-        sun_table[k].s_O[1] = LVEC_R(0.0);
+        sun_table[k].s_O[1] = 0.0f;
         sun_table[k].s_O[2] = -c;
     }
     lvec_port_set_sun_table(sun_table, N_CYCLES / 4);
@@ -91,16 +109,22 @@ int main(void)
             continue;
         }
         if (k % 5 == 0) {
+            lvec_f32_out o;
+            lvec_f32_angles ang; /* angles on request, for the log */
+            if (lvec_f32_predict_angles(&app.st, app.t_last, &o, &ang) != LVEC_OK) {
+                fails++;
+                continue;
+            }
             tgt_puts("example: t=");
             tgt_put_i64(app.t_last);
             tgt_puts(" ms  l_O=(");
-            tgt_put_fix((float)app.out.l_O[0], 6);
+            tgt_put_fix(app.out.l_O[0], 6);
             tgt_puts(", ");
-            tgt_put_fix((float)app.out.l_O[1], 6);
+            tgt_put_fix(app.out.l_O[1], 6);
             tgt_puts(", ");
-            tgt_put_fix((float)app.out.l_O[2], 6);
+            tgt_put_fix(app.out.l_O[2], 6);
             tgt_puts(")  eps_L=");
-            tgt_put_fix((float)app.out.eps_L, 6);
+            tgt_put_fix(ang.eps_L, 6);
             tgt_puts(app.from_sun ? "  [sun]\n" : "  [kepler]\n");
         }
     }

@@ -1,10 +1,19 @@
 /*
- * cost_check.c - instructions of the state integrity check on the target,
- * against the prediction it protects and two CRC-32 alternatives (bitwise,
- * as in lvec_ckpt.c, and with a const 256-entry table). Numbers for
- * docs/robustness.md: make target-run T=m4f P=f32 MAIN=test/target/cost_check.c
+ * cost_check.c - instructions of the state's integrity checks on the
+ * target, against the prediction they protect and two CRC-32 alternatives
+ * over the whole state (bitwise, as lvec_crc32 of fsw/lvec_common.c, and
+ * with a const 256-entry table). Numbers for docs/robustness.md:
+ *   make target-run T=m4f P=f32 MAIN=test/target/cost_check.c
+ *
+ * The checks are the module's static kernels: this file includes the module
+ * of its precision (as test/bench/bench_kern.c does), its copy of the public
+ * calls renamed (LVEC_API) so that the prediction timed is the library's.
+ * Compiled with the test programs' flags (mk/cross.mk), so the check figures
+ * can differ a little from the library's build (make bench has those).
  */
-#include "lvec_internal.h"
+#define LVEC_API(name) LVEC_PREC_(cost_##name)
+#include "lvec_module.c"
+
 #include "tgt.h"
 
 #define N 200u
@@ -28,6 +37,8 @@ int main(void)
     const lvec_real w[3] = {LVEC_R(0.02), LVEC_R(-0.01), LVEC_R(0.4)};
     const lvec_real q[4] = {LVEC_R(0.6), LVEC_R(0.0), LVEC_R(0.0), LVEC_R(0.8)};
     volatile uint32_t sink = 0u;
+    /* read anew by every iteration: the checks cannot be hoisted out of the loops */
+    const lvec_state *volatile sp = &st;
     uint64_t t0, t1;
     uint32_t i, k;
     for (i = 0u; i < 256u; i++) {
@@ -37,7 +48,7 @@ int main(void)
         }
         crc_tab[i] = r;
     }
-    lvec_cfg_defaults(&cfg);
+    (void)lvec_cfg_defaults(&cfg);
     cfg.inertia_B[0] = LVEC_R(1200.0);
     cfg.inertia_B[1] = LVEC_R(1700.0);
     cfg.inertia_B[2] = LVEC_R(2100.0);
@@ -51,27 +62,34 @@ int main(void)
         return 1;
     }
     tgt_put_kv("state_bytes", sizeof st);
+    tgt_put_kv("core_bytes", sizeof(lvec_core));
     t0 = tgt_icount();
     for (i = 0u; i < N; i++) {
-        sink += (uint32_t)lvec_predict(&st, (lvec_time_t)i * 86400000, &o);
+        sink += (uint32_t)lvec_predict(sp, (lvec_time_t)i * 86400000, &o);
     }
     t1 = tgt_icount();
     tgt_put_kv("predict_x100", (t1 - t0) * 100u / N);
     t0 = tgt_icount();
     for (i = 0u; i < N; i++) {
-        sink += (uint32_t)lvec_state_check(&st);
+        sink += (uint32_t)lvec_check_predict(lvec_cimpl(sp));
     }
     t1 = tgt_icount();
-    tgt_put_kv("state_check_x100", (t1 - t0) * 100u / N);
+    tgt_put_kv("check_predict_x100", (t1 - t0) * 100u / N);
     t0 = tgt_icount();
     for (i = 0u; i < N; i++) {
-        sink += lvec_crc32((const uint8_t *)&st, sizeof st);
+        sink += (uint32_t)lvec_check_all(lvec_cimpl(sp));
+    }
+    t1 = tgt_icount();
+    tgt_put_kv("check_all_x100", (t1 - t0) * 100u / N);
+    t0 = tgt_icount();
+    for (i = 0u; i < N; i++) {
+        sink += lvec_crc32((const uint8_t *)sp, sizeof st);
     }
     t1 = tgt_icount();
     tgt_put_kv("crc32_bitwise_x100", (t1 - t0) * 100u / N);
     t0 = tgt_icount();
     for (i = 0u; i < N; i++) {
-        sink += crc32_table((const uint8_t *)&st, sizeof st);
+        sink += crc32_table((const uint8_t *)sp, sizeof st);
     }
     t1 = tgt_icount();
     tgt_put_kv("crc32_table_x100", (t1 - t0) * 100u / N);

@@ -5,12 +5,14 @@
  * Builds a sequence of operations on the flight API (tv.h): both init
  * paths over several bodies (general triaxial in every axis order,
  * axisymmetric, sphere, pure spin, near the separatrix down to
- * 1 - m = 1e-6) and orbits (e = 0 ... 0.99, with and without the integer
- * period), predictions at many times (up to 30-year mission times, before
- * the epoch too), sun-vector predictions over the full circle, sun checks
- * with and without a mismatch, re-anchoring by epoch and by a new L, bad
- * inputs of every class (each expecting its status and the objects left
- * unchanged), and the port's double sqrt. Each operation runs here on the
+ * 1 - m = 1e-6, the a1 solution) and orbits (e = 0 ... 0.99, with and
+ * without the integer period), predictions with and without the angles at
+ * many times (up to 30-year mission times, before the epoch too),
+ * sun-vector predictions over the full circle, sun checks with and without
+ * a mismatch, re-anchoring by epoch and by a new L, the telemetry,
+ * checkpoints (their bytes' CRC) and restores, bad inputs of every class and
+ * corrupted states and checkpoints (each expecting its status and the
+ * objects left unchanged), and the port's double sqrt. Each operation runs here on the
  * host's double build (expected values of the target's double builds, to
  * the bit) and on the host's float build (expected statuses and integers
  * of the target's float builds, and the float results for reference), and
@@ -18,6 +20,8 @@
  *
  * On stderr: the largest float-vs-double deviation per result class, the
  * measurement behind the tolerances in target_test.c.
+ * TV_VERBOSE=1: every float-vs-double deviation above 1e-5; TV_LIST=1:
+ * every operation with its float and double status.
  */
 #include <math.h>
 #include <stdio.h>
@@ -26,7 +30,7 @@
 
 #include "tv.h"
 
-#define MAX_OPS 2000
+#define MAX_OPS 4000
 #define MAX_CFG 64
 #define AU 1.495978707e11
 #define MU_SUN 1.32712440018e20
@@ -50,17 +54,17 @@ static double urand(void) /* [0, 1) */
 }
 static double fr(double x) { return (double)(float)x; } /* float-representable */
 
-/* What decides the float-vs-double category: the double state and its orbit. */
-static struct {
+/* What decides the float-vs-double category: the double state and its orbit
+ * (ck: the same at the last checkpoint, what a restore brings back). */
+typedef struct {
     double e, kappa0, k2;
     int32_t rev0;
     int with_period, valid;
-} cur;
-
-static int state_op(unsigned op)
-{
-    return op == TV_INIT_OMEGA || op == TV_INIT_LT || op == TV_REANCHOR_EPOCH || op == TV_REANCHOR_L;
-}
+} tv_case;
+static tv_case cur, ck;
+/* restores that gave back the checkpointed state's bytes, of those that succeeded */
+static unsigned nrestore, nrestore_same;
+static uint32_t crc_state[2], crc_ck[2]; /* [f32, f64] */
 
 static uint8_t category(const tv_res *r)
 {
@@ -84,21 +88,33 @@ static unsigned emit(const tv_in *in)
     ins[nops] = *in;
     tv_exec_f64(in, cfgs, b);
     tv_exec_f32(in, cfgs, a);
-    if (state_op(in->op) && (a->status == 0) != (b->status == 0)) {
+    if ((tv_state_op(in->op) || in->op == TV_CHECKPOINT) && (a->status == 0) != (b->status == 0)) {
         /* the two builds would go on from different states */
         fprintf(stderr, "gen_vectors: op %u: float status %d, double %d: change the case\n",
                 nops, a->status, b->status);
         exit(1);
     }
-    if (state_op(in->op) && b->status == 0) {
+    if (in->op == TV_CHECKPOINT && b->status == 0) {
+        ck = cur;
+        crc_ck[0] = crc_state[0];
+        crc_ck[1] = crc_state[1];
+    }
+    if (in->op == TV_RESTORE && b->status == 0) {
+        cur = ck;
+        nrestore++;
+        nrestore_same += (a->crc == crc_ck[0]) && (b->crc == crc_ck[1]);
+    }
+    if (tv_state_op(in->op) && b->status == 0) {
         if (in->op == TV_INIT_OMEGA || in->op == TV_INIT_LT) {
             cur.e = cfgs[in->cfg].e;
             cur.with_period = cfgs[in->cfg].period_ns != 0u;
         }
-        cur.kappa0 = b->r[TV_ST_KAPPA0];
-        cur.k2 = b->r[TV_ST_K2];
+        cur.kappa0 = b->r[TV_D_KAPPA0];
+        cur.k2 = b->r[TV_D_K2];
         cur.rev0 = b->rev;
         cur.valid = 1;
+        crc_state[0] = a->crc;
+        crc_state[1] = b->crc;
     }
     if (in->op == TV_FORGET) {
         cur.valid = 0;
@@ -168,6 +184,28 @@ static unsigned op_v(unsigned op, const double v[3], int32_t rev, int64_t t, uns
     return emit(&in);
 }
 
+/* Checkpoint into a buffer of len bytes (0: the full size). */
+static unsigned op_ckpt(int32_t len, unsigned nulls)
+{
+    tv_in in = {TV_CHECKPOINT, (uint8_t)nulls, 0, 0, len, 0, {0}};
+    return emit(&in);
+}
+
+/* Restore the last checkpoint with byte `byte` xor mask (CRC recomputed if
+ * recrc), len bytes of it (0: all). */
+static unsigned op_restore(double byte, unsigned mask, int recrc, int32_t len, unsigned nulls)
+{
+    tv_in in = {TV_RESTORE, (uint8_t)nulls, 0, 0, len, 0, {byte, (double)mask, recrc, 0, 0, 0, 0}};
+    return emit(&in);
+}
+
+/* xor byte `byte` of the current state (< 0: from the end) with mask. */
+static unsigned op_flip(double byte, unsigned mask)
+{
+    tv_in in = {TV_FLIP, 0, 0, 0, 0, 0, {byte, (double)mask, 0, 0, 0, 0, 0}};
+    return emit(&in);
+}
+
 /* Sun vector (spacecraft -> Sun) at true anomaly nu, tilted by y out of the plane. */
 static void sun_at(double nu, double y, double s[3])
 {
@@ -195,17 +233,19 @@ static void exercise(int full)
     static const double fp[] = {0.0, 0.1, 0.25, 0.5, 0.77, 1.0, 3.3, 10.1, -0.4, -1.7};
     static const int64_t dt[] = {1000, 3600000, 86400000};
     int32_t rev;
+    op_t(TV_DIAG, 0, 0);
     for (unsigned i = 0; i < sizeof fp / sizeof fp[0]; i++) {
         op_t(TV_PREDICT, off(fp[i]), 0);
+        op_t(TV_PREDICT_ANGLES, off(fp[i]), 0);
     }
     for (unsigned i = 0; i < 3; i++) {
-        op_t(TV_PREDICT, t0_cur + dt[i], 0);
+        op_t(TV_PREDICT_ANGLES, t0_cur + dt[i], 0);
     }
     /* 30-year mission times */
     op_t(TV_PREDICT, (int64_t)(30.0 * YEAR_MS), 0);
-    op_t(TV_PREDICT, (int64_t)(30.0 * YEAR_MS) + 12345, 0);
+    op_t(TV_PREDICT_ANGLES, (int64_t)(30.0 * YEAR_MS) + 12345, 0);
     for (int i = 0; i < (full ? 6 : 2); i++) {
-        op_t(TV_PREDICT, off(-2.0 + 40.0 * urand()), 0);
+        op_t((i % 2) ? TV_PREDICT : TV_PREDICT_ANGLES, off(-2.0 + 40.0 * urand()), 0);
     }
     for (int i = 0; i < (full ? 8 : 3); i++) {
         double s[3], nu = -M_PI + 2.0 * M_PI * (i + urand()) / (full ? 8 : 3);
@@ -267,6 +307,10 @@ static void good_cases(void)
         }
         w[k % 3] += 0.6; /* mostly about one axis */
         op_init_omega(c, w, q, (int64_t)1e10 + (int64_t)k * 777777, 0);
+        op_ckpt(0, 0);
+        if (k % 3 == 1) { /* the predictions below from the restored state */
+            op_restore(0, 0, 0, 0, 0);
+        }
         exercise(1);
         if (k % 2 == 0) { /* re-anchoring, then predictions from the new anchor */
             double L[3];
@@ -282,7 +326,35 @@ static void good_cases(void)
             op_v(TV_REANCHOR_L, L, 0, off(5.0), 0);
             t0_cur = off(5.0);
             op_t(TV_PREDICT, off(0.6), 0);
-            op_t(TV_PREDICT, off(-1.2), 0);
+            op_t(TV_PREDICT_ANGLES, off(-1.2), 0);
+            /* a checkpoint of a re-anchored state, restored */
+            op_ckpt(0, 0);
+            op_t(TV_FORGET, 0, 0);
+            op_restore(0, 0, 0, 0, 0);
+            op_t(TV_PREDICT_ANGLES, off(3.4), 0);
+        }
+    }
+    /* the a1 (cos eps) solution: a1 = 2 a0, -a0 and 0.5 a0 on three bodies and orbits */
+    {
+        static const double a1r[3] = {2.0, -1.0, 0.5};
+        for (unsigned k = 0; k < 3; k++) {
+            const double *I = bodies[k], *o = orbits[2 * k];
+            double a0 = (k == 0) ? 2.3e-5 : 4e-4;
+            unsigned c = add_cfg(I[0], I[1], I[2], a0, o[0], o[1], (int)o[2], (int64_t)(1e9 * k));
+            double q[4], w[3];
+            cfgs[c].a1 = fr(a1r[k] * a0);
+            random_quat(q);
+            for (int i = 0; i < 3; i++) {
+                w[i] = 0.05 + 0.3 * urand();
+            }
+            w[(k + 2) % 3] += 0.6;
+            op_init_omega(c, w, q, (int64_t)2e10 + (int64_t)k * 999, 0);
+            op_ckpt(0, 0);
+            op_restore(0, 0, 0, 0, 0);
+            exercise(k == 0);
+            op_t(TV_REANCHOR_EPOCH, off(1.5), 0);
+            t0_cur = off(1.5);
+            op_t(TV_PREDICT_ANGLES, off(0.4), 0);
         }
     }
     /* pure spin about z and about x (no nutation) */
@@ -421,14 +493,66 @@ static void bad_cases(void)
         op_v(TV_REANCHOR_L, L, 0, 1000, 2u);
         op_v(TV_REANCHOR_L, L, 0, INT64_MIN, 0);
     }
+    for (unsigned k = 0; k < 3; k++) {
+        op_t(TV_PREDICT_ANGLES, 1000, 1u << k);
+    }
+    op_t(TV_PREDICT_ANGLES, INT64_MAX, 0);
+    op_t(TV_DIAG, 0, 1u);
+    op_t(TV_DIAG, 0, 2u);
     op_t(TV_PREDICT, 5000, 0); /* the state still works */
+    /* checkpoints refused: each pointer NULL, buffers too short */
+    for (unsigned k = 0; k < 3; k++) {
+        op_ckpt(0, 1u << k);
+    }
+    op_ckpt(16, 0);
+    op_ckpt(100, 0); /* shorter than either precision's checkpoint */
+    op_ckpt(0, 0);   /* the one the restores below edit */
+    /* restores refused, the state unchanged */
+    op_restore(0, 0, 0, 0, 1u);
+    op_restore(0, 0, 0, 0, 2u);
+    op_restore(0, 0, 0, 15, 0);         /* truncated below the header */
+    op_restore(0, 0, 0, 100, 0);        /* truncated: shorter than its length field */
+    op_restore(0, 0x01u, 0, 0, 0);      /* magic */
+    op_restore(-1, 0x80u, 0, 0, 0);     /* the CRC */
+    op_restore(40, 0x04u, 0, 0, 0);     /* a payload byte: CRC mismatch */
+    op_restore(4, 0x01u, 1, 0, 0);      /* another layout version, CRC valid */
+    op_restore(6, 0x60u, 1, 0, 0);      /* the other precision (32 <-> 64), CRC valid */
+    op_restore(8, 0x04u, 1, 0, 0);      /* a length other than this build's, CRC valid */
+    op_restore(27, 0x01u, 1, 0, 0);     /* period_ns off by 2^56 ns, CRC valid: refused contents */
+    op_restore(0, 0x00u, 0, 0, 0);      /* unedited: restores */
+    op_t(TV_PREDICT, 5000, 0);
+    /* corrupted state: a bit of the core (every call refuses it), then of
+     * the model block (predictions go on; telemetry, checkpoint, re-anchor refuse) */
+    op_flip(20, 0x10u);
+    op_t(TV_PREDICT, 5000, 0);
+    op_t(TV_PREDICT_ANGLES, 5000, 0);
+    op_v(TV_PREDICT_SUN, s, 0, 0, 0);
+    op_v(TV_SUN_CHECK, s, 0, 1000, 0);
+    op_t(TV_DIAG, 0, 0);
+    op_ckpt(0, 0);
+    op_t(TV_REANCHOR_EPOCH, 2000, 0);
+    op_v(TV_REANCHOR_L, L, 0, 2000, 0);
+    op_flip(20, 0x10u);
+    op_t(TV_PREDICT, 5000, 0);
+    op_flip(-4, 0x01u);
+    op_t(TV_PREDICT, 5000, 0);
+    op_t(TV_DIAG, 0, 0);
+    op_ckpt(0, 0);
+    op_t(TV_REANCHOR_EPOCH, 2000, 0);
+    op_flip(-4, 0x01u);
+    op_t(TV_DIAG, 0, 0);
     /* a state never initialised */
     op_t(TV_FORGET, 0, 0);
     op_t(TV_PREDICT, 1000, 0);
+    op_t(TV_PREDICT_ANGLES, 1000, 0);
     op_v(TV_PREDICT_SUN, s, 0, 0, 0);
     op_v(TV_SUN_CHECK, s, 0, 1000, 0);
     op_t(TV_REANCHOR_EPOCH, 1000, 0);
     op_v(TV_REANCHOR_L, L, 0, 1000, 0);
+    op_t(TV_DIAG, 0, 0);
+    op_ckpt(0, 0);
+    op_restore(0, 0, 0, 0, 0); /* a checkpoint restores into any storage */
+    op_t(TV_PREDICT, 1000, 0);
     op_init_omega(good, w, q, 1000, 0);
     op_t(TV_PREDICT, 1000, 0);
 }
@@ -493,27 +617,13 @@ static const char *i64(int64_t v)
 
 static void put_res(FILE *f, const tv_res *r)
 {
-    fprintf(f, "  {%d, %d, %d, %uu, %uu, %uu, %s, UINT64_C(%llu), UINT64_C(%llu), %uu, {",
-            r->status, r->unchanged, r->rev, r->regime, r->flags, r->mismatch, i64(r->t0),
-            (unsigned long long)r->rate_hi, (unsigned long long)r->rate_lo, r->nr);
+    fprintf(f, "  {%d, %d, %d, %uu, %uu, %uu, %s, 0x%08Xu, %uu, %uu, {", r->status, r->unchanged,
+            r->rev, r->regime, r->flags, r->mismatch, i64(r->t0), r->crc, r->used, r->nr);
     for (unsigned k = 0; k < r->nr; k++) {
         pd(f, r->r[k]);
         fputs(k + 1 < r->nr ? ", " : "", f);
     }
     fputs(r->nr == 0 ? "0}},\n" : "}},\n", f);
-}
-
-static double dev(unsigned op, unsigned k, double a, double b)
-{
-    double d = fabs(a - b);
-    switch (tv_class(op, k)) {
-    case TV_C_ANGLE:
-        return fmin(d, fabs(d - 2.0 * M_PI));
-    case TV_C_REL:
-        return (b == 0.0) ? d : d / fabs(b);
-    default:
-        return d;
-    }
 }
 
 int main(int argc, char **argv)
@@ -532,8 +642,7 @@ int main(int argc, char **argv)
     for (unsigned i = 0; i < nops; i++) {
         const tv_res *a = &x32[i], *b = &x64[i];
         unsigned op = ins[i].op;
-        int st = (op == TV_INIT_OMEGA || op == TV_INIT_LT || op == TV_REANCHOR_EPOCH ||
-                  op == TV_REANCHOR_L);
+        int st = tv_state_op(op);
         if (a->status != b->status) {
             stdiff++;
         }
@@ -546,12 +655,12 @@ int main(int argc, char **argv)
             continue;
         }
         for (unsigned k = 0; k < b->nr; k++) {
-            double d = dev(op, k, a->r[k], b->r[k]);
-            if ((op == TV_PREDICT || op == TV_PREDICT_SUN) && (k == TV_O_SIGMA || k == TV_O_CHI)) {
+            double d = tv_dev(op, k, a->r[k], b->r[k]);
+            int c = tv_class(op, k);
+            if (op == TV_PREDICT_ANGLES && (k == TV_O_SIGMA || k == TV_O_CHI)) {
                 d *= sin(b->r[TV_O_RHO]); /* azimuth error as a displacement on the sphere */
             }
-            int c = tv_class(op, k);
-            if (st && (k == TV_ST_TNUT || k == TV_ST_K2 || k == TV_ST_SEP)) {
+            if (c == TV_C_NONE) {
                 continue; /* conditioning of the input, not of the arithmetic */
             }
             if (getenv("TV_VERBOSE") != NULL && d > 1e-5) {
@@ -565,7 +674,22 @@ int main(int argc, char **argv)
         }
     }
     fprintf(stderr, "gen_vectors: %u operations (%u OK, %u errors), %u configurations; "
-                    "float/double status differs in %u\n", nops, ok, bad, ncfg, stdiff);
+                    "float/double status differs in %u; %u of %u restores gave back the "
+                    "checkpointed state's bytes\n", nops, ok, bad, ncfg, stdiff, nrestore_same, nrestore);
+    if (getenv("TV_LIST") != NULL) { /* every operation and its statuses */
+        for (unsigned i = 0; i < nops; i++) {
+            fprintf(stderr, "op %4u type %2u nulls %u rev %d v0 %g: float %d, double %d\n", i,
+                    ins[i].op, ins[i].nulls, ins[i].rev, ins[i].v[0], x32[i].status, x64[i].status);
+        }
+    }
+    for (unsigned i = 0; i < nops; i++) { /* the contract on the host builds themselves */
+        if (x32[i].unchanged != 1 || x64[i].unchanged != 1 || x32[i].status < 0 || x64[i].status < 0) {
+            fprintf(stderr, "gen_vectors: op %u (type %u): status %d/%d, objects %s on the host "
+                            "(float/double)\n", i, ins[i].op, x32[i].status, x64[i].status,
+                    x32[i].unchanged == 1 && x64[i].unchanged == 1 ? "unchanged" : "CHANGED");
+            return 1;
+        }
+    }
     for (int g = 0; g < 2; g++) {
         for (int s = 0; s < 2; s++) {
             for (int c = 0; c < 4; c++) {

@@ -12,6 +12,7 @@
  * is known from its two instructions per iteration.
  */
 #include "lvec_port.h"
+#include "lvec_test.h" /* the build's precision: lvec_real, LVEC_R, LVEC_EPS */
 #include "tgt.h"
 
 static int failures;
@@ -52,7 +53,7 @@ static void uses_256(void *ctx)
 int main(void)
 {
     tgt_puts("smoke: target=" TGT_NAME " precision=");
-    tgt_put_u64(LVEC_PRECISION_ID);
+    tgt_put_u64(LVEC_DOUBLE ? 64u : 32u);
     tgt_puts("\n");
     check(tgt_fpu_used_before_main == 0, "FPU used before main");
 
@@ -106,16 +107,16 @@ int main(void)
 
     /* HAL: mission time from the set epoch, sun vectors from the table. */
     static const lvec_port_sun_sample sun[2] = {
-        {5000, {LVEC_R(0.0), LVEC_R(0.0), LVEC_R(-1.0)}},
-        {INT64_C(1000000000000), {LVEC_R(1.0), LVEC_R(0.0), LVEC_R(0.0)}},
+        {5000, {0.0f, 0.0f, -1.0f}},
+        {INT64_C(1000000000000), {1.0f, 0.0f, 0.0f}},
     };
-    lvec_real s_O[3];
+    float s_O[3]; /* the HAL has no precision: a sun sensor's vector is float */
     lvec_time_t t_now = 0, t_sun = 0;
     check(lvec_hal_sun(s_O, &t_sun) == LVEC_HAL_NOT_IMPLEMENTED, "hal sun without table");
     lvec_port_set_time(7000);
     check(lvec_hal_time(&t_now) == LVEC_HAL_OK && t_now >= 7000 && t_now < 7010, "hal time");
     lvec_port_set_sun_table(sun, 2u);
-    check(lvec_hal_sun(s_O, &t_sun) == LVEC_HAL_OK && t_sun == 5000 && s_O[2] == LVEC_R(-1.0),
+    check(lvec_hal_sun(s_O, &t_sun) == LVEC_HAL_OK && t_sun == 5000 && s_O[2] == -1.0f,
           "hal sun sample");
     check(lvec_hal_sun(s_O, &t_sun) == LVEC_HAL_NOT_AVAILABLE, "hal sun not yet due");
 

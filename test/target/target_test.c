@@ -6,8 +6,10 @@
  * through tv_exec (tv_exec.c, this build's precision) and compares:
  *   - the status, exactly, with the host build of the same precision; on
  *     any error the objects passed in must be byte-for-byte unchanged;
- *   - integers (rev, regime, flags, mismatch, t0, the fixed-point rate),
- *     exactly, with the host build of the same precision;
+ *   - integers (rev, regime, flags, mismatch, t0, the checkpoint's length)
+ *     exactly, with the host build of the same precision, and the CRC-32
+ *     of the state's bytes after every call that writes or reports it, and
+ *     of the bytes of every checkpoint: the same bytes as on the host;
  *   - reals: bit-for-bit with the host build of the same precision. The
  *     fsw build uses no FMA contraction (-std=c99 implies -ffp-contract=off
  *     and the flags say so explicitly), every operation is IEEE-754
@@ -28,16 +30,18 @@
  * gen_vectors on stderr, and by this program as "max dev"), and the bound:
  *   nominal  outputs: unit 2.6e-5 -> 5e-5, angle 3.3e-5 -> 7e-5 rad,
  *                     nu 1.9e-5 -> 4e-5 rad, R 1.8e-6 -> 4e-6 relative
- *   nominal  state:   unit 3.8e-6 -> 1e-5, nu0 4.0e-6 -> 1e-5 rad,
- *                     dimensional 1.3e-6 -> 3e-6 relative
- *   stressed outputs: unit 9.4e-4 -> 2e-3, angle 9.5e-4 -> 2e-3 rad,
+ *   nominal  state:   unit 1.5e-6 -> 1e-5, nu0 4.0e-6 -> 1e-5 rad,
+ *                     dimensional 4.3e-7 -> 3e-6 relative
+ *   stressed outputs: unit 8.3e-4 -> 2e-3, angle 8.3e-4 -> 2e-3 rad,
  *                     nu 2.7e-4 -> 6e-4 rad, R 1.4e-3 -> 3e-3 relative
- *   stressed state:   unit 4.1e-5 -> 1e-4, nu0 1.4e-6 -> 1e-5 rad,
- *                     dimensional 3.8e-6 -> 1e-5 relative
+ *   stressed state:   unit 4.0e-5 -> 1e-4, nu0 1.4e-6 -> 1e-5 rad,
+ *                     dimensional 5.6e-7 -> 1e-5 relative
+ * ("state" is the telemetry of lvec_*_diag: F, G, kappa0, kappa1, l0_O,
+ * cos_lz unit; L, D, period_nu dimensional.)
  * k2, sep and t_nut are never compared with double (they inherit the
  * conditioning of D - I2), only bit-for-bit with the host float build.
  */
-#include "lvec.h"
+#include "lvec_short.h"
 #include "tgt.h"
 #include "tv.h"
 #include "tv_vectors.h"
@@ -64,23 +68,6 @@ static int same_bits(double a, double b)
     x.d = a;
     y.d = b;
     return x.u == y.u || (is_nan(a) && is_nan(b));
-}
-
-static double fabs_(double x) { return x < 0.0 ? -x : x; }
-
-static double dev(unsigned op, unsigned k, double a, double b)
-{
-    double d = fabs_(a - b);
-    switch (tv_class(op, k)) {
-    case TV_C_ANGLE: {
-        double w = fabs_(d - 6.283185307179586);
-        return d < w ? d : w;
-    }
-    case TV_C_REL:
-        return b == 0.0 ? d : d / fabs_(b);
-    default:
-        return d;
-    }
 }
 
 static unsigned nfail_lines;
@@ -110,8 +97,7 @@ static int check(unsigned i, const tv_res *r)
 #endif
     const tv_res *xd = &tv_x64[i];
     unsigned op = tv_ins[i].op;
-    int st = (op == TV_INIT_OMEGA || op == TV_INIT_LT || op == TV_REANCHOR_EPOCH ||
-              op == TV_REANCHOR_L);
+    int st = tv_state_op(op);
     int bad = 0;
     if (r->status != x->status) {
         return fail(i, "status", (unsigned)r->status);
@@ -119,9 +105,12 @@ static int check(unsigned i, const tv_res *r)
     if (r->status != 0) {
         return r->unchanged ? 0 : fail(i, "objects changed on error", 0);
     }
+    if (r->crc != x->crc) {
+        bad |= fail(i, st ? "state bytes differ from the host (CRC)"
+                          : "checkpoint bytes differ from the host (CRC)", 0);
+    }
     if (r->rev != x->rev || r->regime != x->regime || r->flags != x->flags ||
-        r->mismatch != x->mismatch || r->t0 != x->t0 || r->rate_hi != x->rate_hi ||
-        r->rate_lo != x->rate_lo || r->nr != x->nr) {
+        r->mismatch != x->mismatch || r->t0 != x->t0 || r->used != x->used || r->nr != x->nr) {
         return fail(i, "integer result", 0);
     }
     for (unsigned k = 0; k < r->nr; k++) {
@@ -135,11 +124,11 @@ static int check(unsigned i, const tv_res *r)
             bad |= fail(i, "not bit-for-bit with the host", k);
         }
         if (!LVEC_DOUBLE && xd->status == 0 && xd->nr == r->nr && tv_ins[i].cat != TV_CAT_NONE &&
-            !(st && (k == TV_ST_TNUT || k == TV_ST_K2 || k == TV_ST_SEP))) {
+            tv_class(op, k) != TV_C_NONE) {
             int c = tv_class(op, k);
             unsigned g = tv_ins[i].cat;
-            double d = dev(op, k, r->r[k], xd->r[k]);
-            if ((op == TV_PREDICT || op == TV_PREDICT_SUN) && (k == TV_O_SIGMA || k == TV_O_CHI)) {
+            double d = tv_dev(op, k, r->r[k], xd->r[k]);
+            if (op == TV_PREDICT_ANGLES && (k == TV_O_SIGMA || k == TV_O_CHI)) {
                 const double *l = &xd->r[TV_O_L]; /* sin rho = |l x Y| */
                 d *= sqrt(l[0] * l[0] + l[2] * l[2]);
             }

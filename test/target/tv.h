@@ -5,26 +5,39 @@
  * precision) runs an operation on the host, where test/target/gen_vectors.c
  * records the expected results into build/tv/tv_vectors.h, and on the
  * targets, where test/target/target_test.c compares against them.
+ *
+ * Only the public API is used: a state is opaque storage, its contents are
+ * reported through lvec_*_diag, and its bytes through their CRC-32 (the
+ * same bytes on host and target of one precision: the layout has no
+ * padding and every target is little-endian).
  */
 #ifndef TV_H
 #define TV_H
 
 #include <stdint.h>
 
-#include "lvec_config.h"
-
-/* Operations. The state they act on is the executor's current state. */
+/* Operations. The state they act on is the executor's current state; the
+ * checkpoint ones use the executor's checkpoint buffer. */
 enum {
-    TV_INIT_OMEGA = 0,   /* lvec_init_omega(st, cfg, v[0..2], v[3..6], t) */
-    TV_INIT_LT = 1,      /* lvec_init_lt(st, cfg, v[0..2], v[3], v[4], t) */
-    TV_PREDICT = 2,      /* lvec_predict(st, t, out) */
-    TV_PREDICT_SUN = 3,  /* lvec_predict_sun(st, v[0..2], rev, out) */
-    TV_SUN_CHECK = 4,    /* lvec_sun_check(st, v[0..2], t, chk) */
-    TV_REANCHOR_EPOCH = 5, /* lvec_reanchor_epoch(st, t) */
-    TV_REANCHOR_L = 6,   /* lvec_reanchor_l(st, v[0..2], t) */
-    TV_FORGET = 7,       /* zero the current state (never initialised) */
-    TV_SQRT = 8,         /* the port's double sqrt(v[0]) (port/common/tgt_sqrt.c) */
-    TV_NOPS = 9
+    TV_INIT_OMEGA = 0,     /* lvec_init_omega(st, cfg, v[0..2], v[3..6], t) */
+    TV_INIT_LT = 1,        /* lvec_init_lt(st, cfg, v[0..2], v[3], v[4], t) */
+    TV_PREDICT = 2,        /* lvec_predict(st, t, out) */
+    TV_PREDICT_ANGLES = 3, /* lvec_predict_angles(st, t, out, ang) */
+    TV_PREDICT_SUN = 4,    /* lvec_predict_sun(st, v[0..2], rev, out) */
+    TV_SUN_CHECK = 5,      /* lvec_sun_check(st, v[0..2], t, chk) */
+    TV_REANCHOR_EPOCH = 6, /* lvec_reanchor_epoch(st, t) */
+    TV_REANCHOR_L = 7,     /* lvec_reanchor_l(st, v[0..2], t) */
+    TV_DIAG = 8,           /* lvec_diag(st, diag) */
+    TV_CHECKPOINT = 9,     /* lvec_checkpoint(st, buf, rev ? rev : LVEC_CKPT_SIZE, used) */
+    TV_RESTORE = 10,       /* lvec_restore(st, buf', rev ? rev : used): buf' = the last
+                            * checkpoint with byte v[0] xor v[1], and with v[2] != 0
+                            * its CRC recomputed (a well-formed checkpoint of other
+                            * contents) */
+    TV_FLIP = 11,          /* xor byte v[0] of the current state with v[1] (no call) */
+                           /* (byte indices: v < 0 counts from the end) */
+    TV_FORGET = 12,        /* zero the current state (never initialised) */
+    TV_SQRT = 13,          /* the port's double sqrt(v[0]) (port/common/tgt_sqrt.c) */
+    TV_NOPS = 14
 };
 
 /* in.nulls bit k: pass NULL as the k-th pointer argument (0 = st). */
@@ -43,32 +56,32 @@ typedef struct {
     uint8_t nulls;
     uint8_t cfg;       /* index into the configuration table (init) */
     uint8_t cat;       /* TV_CAT_*: which float-vs-double tolerance applies */
-    int32_t rev;       /* lvec_predict_sun */
+    int32_t rev;       /* lvec_predict_sun: rev; checkpoint, restore: the length (0: full) */
     int64_t t;         /* t0 or t [ms] */
     double v[7];
 } tv_in;
 
 /* Real results, by operation:
- *   init, re-anchor: the state, TV_ST_* slots below;
- *   predict, predict_sun: l_O[3] rho sigma chi eps_L nu nu_frac R;
+ *   init, re-anchor, diag, restore: the telemetry (lvec_*_diag), TV_D_* slots;
+ *   predict, predict_sun: l_O[3] nu nu_frac R (TV_O_*);
+ *   predict_angles: those and rho sigma chi eps_L;
  *   sun_check: nu_sun nu_kepler dnu;   sqrt: the root. */
-#define TV_NR 26
 enum {
-    TV_ST_F, TV_ST_G, TV_ST_K2, TV_ST_SEP, TV_ST_TNUT, TV_ST_KAPPA0, TV_ST_WMAG, TV_ST_WM1,
-    TV_ST_WHAT, /* 3 */
-    TV_ST_L = TV_ST_WHAT + 3, TV_ST_D, TV_ST_KSCALE, TV_ST_SQ1PE, TV_ST_SQ1ME, TV_ST_NU0,
-    TV_ST_CA, /* 3 */
-    TV_ST_CB = TV_ST_CA + 3, TV_ST_CC = TV_ST_CB + 3, TV_ST_END = TV_ST_CC + 3
+    TV_D_NU0, TV_D_L0, /* 3 */
+    TV_D_L = TV_D_L0 + 3, TV_D_D, TV_D_COSLZ, TV_D_F, TV_D_G, TV_D_K2, TV_D_SEP, TV_D_TNUT,
+    TV_D_KAPPA0, TV_D_KAPPA1, TV_D_PERIOD, TV_D_END
 };
-enum { TV_O_L = 0, TV_O_RHO = 3, TV_O_SIGMA, TV_O_CHI, TV_O_EPS, TV_O_NU, TV_O_NUFRAC, TV_O_R, TV_O_END };
+enum { TV_O_L = 0, TV_O_NU = 3, TV_O_NUFRAC, TV_O_R, TV_O_RHO, TV_O_SIGMA, TV_O_CHI, TV_O_EPS, TV_O_END };
+#define TV_NR TV_D_END
 
 typedef struct {
     int32_t status;    /* lvec_status */
     int32_t unchanged; /* on error: 1 if every object passed in is byte-for-byte as before */
-    int32_t rev;       /* out.rev, chk.rev, st.rev0 */
-    uint32_t regime, flags, mismatch;
-    int64_t t0;
-    uint64_t rate_hi, rate_lo;
+    int32_t rev;       /* out.rev, chk.rev, diag.rev0 */
+    uint32_t regime, flags, mismatch; /* diag.regime, diag.flags; chk.mismatch */
+    int64_t t0;        /* diag.t0 */
+    uint32_t crc;      /* state ops: CRC-32 of the state's bytes; checkpoint: of the bytes written */
+    uint32_t used;     /* checkpoint: *used */
     uint32_t nr;       /* number of valid r[] */
     double r[TV_NR];
 } tv_res;
@@ -82,39 +95,75 @@ enum { TV_CAT_NOMINAL = 0, TV_CAT_STRESSED = 1, TV_CAT_NONE = 2 };
 
 /* Comparison class of a real result (tolerances in target_test.c). */
 enum {
-    TV_C_UNIT = 0,  /* dimensionless O(1) (unit vectors, F, G, ...): absolute */
+    TV_C_UNIT = 0,  /* dimensionless O(1) (unit vectors, F, G, kappa, ...): absolute */
     TV_C_ANGLE = 1, /* angle in [-pi, pi]: absolute, compared modulo 2 pi */
     TV_C_NU = 2,    /* continuous true anomaly: absolute */
-    TV_C_REL = 3    /* dimensional (L, D, R, t_nut, ...): relative */
+    TV_C_REL = 3,   /* dimensional (L, D, R, period_nu): relative */
+    TV_C_NONE = 4   /* never compared with double: k2, sep, t_nut inherit the
+                     * conditioning of D - I2 (bit-for-bit with the host float only) */
 };
+
+/** True for the operations whose results are the state's telemetry. */
+static inline int tv_state_op(unsigned op)
+{
+    return op == TV_INIT_OMEGA || op == TV_INIT_LT || op == TV_REANCHOR_EPOCH ||
+           op == TV_REANCHOR_L || op == TV_DIAG || op == TV_RESTORE;
+}
+
+/** True for the predictions (out, and the angles). */
+static inline int tv_out_op(unsigned op)
+{
+    return op == TV_PREDICT || op == TV_PREDICT_ANGLES || op == TV_PREDICT_SUN;
+}
+
 /** Class of result slot k of operation op. */
 static inline int tv_class(unsigned op, unsigned k)
 {
-    switch (op) {
-    case TV_INIT_OMEGA:
-    case TV_INIT_LT:
-    case TV_REANCHOR_EPOCH:
-    case TV_REANCHOR_L:
-        if (k == TV_ST_NU0) {
+    if (tv_state_op(op)) {
+        if (k == TV_D_NU0) {
             return TV_C_ANGLE;
         }
-        return (k == TV_ST_TNUT || k == TV_ST_WM1 || k == TV_ST_L || k == TV_ST_D ||
-                k == TV_ST_KSCALE) ? TV_C_REL : TV_C_UNIT;
-    case TV_PREDICT:
-    case TV_PREDICT_SUN:
-        if (k < TV_O_RHO) {
+        if (k == TV_D_K2 || k == TV_D_SEP || k == TV_D_TNUT) {
+            return TV_C_NONE;
+        }
+        return (k == TV_D_L || k == TV_D_D || k == TV_D_PERIOD) ? TV_C_REL : TV_C_UNIT;
+    }
+    if (tv_out_op(op)) {
+        if (k < TV_O_NU) {
             return TV_C_UNIT;
         }
         return (k == TV_O_NU) ? TV_C_NU : (k == TV_O_R) ? TV_C_REL : TV_C_ANGLE;
-    case TV_SUN_CHECK:
+    }
+    if (op == TV_SUN_CHECK) {
         return TV_C_ANGLE;
+    }
+    return TV_C_REL;
+}
+
+/** Float-vs-double deviation of a (this build) against b (double), by class
+ *  (azimuths are scaled to a displacement on the sphere by the caller). */
+static inline double tv_dev(unsigned op, unsigned k, double a, double b)
+{
+    double d = a > b ? a - b : b - a;
+    switch (tv_class(op, k)) {
+    case TV_C_ANGLE: {
+        double w = d > 6.283185307179586 ? d - 6.283185307179586 : 6.283185307179586 - d;
+        return d < w ? d : w;
+    }
+    case TV_C_REL:
+        return b == 0.0 ? d : d / (b < 0.0 ? -b : b);
     default:
-        return TV_C_REL;
+        return d;
     }
 }
 
-#define tv_exec LVEC_SYM(tv_exec)
+/* The executor of each precision (the host generator links both). */
 int tv_exec_f32(const tv_in *in, const tv_cfg *cfgs, tv_res *res);
 int tv_exec_f64(const tv_in *in, const tv_cfg *cfgs, tv_res *res);
+#if defined(LVEC_DOUBLE) && LVEC_DOUBLE
+#define tv_exec tv_exec_f64
+#else
+#define tv_exec tv_exec_f32
+#endif
 
 #endif

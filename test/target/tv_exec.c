@@ -1,14 +1,15 @@
 /*
- * tv_exec.c - run one test-vector operation (tv.h) on the flight API of
- * this build's precision and report the results in doubles. Compiled once
+ * tv_exec.c - run one test-vector operation (tv.h) on the public flight API
+ * of this build's precision and report the results in doubles. Compiled once
  * per precision (tv_exec_f32, tv_exec_f64); the host generator links both,
  * a target test image links the one of its build.
  *
- * The executor owns the current state (a file-scope object: this is test
- * code, not flight code). Before every call the output objects are filled
- * with a byte pattern and the state is copied; after a call that did not
- * return LVEC_OK, res->unchanged tells whether all of them are still
- * byte-for-byte as they were (the API's contract).
+ * The executor owns the current state and the last checkpoint (file-scope
+ * objects: this is test code, not flight code). Before every call the output
+ * objects are filled with a byte pattern and the state is copied; after a
+ * call that did not return LVEC_OK, res->unchanged tells whether all of them
+ * are still byte-for-byte as they were (the API's contract; the state is
+ * opaque storage, compared as bytes).
  */
 #include "lvec_short.h"
 #include "tv.h"
@@ -17,21 +18,27 @@ double sqrt(double x); /* libm on the host, port/common/tgt_sqrt.c on the target
 
 static lvec_state cur;
 static lvec_state snap;
+/* the last checkpoint written, and its length */
+static uint8_t ck[LVEC_CKPT_SIZE];
+static size_t ck_used;
+/* the buffers a call writes into (a little longer than a checkpoint, to see
+ * that nothing is written beyond *used) */
+static uint8_t ckbuf[LVEC_CKPT_SIZE + 8u];
 
 #define PAT 0xA5u
 
-static void fill(void *p, unsigned n)
+static void fill(void *p, size_t n)
 {
     unsigned char *b = p;
-    for (unsigned i = 0; i < n; i++) {
+    for (size_t i = 0; i < n; i++) {
         b[i] = (unsigned char)PAT;
     }
 }
 
-static int is_pat(const void *p, unsigned n)
+static int is_pat(const void *p, size_t n)
 {
     const unsigned char *b = p;
-    for (unsigned i = 0; i < n; i++) {
+    for (size_t i = 0; i < n; i++) {
         if (b[i] != (unsigned char)PAT) {
             return 0;
         }
@@ -39,10 +46,10 @@ static int is_pat(const void *p, unsigned n)
     return 1;
 }
 
-static int same(const void *a, const void *b, unsigned n)
+static int same(const void *a, const void *b, size_t n)
 {
     const unsigned char *x = a, *y = b;
-    for (unsigned i = 0; i < n; i++) {
+    for (size_t i = 0; i < n; i++) {
         if (x[i] != y[i]) {
             return 0;
         }
@@ -50,52 +57,65 @@ static int same(const void *a, const void *b, unsigned n)
     return 1;
 }
 
-static void state_res(const lvec_state *s, tv_res *res)
+static void copy(void *d, const void *s, size_t n)
 {
-    double *r = res->r;
-    r[TV_ST_F] = (double)s->F;
-    r[TV_ST_G] = (double)s->G;
-    r[TV_ST_K2] = (double)s->k2;
-    r[TV_ST_SEP] = (double)s->sep;
-    r[TV_ST_TNUT] = (double)s->t_nut;
-    r[TV_ST_KAPPA0] = (double)s->kappa0;
-    r[TV_ST_WMAG] = (double)s->w_mag;
-    r[TV_ST_WM1] = (double)s->w_m1;
-    r[TV_ST_L] = (double)s->L;
-    r[TV_ST_D] = (double)s->D;
-    r[TV_ST_KSCALE] = (double)s->kscale;
-    r[TV_ST_SQ1PE] = (double)s->sq1pe;
-    r[TV_ST_SQ1ME] = (double)s->sq1me;
-    r[TV_ST_NU0] = (double)s->nu0;
-    for (int i = 0; i < 3; i++) {
-        r[TV_ST_WHAT + i] = (double)s->w_hat[i];
-        r[TV_ST_CA + i] = (double)s->cA[i];
-        r[TV_ST_CB + i] = (double)s->cB[i];
-        r[TV_ST_CC + i] = (double)s->cC[i];
+    unsigned char *x = d;
+    const unsigned char *y = s;
+    for (size_t i = 0; i < n; i++) {
+        x[i] = y[i];
     }
-    res->nr = TV_ST_END;
-    res->regime = s->regime;
-    res->flags = s->flags;
-    res->rev = s->rev0;
-    res->t0 = s->t0;
-    res->rate_hi = s->rate_hi;
-    res->rate_lo = s->rate_lo;
 }
 
-static void out_res(const lvec_out *o, tv_res *res)
+/* The telemetry of the current state, and the CRC of its bytes. */
+static lvec_status state_res(tv_res *res)
+{
+    lvec_diagnostics d;
+    double *r = res->r;
+    lvec_status rc = lvec_diag(&cur, &d);
+    if (rc != LVEC_OK) {
+        return rc;
+    }
+    r[TV_D_NU0] = (double)d.nu0;
+    for (int i = 0; i < 3; i++) {
+        r[TV_D_L0 + i] = (double)d.l0_O[i];
+    }
+    r[TV_D_L] = (double)d.L;
+    r[TV_D_D] = (double)d.D;
+    r[TV_D_COSLZ] = (double)d.cos_lz;
+    r[TV_D_F] = (double)d.F;
+    r[TV_D_G] = (double)d.G;
+    r[TV_D_K2] = (double)d.k2;
+    r[TV_D_SEP] = (double)d.sep;
+    r[TV_D_TNUT] = (double)d.t_nut;
+    r[TV_D_KAPPA0] = (double)d.kappa0;
+    r[TV_D_KAPPA1] = (double)d.kappa1;
+    r[TV_D_PERIOD] = (double)d.period_nu;
+    res->nr = TV_D_END;
+    res->regime = d.regime;
+    res->flags = d.flags;
+    res->rev = d.rev0;
+    res->t0 = d.t0;
+    res->crc = lvec_crc32((const uint8_t *)&cur, sizeof cur);
+    return LVEC_OK;
+}
+
+static void out_res(const lvec_out *o, const lvec_angles *a, tv_res *res)
 {
     double *r = res->r;
     for (int i = 0; i < 3; i++) {
         r[TV_O_L + i] = (double)o->l_O[i];
     }
-    r[TV_O_RHO] = (double)o->rho;
-    r[TV_O_SIGMA] = (double)o->sigma;
-    r[TV_O_CHI] = (double)o->chi;
-    r[TV_O_EPS] = (double)o->eps_L;
     r[TV_O_NU] = (double)o->nu;
     r[TV_O_NUFRAC] = (double)o->nu_frac;
     r[TV_O_R] = (double)o->R;
-    res->nr = TV_O_END;
+    res->nr = TV_O_RHO;
+    if (a != NULL) {
+        r[TV_O_RHO] = (double)a->rho;
+        r[TV_O_SIGMA] = (double)a->sigma;
+        r[TV_O_CHI] = (double)a->chi;
+        r[TV_O_EPS] = (double)a->eps_L;
+        res->nr = TV_O_END;
+    }
     res->rev = o->rev;
 }
 
@@ -119,13 +139,70 @@ static void make_cfg(const tv_cfg *c, lvec_cfg *cfg)
     cfg->period_ns = c->period_ns;
 }
 
+/* Byte v of an object of n bytes (v < 0: n + v, from the end), or n if out of range. */
+static size_t byte_at(double v, size_t n)
+{
+    double k = v < 0.0 ? (double)n + v : v;
+    return (k >= 0.0 && k < (double)n) ? (size_t)k : n;
+}
+
 #define NUL(k, p) (((in->nulls >> (k)) & 1u) != 0u ? NULL : (p))
+
+/* The checkpoint operations. */
+static lvec_status ckpt_op(const tv_in *in, tv_res *res, int *unchanged)
+{
+    lvec_status rc;
+    size_t len, used = (size_t)0x5A5Au;
+    if (in->op == TV_CHECKPOINT) {
+        len = in->rev != 0 ? (size_t)in->rev : (size_t)LVEC_CKPT_SIZE;
+        fill(ckbuf, sizeof ckbuf);
+        rc = lvec_checkpoint(NUL(0, &cur), NUL(1, ckbuf), len, NUL(2, &used));
+        if (rc == LVEC_OK) {
+            res->used = (uint32_t)used;
+            res->crc = lvec_crc32(ckbuf, used);
+            /* nothing beyond *used, and the state read only */
+            *unchanged = used <= sizeof ck && is_pat(&ckbuf[used], sizeof ckbuf - used) &&
+                         same(&cur, &snap, sizeof cur);
+            if (*unchanged && used <= sizeof ck) {
+                copy(ck, ckbuf, used);
+                ck_used = used;
+            }
+            return *unchanged ? LVEC_OK : (lvec_status)-2;
+        }
+        *unchanged = is_pat(ckbuf, sizeof ckbuf) && used == (size_t)0x5A5Au &&
+                     same(&cur, &snap, sizeof cur);
+        return rc;
+    }
+    /* TV_RESTORE: the last checkpoint, byte v[0] xor v[1] */
+    copy(ckbuf, ck, ck_used);
+    {
+        size_t k = byte_at(in->v[0], ck_used);
+        if (k < ck_used) {
+            ckbuf[k] = (uint8_t)(ckbuf[k] ^ (uint8_t)in->v[1]);
+        }
+        if (in->v[2] != 0.0 && ck_used >= 4u) {
+            uint32_t c = lvec_crc32(ckbuf, ck_used - 4u);
+            for (unsigned i = 0; i < 4u; i++) {
+                ckbuf[ck_used - 4u + i] = (uint8_t)(c >> (8u * i));
+            }
+        }
+    }
+    len = in->rev != 0 ? (size_t)in->rev : ck_used;
+    rc = lvec_restore(NUL(0, &cur), NUL(1, ckbuf), len);
+    if (rc == LVEC_OK) {
+        rc = state_res(res);
+    }
+    *unchanged = same(&cur, &snap, sizeof cur);
+    return rc;
+}
 
 int tv_exec(const tv_in *in, const tv_cfg *cfgs, tv_res *res)
 {
     lvec_cfg cfg;
     lvec_out out;
+    lvec_angles ang;
     lvec_sun_chk chk;
+    lvec_diagnostics dg;
     lvec_real v[7];
     lvec_status rc = LVEC_OK;
     int unchanged = 1;
@@ -135,7 +212,7 @@ int tv_exec(const tv_in *in, const tv_cfg *cfgs, tv_res *res)
     res->rev = 0;
     res->regime = res->flags = res->mismatch = 0u;
     res->t0 = 0;
-    res->rate_hi = res->rate_lo = 0u;
+    res->crc = res->used = 0u;
     for (int i = 0; i < 7; i++) {
         v[i] = (lvec_real)in->v[i];
     }
@@ -144,7 +221,9 @@ int tv_exec(const tv_in *in, const tv_cfg *cfgs, tv_res *res)
     }
     snap = cur;
     fill(&out, sizeof out);
+    fill(&ang, sizeof ang);
     fill(&chk, sizeof chk);
+    fill(&dg, sizeof dg);
     switch (in->op) {
     case TV_INIT_OMEGA:
     case TV_INIT_LT:
@@ -155,21 +234,29 @@ int tv_exec(const tv_in *in, const tv_cfg *cfgs, tv_res *res)
             rc = lvec_init_lt(NUL(0, &cur), NUL(1, &cfg), NUL(2, &v[0]), v[3], v[4], in->t);
         }
         if (rc == LVEC_OK) {
-            state_res(&cur, res);
+            rc = state_res(res);
         }
         unchanged = same(&cur, &snap, sizeof cur);
         break;
     case TV_PREDICT:
         rc = lvec_predict(NUL(0, &cur), in->t, NUL(1, &out));
         if (rc == LVEC_OK) {
-            out_res(&out, res);
+            out_res(&out, NULL, res);
         }
         unchanged = is_pat(&out, sizeof out) && same(&cur, &snap, sizeof cur);
+        break;
+    case TV_PREDICT_ANGLES:
+        rc = lvec_predict_angles(NUL(0, &cur), in->t, NUL(1, &out), NUL(2, &ang));
+        if (rc == LVEC_OK) {
+            out_res(&out, &ang, res);
+        }
+        unchanged = is_pat(&out, sizeof out) && is_pat(&ang, sizeof ang) &&
+                    same(&cur, &snap, sizeof cur);
         break;
     case TV_PREDICT_SUN:
         rc = lvec_predict_sun(NUL(0, &cur), NUL(1, &v[0]), in->rev, NUL(2, &out));
         if (rc == LVEC_OK) {
-            out_res(&out, res);
+            out_res(&out, NULL, res);
         }
         unchanged = is_pat(&out, sizeof out) && same(&cur, &snap, sizeof cur);
         break;
@@ -188,20 +275,37 @@ int tv_exec(const tv_in *in, const tv_cfg *cfgs, tv_res *res)
     case TV_REANCHOR_EPOCH:
         rc = lvec_reanchor_epoch(NUL(0, &cur), in->t);
         if (rc == LVEC_OK) {
-            state_res(&cur, res);
+            rc = state_res(res);
         }
         unchanged = same(&cur, &snap, sizeof cur);
         break;
     case TV_REANCHOR_L:
         rc = lvec_reanchor_l(NUL(0, &cur), NUL(1, &v[0]), in->t);
         if (rc == LVEC_OK) {
-            state_res(&cur, res);
+            rc = state_res(res);
         }
         unchanged = same(&cur, &snap, sizeof cur);
         break;
+    case TV_DIAG:
+        rc = lvec_diag(NUL(0, &cur), NUL(1, &dg));
+        if (rc == LVEC_OK) {
+            rc = state_res(res); /* the same call again: the record */
+        }
+        unchanged = is_pat(&dg, sizeof dg) && same(&cur, &snap, sizeof cur);
+        break;
+    case TV_CHECKPOINT:
+    case TV_RESTORE:
+        rc = ckpt_op(in, res, &unchanged);
+        break;
+    case TV_FLIP: {
+        size_t k = byte_at(in->v[0], sizeof cur);
+        if (k < sizeof cur) {
+            ((uint8_t *)&cur)[k] = (uint8_t)(((uint8_t *)&cur)[k] ^ (uint8_t)in->v[1]);
+        }
+        break;
+    }
     case TV_FORGET:
-        fill(&cur, sizeof cur);
-        for (unsigned i = 0; i < sizeof cur; i++) {
+        for (size_t i = 0; i < sizeof cur; i++) {
             ((unsigned char *)&cur)[i] = 0u;
         }
         break;
