@@ -3,10 +3,13 @@
 # FSW_SRC from there).
 #
 #   make cross          build/<t>/<p>/liblvec.a for t in m4f rv32, p in f32 f64
-#                       (fsw/*.c at -O2; also -Os objects in fsw-Os/ for size),
+#                       (the precision's unity TU and lvec_common.c at -O2; also
+#                       -Os objects in fsw-Os/, and -Os with LVEC_WITH_A1=0 in
+#                       fsw-Os-noa1/, for size),
 #                       then tools/cross-check-lib.sh on each library
 #   make target-smoke   infrastructure self-test on both targets, both precisions
 #   make size           tools/size-report.sh: section sizes, worst-case stack
+#                       (static, -O2, -Os, -Os without a1), stack painted in QEMU
 #   make target-clock   instruction counter across SysTick wraps (slow, ~50 s)
 #   make target-run T=m4f|rv32 P=f32|f64 MAIN=path/to/main.c [TIMEOUT=60]
 #                       build MAIN into an image with the port and liblvec.a and
@@ -73,9 +76,14 @@ $(BUILD)/$(1)/$(2)/fsw/%.o: fsw/%.c $(X_HDRS) | $(X_DEPS)
 $(BUILD)/$(1)/$(2)/fsw-Os/%.o: fsw/%.c $(X_HDRS) | $(X_DEPS)
 	@mkdir -p $$(@D)
 	$(XCC_$(1)) $(XARCH_$(1)) $(XFSW_FLAGS) -Os -c $$< -o $$@
+$(BUILD)/$(1)/$(2)/fsw-Os-noa1/%.o: fsw/%.c $(X_HDRS) | $(X_DEPS)
+	@mkdir -p $$(@D)
+	$(XCC_$(1)) $(XARCH_$(1)) $(XFSW_FLAGS) -Os -DLVEC_WITH_A1=0 -c $$< -o $$@
 $(BUILD)/$(1)/$(2)/liblvec.a: $(patsubst fsw/%.c,$(BUILD)/$(1)/$(2)/fsw/%.o,$(FSW_TU_$(2))) | $(X_DEPS)
 	@mkdir -p $$(@D) && rm -f $$@ && $(XAR_$(1)) rcs $$@ $$^
 $(BUILD)/$(1)/$(2)/fsw-Os.stamp: $(patsubst fsw/%.c,$(BUILD)/$(1)/$(2)/fsw-Os/%.o,$(FSW_TU_$(2)))
+	@mkdir -p $$(@D) && touch $$@
+$(BUILD)/$(1)/$(2)/fsw-Os-noa1.stamp: $(patsubst fsw/%.c,$(BUILD)/$(1)/$(2)/fsw-Os-noa1/%.o,$(FSW_TU_$(2)))
 	@mkdir -p $$(@D) && touch $$@
 $(BUILD)/$(1)/$(2)/pobj/%.o: %.c $(X_HDRS) $(wildcard $(XPORT_$(1))/*.h) | $(X_DEPS)
 	@mkdir -p $$(@D)
@@ -104,15 +112,21 @@ endef
 $(foreach t,$(CROSS_TARGETS),$(foreach p,$(PRECISIONS),$(eval $(call CROSS_RULES,$(t),$(p)))))
 
 X_LIBS := $(foreach t,$(CROSS_TARGETS),$(foreach p,$(PRECISIONS),$(BUILD)/$(t)/$(p)/liblvec.a))
-X_OS := $(foreach t,$(CROSS_TARGETS),$(foreach p,$(PRECISIONS),$(BUILD)/$(t)/$(p)/fsw-Os.stamp))
+X_OS := $(foreach t,$(CROSS_TARGETS),$(foreach p,$(PRECISIONS),$(BUILD)/$(t)/$(p)/fsw-Os.stamp \
+  $(BUILD)/$(t)/$(p)/fsw-Os-noa1.stamp))
 
 cross: $(X_LIBS) $(X_OS)
 	@rc=0; for t in $(CROSS_TARGETS); do for p in $(PRECISIONS); do \
 	  bash tools/cross-check-lib.sh $$t $$p $(BUILD)/$$t/$$p/liblvec.a || rc=1; done; done; exit $$rc
 
-size: $(X_LIBS) $(X_OS) $(foreach t,$(CROSS_TARGETS),$(foreach p,$(PRECISIONS),$(BUILD)/$(t)/$(p)/libport.a))
-	@bash tools/size-report.sh $(BUILD)
-	$(SIZE_AFTER)
+# The report is a file (build/size.txt, also read by make bench and make
+# footprint); `make size` prints it. mk/target.mk adds the stack probe's logs.
+SIZE_TXT := $(BUILD)/size.txt
+$(SIZE_TXT): $(X_LIBS) $(X_OS) $(foreach t,$(CROSS_TARGETS),$(foreach p,$(PRECISIONS),$(BUILD)/$(t)/$(p)/libport.a)) \
+             tools/size-report.sh tools/stack-report.py
+	@bash tools/size-report.sh $(BUILD) > $@.tmp && mv $@.tmp $@
+size: $(SIZE_TXT)
+	@cat $(SIZE_TXT)
 
 SMOKE := test/target/smoke.c test/target/smoke_fail.c test/target/smoke_trap.c
 SMOKE_ELFS := $(foreach t,$(CROSS_TARGETS),$(foreach p,$(PRECISIONS),$(foreach s,$(SMOKE),$(call cross_elf,$(t),$(p),$(s)))))

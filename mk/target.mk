@@ -4,9 +4,10 @@
 #   make target-test   test vectors from the host (build/tv/tv_vectors.h, by
 #                      test/target/gen_vectors.c) run in QEMU on m4f and rv32,
 #                      float and double; part of `make test`
-#   make bench         instruction counts in QEMU (-icount shift=0) and host
-#                      throughput -> build/bench.csv
-#   make footprint     bench + size -> docs/footprint.md
+#   make bench         instruction counts in QEMU (-icount shift=0), host
+#                      throughput, and the size and stack figures of make size
+#                      -> build/bench.csv (TARGET,PRECISION,NAME,VALUE)
+#   make footprint     build/bench.csv + build/size.txt -> docs/footprint.md
 
 TV_DIR := $(BUILD)/tv
 TV_HDR := $(TV_DIR)/tv_vectors.h
@@ -85,28 +86,24 @@ endef
 $(foreach t,$(CROSS_TARGETS),$(foreach p,$(PRECISIONS),$(eval $(call BENCH_RULES,$(t),$(p)))))
 
 BENCH_LOGS := $(foreach t,$(CROSS_TARGETS),$(foreach p,$(PRECISIONS),$(call cross_log,$(t),$(p),$(BENCH_SRC))))
+BENCH_CSV := $(BUILD)/bench.csv
+$(BENCH_CSV): $(BENCH_LOGS) $(BENCH_DIR)/host.csv $(SIZE_TXT) tools/bench-csv.py tools/size_txt.py
+	python3 tools/bench-csv.py $(SIZE_TXT) $(BENCH_DIR)/host.csv \
+	  $(foreach t,$(CROSS_TARGETS),$(foreach p,$(PRECISIONS),$(t):$(p):$(call cross_log,$(t),$(p),$(BENCH_SRC)))) \
+	  > $@.tmp && mv $@.tmp $@
 .PHONY: bench
-bench: $(BENCH_LOGS) $(BENCH_DIR)/host.csv
-	@{ echo "target,precision,function,instructions"; \
-	  for t in $(CROSS_TARGETS); do for p in $(PRECISIONS); do \
-	    awk -v t=$$t -v p=$$p '$$1 == "bench" && NF == 3 && $$2 != "target" {print t "," p "," $$2 "," $$3}' \
-	      $(BUILD)/$$t/$$p/run/test/bench/bench.log; done; done; \
-	  cat $(BENCH_DIR)/host.csv; } > $(BUILD)/bench.csv
-	@echo "bench: $$(($$(wc -l < $(BUILD)/bench.csv) - 1)) figures in $(BUILD)/bench.csv"
+bench: $(BENCH_CSV)
+	@echo "bench: $$(($$(wc -l < $(BENCH_CSV)) - 1)) figures in $(BENCH_CSV)"
 
 # ---- stack painting, run by `make size` after the static report ------------------
 STACK_SRC := test/bench/stack_probe.c
 $(foreach t,$(CROSS_TARGETS),$(foreach p,$(PRECISIONS),$(BUILD)/$(t)/$(p)/obj/test/bench/stack_probe.o)): $(BENCH_DEPS)
 STACK_LOGS := $(foreach t,$(CROSS_TARGETS),$(foreach p,$(PRECISIONS),$(call cross_log,$(t),$(p),$(STACK_SRC))))
-size: $(STACK_LOGS)
-SIZE_AFTER = @for t in $(CROSS_TARGETS); do for p in $(PRECISIONS); do \
-	  echo "== $$t $$p -O2: stack measured by painting in QEMU [bytes] (test/bench/stack_probe.c)"; \
-	  awk '$$1 == "stack" {printf "  %-28s %5s\n", $$2, $$3}' $(BUILD)/$$t/$$p/run/$(basename $(STACK_SRC)).log; \
-	done; done
+$(SIZE_TXT): $(STACK_LOGS)
 
 # ---- docs/footprint.md --------------------------------------------------------
 .PHONY: footprint
-footprint: bench
-	@$(MAKE) --no-print-directory size > $(BUILD)/size.txt
-	python3 tools/footprint.py $(BUILD)/bench.csv $(BUILD)/size.txt > docs/footprint.md
+footprint: $(BENCH_CSV) $(SIZE_TXT) tools/footprint.py tools/size_txt.py
+	python3 tools/footprint.py $(BENCH_CSV) $(SIZE_TXT) > docs/footprint.md.tmp
+	@mv docs/footprint.md.tmp docs/footprint.md
 	@echo "footprint: docs/footprint.md"

@@ -1,12 +1,21 @@
 #!/usr/bin/env bash
 # Size and stack report of the cross-built flight module (run `make size`).
 # Usage: tools/size-report.sh [BUILD_DIR]     (default build; needs `make cross` objects)
-# For each target (m4f, rv32) and precision (f32, f64), at -Os (fsw-Os/) and
-# -O2 (fsw/): .text/.rodata/.data/.bss bytes per fsw object and in total
-# (from `size -A`, sections summed by prefix; -ffunction-sections names
-# them .text.<fn> etc.), then the worst-case stack of every lvec_* function
-# (tools/stack-report.py on the -fcallgraph-info=su graphs, libgcc and the
-# port's memcpy/memset taken from their disassembly).
+# For each target (m4f, rv32) and precision (f32, f64), and each build of the
+# module - -Os (fsw-Os/), -O2 (fsw/, the library that is linked and benched)
+# and -Os with LVEC_WITH_A1=0 (fsw-Os-noa1/) - the objects of that precision's
+# library, fsw/lvec_<p>.o (the unity translation unit) and fsw/lvec_common.o:
+#   - .text/.rodata/.data/.bss bytes per object and in total (from `size -A`,
+#     sections summed by prefix; -ffunction-sections names them .text.<fn>);
+#   - the static worst-case stack of every public function (tools/stack-report.py
+#     on the -fcallgraph-info=su graphs; libgcc and the port's memcpy/memset/sqrt
+#     taken from their disassembly).
+# Then, where test/bench/stack_probe.c has run (build/<t>/<p>/run/test/bench/
+# stack_probe.log, `make size` runs it), the stack of every public function
+# measured by painting in QEMU, -O2 library.
+# Header lines: "== <t> <p> -<build>: section bytes",
+# "== <t> <p> -<build>: worst-case stack [bytes]" and
+# "== <t> <p> -O2: stack measured by painting"; tools/size_txt.py reads them.
 set -euo pipefail
 b=${1:-build}
 here=$(dirname "$0")
@@ -18,10 +27,16 @@ for t in m4f rv32; do
   # shellcheck disable=SC2086
   libgcc=$($pre-gcc $arch -print-libgcc-file-name)
   for p in f32 f64; do
-    for o in Os O2; do
-      d=$b/$t/$p/fsw; [ $o = Os ] && d=$b/$t/$p/fsw-Os
-      objs=("$d"/*.o)
-      [ -e "${objs[0]}" ] || { echo "== $t $p -$o: no objects in $d (run make cross)"; continue; }
+    for o in Os O2 Os-noa1; do
+      case $o in
+        Os) d=$b/$t/$p/fsw-Os ;;
+        O2) d=$b/$t/$p/fsw ;;
+        Os-noa1) d=$b/$t/$p/fsw-Os-noa1 ;;
+      esac
+      objs=("$d/lvec_$p.o" "$d/lvec_common.o")
+      for f in "${objs[@]}"; do
+        [ -e "$f" ] || { echo "size-report: $f missing (run make cross)" >&2; exit 1; }
+      done
       echo "== $t $p -$o: section bytes"
       printf '  %-24s %7s %7s %7s %7s\n' object text rodata data bss
       for f in "${objs[@]}"; do
@@ -29,13 +44,22 @@ for t in m4f rv32; do
           $1 ~ /^\.text/ {t += $2} $1 ~ /^\.s?rodata/ {r += $2}
           $1 ~ /^\.s?data/ {d += $2} $1 ~ /^\.s?bss/ {b += $2}
           END {printf "  %-24s %7d %7d %7d %7d\n", n, t, r, d, b}'
-      done | tee "$d/.sizes" 
+      done | tee "$d/.sizes"
       awk '{t += $2; r += $3; d += $4; s += $5}
            END {printf "  %-24s %7d %7d %7d %7d\n", "TOTAL", t, r, d, s}' "$d/.sizes"
       rm -f "$d/.sizes"
       echo "== $t $p -$o: worst-case stack [bytes] ('+': lower bound, see list)"
       lib=(); [ -f "$b/$t/$p/libport.a" ] && lib=(--lib "$b/$t/$p/libport.a")
-      python3 "$here/stack-report.py" --objdump $pre-objdump --lib "$libgcc" "${lib[@]}" "$d"/*.ci
+      python3 "$here/stack-report.py" --objdump $pre-objdump --lib "$libgcc" "${lib[@]}" \
+        "$d/lvec_$p.ci" "$d/lvec_common.ci"
     done
+  done
+done
+for t in m4f rv32; do
+  for p in f32 f64; do
+    log=$b/$t/$p/run/test/bench/stack_probe.log
+    [ -f "$log" ] || continue
+    echo "== $t $p -O2: stack measured by painting in QEMU [bytes] (test/bench/stack_probe.c)"
+    awk '$1 == "stack" && $2 ~ /^lvec_/ {printf "  %-28s %5s\n", $2, $3}' "$log"
   done
 done

@@ -107,10 +107,10 @@ def read_libs(objdump, libs, frame, calls):
         for line in subprocess.run([nm, "-A", "--defined-only", lib], check=True,
                                    capture_output=True, text=True).stdout.splitlines():
             parts = line.split()
-            if len(parts) == 3 and parts[1] in "Tt":
+            # T/t functions, W/w weak ones (__aeabi_ldiv0 is a weak alias of __aeabi_idiv0)
+            if len(parts) == 3 and parts[1] in "TtWw":
                 member = parts[0].rsplit(":", 1)[0]
-                groups.setdefault((member, parts[1].lower(), parts[0].rsplit(":", 1)[1]),
-                                  []).append(parts[2])
+                groups.setdefault((member, parts[0].rsplit(":", 1)[1]), []).append(parts[2])
         for names in groups.values():
             known = [n for n in names if n in frame]
             for n in names:

@@ -434,6 +434,12 @@ int main(void)
     put("lvec_predict_angles:max", mx[7]);
     put("sizeof_lvec_state", sizeof(lvec_state));
     put("sizeof_lvec_out", sizeof(lvec_out));
+    put("harness:icount_res", TGT_ICOUNT_RES); /* resolution of one counter reading */
+    put("harness:nmean", NMEAN);               /* inputs of a mean */
+    put("harness:krep", KREP);                 /* calls per point of a max */
+    put("size:core_bytes", BENCH_NAME(kern_core_bytes)());
+    put("size:a1_bytes", BENCH_NAME(kern_a1_bytes)());
+    put("size:model_bytes", BENCH_NAME(kern_model_bytes)());
     tgt_puts(bad ? "bench: FAILED (a setup call was refused)\n" : "bench: done\n");
     return bad;
 }

@@ -63,5 +63,8 @@ int BENCH_NAME(kern_period)(uint64_t period_ns);
 lvec_real BENCH_NAME(kern_phase)(const lvec_state *st, lvec_time_t t);
 int BENCH_NAME(kern_state_check)(const lvec_state *st);
 lvec_real BENCH_NAME(kern_period_ms)(const lvec_state *st);
+uint32_t BENCH_NAME(kern_core_bytes)(void);
+uint32_t BENCH_NAME(kern_a1_bytes)(void);
+uint32_t BENCH_NAME(kern_model_bytes)(void);
 
 #endif

@@ -87,6 +87,18 @@ lvec_real BENCH_NAME(kern_phase)(const lvec_state *st, lvec_time_t t)
 }
 /* The integrity check a prediction runs on the blocks it reads. */
 int BENCH_NAME(kern_state_check)(const lvec_state *st) { return (int)lvec_check_predict(lvec_cimpl(st)); }
+/* The bytes of the state's blocks (state/layout.h): the core that every
+ * prediction reads, the a1 block (0 in a build without it), the model block. */
+uint32_t BENCH_NAME(kern_core_bytes)(void) { return (uint32_t)sizeof(lvec_core); }
+uint32_t BENCH_NAME(kern_a1_bytes)(void)
+{
+#if LVEC_WITH_A1
+    return (uint32_t)sizeof(lvec_a1blk);
+#else
+    return 0u;
+#endif
+}
+uint32_t BENCH_NAME(kern_model_bytes)(void) { return (uint32_t)sizeof(lvec_model); }
 /* The orbital period [ms] of a state, from its fixed-point mean motion. */
 lvec_real BENCH_NAME(kern_period_ms)(const lvec_state *st)
 {

@@ -3,10 +3,11 @@
  * painting (tgt_stack_measure, port/common/tgt_stack.c) in QEMU, to confirm
  * the static worst case of tools/stack-report.py (`make size` prints
  * both). Each function runs on several inputs (nominal, e = 0.99, near
- * the separatrix, bad inputs that take early exits); the largest figure
- * is printed as "stack <function> <bytes>". The figure includes the
- * call from the probe's thunk (one return address and the thunk's frame,
- * a few words).
+ * the separatrix, the a1 solution, bad inputs that take early exits); the
+ * largest figure is printed as "stack <function> <bytes>", with the short
+ * name (lvec_predict for lvec_f32_predict / lvec_f64_predict). The figure
+ * includes the call from the probe's thunk (one return address and the
+ * thunk's frame, a few words).
  */
 #include "bench_case.h"
 #include "tgt.h"
@@ -15,9 +16,14 @@ typedef struct {
     lvec_state st;
     lvec_cfg cfg;
     lvec_out out;
+    lvec_angles ang;
     lvec_sun_chk chk;
+    lvec_diagnostics dg;
+    uint8_t ck[LVEC_CKPT_SIZE];
+    size_t used;
     lvec_real L_O[3], s_O[3], T, cz;
     lvec_time_t t;
+    int32_t rev;
     int rc;
 } pctx;
 
@@ -39,10 +45,15 @@ static void p_predict(void *c)
     pctx *p = c;
     p->rc = lvec_predict(&p->st, p->t, &p->out);
 }
+static void p_predict_angles(void *c)
+{
+    pctx *p = c;
+    p->rc = lvec_predict_angles(&p->st, p->t, &p->out, &p->ang);
+}
 static void p_predict_sun(void *c)
 {
     pctx *p = c;
-    p->rc = lvec_predict_sun(&p->st, p->s_O, p->st.rev0, &p->out);
+    p->rc = lvec_predict_sun(&p->st, p->s_O, p->rev, &p->out);
 }
 static void p_sun_check(void *c)
 {
@@ -59,57 +70,94 @@ static void p_reanchor_l(void *c)
     pctx *p = c;
     p->rc = lvec_reanchor_l(&p->st, p->L_O, p->t);
 }
+static void p_diag(void *c)
+{
+    pctx *p = c;
+    p->rc = lvec_diag(&p->st, &p->dg);
+}
+static void p_checkpoint(void *c)
+{
+    pctx *p = c;
+    p->rc = lvec_checkpoint(&p->st, p->ck, sizeof p->ck, &p->used);
+}
+static void p_restore(void *c)
+{
+    pctx *p = c;
+    p->rc = lvec_restore(&p->st, p->ck, sizeof p->ck);
+}
 static void p_status_name(void *c)
 {
     pctx *p = c;
     p->rc = lvec_status_name((lvec_status)p->rc)[0];
+}
+static void p_crc32(void *c)
+{
+    pctx *p = c;
+    p->rc = (int)(lvec_crc32(p->ck, sizeof p->ck) & 1u);
 }
 
 static const struct {
     const char *name;
     void (*fn)(void *);
 } fns[] = {
-    {"lvec_cfg_defaults", p_defaults},     {"lvec_init_omega", p_init_omega},
-    {"lvec_init_lt", p_init_lt},           {"lvec_predict", p_predict},
-    {"lvec_predict_sun", p_predict_sun},   {"lvec_sun_check", p_sun_check},
-    {"lvec_reanchor_epoch", p_reanchor_epoch}, {"lvec_reanchor_l", p_reanchor_l},
-    {"lvec_status_name", p_status_name},
+    {"lvec_cfg_defaults", p_defaults},         {"lvec_init_omega", p_init_omega},
+    {"lvec_init_lt", p_init_lt},               {"lvec_predict", p_predict},
+    {"lvec_predict_angles", p_predict_angles}, {"lvec_predict_sun", p_predict_sun},
+    {"lvec_sun_check", p_sun_check},           {"lvec_reanchor_epoch", p_reanchor_epoch},
+    {"lvec_reanchor_l", p_reanchor_l},         {"lvec_diag", p_diag},
+    {"lvec_checkpoint", p_checkpoint},         {"lvec_restore", p_restore},
+    {"lvec_status_name", p_status_name},       {"lvec_crc32", p_crc32},
 };
 #define NFN (sizeof fns / sizeof fns[0])
+#define NSET 5u
 
-/* Input set k: 0 nominal, 1 e = 0.99, 2 near the separatrix, 3 bad inputs. */
-static void inputs(unsigned k)
+/* Input set k: 0 nominal, 1 e = 0.99, 2 near the separatrix, 3 the a1
+ * solution (a1 = 2 a0), 4 bad inputs. Returns 1 if a set that should
+ * initialise does not. */
+static int inputs(unsigned k)
 {
-    static const lvec_real es[4] = {LVEC_R(0.0167), LVEC_R(0.99), LVEC_R(0.3), LVEC_R(0.0167)};
+    static const lvec_real es[NSET] = {LVEC_R(0.0167), LVEC_R(0.99), LVEC_R(0.3), LVEC_R(0.0167),
+                                       LVEC_R(0.0167)};
     lvec_real L = LVEC_R(700.0);
+    int bad = 0;
     bench_cfg(&P.cfg, es[k], 0u);
     P.cfg.p = P.cfg.p * (LVEC_R(1.0) - es[k] * es[k]);
+    if (k == 3u) {
+        P.cfg.a1 = LVEC_R(2.0) * P.cfg.a0;
+    }
     P.t = BENCH_T0;
-    (void)lvec_init_omega(&P.st, &P.cfg, bench_w, bench_q, P.t);
+    bad |= lvec_init_omega(&P.st, &P.cfg, bench_w, bench_q, P.t) != LVEC_OK;
+    bad |= lvec_diag(&P.st, &P.dg) != LVEC_OK;
+    bad |= lvec_checkpoint(&P.st, P.ck, sizeof P.ck, &P.used) != LVEC_OK;
+    P.rev = P.dg.rev0;
     P.L_O[0] = LVEC_R(0.6) * L;
     P.L_O[1] = LVEC_R(0.0);
     P.L_O[2] = LVEC_R(-0.8) * L;
     /* D just above I2 = 1500 (1 - m ~ 1e-6 for k = 2), else mid-range */
-    P.T = L * L / (LVEC_R(2.0) * ((k == 2) ? LVEC_R(1500.0005) : LVEC_R(1800.0)));
+    P.T = L * L / (LVEC_R(2.0) * ((k == 2u) ? LVEC_R(1500.0005) : LVEC_R(1800.0)));
     P.cz = LVEC_R(0.7);
     P.s_O[0] = LVEC_R(-0.6);
     P.s_O[1] = LVEC_R(0.0);
     P.s_O[2] = LVEC_R(-0.8);
     P.t = BENCH_T0 + INT64_C(12345678901);
-    if (k == 3) {
+    if (k == 4u) {
         P.cfg.inertia_B[0] = LVEC_R(-1.0);
         P.s_O[1] = LVEC_R(0.9);
         P.T = LVEC_R(0.0);
+        P.ck[20] ^= 1u;
+        bad = 0;
     }
+    return bad;
 }
 
 int main(void)
 {
+    int bad = 0;
     for (unsigned f = 0; f < NFN; f++) {
         size_t worst = 0;
-        for (unsigned k = 0; k < 4; k++) {
+        for (unsigned k = 0; k < NSET; k++) {
             size_t s;
-            inputs(k);
+            bad |= inputs(k);
             s = tgt_stack_measure(fns[f].fn, &P);
             worst = s > worst ? s : worst;
         }
@@ -122,5 +170,8 @@ int main(void)
     tgt_puts("stack sizeof_lvec_state ");
     tgt_put_u64(sizeof(lvec_state));
     tgt_puts("\n");
-    return 0;
+    if (bad) {
+        tgt_puts("stack_probe: FAILED (an input set did not initialise)\n");
+    }
+    return bad;
 }
