@@ -153,11 +153,11 @@ def main(argv):
     w("| **`lvec_predict`** | %s | |" % fmt(pr))
     pa = gb("lvec_predict_angles")
     ang = None if pa is None or pr is None else pa - pr
-    w("\nThe angles (`lvec_predict_angles` - `lvec_predict`) add %s instructions on the mean; "
-      "the kernels they use: `lvec_atan2` %s, `lvec_sincos` %s. With the a1 solution in use "
-      "`lvec_predict` is %s and its integrity check %s (`lvec_predict_a1`, `state_check_a1`).\n"
-      % (fmt(ang), fmt(gb("lvec_atan2")), fmt(gb("lvec_sincos")), fmt(gb("lvec_predict_a1")),
-         fmt(gb("state_check_a1"))))
+    w("\nThe angles (`lvec_predict_angles` - `lvec_predict`) add %s instructions on the mean "
+      "(fsw/api/predict.c: one `lvec_atan2`, mean %s alone, two half-plane atan2 and two square "
+      "roots). With the a1 solution in use `lvec_predict` is %s and its integrity check %s "
+      "(`lvec_predict_a1`, `state_check_a1`).\n"
+      % (fmt(ang), fmt(gb("lvec_atan2")), fmt(gb("lvec_predict_a1")), fmt(gb("state_check_a1"))))
 
     # ---- the missed bars, with the figures that bear on them ------------------
     missed = [bar for bar in bars if bar[2] is not None and bar[2] > bar[3]]
