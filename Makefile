@@ -7,6 +7,8 @@
 # Other targets come from mk/*.mk (cross builds, bench, size, robustness, validation).
 
 SHELL := /bin/bash
+# Compiler command lines are shown with V=1.
+Q := $(if $(V),,@)
 BUILD := build
 HOST := $(BUILD)/host
 CC := gcc
@@ -63,13 +65,13 @@ deps: $(DEPS_STAMP)
 define VARIANT_RULES
 $(HOST)/$(1)/fsw/%.o: fsw/%.c $(FSW_ALL)
 	@mkdir -p $$(@D)
-	$$(CC) $$(FSW_FLAGS) $(call san,$(1)) -c $$< -o $$@
+	$(Q)$$(CC) $$(FSW_FLAGS) $(call san,$(1)) -c $$< -o $$@
 $(HOST)/$(1)/obj/%.o: %.c $(FSW_ALL)
 	@mkdir -p $$(@D)
-	$$(CC) $$(HOST_FLAGS) $$(DEPFLAGS) $$(def_$(call prec,$(1))) $(call san,$(1)) -c $$< -o $$@
+	$(Q)$$(CC) $$(HOST_FLAGS) $$(DEPFLAGS) $$(def_$(call prec,$(1))) $(call san,$(1)) -c $$< -o $$@
 $(HOST)/$(1)/obj/test/%.o: test/%.c $(FSW_ALL) | $(DEPS_STAMP)
 	@mkdir -p $$(@D)
-	$$(CC) $$(HOST_FLAGS) $$(DEPFLAGS) $$(def_$(call prec,$(1))) $(call san,$(1)) -c $$< -o $$@
+	$(Q)$$(CC) $$(HOST_FLAGS) $$(DEPFLAGS) $$(def_$(call prec,$(1))) $(call san,$(1)) -c $$< -o $$@
 $(HOST)/$(1)/liblvec.a: $(patsubst fsw/%.c,$(HOST)/$(1)/fsw/%.o,$(FSW_TU))
 	@rm -f $$@ && ar rcs $$@ $$^
 $(HOST)/$(1)/libsim.a: $(patsubst %.c,$(HOST)/$(1)/obj/%.o,$(PORT_SRC) $(SIM_SRC))
@@ -77,7 +79,7 @@ $(HOST)/$(1)/libsim.a: $(patsubst %.c,$(HOST)/$(1)/obj/%.o,$(PORT_SRC) $(SIM_SRC
 $(HOST)/$(1)/libtsup.a: $(patsubst %.c,$(HOST)/$(1)/obj/%.o,$(TSUP_SRC))
 	@rm -f $$@ && ar rcs $$@ $$^
 $(HOST)/$(1)/test_%: $(HOST)/$(1)/obj/test/test_%.o $(HOST)/$(1)/libtsup.a $(HOST)/$(1)/libsim.a $(HOST)/$(1)/liblvec.a
-	$$(CC) $(call san,$(1)) -Wl,--start-group $$^ -Wl,--end-group -lcmocka -lm -lpthread -o $$@
+	$(Q)$$(CC) $(call san,$(1)) -Wl,--start-group $$^ -Wl,--end-group -lcmocka -lm -lpthread -o $$@
 endef
 $(foreach v,$(VARIANTS),$(eval $(call VARIANT_RULES,$(v))))
 
@@ -85,13 +87,13 @@ $(foreach v,$(VARIANTS),$(eval $(call VARIANT_RULES,$(v))))
 CLI_OBJ := $(HOST)/f64/obj/sim_host/main.o \
            $(HOST)/f32/obj/sim_host/avg_run.o $(HOST)/f64/obj/sim_host/avg_run.o
 $(HOST)/lvec-sim: $(CLI_OBJ) $(HOST)/f64/libsim.a $(HOST)/f64/liblvec.a
-	$(CC) -Wl,--start-group $^ -Wl,--end-group -lm -lpthread -o $@
+	$(Q)$(CC) -Wl,--start-group $^ -Wl,--end-group -lm -lpthread -o $@
 
 # ---- accuracy of the flight module (docs/accuracy.md) ------------------------
 ACC_OBJ := $(HOST)/f64/obj/sim_host/accuracy.o \
            $(HOST)/f32/obj/sim_host/avg_run.o $(HOST)/f64/obj/sim_host/avg_run.o
 $(HOST)/lvec-accuracy: $(ACC_OBJ) $(HOST)/f64/libtsup.a $(HOST)/f64/libsim.a $(HOST)/f64/liblvec.a
-	$(CC) -Wl,--start-group $^ -Wl,--end-group -lm -lpthread -o $@
+	$(Q)$(CC) -Wl,--start-group $^ -Wl,--end-group -lm -lpthread -o $@
 .PHONY: accuracy accuracy-check
 accuracy: $(HOST)/lvec-accuracy
 	$(HOST)/lvec-accuracy --md docs/accuracy.md
@@ -130,7 +132,7 @@ clean:
 # ---- the generated tables of docs/interface.md --------------------------------
 $(HOST)/gen_layout_%: tools/gen_layout.c $(FSW_ALL)
 	@mkdir -p $(@D)
-	$(CC) $(HOST_FLAGS) $(def_$*) tools/gen_layout.c fsw/lvec_common.c -lm -o $@
+	$(Q)$(CC) $(HOST_FLAGS) $(def_$*) tools/gen_layout.c fsw/lvec_common.c -lm -o $@
 .PHONY: layout-doc layout-check
 layout-doc: $(HOST)/gen_layout_f32 $(HOST)/gen_layout_f64
 	@bash tools/layout-doc.sh $^ docs/interface.md docs/interface.md

@@ -72,13 +72,13 @@ X_PSRC_$(1) := $$(filter-out $(XSTART_$(1)),$$(sort $$(wildcard port/common/*.c 
                $(XPORT_$(1))/*.S hal/*.c)))
 $(BUILD)/$(1)/$(2)/fsw/%.o: fsw/%.c $(X_HDRS) | $(X_DEPS)
 	@mkdir -p $$(@D)
-	$(XCC_$(1)) $(XARCH_$(1)) $(XFSW_FLAGS) -O2 -c $$< -o $$@
+	$(Q)$(XCC_$(1)) $(XARCH_$(1)) $(XFSW_FLAGS) -O2 -c $$< -o $$@
 $(BUILD)/$(1)/$(2)/fsw-Os/%.o: fsw/%.c $(X_HDRS) | $(X_DEPS)
 	@mkdir -p $$(@D)
-	$(XCC_$(1)) $(XARCH_$(1)) $(XFSW_FLAGS) -Os -c $$< -o $$@
+	$(Q)$(XCC_$(1)) $(XARCH_$(1)) $(XFSW_FLAGS) -Os -c $$< -o $$@
 $(BUILD)/$(1)/$(2)/fsw-Os-noa1/%.o: fsw/%.c $(X_HDRS) | $(X_DEPS)
 	@mkdir -p $$(@D)
-	$(XCC_$(1)) $(XARCH_$(1)) $(XFSW_FLAGS) -Os -DLVEC_WITH_A1=0 -c $$< -o $$@
+	$(Q)$(XCC_$(1)) $(XARCH_$(1)) $(XFSW_FLAGS) -Os -DLVEC_WITH_A1=0 -c $$< -o $$@
 $(BUILD)/$(1)/$(2)/liblvec.a: $(patsubst fsw/%.c,$(BUILD)/$(1)/$(2)/fsw/%.o,$(FSW_TU_$(2))) | $(X_DEPS)
 	@mkdir -p $$(@D) && rm -f $$@ && $(XAR_$(1)) rcs $$@ $$^
 $(BUILD)/$(1)/$(2)/fsw-Os.stamp: $(patsubst fsw/%.c,$(BUILD)/$(1)/$(2)/fsw-Os/%.o,$(FSW_TU_$(2)))
@@ -87,20 +87,20 @@ $(BUILD)/$(1)/$(2)/fsw-Os-noa1.stamp: $(patsubst fsw/%.c,$(BUILD)/$(1)/$(2)/fsw-
 	@mkdir -p $$(@D) && touch $$@
 $(BUILD)/$(1)/$(2)/pobj/%.o: %.c $(X_HDRS) $(wildcard $(XPORT_$(1))/*.h) | $(X_DEPS)
 	@mkdir -p $$(@D)
-	$(XCC_$(1)) $(XARCH_$(1)) $(XPORT_FLAGS) -I$(XPORT_$(1)) $(def_$(2)) -c $$< -o $$@
+	$(Q)$(XCC_$(1)) $(XARCH_$(1)) $(XPORT_FLAGS) -I$(XPORT_$(1)) $(def_$(2)) -c $$< -o $$@
 $(BUILD)/$(1)/$(2)/pobj/%.o: %.S | $(X_DEPS)
 	@mkdir -p $$(@D)
-	$(XCC_$(1)) $(XARCH_$(1)) -g -c $$< -o $$@
+	$(Q)$(XCC_$(1)) $(XARCH_$(1)) -g -c $$< -o $$@
 $(BUILD)/$(1)/$(2)/libport.a: $$(patsubst %,$(BUILD)/$(1)/$(2)/pobj/%.o,$$(basename $$(X_PSRC_$(1))))
 	@rm -f $$@ && $(XAR_$(1)) rcs $$@ $$^
 $(BUILD)/$(1)/$(2)/obj/%.o: %.c $(X_HDRS) $(wildcard test/support/*.h) | $(X_DEPS)
 	@mkdir -p $$(@D)
-	$(XCC_$(1)) $(XARCH_$(1)) $(XPORT_FLAGS) -I$(XPORT_$(1)) -Itest/support $(def_$(2)) -c $$< -o $$@
+	$(Q)$(XCC_$(1)) $(XARCH_$(1)) $(XPORT_FLAGS) -I$(XPORT_$(1)) -Itest/support $(def_$(2)) -c $$< -o $$@
 X_START_$(1)_$(2) := $(BUILD)/$(1)/$(2)/pobj/$(basename $(XSTART_$(1))).o
 $(BUILD)/$(1)/$(2)/bin/%.elf: $(BUILD)/$(1)/$(2)/obj/%.o $$(X_START_$(1)_$(2)) \
                               $(BUILD)/$(1)/$(2)/libport.a $(BUILD)/$(1)/$(2)/liblvec.a $(XPORT_$(1))/link.ld
 	@mkdir -p $$(@D)
-	$(XCC_$(1)) $(XARCH_$(1)) $(XLINK_FLAGS) $(XLINK_$(1)) -T $(XPORT_$(1))/link.ld -Wl,-Map=$$@.map \
+	$(Q)$(XCC_$(1)) $(XARCH_$(1)) $(XLINK_FLAGS) $(XLINK_$(1)) -T $(XPORT_$(1))/link.ld -Wl,-Map=$$@.map \
 	  $$(filter %.o,$$^) -Wl,--start-group $(BUILD)/$(1)/$(2)/libport.a $(BUILD)/$(1)/$(2)/liblvec.a \
 	  -lgcc -Wl,--end-group -o $$@
 $(BUILD)/$(1)/$(2)/run/%.log: $(BUILD)/$(1)/$(2)/bin/%.elf tools/qemu-run.sh

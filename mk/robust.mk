@@ -21,7 +21,7 @@ $(foreach v,$(FPE_VARIANTS),$(eval $(call VARIANT_RULES,$(v))))
 define FPE_LINK
 $(HOST)/$(1)/$(2): $(HOST)/$(1)/obj/test/$(2).o $(HOST)/$(1)/obj/test/fpe/fpe_on.o \
                    $(HOST)/$(1)/libtsup.a $(HOST)/$(1)/libsim.a $(HOST)/$(1)/liblvec.a
-	$$(CC) -Wl,--start-group $$^ -Wl,--end-group -lcmocka -lm -lpthread -o $$@
+	$(Q)$$(CC) -Wl,--start-group $$^ -Wl,--end-group -lcmocka -lm -lpthread -o $$@
 endef
 $(foreach v,$(FPE_VARIANTS),$(foreach t,$(TESTS),$(eval $(call FPE_LINK,$(v),$(t)))))
 FPE_BINS := $(foreach v,$(FPE_VARIANTS),$(addprefix $(HOST)/$(v)/,$(call tests_of,$(v))))
@@ -41,7 +41,7 @@ FUZZ_DEPS := $(DEPS_STAMP)
 # the harness includes the module of its precision (fsw/lvec_module.c)
 $(BUILD)/fuzz/fuzz_%: test/fuzz/fuzz_lvec.c $(FSW_ALL) | $(FUZZ_DEPS)
 	@mkdir -p $(@D)
-	$(FUZZ_CC) $(FUZZ_FLAGS) $(def_$*) $< fsw/lvec_common.c -o $@
+	$(Q)$(FUZZ_CC) $(FUZZ_FLAGS) $(def_$*) $< fsw/lvec_common.c -o $@
 FUZZ_BINS := $(foreach p,$(PRECISIONS),$(BUILD)/fuzz/fuzz_$(p))
 # run(binary, seconds): a scratch corpus seeded from test/fuzz/corpus
 fuzz_run = rm -rf $(BUILD)/fuzz/corpus-$(notdir $(1)) && mkdir -p $(BUILD)/fuzz/corpus-$(notdir $(1)) && \

@@ -20,7 +20,7 @@ $(HOST)/f64/obj/test/target/gen_vectors.o $(HOST)/f32/obj/test/target/tv_exec.o 
   $(HOST)/f64/obj/test/target/tv_exec.o: $(TV_DEPS)
 $(HOST)/gen_vectors: $(HOST)/f64/obj/test/target/gen_vectors.o $(HOST)/f32/obj/test/target/tv_exec.o \
                      $(HOST)/f64/obj/test/target/tv_exec.o $(HOST)/f64/liblvec.a
-	$(CC) $^ -lm -o $@
+	$(Q)$(CC) $^ -lm -o $@
 $(TV_HDR): $(HOST)/gen_vectors
 	@mkdir -p $(@D)
 	$(HOST)/gen_vectors $@.tmp && mv $@.tmp $@
@@ -31,7 +31,7 @@ define TARGET_TEST_RULES
 $(BUILD)/$(1)/$(2)/obj/test/target/tv_exec.o: $(TV_DEPS)
 $(BUILD)/$(1)/$(2)/obj/test/target/target_test.o: $(TT_SRC) $(TV_HDR) $(TV_DEPS) $(X_HDRS) | $(X_DEPS)
 	@mkdir -p $$(@D)
-	$(XCC_$(1)) $(XARCH_$(1)) $(XPORT_FLAGS) -I$(XPORT_$(1)) -I$(TV_DIR) $(def_$(2)) -c $$< -o $$@
+	$(Q)$(XCC_$(1)) $(XARCH_$(1)) $(XPORT_FLAGS) -I$(XPORT_$(1)) -I$(TV_DIR) $(def_$(2)) -c $$< -o $$@
 $(call cross_elf,$(1),$(2),$(TT_SRC)): $(BUILD)/$(1)/$(2)/obj/test/target/tv_exec.o
 endef
 $(foreach t,$(CROSS_TARGETS),$(foreach p,$(PRECISIONS),$(eval $(call TARGET_TEST_RULES,$(t),$(p)))))
@@ -51,7 +51,7 @@ $(HOST)/f64/obj/test/bench/bench_host.o $(HOST)/f32/obj/test/bench/bench_host_pr
 $(HOST)/bench_host: $(HOST)/f64/obj/test/bench/bench_host.o \
   $(foreach p,$(PRECISIONS),$(HOST)/$(p)/obj/test/bench/bench_host_prec.o $(HOST)/$(p)/obj/test/bench/bench_kern.o \
   ) $(HOST)/f64/liblvec.a
-	$(CC) $^ -lm -o $@
+	$(Q)$(CC) $^ -lm -o $@
 $(BENCH_DIR)/host.csv $(BENCH_DIR)/rk4_steps.h &: $(HOST)/bench_host
 	@mkdir -p $(@D)
 	$(HOST)/bench_host $(BENCH_DIR)/host.csv $(BENCH_DIR)/rk4_steps.h
@@ -69,17 +69,17 @@ define BENCH_RULES
 $(BUILD)/$(1)/$(2)/obj/test/bench/bench.o: $(BENCH_SRC) $(BENCH_DIR)/rk4_steps.h $(BENCH_DEPS) \
   test/bench/naive_libm.h $(X_HDRS) | $(X_DEPS)
 	@mkdir -p $$(@D)
-	$(XCC_$(1)) $(XARCH_$(1)) $(XPORT_FLAGS) -I$(XPORT_$(1)) -I$(BENCH_DIR) $(def_$(2)) -c $$< -o $$@
+	$(Q)$(XCC_$(1)) $(XARCH_$(1)) $(XPORT_FLAGS) -I$(XPORT_$(1)) -I$(BENCH_DIR) $(def_$(2)) -c $$< -o $$@
 $(BUILD)/$(1)/$(2)/obj/test/bench/bench_kern.o: test/bench/bench_kern.c $(BENCH_DEPS) | $(X_DEPS)
 	@mkdir -p $$(@D)
-	$(XCC_$(1)) $(XARCH_$(1)) $(XFSW_FLAGS) -O2 -Itest/bench $(def_$(2)) -c $$< -o $$@
+	$(Q)$(XCC_$(1)) $(XARCH_$(1)) $(XFSW_FLAGS) -O2 -Itest/bench $(def_$(2)) -c $$< -o $$@
 $(BUILD)/$(1)/$(2)/obj/test/bench/naive_libm.o: $(BENCH_DEPS) test/bench/naive_libm.h
 X_BENCH_OBJ_$(1)_$(2) := $(BUILD)/$(1)/$(2)/obj/test/bench/bench.o $(BUILD)/$(1)/$(2)/obj/test/bench/bench_kern.o \
   $(foreach x,$(BENCH_EXTRA_$(1)),$(BUILD)/$(1)/$(2)/obj/test/bench/$(x).o)
 $(BUILD)/$(1)/$(2)/bin/test/bench/bench.elf: $$(X_BENCH_OBJ_$(1)_$(2)) $$(X_START_$(1)_$(2)) \
   $(BUILD)/$(1)/$(2)/libport.a $(BUILD)/$(1)/$(2)/liblvec.a $(XPORT_$(1))/link.ld
 	@mkdir -p $$(@D)
-	$(XCC_$(1)) $(XARCH_$(1)) $(XLINK_FLAGS) $(XLINK_$(1)) -T $(XPORT_$(1))/link.ld -Wl,-Map=$$@.map \
+	$(Q)$(XCC_$(1)) $(XARCH_$(1)) $(XLINK_FLAGS) $(XLINK_$(1)) -T $(XPORT_$(1))/link.ld -Wl,-Map=$$@.map \
 	  $$(filter %.o,$$^) -Wl,--start-group $(BUILD)/$(1)/$(2)/libport.a $(BUILD)/$(1)/$(2)/liblvec.a \
 	  $$(XLIBM_$(1)) -lgcc -Wl,--end-group -o $$@
 endef

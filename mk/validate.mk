@@ -14,10 +14,10 @@ SEED ?= 20240601
 VAL_OBJ := $(HOST)/f64/obj/sim_host/validate.o $(HOST)/f64/obj/sim_host/montecarlo.o \
            $(HOST)/f32/obj/sim_host/avg_run.o $(HOST)/f64/obj/sim_host/avg_run.o
 $(HOST)/lvec-validate: $(VAL_OBJ) $(HOST)/f64/libtsup.a $(HOST)/f64/libsim.a $(HOST)/f32/liblvec.a $(HOST)/f64/liblvec.a
-	$(CC) -Wl,--start-group $^ -Wl,--end-group -lm -lpthread -o $@
+	$(Q)$(CC) -Wl,--start-group $^ -Wl,--end-group -lm -lpthread -o $@
 
 $(HOST)/lvec-plot: $(HOST)/f64/obj/sim_host/plot.o $(HOST)/f64/libsim.a
-	$(CC) $^ -lm -o $@
+	$(Q)$(CC) $^ -lm -o $@
 
 .PHONY: validate montecarlo
 validate: $(HOST)/lvec-validate

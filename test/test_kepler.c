@@ -70,10 +70,8 @@ typedef struct {
 
 static void k_check(lvec_real M, lvec_real e, kstats *st, long double *nu_out)
 {
-    const lvec_real sq1pe = lvec_sqrt(LVEC_R(1.0) + e);
-    const lvec_real sq1me = lvec_sqrt(LVEC_R(1.0) - e);
     lvec_real cn = LVEC_R(2.0), sn = LVEC_R(2.0);
-    const lvec_real nu = lvec_kepler_nu(M, e, sq1pe, sq1me, &cn, &sn);
+    const lvec_real nu = lvec_kepler_nu(M, e, &cn, &sn);
     assert_true(lvec_finite(nu) && lvec_finite(cn) && lvec_finite(sn));
     assert_true(nu >= -LVEC_PI && nu <= LVEC_PI);
     const long double Ml = (long double)M, el = (long double)e;
@@ -159,28 +157,25 @@ static void test_kepler_special(void **state)
     /* e = 0: nu = M */
     for (int i = -1000; i < 1000; i++) {
         const lvec_real M = (lvec_real)(PI_L * (long double)i / 1000.0L);
-        const lvec_real nu = lvec_kepler_nu(M, LVEC_R(0.0), LVEC_R(1.0), LVEC_R(1.0), &cn, &sn);
+        const lvec_real nu = lvec_kepler_nu(M, LVEC_R(0.0), &cn, &sn);
         assert_true(fabsl((long double)nu - (long double)M) <= 4.0L * (long double)LVEC_EPS);
         assert_true(fabsl((long double)cn - cosl((long double)M)) <= 4.0L * (long double)LVEC_EPS);
         assert_true(fabsl((long double)sn - sinl((long double)M)) <= 4.0L * (long double)LVEC_EPS);
     }
     /* perihelion and aphelion */
     const lvec_real e = LVEC_R(0.7);
-    const lvec_real p = lvec_sqrt(LVEC_R(1.7)), q = lvec_sqrt(LVEC_R(0.3));
-    assert_true(lvec_kepler_nu(LVEC_R(0.0), e, p, q, &cn, &sn) == LVEC_R(0.0));
+    assert_true(lvec_kepler_nu(LVEC_R(0.0), e, &cn, &sn) == LVEC_R(0.0));
     assert_true(cn == LVEC_R(1.0) && sn == LVEC_R(0.0));
     /* M = -LVEC_PI (in float slightly beyond -pi): nu = -pi to the sweep's accuracy */
-    const lvec_real na = lvec_kepler_nu(-LVEC_PI, e, p, q, &cn, &sn);
+    const lvec_real na = lvec_kepler_nu(-LVEC_PI, e, &cn, &sn);
     assert_true(fabsl((long double)na + PI_L) <= NU_MAX_E09);
     assert_true(fabsl((long double)cn + 1.0L) <= CS_MAX && fabsl((long double)sn) <= CS_MAX);
     /* odd in M */
     for (int i = 1; i < 100; i++) {
         const lvec_real M = (lvec_real)(3.0L * (long double)i / 100.0L);
         lvec_real c2, s2;
-        const lvec_real a = lvec_kepler_nu(M, LVEC_R(0.95), lvec_sqrt(LVEC_R(1.95)),
-                                           lvec_sqrt(LVEC_R(0.05)), &cn, &sn);
-        const lvec_real b = lvec_kepler_nu(-M, LVEC_R(0.95), lvec_sqrt(LVEC_R(1.95)),
-                                           lvec_sqrt(LVEC_R(0.05)), &c2, &s2);
+        const lvec_real a = lvec_kepler_nu(M, LVEC_R(0.95), &cn, &sn);
+        const lvec_real b = lvec_kepler_nu(-M, LVEC_R(0.95), &c2, &s2);
         assert_true(a == -b && cn == c2 && sn == -s2);
     }
 }
