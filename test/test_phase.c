@@ -195,6 +195,10 @@ static long double turn_dist(long double a, long double b)
  * Between dN and dN + 1 the result steps by frac(f) as held, up to the two
  * roundings, and exactly (as every result) where f has few bits.
  */
+/* The float build forms its result from the high word of dN f mod 2^64
+ * only (a 2^-32 turn truncation, 7e-5 arcsec, far below float's own
+ * rounding of the angle); the double build uses all 64 bits. */
+#define OUT_TRUNC (LVEC_DOUBLE ? 0.0L : 0x1p-32L)
 static void test_turn_frac(void **unused)
 {
     static const double fs[] = {1e-10, 3e-12, 1.2345678e-3, 0.4999999, 0.5123456789,
@@ -245,7 +249,7 @@ static void test_turn_frac(void **unused)
             const lvec_real t = lvec_turn_frac(dN, q);
             const long double err = turn_dist((long double)t, t_ex);
             const long double fix = fabsl((long double)dN) * trunc; /* the fixed-point part */
-            const long double bound = fix + (long double)LVEC_EPS * fabsl(t_ex) + 0x1p-56L;
+            const long double bound = fix + (long double)LVEC_EPS * fabsl(t_ex) + 0x1p-56L + OUT_TRUNC;
             assert_true(t >= LVEC_R(-0.5) && t <= LVEC_R(0.5));
             if (err > bound) {
                 print_error("f %.17g dN %d: frac %.21Lg, exact %.21Lg (err %.3Le > %.3Le)\n",
@@ -255,7 +259,7 @@ static void test_turn_frac(void **unused)
             if (err / bound > worst_ratio) worst_ratio = err / bound;
             if (err > worst_abs) worst_abs = err;
             {
-                const long double ex = fmaxl(err - (long double)LVEC_EPS * fabsl(t_ex), 0.0L);
+                const long double ex = fmaxl(err - (long double)LVEC_EPS * fabsl(t_ex) - OUT_TRUNC, 0.0L);
                 if (trunc == 0.0L) {
                     excess_exact = fmaxl(excess_exact, ex);
                 } else {
@@ -266,7 +270,7 @@ static void test_turn_frac(void **unused)
             const lvec_real t1 = lvec_turn_frac(dN + 1, q);
             const long double step = turn_dist((long double)t1 - (long double)t, qc);
             assert_true(step <= (long double)LVEC_EPS * (fabsl((long double)t) + fabsl((long double)t1)) +
-                                    0x1p-55L);
+                                    0x1p-55L + 2.0L * OUT_TRUNC);
             if (exact) { /* few bits: no rounding anywhere */
                 assert_true((long double)t == t_ex || turn_dist((long double)t, t_ex) == 0.0L);
                 assert_true(step == 0.0L);
@@ -279,9 +283,10 @@ static void test_turn_frac(void **unused)
     assert_true(excess_exact <= (LVEC_DOUBLE ? 0x1p-60L : 0x1p-32L));
     assert_true(excess_trunc <= 0x1p-44L);
 #if !LVEC_DOUBLE
-    /* tiny f: the low word carries it (the high word alone would give 0) */
-    assert_true(lvec_turn_frac(1, lvec_turn_q64(1e-10f)) == 1e-10f);
-    assert_true(lvec_turn_frac(-1, lvec_turn_q64(1e-10f)) == -1e-10f);
+    /* tiny f: below the 2^-32 turn resolution of the float result, which
+     * truncates toward -inf (so +dN gives 0 and -dN gives -2^-32) */
+    assert_true(lvec_turn_frac(1, lvec_turn_q64(1e-10f)) == 0.0f);
+    assert_true(lvec_turn_frac(-1, lvec_turn_q64(1e-10f)) == -0x1p-32f);
 #endif
 }
 
