@@ -82,6 +82,11 @@
 #define LVEC_HOT inline __attribute__((__always_inline__))
 #endif
 
+/** A large step of a build (the polhode averages, the a1 plan): never
+ *  inlined, so that its locals share the stack with its siblings' instead of
+ *  adding to the caller's frame (the 512 B stack bar of docs/footprint.md). */
+#define LVEC_COLD __attribute__((__noinline__))
+
 /** GCC builtin of the build's precision (__builtin_sqrt or __builtin_sqrtf):
  *  inline instructions, never a libm call, with -fno-math-errno. */
 #if LVEC_DOUBLE

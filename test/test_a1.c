@@ -35,7 +35,10 @@ typedef struct {
 
 static lvec_status a1_setup(lvec_real k0, lvec_real k1, const lvec_real c0[3], a1sol *s)
 {
-    const lvec_status rc = lvec_a1_plan_of(k0, k1, c0, &s->p);
+    lvec_real zab[2];
+    lvec_status rc;
+    lvec_a1_libration(k0, k1, c0, zab); /* as state/build.c plans */
+    rc = lvec_a1_plan_of(k0, k1, c0, zab, &s->p);
     if (rc == LVEC_OK) {
         lvec_a1_write(&s->p, &s->b);
     }

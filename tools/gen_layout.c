@@ -123,12 +123,10 @@ static void blocks(void)
 #undef BLKTYPE
 #endif
     printf("| model | `id`, `check` | 0 | 8 | - | LVEC_BLOCK_ID('M'), integrity sum |\n");
-    printf("| model | `ci` | %zu | %zu | - | the configuration's integer fields |\n",
-           offsetof(lvec_model, ci), sizeof(lvec_cfg_ints));
     printf("| model | `prim` | %zu | %zu | - | the anchor's primary quantities (checkpoint) |\n",
            offsetof(lvec_model, prim), sizeof(lvec_prim));
-    printf("| model | `cr` | %zu | %zu | - | the configuration's real fields |\n",
-           offsetof(lvec_model, cr), sizeof(lvec_cfg_reals));
+    printf("| model | `cfg` | %zu | %zu | - | the configuration (lvec_%s_cfg), padding zero |\n",
+           offsetof(lvec_model, cfg), sizeof(lvec_cfg), LVEC_DOUBLE ? "f64" : "f32");
 #define BLKTYPE lvec_model
     LVEC_MODEL_DERIVED_FIELDS(DER_ROW, lvec_real)
 #undef BLKTYPE

@@ -15,9 +15,7 @@
 /* The kept configuration and a new anchor: the build. */
 static lvec_status lvec_reanchor(lvec_state_impl *s, const lvec_prim *pr)
 {
-    lvec_cfg cfg;
-    lvec_cfg_load(&s->model, &cfg);
-    return lvec_build(s, &cfg, pr);
+    return lvec_build(s, &s->model.cfg, pr);
 }
 
 lvec_status LVEC_API(reanchor_epoch)(lvec_state *st, lvec_time_t t)

@@ -71,7 +71,6 @@ static uint32_t lvec_get_le(const uint8_t *b, uint32_t n)
 lvec_status LVEC_API(checkpoint)(const lvec_state *st, uint8_t *buf, size_t len, size_t *used)
 {
     const lvec_state_impl *s;
-    lvec_cfg cfg;
     lvec_status rc;
     if (st == NULL || buf == NULL || used == NULL) {
         return LVEC_E_NULL;
@@ -84,13 +83,12 @@ lvec_status LVEC_API(checkpoint)(const lvec_state *st, uint8_t *buf, size_t len,
     if (len < (size_t)CKPT_SIZE) {
         return LVEC_E_RANGE;
     }
-    lvec_cfg_load(&s->model, &cfg);
     lvec_put_le(&buf[0], CKPT_MAGIC, 4u);
     lvec_put_le(&buf[4], LVEC_LAYOUT_VERSION, 2u);
     lvec_put_le(&buf[6], LVEC_PRECISION_ID, 2u);
     lvec_put_le(&buf[8], CKPT_SIZE, 4u);
     (void)lvec_fields_put(&s->model.prim, lvec_prim_fields, LVEC_NFIELDS(lvec_prim_fields), buf,
-                          lvec_fields_put(&cfg, lvec_cfg_fields, LVEC_NFIELDS(lvec_cfg_fields), buf,
+                          lvec_fields_put(&s->model.cfg, lvec_cfg_fields, LVEC_NFIELDS(lvec_cfg_fields), buf,
                                           CKPT_HDR));
     lvec_put_le(&buf[CKPT_SIZE - 4u], lvec_crc32(buf, CKPT_SIZE - 4u), 4u);
     *used = (size_t)CKPT_SIZE;

@@ -52,38 +52,48 @@
  *     saddle (eps-conditioning 2e-5).
  * Constants: 2^32 = 0x1p32, 2^-32 = 0x1p-32, 2^-64 = 0x1p-64.
  */
-/* Horner, degree deg, coefficients lowest first. */
-static lvec_real lvec_a1_poly(const lvec_real *c, int deg, lvec_real t)
+/* (i + k)! / i!: coefficient i of the k-th derivative of P is e[i + k] times
+ * this (k <= 3, i <= 4 - k). */
+static const lvec_real lvec_a1_dfact[4][5] = {{LVEC_R(1.0), LVEC_R(1.0), LVEC_R(1.0), LVEC_R(1.0), LVEC_R(1.0)},
+                                              {LVEC_R(1.0), LVEC_R(2.0), LVEC_R(3.0), LVEC_R(4.0), LVEC_R(0.0)},
+                                              {LVEC_R(2.0), LVEC_R(6.0), LVEC_R(12.0), LVEC_R(0.0), LVEC_R(0.0)},
+                                              {LVEC_R(6.0), LVEC_R(24.0), LVEC_R(0.0), LVEC_R(0.0), LVEC_R(0.0)}};
+
+/* The k-th derivative of the quartic P = sum e[i] t^i at t (Horner, its
+ * coefficients formed on the way: no arrays of them on the stack). */
+static lvec_real lvec_a1_dpoly(const lvec_real e[5], int k, lvec_real t)
 {
-    lvec_real r = c[deg];
+    const int deg = 4 - k;
+    lvec_real r = e[4] * lvec_a1_dfact[k][deg];
     int i;
     for (i = deg - 1; i >= 0; i--) { /* bound: deg <= 4 */
-        r = r * t + c[i];
+        r = r * t + e[i + k] * lvec_a1_dfact[k][i];
     }
     return r;
 }
 
 /*
- * Real roots of the degree-deg polynomial c on [lo, hi], given the sorted
- * roots crit[0..nc-1] of its derivative (so c is monotone between them).
- * A root is reported for every piece with a strict sign change (bisection)
- * or a zero at its left end. Returns the count (<= nc + 1), sorted.
+ * Real roots of P^(k), the k-th derivative of the quartic e, on [lo, hi],
+ * given the sorted roots crit[0..nc-1] of P^(k+1) (so P^(k) is monotone
+ * between them). A root is reported for every piece with a strict sign
+ * change (bisection) or a zero at its left end. Returns the count
+ * (<= nc + 1), sorted.
  */
-static int lvec_a1_roots_in(const lvec_real *c, int deg, lvec_real lo, lvec_real hi,
+static int lvec_a1_roots_in(const lvec_real e[5], int k, lvec_real lo, lvec_real hi,
                     const lvec_real *crit, int nc, lvec_real *out)
 {
     int i, j, n = 0;
     for (i = 0; i <= nc; i++) { /* bound: nc <= 3 */
         lvec_real a = (i == 0) ? lo : crit[i - 1];
         lvec_real b = (i == nc) ? hi : crit[i];
-        lvec_real fa = lvec_a1_poly(c, deg, a);
-        lvec_real fb = lvec_a1_poly(c, deg, b);
+        lvec_real fa = lvec_a1_dpoly(e, k, a);
+        lvec_real fb = lvec_a1_dpoly(e, k, b);
         if (fa == LVEC_R(0.0)) {
             out[n++] = a;
         } else if (fb != LVEC_R(0.0) && ((fa < LVEC_R(0.0)) != (fb < LVEC_R(0.0)))) {
             for (j = 0; j < LVEC_A1_BISECT; j++) { /* bound: LVEC_A1_BISECT */
                 lvec_real mid = LVEC_R(0.5) * (a + b);
-                if ((lvec_a1_poly(c, deg, mid) < LVEC_R(0.0)) == (fa < LVEC_R(0.0))) {
+                if ((lvec_a1_dpoly(e, k, mid) < LVEC_R(0.0)) == (fa < LVEC_R(0.0))) {
                     a = mid;
                 } else {
                     b = mid;
@@ -101,7 +111,7 @@ static lvec_real lvec_a1_edge(const lvec_real *e, lvec_real pin, lvec_real pout)
     int j;
     for (j = 0; j < LVEC_A1_BISECT; j++) { /* bound: LVEC_A1_BISECT */
         lvec_real mid = LVEC_R(0.5) * (pin + pout);
-        if (lvec_a1_poly(e, 4, mid) >= LVEC_R(0.0)) {
+        if (lvec_a1_dpoly(e, 0, mid) >= LVEC_R(0.0)) {
             pin = mid;
         } else {
             pout = mid;
@@ -114,17 +124,15 @@ static lvec_real lvec_a1_edge(const lvec_real *e, lvec_real pin, lvec_real pout)
 static void lvec_a1_limits(const lvec_real e[5], lvec_real lo, lvec_real hi, lvec_real *za,
                    lvec_real *zb)
 {
-    /* cppcheck-suppress ctuArrayIndex ; false positive: e has 5 elements, read up to e[4] */
-    const lvec_real d3[2] = {LVEC_R(6.0) * e[3], LVEC_R(24.0) * e[4]};
-    const lvec_real d2[3] = {LVEC_R(2.0) * e[2], LVEC_R(6.0) * e[3], LVEC_R(12.0) * e[4]};
-    const lvec_real d1[4] = {e[1], LVEC_R(2.0) * e[2], LVEC_R(3.0) * e[3],
-                             LVEC_R(4.0) * e[4]};
-    lvec_real r3[1], r2[2], r1[3], t[6];
+    /* t: the breakpoints below; before them, the roots of the third
+     * derivative (t[0]) and of the second (t[1..2]), which only the search
+     * for the roots of the first reads */
+    lvec_real r1[3], t[6];
     int n3, n2, n1, nt = 0, i, i0;
 
-    n3 = lvec_a1_roots_in(d3, 1, lo, hi, NULL, 0, r3);
-    n2 = lvec_a1_roots_in(d2, 2, lo, hi, r3, n3, r2);
-    n1 = lvec_a1_roots_in(d1, 3, lo, hi, r2, n2, r1);
+    n3 = lvec_a1_roots_in(e, 3, lo, hi, NULL, 0, &t[0]);
+    n2 = lvec_a1_roots_in(e, 2, lo, hi, &t[0], n3, &t[1]);
+    n1 = lvec_a1_roots_in(e, 1, lo, hi, &t[1], n2, r1);
     /* breakpoints: lo, the roots of P' strictly inside, 0 in order, hi */
     t[nt++] = lo;
     i0 = -1;
@@ -145,14 +153,14 @@ static void lvec_a1_limits(const lvec_real e[5], lvec_real lo, lvec_real hi, lve
 
     *zb = hi;
     for (i = i0; i < nt - 1; i++) { /* bound: nt <= 6 */
-        if (lvec_a1_poly(e, 4, t[i + 1]) < LVEC_R(0.0)) {
+        if (lvec_a1_dpoly(e, 0, t[i + 1]) < LVEC_R(0.0)) {
             *zb = lvec_a1_edge(e, t[i], t[i + 1]);
             break;
         }
     }
     *za = lo;
     for (i = i0; i > 0; i--) { /* bound: nt <= 6 */
-        if (lvec_a1_poly(e, 4, t[i - 1]) < LVEC_R(0.0)) {
+        if (lvec_a1_dpoly(e, 0, t[i - 1]) < LVEC_R(0.0)) {
             *za = lvec_a1_edge(e, t[i], t[i - 1]);
             break;
         }
@@ -192,9 +200,10 @@ typedef struct {
     uint32_t flags;            /* LVEC_A1_F_* */
 } lvec_a1_plan;
 
-/* The quartic about the anchor and its libration interval [za, zb]. */
-static void lvec_a1_quartic(lvec_real k0, lvec_real k1, const lvec_real c0[3], lvec_a1_plan *p,
-                            lvec_real e[5])
+/* The quartic P(zeta) = sum e[i] zeta^i about the anchor, and the anchor
+ * normalised (l0) with w0 = k0 + k1 z0. */
+static void lvec_a1_quartic(lvec_real k0, lvec_real k1, const lvec_real c0[3], lvec_real l0[3],
+                            lvec_real *w0, lvec_real e[5])
 {
     const lvec_real nrm = lvec_sqrt(lvec_dot3(c0, c0));
     const lvec_real y0 = c0[1] / nrm, z0 = c0[2] / nrm;
@@ -203,18 +212,29 @@ static void lvec_a1_quartic(lvec_real k0, lvec_real k1, const lvec_real c0[3], l
      * a relative equilibrium, is the prediction at the anchor */
     const lvec_real xr = c0[0] / nrm;
     const lvec_real x0 = (xr * xr == LVEC_R(0.0)) ? LVEC_R(0.0) : xr;
-    const lvec_real w0 = k0 + k1 * z0;
-    p->l0[0] = x0;
-    p->l0[1] = y0;
-    p->l0[2] = z0;
-    p->k1 = k1;
-    p->w0 = w0;
+    const lvec_real w = k0 + k1 * z0;
+    l0[0] = x0;
+    l0[1] = y0;
+    l0[2] = z0;
+    *w0 = w;
     e[0] = x0 * x0;
-    e[1] = LVEC_R(-2.0) * (z0 + y0 * w0);
-    e[2] = -(LVEC_R(1.0) + w0 * w0 + k1 * y0);
-    e[3] = -k1 * w0;
+    e[1] = LVEC_R(-2.0) * (z0 + y0 * w);
+    e[2] = -(LVEC_R(1.0) + w * w + k1 * y0);
+    e[3] = -k1 * w;
     e[4] = LVEC_R(-0.25) * k1 * k1;
-    lvec_a1_limits(e, LVEC_R(-1.0) - z0, LVEC_R(1.0) - z0, &p->za, &p->zb);
+}
+
+/*
+ * The libration interval [zab[0], zab[1]] = [za, zb] of the solution through
+ * c0 (the first step of a plan, the deep one: three root searches). Its own
+ * call, so that its stack is not held while the plan is (state/build.c).
+ */
+static LVEC_COLD void lvec_a1_libration(lvec_real k0, lvec_real k1, const lvec_real c0[3],
+                                        lvec_real zab[2])
+{
+    lvec_real l0[3], w0, e[5];
+    lvec_a1_quartic(k0, k1, c0, l0, &w0, e);
+    lvec_a1_limits(e, LVEC_R(-1.0) - l0[2], LVEC_R(1.0) - l0[2], &zab[0], &zab[1]);
 }
 
 /* A relative equilibrium: l stays where it is. */
@@ -238,7 +258,7 @@ static void lvec_a1_plan_fixed(lvec_a1_plan *p)
 
 /* The parameter m, m1 and rho from Q's values at the ends (LVEC_E_RANGE if
  * m or m1 is not in [0, 1]). */
-static lvec_status lvec_a1_param(lvec_a1_plan *p, lvec_real AB, lvec_real Qt, lvec_real dl)
+static LVEC_COLD lvec_status lvec_a1_param(lvec_a1_plan *p, lvec_real AB, lvec_real Qt, lvec_real dl)
 {
     const lvec_real ba = p->zb - p->za;
     lvec_real S, m, m1;
@@ -284,7 +304,7 @@ static lvec_status lvec_a1_param(lvec_a1_plan *p, lvec_real AB, lvec_real Qt, lv
 
 /* The inputs of the anchor phase and the period (LVEC_E_RANGE if any is not
  * representable). */
-static lvec_status lvec_a1_phase(lvec_a1_plan *p)
+static LVEC_COLD lvec_status lvec_a1_phase(lvec_a1_plan *p)
 {
     const lvec_real AB = p->A * p->B;
     const lvec_real ba = p->zb - p->za;
@@ -314,17 +334,21 @@ static lvec_status lvec_a1_phase(lvec_a1_plan *p)
 
 /*
  * Plan the solution through c0 = l at the anchor in (tau, n, e_r) (|c0| = 1
- * to rounding), |k0|, |k1| <= LVEC_KAPPA_MAX. LVEC_OK or LVEC_E_RANGE (an
+ * to rounding), |k0|, |k1| <= LVEC_KAPPA_MAX, given its libration interval
+ * zab from lvec_a1_libration on the same arguments. LVEC_OK or LVEC_E_RANGE (an
  * internal quantity not representable). Fixed cost: at most 10 root
  * brackets of LVEC_A1_BISECT steps and one AGM.
  */
-static lvec_status lvec_a1_plan_of(lvec_real k0, lvec_real k1, const lvec_real c0[3],
-                                   lvec_a1_plan *p)
+static LVEC_COLD lvec_status lvec_a1_plan_of(lvec_real k0, lvec_real k1, const lvec_real c0[3],
+                                             const lvec_real zab[2], lvec_a1_plan *p)
 {
     lvec_real e[5], q0, q1, q2, A2, B2, AB, Qt, dl, ba;
     lvec_status rc;
     p->flags = 0u;
-    lvec_a1_quartic(k0, k1, c0, p, e);
+    p->k1 = k1;
+    p->za = zab[0];
+    p->zb = zab[1];
+    lvec_a1_quartic(k0, k1, c0, p->l0, &p->w0, e);
     ba = p->zb - p->za;
     /* Q = P / ((zeta - za)(zb - zeta)), by division from the top */
     q2 = -e[4];
@@ -360,7 +384,7 @@ static lvec_status lvec_a1_plan_of(lvec_real k0, lvec_real k1, const lvec_real c
 }
 
 /* The a1 block from a plan (cannot fail). */
-static void lvec_a1_write(const lvec_a1_plan *p, lvec_a1blk *b)
+static LVEC_COLD void lvec_a1_write(const lvec_a1_plan *p, lvec_a1blk *b)
 {
     b->flags = p->flags;
     b->spare = 0u;

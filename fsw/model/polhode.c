@@ -180,7 +180,7 @@ static void lvec_polhode_circ(const lvec_polhode_in *in, lvec_real L, lvec_real 
  * in the moment domain; cos_lz in [-1, 1]. Returns LVEC_OK or LVEC_E_ENERGY
  * (D outside [I1, I3] beyond rounding); out is written only on LVEC_OK.
  */
-static lvec_status lvec_polhode_avg(const lvec_real inertia_B[3], lvec_real L, lvec_real D,
+static LVEC_COLD lvec_status lvec_polhode_avg(const lvec_real inertia_B[3], lvec_real L, lvec_real D,
                                     lvec_real cos_lz, lvec_real sep_tol, lvec_polhode *out)
 {
     lvec_polhode_in in;

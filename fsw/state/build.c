@@ -19,33 +19,27 @@
 /* Accepted relative disagreement of period_ns with mu, p, e. */
 #define LVEC_PERIOD_TOL LVEC_R(1.0e-3)
 
-/* Generated copies between a configuration and the model block's copy of it. */
-#define LVEC_CFG_TO_MODEL(part, name, count) LVEC_COPY_##count(m->part.name, cfg->name)
-#define LVEC_CFG_TO_CI(type, name, count, ...) LVEC_CFG_TO_MODEL(ci, name, count)
-#define LVEC_CFG_TO_CR(type, name, count, ...) LVEC_CFG_TO_MODEL(cr, name, count)
-#define LVEC_MODEL_TO_CFG(part, name, count) LVEC_COPY_##count(cfg->name, m->part.name)
+/* The model block's copy of a checked configuration: field by field into
+ * zeros, so that the float lvec_cfg's tail padding is zero in every state
+ * (states from equal inputs are equal bytes). A re-anchor builds from the
+ * copy itself: nothing to do. */
+#define LVEC_CFG_COPY(type, name, count, ...) LVEC_COPY_##count(m->cfg.name, cfg->name)
 /* a scalar, or the elements of an array (bound: 3) */
 #define LVEC_COPY_1(dst, src) (dst) = (src);
 #define LVEC_COPY_3(dst, src)                                                                      \
     for (i = 0; i < 3; i++) { /* bound: 3 */                                                    \
         (dst)[i] = (src)[i];                                                                       \
     }
-#define LVEC_CI_TO_CFG(type, name, count, ...) LVEC_MODEL_TO_CFG(ci, name, count)
-#define LVEC_CR_TO_CFG(type, name, count, ...) LVEC_MODEL_TO_CFG(cr, name, count)
 
 static void lvec_cfg_store(const lvec_cfg *cfg, lvec_model *m)
 {
     int i;
-    LVEC_CFG_INT_FIELDS(LVEC_CFG_TO_CI)
-    LVEC_CFG_REAL_FIELDS(LVEC_CFG_TO_CR, lvec_real)
-}
-
-/* The configuration a model block keeps, as a caller's configuration. */
-static void lvec_cfg_load(const lvec_model *m, lvec_cfg *cfg)
-{
-    int i;
-    LVEC_CFG_INT_FIELDS(LVEC_CI_TO_CFG)
-    LVEC_CFG_REAL_FIELDS(LVEC_CR_TO_CFG, lvec_real)
+    if (cfg == &m->cfg) {
+        return;
+    }
+    __builtin_memset(&m->cfg, 0, sizeof m->cfg);
+    LVEC_CFG_INT_FIELDS(LVEC_CFG_COPY)
+    LVEC_CFG_REAL_FIELDS(LVEC_CFG_COPY, lvec_real)
 }
 
 /* The primary quantities in their ranges (state/layout.h). */
@@ -84,52 +78,98 @@ typedef struct {
     lvec_orbit orb;
     lvec_polhode ph;
     lvec_kappa kap;
-    lvec_anomaly an;
-    lvec_real l[3];  /* [-] unit l at t0 in OXYZ */
-    lvec_real c0[3]; /* [-] the same in (tau, n, e_r) */
+    int32_t rev0;    /* [rev] revolution of t0 */
+    lvec_real nu0;   /* [rad] true anomaly at t0 */
+    lvec_real c0[3]; /* [-] unit l at t0 in (tau, n, e_r) */
 } lvec_build_in;
 
-/* Every check of a build (nothing written). cfg is checked by the caller. */
-static lvec_status lvec_build_check(const lvec_cfg *cfg, const lvec_prim *pr, lvec_build_in *b)
+/* l = l_in / |l_in| in OXYZ, for |l_in| >= LVEC_L_MIN (lvec_build_prim):
+ * formed where it is needed (the turning frame, the model block), the same
+ * bits each time. */
+static void lvec_l_unit(const lvec_prim *pr, lvec_real l[3])
 {
-    lvec_real n;
-    lvec_status rc = lvec_prim_check(pr);
+    const lvec_real n = lvec_sqrt(lvec_dot3(pr->l_in, pr->l_in));
+    l[0] = pr->l_in[0] / n;
+    l[1] = pr->l_in[1] / n;
+    l[2] = pr->l_in[2] / n;
+}
+
+/* The checks of a build on the primary quantities: their ranges, and l_in
+ * long enough to give a direction. */
+static lvec_status lvec_build_prim(const lvec_prim *pr)
+{
+    const lvec_status rc = lvec_prim_check(pr);
     if (rc != LVEC_OK) {
         return rc;
     }
-    n = lvec_sqrt(lvec_dot3(pr->l_in, pr->l_in));
-    if (!(n >= LVEC_DOM(LVEC_L_MIN))) {
-        return LVEC_E_L_ZERO;
-    }
-    b->l[0] = pr->l_in[0] / n;
-    b->l[1] = pr->l_in[1] / n;
-    b->l[2] = pr->l_in[2] / n;
-    rc = lvec_polhode_avg(cfg->inertia_B, pr->L, pr->D, pr->cos_lz, cfg->sep_tol, &b->ph);
-    if (rc == LVEC_OK) {
-        rc = lvec_orbit_of(cfg, &b->orb);
-    }
+    return (lvec_sqrt(lvec_dot3(pr->l_in, pr->l_in)) >= LVEC_DOM(LVEC_L_MIN)) ? LVEC_OK
+                                                                               : LVEC_E_L_ZERO;
+}
+
+/* The checks of a build after the polhode averages: the orbit, kappa, the
+ * anomaly at t0, and l at t0 in the turning frame (nothing written). cfg
+ * is checked by the caller. */
+static LVEC_COLD lvec_status lvec_build_orbit(const lvec_cfg *cfg, const lvec_prim *pr,
+                                              lvec_build_in *b)
+{
+    lvec_anomaly an;
+    lvec_real l[3]; /* [-] unit l at t0 in OXYZ */
+    lvec_status rc = lvec_orbit_of(cfg, &b->orb);
     if (rc == LVEC_OK) {
         /* in [1e-20, 1e33] over the domain of r0, p, mu */
         const lvec_real kscale = (cfg->r0 / lvec_sqrt(cfg->p)) * (cfg->r0 / lvec_sqrt(cfg->mu));
         rc = lvec_kappa_of(cfg->a0, cfg->a1, b->ph.F, b->ph.G, kscale, pr->L, &b->kap);
     }
     if (rc == LVEC_OK) {
-        rc = lvec_anomaly_at(&b->orb, pr->t0, &b->an);
+        rc = lvec_anomaly_at(&b->orb, pr->t0, &an);
     }
     if (rc == LVEC_OK) {
-        lvec_to_turning(b->l, b->an.cos_nu, b->an.sin_nu, b->c0);
+        b->rev0 = an.rev;
+        b->nu0 = an.nu;
+        lvec_l_unit(pr, l);
+        lvec_to_turning(l, an.cos_nu, an.sin_nu, b->c0);
     }
     return rc;
 }
 
+#if LVEC_WITH_A1
+/* The last check of a build and its first write: with kappa1 != 0 the a1
+ * solution's plan (lvec_a1_plan_of, on the libration interval zab), then, the plan found, the a1 block
+ * (nothing after it can fail) and its flags and period in *flags,
+ * *period_nu. With kappa1 = 0 the block is zeros: not in use, no identity,
+ * not checked. On error nothing is written. */
+static LVEC_COLD lvec_status lvec_build_a1(const lvec_build_in *b, const lvec_real zab[2],
+                                           uint32_t *flags, lvec_real *period_nu, lvec_a1blk *blk)
+{
+    lvec_a1_plan plan;
+    lvec_status rc;
+    if (b->kap.k1 == LVEC_R(0.0)) {
+        __builtin_memset(blk, 0, sizeof *blk);
+        return LVEC_OK;
+    }
+    rc = lvec_a1_plan_of(b->kap.k0, b->kap.k1, b->c0, zab, &plan);
+    if (rc != LVEC_OK) {
+        return rc;
+    }
+    *flags |= LVEC_FLAG_A1 |
+              (((plan.flags & LVEC_A1_F_ROOTS4) != 0u) ? LVEC_FLAG_A1_ROOTS4 : 0u) |
+              (((plan.flags & LVEC_A1_F_FIXED) != 0u) ? LVEC_FLAG_A1_EQUILIBRIUM : 0u) |
+              (((plan.flags & LVEC_A1_F_NEAR_SEP) != 0u) ? LVEC_FLAG_A1_NEAR_SEP : 0u);
+    *period_nu = lvec_a1_period(&plan);
+    lvec_a1_write(&plan, blk);
+    lvec_block_seal(blk, sizeof *blk, LVEC_A1_ID);
+    return LVEC_OK;
+}
+#endif
+
 /* The core from the checked inputs. */
-static void lvec_core_write(const lvec_cfg *cfg, const lvec_build_in *b, uint32_t flags,
+static LVEC_COLD void lvec_core_write(const lvec_cfg *cfg, const lvec_build_in *b, uint32_t flags,
                             lvec_core *core)
 {
     core->flags = flags;
-    core->rev0 = b->an.rev;
+    core->rev0 = b->rev0;
     core->orb = b->orb;
-    core->nu0 = b->an.nu;
+    core->nu0 = b->nu0;
     lvec_rot_anchor(&b->kap, b->c0, core);
     core->sun_nu_tol = cfg->sun_nu_tol;
     core->sun_unit_tol = cfg->sun_unit_tol;
@@ -137,14 +177,12 @@ static void lvec_core_write(const lvec_cfg *cfg, const lvec_build_in *b, uint32_
 }
 
 /* The model block: the configuration, the primary quantities, the telemetry. */
-static void lvec_model_write(const lvec_cfg *cfg, const lvec_prim *pr, const lvec_build_in *b,
+static LVEC_COLD void lvec_model_write(const lvec_cfg *cfg, const lvec_prim *pr, const lvec_build_in *b,
                              lvec_real period_nu, lvec_model *m)
 {
     lvec_cfg_store(cfg, m);
     m->prim = *pr;
-    m->l0_O[0] = b->l[0];
-    m->l0_O[1] = b->l[1];
-    m->l0_O[2] = b->l[2];
+    lvec_l_unit(pr, m->l0_O);
     m->F = b->ph.F;
     m->G = b->ph.G;
     m->k2 = b->ph.k2;
@@ -154,7 +192,9 @@ static void lvec_model_write(const lvec_cfg *cfg, const lvec_prim *pr, const lve
     m->kappa1 = b->kap.k1;
     m->period_nu = period_nu;
     m->regime = b->ph.regime;
+#if LVEC_DOUBLE
     m->spare_u = 0u;
+#endif
     lvec_block_seal(m, sizeof *m, LVEC_MODEL_ID);
 }
 
@@ -164,8 +204,9 @@ static void lvec_model_write(const lvec_cfg *cfg, const lvec_prim *pr, const lve
  * block's copy, which a build wrote after that check and whose integrity the
  * re-anchor verified. Returns LVEC_OK, or the status of the first check
  * that fails (the primary quantities', LVEC_E_L_ZERO, LVEC_E_ENERGY,
- * LVEC_E_PERIOD, LVEC_E_RANGE, LVEC_E_TIME), s untouched. cfg and pr must
- * not point into *s.
+ * LVEC_E_PERIOD, LVEC_E_RANGE, LVEC_E_TIME), s untouched. pr must not point
+ * into *s; cfg may be the model block's own copy (a re-anchor), nothing
+ * else inside *s.
  */
 static lvec_status lvec_build(lvec_state_impl *s, const lvec_cfg *cfg, const lvec_prim *pr)
 {
@@ -173,9 +214,16 @@ static lvec_status lvec_build(lvec_state_impl *s, const lvec_cfg *cfg, const lve
     uint32_t flags;
     lvec_real period_nu;
 #if LVEC_WITH_A1
-    lvec_a1_plan plan;
+    lvec_real zab[2] = {LVEC_R(0.0), LVEC_R(0.0)}; /* [-] libration interval of the a1 solution */
 #endif
-    lvec_status rc = lvec_build_check(cfg, pr, &b);
+    /* the checks, in this order; each step's locals live in its own frame */
+    lvec_status rc = lvec_build_prim(pr);
+    if (rc == LVEC_OK) {
+        rc = lvec_polhode_avg(cfg->inertia_B, pr->L, pr->D, pr->cos_lz, cfg->sep_tol, &b.ph);
+    }
+    if (rc == LVEC_OK) {
+        rc = lvec_build_orbit(cfg, pr, &b);
+    }
     if (rc != LVEC_OK) {
         return rc;
     }
@@ -183,19 +231,11 @@ static lvec_status lvec_build(lvec_state_impl *s, const lvec_cfg *cfg, const lve
     period_nu = LVEC_2PI / b.kap.w_mag;
 #if LVEC_WITH_A1
     if (b.kap.k1 != LVEC_R(0.0)) {
-        rc = lvec_a1_plan_of(b.kap.k0, b.kap.k1, b.c0, &plan);
-        if (rc != LVEC_OK) {
-            return rc;
-        }
-        flags |= LVEC_FLAG_A1 |
-                 (((plan.flags & LVEC_A1_F_ROOTS4) != 0u) ? LVEC_FLAG_A1_ROOTS4 : 0u) |
-                 (((plan.flags & LVEC_A1_F_FIXED) != 0u) ? LVEC_FLAG_A1_EQUILIBRIUM : 0u) |
-                 (((plan.flags & LVEC_A1_F_NEAR_SEP) != 0u) ? LVEC_FLAG_A1_NEAR_SEP : 0u);
-        period_nu = lvec_a1_period(&plan);
-        lvec_a1_write(&plan, &s->a1);
-        lvec_block_seal(&s->a1, sizeof s->a1, LVEC_A1_ID);
-    } else {
-        __builtin_memset(&s->a1, 0, sizeof s->a1); /* not in use: no identity, not checked */
+        lvec_a1_libration(b.kap.k0, b.kap.k1, b.c0, zab); /* cannot fail */
+    }
+    rc = lvec_build_a1(&b, zab, &flags, &period_nu, &s->a1);
+    if (rc != LVEC_OK) {
+        return rc;
     }
 #endif
     lvec_core_write(cfg, &b, flags, &s->core);

@@ -95,7 +95,15 @@
     X(Real, kappa1, 1, "-", "a1 G kscale / |L|")                                                      \
     X(Real, period_nu, 1, "rad", "period of l in the turning frame (0: at rest there)")               \
     X(uint32_t, regime, 1, "-", "lvec_regime")                                                     \
-    X(uint32_t, spare_u, 1, "-", "0")
+    LVEC_MODEL_PAD(X)
+
+/* The double model block ends on a word of zeros, to a multiple of 8 bytes;
+ * the float one needs none (its lvec_cfg ends on 4 bytes of padding, zero). */
+#if LVEC_DOUBLE
+#define LVEC_MODEL_PAD(X) X(uint32_t, spare_u, 1, "-", "0")
+#else
+#define LVEC_MODEL_PAD(X)
+#endif
 
 /* Declaration of one field with a range (the extra columns dropped). */
 #define LVEC_DECLARE_RANGED(type, name, count, lo, hi, st, unit, doc) type name LVEC_DIM_##count;
@@ -114,14 +122,6 @@ typedef struct LVEC_MAY_ALIAS {
 } lvec_a1blk;
 #endif
 
-/** The configuration as the model block keeps it: integers, then reals (no padding). */
-typedef struct {
-    LVEC_CFG_INT_FIELDS(LVEC_DECLARE_FIELD)
-} lvec_cfg_ints;
-typedef struct {
-    LVEC_CFG_REAL_FIELDS(LVEC_DECLARE_FIELD, lvec_real)
-} lvec_cfg_reals;
-
 /** The primary quantities of an anchor: what a checkpoint holds with the configuration. */
 typedef struct {
     LVEC_PRIM_INT_FIELDS(LVEC_DECLARE_RANGED)
@@ -131,9 +131,8 @@ typedef struct {
 typedef struct LVEC_MAY_ALIAS {
     uint32_t id;      /* LVEC_BLOCK_ID('M') */
     uint32_t check;   /* integrity sum over the block's other words */
-    lvec_cfg_ints ci; /* the configuration: its integer fields */
     lvec_prim prim;   /* the anchor's primary quantities */
-    lvec_cfg_reals cr; /* the configuration: its real fields */
+    lvec_cfg cfg;     /* the configuration, as checked (its padding zero) */
     LVEC_MODEL_DERIVED_FIELDS(LVEC_DECLARE_FIELD, lvec_real)
 } lvec_model;
 

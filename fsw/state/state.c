@@ -38,12 +38,12 @@ LVEC_STATIC_ASSERT(a1_no_pad, sizeof(lvec_a1blk) == 0u LVEC_A1_FIELDS(LVEC_FIELD
 LVEC_STATIC_ASSERT(prim_no_pad, sizeof(lvec_prim) == 0u LVEC_PRIM_INT_FIELDS(LVEC_FIELD_BYTES)
                                                          LVEC_PRIM_REAL_FIELDS(LVEC_FIELD_BYTES, lvec_real));
 LVEC_STATIC_ASSERT(model_no_pad,
-                   sizeof(lvec_model) == 8u + sizeof(lvec_cfg_ints) + sizeof(lvec_prim) +
-                                             sizeof(lvec_cfg_reals)
+                   sizeof(lvec_model) == 8u + sizeof(lvec_prim) + sizeof(lvec_cfg)
                                              LVEC_MODEL_DERIVED_FIELDS(LVEC_FIELD_BYTES, lvec_real));
-LVEC_STATIC_ASSERT(cfg_ints_no_pad, sizeof(lvec_cfg_ints) == 0u LVEC_CFG_INT_FIELDS(LVEC_FIELD_BYTES));
-LVEC_STATIC_ASSERT(cfg_reals_no_pad,
-                   sizeof(lvec_cfg_reals) == 0u LVEC_CFG_REAL_FIELDS(LVEC_FIELD_BYTES, lvec_real));
+/* the only padding the state holds: the end of the float lvec_cfg */
+LVEC_STATIC_ASSERT(cfg_pad, sizeof(lvec_cfg) - (0u LVEC_CFG_INT_FIELDS(LVEC_FIELD_BYTES)
+                                                LVEC_CFG_REAL_FIELDS(LVEC_FIELD_BYTES, lvec_real)) ==
+                                (LVEC_DOUBLE ? 0u : 4u));
 LVEC_STATIC_ASSERT(blocks_words, (sizeof(lvec_core) % 8u) == 0u && (sizeof(lvec_model) % 8u) == 0u);
 #if LVEC_WITH_A1
 LVEC_STATIC_ASSERT(a1_words, (sizeof(lvec_a1blk) % 8u) == 0u);
