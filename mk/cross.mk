@@ -146,5 +146,31 @@ target-run:
 # The example firmware main (port/example/firmware_main.c) on both targets: a
 # float image (the application step, hal/lvec_app.h, is the float module).
 EXAMPLE_LOGS := $(foreach t,$(CROSS_TARGETS),$(call cross_log,$(t),f32,port/example/firmware_main.c))
+
+# The same float image on M4F with the flight module built by clang (the
+# README's integration notes): the same warnings, -Werror; clang calls the
+# __aeabi_mem* helpers of port/common/tgt_libc.c, and the run proves them.
+XCLANG_m4f := clang --target=arm-none-eabi $(XARCH_m4f)
+XCLANG_FLAGS := $(WARN) -fshort-enums -ffreestanding -fno-common -fno-math-errno -ffp-contract=off \
+                -ffunction-sections -fdata-sections -g -O2 -Ifsw -Ihal
+$(BUILD)/m4f-clang/f32/fsw/%.o: fsw/%.c $(X_HDRS)
+	@mkdir -p $(@D)
+	$(Q)$(XCLANG_m4f) $(XCLANG_FLAGS) -c $< -o $@
+$(BUILD)/m4f-clang/f32/liblvec.a: $(patsubst fsw/%.c,$(BUILD)/m4f-clang/f32/fsw/%.o,$(FSW_TU_f32))
+	@rm -f $@ && $(XAR_m4f) rcs $@ $^
+$(BUILD)/m4f-clang/f32/bin/firmware_main.elf: $(BUILD)/m4f/f32/obj/port/example/firmware_main.o \
+    $(X_START_m4f_f32) $(BUILD)/m4f/f32/libport.a $(BUILD)/m4f-clang/f32/liblvec.a $(XPORT_m4f)/link.ld
+	@mkdir -p $(@D)
+	$(Q)$(XCC_m4f) $(XARCH_m4f) $(XLINK_FLAGS) $(XLINK_m4f) -Wl,-z,noexecstack -T $(XPORT_m4f)/link.ld \
+	  $(filter %.o,$^) -Wl,--start-group $(BUILD)/m4f/f32/libport.a $(BUILD)/m4f-clang/f32/liblvec.a \
+	  -lgcc -Wl,--end-group -o $@
+$(BUILD)/m4f-clang/f32/run/firmware_main.log: $(BUILD)/m4f-clang/f32/bin/firmware_main.elf tools/qemu-run.sh
+	@mkdir -p $(@D)
+	@bash tools/qemu-run.sh m4f $< $(TIMEOUT) > $@.tmp; rc=$$?; cat $@.tmp; \
+	  if [ $$rc -ne 0 ]; then echo "$<: exit status $$rc" >&2; rm -f $@.tmp; exit 1; fi; \
+	  arm-none-eabi-nm -u $(BUILD)/m4f-clang/f32/liblvec.a | grep -q __aeabi_mem || \
+	  { echo "clang module calls no __aeabi_mem* helper: the check proves nothing" >&2; exit 1; }; \
+	  mv $@.tmp $@
+EXAMPLE_LOGS += $(BUILD)/m4f-clang/f32/run/firmware_main.log
 .PHONY: target-example
 target-example: $(EXAMPLE_LOGS)

@@ -97,3 +97,31 @@ int memcmp(const void *a, const void *b, size_t n)
     }
     return 0;
 }
+
+#if defined(__ARM_EABI__)
+/*
+ * The ARM run-time ABI's memory helpers (RTABI 4.3.4), which clang calls for
+ * structure copies and clears where GCC calls memcpy/memset. The 4 and 8
+ * variants may assume that alignment of both pointers; here they share the
+ * general functions (which test alignment anyway). Note the argument order
+ * of __aeabi_memset: (dst, n, c). `make target-example` links a clang-built
+ * flight module against them and runs it.
+ */
+void __aeabi_memcpy(void *dst, const void *src, size_t n);
+void __aeabi_memcpy4(void *dst, const void *src, size_t n);
+void __aeabi_memcpy8(void *dst, const void *src, size_t n);
+void __aeabi_memmove(void *dst, const void *src, size_t n);
+void __aeabi_memset(void *dst, size_t n, int c);
+void __aeabi_memclr(void *dst, size_t n);
+void __aeabi_memclr4(void *dst, size_t n);
+void __aeabi_memclr8(void *dst, size_t n);
+
+void __aeabi_memcpy(void *dst, const void *src, size_t n) { (void)memcpy(dst, src, n); }
+void __aeabi_memcpy4(void *dst, const void *src, size_t n) { (void)memcpy(dst, src, n); }
+void __aeabi_memcpy8(void *dst, const void *src, size_t n) { (void)memcpy(dst, src, n); }
+void __aeabi_memmove(void *dst, const void *src, size_t n) { (void)memmove(dst, src, n); }
+void __aeabi_memset(void *dst, size_t n, int c) { (void)memset(dst, c, n); }
+void __aeabi_memclr(void *dst, size_t n) { (void)memset(dst, 0, n); }
+void __aeabi_memclr4(void *dst, size_t n) { (void)memset(dst, 0, n); }
+void __aeabi_memclr8(void *dst, size_t n) { (void)memset(dst, 0, n); }
+#endif
