@@ -75,11 +75,13 @@
 
 /** A function on the prediction path: inlined into its callers where the
  *  build optimises for speed (-O2: the instruction counts of docs/
- *  footprint.md), an ordinary function where it optimises for size (-Os). */
-#ifdef __OPTIMIZE_SIZE__
-#define LVEC_HOT
-#else
+ *  footprint.md), an ordinary function where it optimises for size (-Os)
+ *  and where it does not optimise (-O0: a debugger steps through it, and
+ *  coverage counts its branches once, not once per call site). */
+#if defined(__OPTIMIZE__) && !defined(__OPTIMIZE_SIZE__)
 #define LVEC_HOT inline __attribute__((__always_inline__))
+#else
+#define LVEC_HOT
 #endif
 
 /** A large step of a build (the polhode averages, the a1 plan): never
