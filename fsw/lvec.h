@@ -114,18 +114,18 @@ typedef struct lvec_f64_diagnostics { LVEC_DIAG_FIELDS(LVEC_DECLARE_FIELD, doubl
  * layout at compile time in fsw/state/state.c):
  */
 #if LVEC_WITH_A1
-#define LVEC_F32_STATE_SIZE 448u
-#define LVEC_F64_STATE_SIZE 880u
+#define LVEC_F32_STATE_SIZE 472u
+#define LVEC_F64_STATE_SIZE 928u
 #else
-#define LVEC_F32_STATE_SIZE 264u
-#define LVEC_F64_STATE_SIZE 440u
+#define LVEC_F32_STATE_SIZE 288u
+#define LVEC_F64_STATE_SIZE 488u
 #endif
 typedef struct lvec_f32_state { uint64_t opaque[LVEC_F32_STATE_SIZE / 8u]; } lvec_f32_state;
 typedef struct lvec_f64_state { uint64_t opaque[LVEC_F64_STATE_SIZE / 8u]; } lvec_f64_state;
 
 /** Bytes of a checkpoint: 12-byte header, configuration, anchor, CRC-32 (docs/interface.md). */
-#define LVEC_F32_CKPT_SIZE 116u
-#define LVEC_F64_CKPT_SIZE 192u
+#define LVEC_F32_CKPT_SIZE 140u
+#define LVEC_F64_CKPT_SIZE 240u
 
 /* ---- calls without a precision (fsw/lvec_common.c) ---------------------- */
 
@@ -146,18 +146,18 @@ lvec_status lvec_f32_cfg_defaults(lvec_f32_cfg *cfg);
 
 /**
  * Initialise from the angular momentum L_O [kg m^2/s] in OXYZ and the
- * rotational kinetic energy T [J] at epoch t0 [ms]. cos_lz is l.k at t0
+ * rotational kinetic energy T [J] at epoch t0 [ms]. cos_lk is l.k at t0
  * (cosine of the angle between L and body z): its sign sets the sign of F;
  * its value is used only where the averages depend on it (a pure spin about an
  * axis in a plane of equal moments, a sphere).
  * @retval LVEC_OK
- * @retval LVEC_E_NULL, LVEC_E_NONFINITE, LVEC_E_COSZ, LVEC_E_RANGE (|L_O[i]| > 1e12),
+ * @retval LVEC_E_NULL, LVEC_E_NONFINITE, LVEC_E_COS_LK, LVEC_E_RANGE (|L_O[i]| > 1e12),
  *         LVEC_E_L_ZERO, LVEC_E_ENERGY, LVEC_E_TIME, LVEC_E_PERIOD, LVEC_E_UNSUPPORTED,
  *         and the configuration's statuses (lvec_fields.h): LVEC_E_INERTIA, LVEC_E_TRIANGLE,
  *         LVEC_E_ECC, LVEC_E_P, LVEC_E_MU, LVEC_E_R0, LVEC_E_TOL
  */
 lvec_status lvec_f32_init_lt(lvec_f32_state *st, const lvec_f32_cfg *cfg, const float L_O[3],
-                             float T, float cos_lz, lvec_time_t t0);
+                             float T, float cos_lk, lvec_time_t t0);
 
 /**
  * Initialise from the body rate omega_B [rad/s] and the attitude q_BO (scalar
@@ -225,7 +225,7 @@ lvec_status lvec_f32_diag(const lvec_f32_state *st, lvec_f32_diagnostics *diag);
 
 /**
  * Serialise st into buf[0..LVEC_F32_CKPT_SIZE-1]: the configuration and the
- * anchor's primary quantities (epoch, l, |L|, D, cos_lz), little-endian, with a
+ * anchor's primary quantities (epoch, l, |L|, D, cos_lk), little-endian, with a
  * CRC-32 (docs/interface.md, "Checkpoint layout"). *used = LVEC_F32_CKPT_SIZE.
  * @retval LVEC_OK
  * @retval LVEC_E_NULL, LVEC_E_STATE, LVEC_E_CORRUPT (any block of the state),
@@ -249,7 +249,7 @@ lvec_status lvec_f32_restore(lvec_f32_state *st, const uint8_t *buf, size_t len)
 
 lvec_status lvec_f64_cfg_defaults(lvec_f64_cfg *cfg);
 lvec_status lvec_f64_init_lt(lvec_f64_state *st, const lvec_f64_cfg *cfg, const double L_O[3],
-                             double T, double cos_lz, lvec_time_t t0);
+                             double T, double cos_lk, lvec_time_t t0);
 lvec_status lvec_f64_init_omega(lvec_f64_state *st, const lvec_f64_cfg *cfg,
                                 const double omega_B[3], const double q_BO[4], lvec_time_t t0);
 lvec_status lvec_f64_predict(const lvec_f64_state *st, lvec_time_t t, lvec_f64_out *out);

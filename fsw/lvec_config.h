@@ -23,6 +23,7 @@
  *   LVEC_AGM_ITER_F32/_F64      AGM steps of K, E       (fsw/math/ellip.c)
  *   LVEC_JACOBI_ITER_F32/_F64   Landen steps of sn, cn  (fsw/math/jacobi.c)
  *   LVEC_A1_BISECT_F32/_F64     bisection steps a root  (fsw/model/a1.c)
+ *   LVEC_EIG_SWEEPS_F32/_F64    Jacobi sweeps of the inertia tensor (fsw/math/eigsym3.c)
  *
  * This header includes nothing.
  */
@@ -41,5 +42,9 @@
 #define LVEC_JACOBI_ITER_F64 12
 #define LVEC_A1_BISECT_F32 27
 #define LVEC_A1_BISECT_F64 56
+/* 4 sweeps reach the rounding floor in both precisions (test/test_eigsym3.c);
+ * the fifth is margin */
+#define LVEC_EIG_SWEEPS_F32 5
+#define LVEC_EIG_SWEEPS_F64 5
 
 #endif /* LVEC_CONFIG_H */

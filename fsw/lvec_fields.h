@@ -44,7 +44,8 @@
 #define LVEC_OMEGA_MAX 1.0e3    /* [rad/s] per component of omega_B */
 #define LVEC_LCOMP_MAX 1.0e12   /* [kg m^2/s] per component of L_O */
 #define LVEC_L_MIN 1.0e-9       /* [kg m^2/s] smaller |L| is LVEC_E_L_ZERO */
-#define LVEC_UNIT_MAX 2.0       /* [-] per component of q_BO and s_O */
+#define LVEC_UNIT_MAX 2.0       /* [-] per component of q_BO, s_O and k_B */
+#define LVEC_AXIS_UNIT_TOL 1.0e-3 /* [-] accepted | |k_B| - 1 | */
 #define LVEC_PI_RAD 3.14159265358979323846 /* [rad] */
 
 /* ---- status codes: X(name, meaning) in numeric order from 0 -------------- */
@@ -52,7 +53,7 @@
     X(LVEC_OK, "success")                                                                          \
     X(LVEC_E_NULL, "a required pointer is NULL")                                                   \
     X(LVEC_E_NONFINITE, "NaN or +-Inf in an input")                                                \
-    X(LVEC_E_INERTIA, "a principal moment outside [1e-6, 1e9] kg m^2")                             \
+    X(LVEC_E_INERTIA, "a principal moment outside [1e-6, 1e9] kg m^2, or a tensor entry out of range")                             \
     X(LVEC_E_TRIANGLE, "the moments violate the triangle inequality")                              \
     X(LVEC_E_L_ZERO, "angular momentum below 1e-9 kg m^2/s")                                       \
     X(LVEC_E_ENERGY, "kinetic energy outside [L^2/(2 Imax), L^2/(2 Imin)]")                        \
@@ -67,9 +68,10 @@
     X(LVEC_E_STATE, "state not initialised, or of another precision or layout version")            \
     X(LVEC_E_RANGE, "a value or a derived quantity outside the module's range")                    \
     X(LVEC_E_TOL, "a tolerance outside its range")                                                 \
-    X(LVEC_E_COSZ, "cos(L, body z) outside [-1, 1]")                                               \
+    X(LVEC_E_COS_LK, "cos(L, k) outside [-1, 1]")                                               \
     X(LVEC_E_PERIOD, "period_ns outside (1 ms, 2^62 ns] or not the orbit of mu, p, e")              \
-    X(LVEC_E_CORRUPT, "integrity check failed, or checkpoint truncated, corrupt or implausible")
+    X(LVEC_E_CORRUPT, "integrity check failed, or checkpoint truncated, corrupt or implausible")    \
+    X(LVEC_E_AXIS, "torque axis k_B neither zero nor unit within 1e-3")
 
 /* ---- configuration --------------------------------------------------------
  * X(type, name, count, lo, hi, st, def, unit, doc). Integers first, then the
@@ -82,7 +84,11 @@
 
 #define LVEC_CFG_REAL_FIELDS(X, Real)                                                                 \
     X(Real, inertia_B, 3, LVEC_INERTIA_MIN, LVEC_INERTIA_MAX, LVEC_E_INERTIA, 0, "kg m^2",           \
-      "principal moments about body x, y, z, any order")                                          \
+      "diagonal Jxx, Jyy, Jzz of the inertia tensor J (L_B = J omega_B); with inertia_off_B zero, the principal moments, any order") \
+    X(Real, inertia_off_B, 3, -LVEC_INERTIA_MAX, LVEC_INERTIA_MAX, LVEC_E_INERTIA, 0, "kg m^2",      \
+      "off-diagonal Jxy, Jxz, Jyz of J: minus the products of inertia; 0 0 0 for principal body axes") \
+    X(Real, k_B, 3, -LVEC_UNIT_MAX, LVEC_UNIT_MAX, LVEC_E_AXIS, 0, "-",                              \
+      "torque axis k in the body frame, unit within 1e-3 (normalised); 0 0 0 for body z")            \
     X(Real, a0, 1, -LVEC_TORQUE_MAX, LVEC_TORQUE_MAX, LVEC_E_RANGE, 0, "N m",                        \
       "SRP torque coefficient at r0, constant term")                                              \
     X(Real, a1, 1, -LVEC_TORQUE_MAX, LVEC_TORQUE_MAX, LVEC_E_RANGE, 0, "N m",                        \
@@ -131,7 +137,7 @@
     X(Real, l0_O, 3, "-", "unit l at the anchor in OXYZ")                                             \
     X(Real, L, 1, "kg m^2/s", "|L|")                                                                  \
     X(Real, D, 1, "kg m^2", "|L|^2 / (2 T): the polhode invariant")                                   \
-    X(Real, cos_lz, 1, "-", "l.k at the first anchor: sign of F")                                     \
+    X(Real, cos_lk, 1, "-", "l.k at the first anchor; where l circulates, its sign is F's")                                     \
     X(Real, F, 1, "-", "<l.k> over the polhode, signed")                                              \
     X(Real, G, 1, "-", "(3 <(l.k)^2> - 1) / 2 over the polhode")                                      \
     X(Real, k2, 1, "-", "elliptic parameter of the polhode")                                          \

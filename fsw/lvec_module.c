@@ -5,10 +5,12 @@
  * and include it. Every function in these files is static; the public calls
  * are defined through LVEC_API (lvec_internal.h) with the names of lvec.h.
  *
- *   math/    in-house kernels (no libm): sincos, atan2, the AGM, Jacobi sn/cn/dn
+ *   math/    in-house kernels (no libm): sincos, atan2, the AGM, the symmetric
+ *            3x3 eigen-decomposition, Jacobi sn/cn/dn
  *   orbit/   fixed-point orbital phase and turns, Kepler, the anomaly at a time
  *   state/   the layout of a state, its blocks' integrity, the one build path
- *   model/   the polhode averages, the a0 rotation, the a1 solution
+ *   model/   the polhode averages, the principal frame, the a0 rotation, the a1
+ *            solution
  *   api/     configuration, init, predict, sun vector, re-anchor, telemetry
  *   ckpt/    checkpoint and restore
  */
@@ -22,6 +24,7 @@
 #include "math/sincos.c"
 #include "math/atan2.c"
 #include "math/ellip.c"
+#include "math/eigsym3.c"
 #if LVEC_WITH_A1
 #include "math/jacobi.c"
 #endif
@@ -31,6 +34,7 @@
 #include "orbit/anomaly.c"
 #include "state/state.c"
 #include "model/polhode.c"
+#include "model/principal.c"
 #include "model/rotation.c"
 #if LVEC_WITH_A1
 #include "model/a1.c"

@@ -40,9 +40,9 @@ typedef LVEC_PREC_(diagnostics) lvec_diagnostics;
 
 static inline lvec_status lvec_cfg_defaults(lvec_cfg *cfg) { return LVEC_PREC_(cfg_defaults)(cfg); }
 static inline lvec_status lvec_init_lt(lvec_state *st, const lvec_cfg *cfg, const lvec_real L_O[3],
-                                       lvec_real T, lvec_real cos_lz, lvec_time_t t0)
+                                       lvec_real T, lvec_real cos_lk, lvec_time_t t0)
 {
-    return LVEC_PREC_(init_lt)(st, cfg, L_O, T, cos_lz, t0);
+    return LVEC_PREC_(init_lt)(st, cfg, L_O, T, cos_lk, t0);
 }
 static inline lvec_status lvec_init_omega(lvec_state *st, const lvec_cfg *cfg,
                                           const lvec_real omega_B[3], const lvec_real q_BO[4],

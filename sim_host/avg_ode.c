@@ -13,22 +13,35 @@
 
 #define NQUAD 512 /* trapezoid points over one period of L_B(t) */
 
+/* The body in its principal frame: moments I, L and k there (L_P = V^T J omega_B,
+ * k_P = V^T k_B), and |L|. */
+static double principal_state(const scenario_t *sc, double I[3], double LP[3], double kP[3])
+{
+    double V[3][3], LB[3], k[3], L;
+    int i;
+    scenario_principal_axes(sc, I, V);
+    scenario_L_B(sc, LB);
+    scenario_k(sc, k);
+    for (i = 0; i < 3; i++) {
+        LP[i] = V[0][i] * LB[0] + V[1][i] * LB[1] + V[2][i] * LB[2];
+        kP[i] = V[0][i] * k[0] + V[1][i] * k[1] + V[2][i] * k[2];
+    }
+    L = sqrt(LB[0] * LB[0] + LB[1] * LB[1] + LB[2] * LB[2]);
+    return L;
+}
+
 int avgode_FG(const scenario_t *sc, double *F, double *G)
 {
     ep_solution_t ep;
-    double LB[3], L = 0.0, s1 = 0.0, s2 = 0.0;
+    double I[3], LP[3], kP[3], L, s1 = 0.0, s2 = 0.0;
     int i;
-    for (i = 0; i < 3; i++) {
-        LB[i] = sc->inertia_B[i] * sc->omega_B[i];
-        L += LB[i] * LB[i];
-    }
-    L = sqrt(L);
-    if (ep_init(&ep, sc->inertia_B, LB) != 0) {
+    L = principal_state(sc, I, LP, kP);
+    if (ep_init(&ep, I, LP) != 0) {
         return -2;
     }
     if (ep.regime == EP_STILL || ep.beta == 0.0) {
         /* l fixed in the body: l.k is constant */
-        *F = LB[2] / L;
+        *F = (LP[0] * kP[0] + LP[1] * kP[1] + LP[2] * kP[2]) / L;
         *G = 1.5 * (*F) * (*F) - 0.5;
         return 0;
     }
@@ -37,7 +50,8 @@ int avgode_FG(const scenario_t *sc, double *F, double *G)
         for (i = 0; i < NQUAD; i++) {
             double Lt[3], c;
             ep_eval(&ep, period * (double)i / NQUAD, Lt);
-            c = Lt[2] / sqrt(Lt[0] * Lt[0] + Lt[1] * Lt[1] + Lt[2] * Lt[2]);
+            c = (Lt[0] * kP[0] + Lt[1] * kP[1] + Lt[2] * kP[2]) /
+                sqrt(Lt[0] * Lt[0] + Lt[1] * Lt[1] + Lt[2] * Lt[2]);
             s1 += c;
             s2 += c * c;
         }
@@ -107,11 +121,8 @@ static int run(const scenario_t *sc, double rtol, const double *FG, full_row_fn 
         snprintf(err, errlen, "omega: at the separatrix, the averages are undefined");
         return 2;
     }
-    for (i = 0; i < 3; i++) {
-        LB[i] = sc->inertia_B[i] * sc->omega_B[i];
-        L += LB[i] * LB[i];
-    }
-    L = sqrt(L);
+    scenario_L_B(sc, LB);
+    L = sqrt(LB[0] * LB[0] + LB[1] * LB[1] + LB[2] * LB[2]);
     for (i = 0; i < 4; i++) {
         q[i] = sc->q_BO[i];
     }

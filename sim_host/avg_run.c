@@ -55,7 +55,10 @@ int AVG_RUN(const scenario_t *sc, avg_row_fn fn, void *ctx, avg_info_t *info, ch
     int i;
     lvec_cfg_defaults(&cfg);
     for (i = 0; i < 3; i++) {
-        cfg.inertia_B[i] = (lvec_real)sc->inertia_B[i];
+        /* J_B: the scenario's tensor (diag(inertia_B) when given as moments) */
+        cfg.inertia_B[i] = (lvec_real)sc->J_B[i];
+        cfg.inertia_off_B[i] = (lvec_real)sc->J_B[3 + i];
+        cfg.k_B[i] = (lvec_real)sc->k_B[i];
         w[i] = (lvec_real)sc->omega_B[i];
     }
     for (i = 0; i < 4; i++) {

@@ -86,27 +86,6 @@ static double angle(const double a[3], const double b[3])
     return atan2(sqrt(cx * cx + cy * cy + cz * cz), a[0] * b[0] + a[1] * b[1] + a[2] * b[2]);
 }
 
-/* General bodies in the averaged models: not yet. The flight module and avgode
- * take principal body axes with the torque about body z; until the module's
- * support for a general inertia tensor and torque axis is wired in, other bodies
- * are refused here, and only here (remove this function and its call then). */
-static int averaged_body_check(const scenario_t *sc, char *err, size_t len)
-{
-    double J[3][3];
-    scenario_J(sc, J);
-    if (J[0][1] != 0.0 || J[0][2] != 0.0 || J[1][2] != 0.0) {
-        snprintf(err, len, "inertia_tensor: not supported by the averaged model yet (products of inertia; "
-                           "--model full integrates it)");
-        return 2;
-    }
-    if (!scenario_principal_z(sc)) {
-        snprintf(err, len, "k_B: not supported by the averaged model yet (torque axis off body z; "
-                           "--model full integrates it)");
-        return 2;
-    }
-    return 0;
-}
-
 /* The flight module's derived quantities kappa0 = a0 F s, kappa1 = a1 G s,
  * s = r0^2 / (|L| sqrt(mu p)), against its range (module_domain.h), with F and
  * G from the host's own quadrature (avg_ode.c), so that the message names a0
@@ -361,7 +340,6 @@ int main(int argc, char **argv)
     }
     if (scenario_load_prec(path, strcmp(prec, "float") == 0 ? SCENARIO_FLOAT : SCENARIO_DOUBLE, &sc,
                            err, sizeof err) != 0 ||
-        (strcmp(model, "full") != 0 && averaged_body_check(&sc, err, sizeof err) != 0) ||
         ((strcmp(model, "averaged") == 0 || strcmp(model, "compare") == 0) &&
          kappa_check(&sc, err, sizeof err) != 0)) {
         fprintf(stderr, "lvec-sim: %s\n", err);

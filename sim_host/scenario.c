@@ -456,11 +456,16 @@ void scenario_L_B(const scenario_t *sc, double L_B[3])
     }
 }
 
-void scenario_principal(const scenario_t *sc, double I[3])
+void scenario_principal_axes(const scenario_t *sc, double I[3], double V[3][3])
 {
     double a[3][3], t;
     int sweep, p, q, r;
     scenario_J(sc, a);
+    for (p = 0; p < 3; p++) {
+        for (q = 0; q < 3; q++) {
+            V[p][q] = (p == q) ? 1.0 : 0.0;
+        }
+    }
     /* cyclic Jacobi: each rotation zeroes a[p][q]; converges quadratically, a few sweeps */
     for (sweep = 0; sweep < 50; sweep++) { /* bound: 50 sweeps (3x3 needs < 10) */
         double off = a[0][1] * a[0][1] + a[0][2] * a[0][2] + a[1][2] * a[1][2];
@@ -482,6 +487,9 @@ void scenario_principal(const scenario_t *sc, double I[3])
                 a[q][q] = aqq + t * apq;
                 a[p][q] = a[q][p] = 0.0;
                 for (r = 0; r < 3; r++) {
+                    double vrp = V[r][p], vrq = V[r][q];
+                    V[r][p] = c * vrp - s * vrq;
+                    V[r][q] = s * vrp + c * vrq;
                     if (r != p && r != q) {
                         double arp = a[r][p], arq = a[r][q];
                         a[r][p] = a[p][r] = c * arp - s * arq;
@@ -494,6 +502,13 @@ void scenario_principal(const scenario_t *sc, double I[3])
     I[0] = a[0][0];
     I[1] = a[1][1];
     I[2] = a[2][2];
+}
+
+void scenario_principal(const scenario_t *sc, double I[3])
+{
+    double V[3][3], t;
+    int p, q;
+    scenario_principal_axes(sc, I, V);
     for (p = 0; p < 2; p++) { /* ascending */
         for (q = p + 1; q < 3; q++) {
             if (I[q] < I[p]) {

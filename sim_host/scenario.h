@@ -69,6 +69,9 @@ void scenario_L_B(const scenario_t *sc, double L_B[3]);
 
 /* Principal moments (eigenvalues of J) [kg m^2], ascending (Jacobi rotations). */
 void scenario_principal(const scenario_t *sc, double I[3]);
+/* The same without the sort, with the principal axes: V[r][i] is body component r of the
+ * axis of I[i] (V^T J V = diag(I)). */
+void scenario_principal_axes(const scenario_t *sc, double I[3], double V[3][3]);
 
 /* 1 if the body is the one the averaged model takes: J diagonal and k = body z. */
 int scenario_principal_z(const scenario_t *sc);

@@ -518,7 +518,7 @@ static void test_bad_input(void **unused)
     assert_int_equal(lvec_init_lt(&s, &c.cfg, L, LVEC_R(89.0), LVEC_R(0.5), 0), LVEC_E_ENERGY);
     assert_int_equal(lvec_init_lt(&s, &c.cfg, L, LVEC_R(121.0), LVEC_R(0.5), 0), LVEC_E_ENERGY);
     assert_int_equal(lvec_init_lt(&s, &c.cfg, L, LVEC_R(-1.0), LVEC_R(0.5), 0), LVEC_E_ENERGY);
-    assert_int_equal(lvec_init_lt(&s, &c.cfg, L, LVEC_R(100.0), LVEC_R(1.5), 0), LVEC_E_COSZ);
+    assert_int_equal(lvec_init_lt(&s, &c.cfg, L, LVEC_R(100.0), LVEC_R(1.5), 0), LVEC_E_COS_LK);
     assert_int_equal(lvec_init_lt(&s, &c.cfg, L, LVEC_R(100.0), nan, 0), LVEC_E_NONFINITE);
     UNCHANGED();
     /* time arithmetic */

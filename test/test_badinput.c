@@ -312,9 +312,9 @@ static void spoil_buf_length_small(args *a) { put_le32(&a->buf[8], 8u); }
 static void spoil_buf_length_huge(args *a) { put_le32(&a->buf[8], 0xFFFFFFF0u); }
 /* Checkpoint payload (fsw/ckpt/ckpt.c): 12-byte header, t_peri, period_ns,
  * the configuration's reals (inertia_B[3], a0, a1, r0, mu, p, e, ...), then
- * t0 and the anchor's reals (l_in[3], L, D, cos_lz). */
+ * t0 and the anchor's reals (l_in[3], L, D, cos_lk). */
 #define CK_CFG_REAL(i) (12u + 16u + (size_t)(i) * sizeof(lvec_real))
-#define CK_PRIM_REAL(i) (12u + 16u + 13u * sizeof(lvec_real) + 8u + (size_t)(i) * sizeof(lvec_real))
+#define CK_PRIM_REAL(i) (12u + 16u + 19u * sizeof(lvec_real) + 8u + (size_t)(i) * sizeof(lvec_real))
 static void put_real(args *a, size_t off, ubits b)
 {
     size_t k;
@@ -328,10 +328,10 @@ static void spoil_buf_e(args *a)
     lvec_real two = LVEC_R(2.0);
     ubits b;
     memcpy(&b, &two, sizeof b);
-    put_real(a, CK_CFG_REAL(8), b); /* e = 2 */
+    put_real(a, CK_CFG_REAL(14), b); /* e = 2 */
 }
 /* a non-finite real inside a correctly sealed checkpoint (mu) */
-static void spoil_buf_nan(args *a) { put_real(a, CK_CFG_REAL(6), BITS_NAN); }
+static void spoil_buf_nan(args *a) { put_real(a, CK_CFG_REAL(12), BITS_NAN); }
 /* |L| = 0 in the anchor */
 static void spoil_buf_L(args *a) { put_real(a, CK_PRIM_REAL(3), 0u); }
 /* D beyond the moments: no torque-free motion has it */
@@ -426,8 +426,8 @@ static const bad_row rows[] = {
     {"T > L^2/(2 Imin)", FN_INIT_LT, spoil_T_high, LVEC_E_ENERGY},
     {"T = 0", FN_INIT_LT, spoil_T_zero, LVEC_E_ENERGY},
     {"T < 0", FN_INIT_LT, spoil_T_neg, LVEC_E_ENERGY},
-    {"cos_lz > 1", FN_INIT_LT, spoil_cz, LVEC_E_COSZ},
-    {"cos_lz < -1", FN_INIT_LT, spoil_cz_neg, LVEC_E_COSZ},
+    {"cos_lk > 1", FN_INIT_LT, spoil_cz, LVEC_E_COS_LK},
+    {"cos_lk < -1", FN_INIT_LT, spoil_cz_neg, LVEC_E_COS_LK},
     /* sun vector */
     {"s = 0", FN_PREDICT_SUN, spoil_sun_zero, LVEC_E_SUN},
     {"|s| = 1.01", FN_PREDICT_SUN, spoil_sun_long, LVEC_E_SUN},
@@ -589,7 +589,7 @@ static const field_row fields[] = {
     {"L_O[1]", FN_INIT_LT, A(L[1]), LVEC_OK},
     {"L_O[2]", FN_INIT_LT, A(L[2]), LVEC_E_ENERGY},
     {"T", FN_INIT_LT, A(T), LVEC_E_ENERGY},
-    {"cos_lz", FN_INIT_LT, A(cz), LVEC_OK},
+    {"cos_lk", FN_INIT_LT, A(cz), LVEC_OK},
     {"s_O[0]", FN_PREDICT_SUN, A(s[0]), LVEC_OK},
     {"s_O[1]", FN_PREDICT_SUN, A(s[1]), LVEC_OK},
     {"s_O[2]", FN_PREDICT_SUN, A(s[2]), LVEC_E_SUN},
@@ -735,8 +735,8 @@ static void test_status_names(void **unused)
         NAME_OF(LVEC_E_TRIANGLE), NAME_OF(LVEC_E_L_ZERO),  NAME_OF(LVEC_E_ENERGY),    NAME_OF(LVEC_E_ECC),
         NAME_OF(LVEC_E_P),       NAME_OF(LVEC_E_MU),       NAME_OF(LVEC_E_R0),        NAME_OF(LVEC_E_SUN),
         NAME_OF(LVEC_E_TIME),    NAME_OF(LVEC_E_UNSUPPORTED), NAME_OF(LVEC_E_QUAT),   NAME_OF(LVEC_E_STATE),
-        NAME_OF(LVEC_E_RANGE),   NAME_OF(LVEC_E_TOL),      NAME_OF(LVEC_E_COSZ),      NAME_OF(LVEC_E_PERIOD),
-        NAME_OF(LVEC_E_CORRUPT),
+        NAME_OF(LVEC_E_RANGE),   NAME_OF(LVEC_E_TOL),      NAME_OF(LVEC_E_COS_LK),      NAME_OF(LVEC_E_PERIOD),
+        NAME_OF(LVEC_E_CORRUPT), NAME_OF(LVEC_E_AXIS),
     };
 #undef NAME_OF
     size_t i;

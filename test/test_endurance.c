@@ -9,7 +9,7 @@
  * through a prediction at the anchor. Every 1000th anchor (and the last) the
  * checkpoint restores to a byte-identical state, and is byte for byte the
  * checkpoint this test writes from the documented layout, the configuration
- * and the anchor (t, the l or L given, |L|, D, cos_lz): a chained state keeps
+ * and the anchor (t, the l or L given, |L|, D, cos_lk): a chained state keeps
  * nothing else. At the end the chain's prediction agrees with direct
  * propagation (from the first anchor for an epoch chain; from a fresh init at
  * the last measured L for an L chain) to the precision's floor, and in the

@@ -47,7 +47,7 @@ static uint64_t period_ns_of(double p, double e)
     return (uint64_t)llroundl(2.0L * 3.141592653589793238L * sqrtl(a * a * a / (long double)MU_SUN) * 1e9L);
 }
 
-/* A sphere (F = cos_lz = 1 exactly) with kappa0 = k0 on a 1 au orbit of eccentricity e. */
+/* A sphere (F = cos_lk = 1 exactly) with kappa0 = k0 on a 1 au orbit of eccentricity e. */
 static void sphere_state(lvec_state *st, double k0, double e, lvec_time_t t0)
 {
     lvec_cfg cfg;
@@ -178,7 +178,7 @@ static void saddle(double x0_rel, double kappa1, int absolute)
     double n;
     assert_int_equal(lvec_cfg_defaults(&cfg), LVEC_OK);
     cfg.inertia_B[0] = cfg.inertia_B[1] = cfg.inertia_B[2] = LVEC_R(1000.0);
-    cfg.a1 = (lvec_real)(kappa1 * Ly / kscale); /* G = 1 for cos_lz = 1 */
+    cfg.a1 = (lvec_real)(kappa1 * Ly / kscale); /* G = 1 for cos_lk = 1 */
     cfg.r0 = (lvec_real)AU;
     cfg.mu = (lvec_real)MU_SUN;
     cfg.p = (lvec_real)1.4915e11;

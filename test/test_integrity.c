@@ -312,8 +312,8 @@ static void test_checkpoint_layout(void **unused)
     memset(buf, 0xEE, sizeof buf);
     assert_int_equal(lvec_checkpoint(&st, buf, sizeof buf, &used), LVEC_OK);
     assert_int_equal(used, LVEC_CKPT_SIZE);
-    assert_int_equal(used, LVEC_DOUBLE ? 192u : 116u);
-    assert_int_equal(used, 36u + 19u * R + 4u);
+    assert_int_equal(used, LVEC_DOUBLE ? 240u : 140u);
+    assert_int_equal(used, 36u + 25u * R + 4u);
     /* header */
     assert_memory_equal(buf, "LVCK", 4);
     assert_int_equal(ck_le(&buf[4], 2), 3u); /* layout version 3 */
@@ -325,33 +325,35 @@ static void test_checkpoint_layout(void **unused)
     assert_true(cfg.period_ns != 0u);
     for (i = 0; i < 3; i++) {
         assert_true(real_at(buf, 28u + i * R) == cfg.inertia_B[i]);
+        assert_true(real_at(buf, 28u + (3u + i) * R) == cfg.inertia_off_B[i]);
+        assert_true(real_at(buf, 28u + (6u + i) * R) == cfg.k_B[i]);
     }
-    assert_true(real_at(buf, 28u + 3u * R) == cfg.a0);
-    assert_true(real_at(buf, 28u + 4u * R) == cfg.a1);
-    assert_true(real_at(buf, 28u + 5u * R) == cfg.r0);
-    assert_true(real_at(buf, 28u + 6u * R) == cfg.mu);
-    assert_true(real_at(buf, 28u + 7u * R) == cfg.p);
-    assert_true(real_at(buf, 28u + 8u * R) == cfg.e);
-    assert_true(real_at(buf, 28u + 9u * R) == cfg.sep_tol);
-    assert_true(real_at(buf, 28u + 10u * R) == cfg.sun_nu_tol);
-    assert_true(real_at(buf, 28u + 11u * R) == cfg.sun_unit_tol);
-    assert_true(real_at(buf, 28u + 12u * R) == cfg.quat_unit_tol);
-    /* the anchor: t0, l_in (L_O as given), |L|, D = |L|^2 / (2 T), cos_lz */
-    assert_int_equal((int64_t)ck_le(&buf[28u + 13u * R], 8), 98765432101LL);
+    assert_true(real_at(buf, 28u + 9u * R) == cfg.a0);
+    assert_true(real_at(buf, 28u + 10u * R) == cfg.a1);
+    assert_true(real_at(buf, 28u + 11u * R) == cfg.r0);
+    assert_true(real_at(buf, 28u + 12u * R) == cfg.mu);
+    assert_true(real_at(buf, 28u + 13u * R) == cfg.p);
+    assert_true(real_at(buf, 28u + 14u * R) == cfg.e);
+    assert_true(real_at(buf, 28u + 15u * R) == cfg.sep_tol);
+    assert_true(real_at(buf, 28u + 16u * R) == cfg.sun_nu_tol);
+    assert_true(real_at(buf, 28u + 17u * R) == cfg.sun_unit_tol);
+    assert_true(real_at(buf, 28u + 18u * R) == cfg.quat_unit_tol);
+    /* the anchor: t0, l_in (L_O as given), |L|, D = |L|^2 / (2 T), cos_lk */
+    assert_int_equal((int64_t)ck_le(&buf[28u + 19u * R], 8), 98765432101LL);
     for (i = 0; i < 3; i++) {
-        assert_true(real_at(buf, 36u + 13u * R + i * R) == L_O[i]);
+        assert_true(real_at(buf, 36u + 19u * R + i * R) == L_O[i]);
     }
     L2 = (double)L_O[0] * (double)L_O[0] + (double)L_O[1] * (double)L_O[1] + (double)L_O[2] * (double)L_O[2];
     Dref = L2 / (2.0 * (double)T);
-    assert_true(real_at(buf, 36u + 16u * R) == d.L);
+    assert_true(real_at(buf, 36u + 22u * R) == d.L);
     assert_true(__builtin_fabs((double)d.L - __builtin_sqrt(L2)) <= 2.0 * (double)LVEC_EPS * __builtin_sqrt(L2));
-    assert_true(real_at(buf, 36u + 17u * R) == d.D);
+    assert_true(real_at(buf, 36u + 23u * R) == d.D);
     assert_true(__builtin_fabs((double)d.D - Dref) <= 4.0 * (double)LVEC_EPS * Dref);
-    assert_true(real_at(buf, 36u + 18u * R) == cz);
+    assert_true(real_at(buf, 36u + 24u * R) == cz);
     /* the table walk of ckpt_rule.h agrees with these offsets */
-    assert_int_equal(g_lay.end, 36u + 19u * R);
-    assert_int_equal(ck_find(&g_lay, "t0", 0)->off, 28u + 13u * R);
-    assert_int_equal(ck_find(&g_lay, "cos_lz", 0)->off, 36u + 18u * R);
+    assert_int_equal(g_lay.end, 36u + 25u * R);
+    assert_int_equal(ck_find(&g_lay, "t0", 0)->off, 28u + 19u * R);
+    assert_int_equal(ck_find(&g_lay, "cos_lk", 0)->off, 36u + 24u * R);
     /* CRC, and nothing written beyond */
     assert_int_equal(ck_le(&buf[LVEC_CKPT_SIZE - 4], 4), crc32_ref(buf, LVEC_CKPT_SIZE - 4));
     for (i = LVEC_CKPT_SIZE; i < sizeof buf; i++) {

@@ -26,7 +26,7 @@
 #define PI_D 3.14159265358979323846
 
 /* Absolute tolerances on F, G, k2, about twice the measured maximum.
- * In f32 the inputs (moments, L, T, cos_lz) are rounded to float first, so the
+ * In f32 the inputs (moments, L, T, cos_lk) are rounded to float first, so the
  * error includes the conditioning of F, G in the inputs. */
 #if LVEC_DOUBLE
 /* some CSV values carry only 15 significant digits (e.g. row 16: 5e-15) */
@@ -42,11 +42,12 @@
 
 /* The averages from |L| and T: D = |L|^2/(2T) formed as the module's init
  * forms it (api/init.c), (L/2)(L/T). */
-static lvec_status avg_lt(const lvec_real I[3], lvec_real L, lvec_real T, lvec_real cos_lz,
+static lvec_status avg_lt(const lvec_real I[3], lvec_real L, lvec_real T, lvec_real cos_lk,
                           lvec_polhode *out)
 {
-    const lvec_real D = (LVEC_R(0.5) * L) * (L / T);
-    return lvec_polhode_avg(I, L, D, cos_lz, SEP_TOL, out);
+    static const lvec_real k_z[3] = {LVEC_R(0.0), LVEC_R(0.0), LVEC_R(1.0)}; /* body z, principal axes */
+    const lvec_real D = lvec_D_of(L, T);
+    return lvec_polhode_avg(I, k_z, L, D, cos_lk, SEP_TOL, out);
 }
 
 /* Inputs from a body-frame angular momentum, computed in double. */
@@ -205,9 +206,9 @@ static void test_pure_spin(void **state)
 }
 
 /* D == I1 == I2 (or I2 == I3 == D): l fixed in the body in the plane of the
- * equal pair, l.k = cos_lz for ever: F = cos_lz, G = P2(cos_lz), flagged
+ * equal pair, l.k = cos_lk for ever: F = cos_lk, G = P2(cos_lk), flagged
  * PURE_SPIN | EQUAL_MOMENTS | Z_CIRCULATES with t_nut = 0, whether z is in the
- * pair or the odd axis (in this plane cos_lz = 0 then: F = 0, G = -1/2). */
+ * pair or the odd axis (in this plane cos_lk = 0 then: F = 0, G = -1/2). */
 static void test_degenerate(void **state)
 {
     (void)state;
@@ -243,9 +244,9 @@ static void test_degenerate(void **state)
 /* An axisymmetric body with z the odd axis and l just out of the plane of the
  * pair, l_z = sin(beta): D is within 1e-6 of the pair (LVEC_POLHODE_SNAP) for
  * sin(beta) = 1e-4 (4.4e-9 relative), so l is taken as fixed in the body,
- * F = cos_lz exactly as given (not 0: l.z is in fact constant for this body),
- * G = P2(cos_lz). For sin(beta) = 1e-2 (4.4e-5) the polhode circulates about
- * z and the average is the analytic one of the symmetric top: F = cos_lz
+ * F = cos_lk exactly as given (not 0: l.z is in fact constant for this body),
+ * G = P2(cos_lk). For sin(beta) = 1e-2 (4.4e-5) the polhode circulates about
+ * z and the average is the analytic one of the symmetric top: F = cos_lk
  * again, now with a nutation period, and to the conditioning of F in D there
  * (D - I_pair carries D's rounding: eps / 4.4e-5, 2.7e-3 in float - why the
  * snap exists). */
@@ -280,7 +281,7 @@ static void test_equal_pair_odd_z(void **state)
                     /* F comes from D - I_pair here, which carries D's rounding:
                      * relative error ~ eps / (2 dpair), 1.3e-3 in float */
                     const double cond = (double)LVEC_EPS / dpair;
-                    print_message("   |F - cos_lz| / |cos_lz| %.2e (eps / dpair %.2e)\n",
+                    print_message("   |F - cos_lk| / |cos_lk| %.2e (eps / dpair %.2e)\n",
                                   fabs((double)o.F - (double)cz) / fabs((double)cz), cond);
                     assert_true(fabs((double)o.F - (double)cz) <= fabs((double)cz) * cond + 2 * TOL_FG);
                     assert_true((o.flags & LVEC_FLAG_Z_CIRCULATES) != 0u);
@@ -322,7 +323,7 @@ DEFINE_BRANCH_OF(f64)
 /* Inertia (1000, 2000, 1000), omega_B = (0.01, w_y, 0.01): D sits
  * 1e4 w_y^2 (relative) above the pair I_x = I_z. For w_y = 1e-6 .. 5e-6
  * (1e-8 .. 2.5e-7, below the float D's own rounding) both builds take l as
- * fixed in the body: F = cos_lz, G = P2(cos_lz), PURE_SPIN | EQUAL_MOMENTS |
+ * fixed in the body: F = cos_lk, G = P2(cos_lk), PURE_SPIN | EQUAL_MOMENTS |
  * Z_CIRCULATES; for w_y = 1e-4 (1e-4) both circulate about body y, with the
  * symmetric top's averages F = 0, <l_z^2> = sin^2(l, y) / 2. The module's own
  * precision is checked from L and T formed as init_omega forms them; both

@@ -25,9 +25,10 @@
 #include "ref_full_ld.h"
 #include "scenario.h"
 #include "track_plot.h"
+#include "test_geom.h"
 
 #define VAL_C 1.0      /* bar: max angle <= VAL_C eps (measured 0.46 eps) */
-#define ROWS_MAX 2048
+#define ROWS_MAX TG_ROWS_MAX
 
 static void check_le(const char *what, double value, double bound)
 {
@@ -35,11 +36,7 @@ static void check_le(const char *what, double value, double bound)
     assert_true(value <= bound);
 }
 
-static double angle(const double a[3], const double b[3])
-{
-    double x = a[1] * b[2] - a[2] * b[1], y = a[2] * b[0] - a[0] * b[2], z = a[0] * b[1] - a[1] * b[0];
-    return atan2(sqrt(x * x + y * y + z * z), a[0] * b[0] + a[1] * b[1] + a[2] * b[2]);
-}
+#define angle tg_angle
 
 /* Body z = axis of least moment, circulating (F ~ 0.96), kappa0 ~ 0.49, e = 0.
  * eps_orbit = 5.6e-3, eps_torque = 2.9e-3. Times in whole ms. */
@@ -68,21 +65,8 @@ static scenario_t base(double e, double t_end, double dt)
     return sc;
 }
 
-typedef struct {
-    double l[ROWS_MAX][3];
-    long k;
-} rows_t;
-
-static void keep_full(double t, double nu, const double l[3], void *ctx)
-{
-    rows_t *r = ctx;
-    (void)t;
-    (void)nu;
-    if (r->k < ROWS_MAX) {
-        memcpy(r->l[r->k], l, sizeof r->l[0]);
-        r->k++;
-    }
-}
+typedef tg_rows rows_t;
+#define keep_full tg_keep_row
 
 static void keep_ref(long k, double t, const double l[3], void *ctx)
 {

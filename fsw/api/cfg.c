@@ -24,8 +24,9 @@ lvec_status LVEC_API(cfg_defaults)(lvec_cfg *cfg)
 }
 
 /* Every field in its range and the relations between fields (the period's
- * agreement with mu, p, e is checked where the mean motion is formed,
- * state/build.c). cfg is not NULL. */
+ * agreement with mu, p, e is checked where the mean motion is formed, and
+ * the principal moments of a tensor where it is diagonalised, state/
+ * build.c). cfg is not NULL. */
 static lvec_status lvec_cfg_check(const lvec_cfg *cfg)
 {
     const lvec_real *I = cfg->inertia_B;
@@ -33,8 +34,15 @@ static lvec_status lvec_cfg_check(const lvec_cfg *cfg)
     if (rc != LVEC_OK) {
         return rc;
     }
+    /* the diagonal of any physical inertia tensor obeys it, in any axes */
     if (I[0] > I[1] + I[2] || I[1] > I[0] + I[2] || I[2] > I[0] + I[1]) {
         return LVEC_E_TRIANGLE;
+    }
+    {
+        const lvec_real n2 = lvec_dot3(cfg->k_B, cfg->k_B);
+        if (n2 != LVEC_R(0.0) && !(lvec_abs(lvec_sqrt(n2) - LVEC_R(1.0)) <= LVEC_DOM(LVEC_AXIS_UNIT_TOL))) {
+            return LVEC_E_AXIS;
+        }
     }
 #if !LVEC_WITH_A1
     if (cfg->a1 != LVEC_R(0.0)) {

@@ -26,7 +26,7 @@ lvec_status LVEC_API(diag)(const lvec_state *st, lvec_diagnostics *diag)
     diag->l0_O[2] = m->l0_O[2];
     diag->L = m->prim.L;
     diag->D = m->prim.D;
-    diag->cos_lz = m->prim.cos_lz;
+    diag->cos_lk = m->prim.cos_lk;
     diag->F = m->F;
     diag->G = m->G;
     diag->k2 = m->k2;

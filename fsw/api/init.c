@@ -4,10 +4,16 @@
  * from them (state/build.c), so init, re-anchoring and restore share one path.
  */
 
-/* L_O, T and cos_lz (all finite, cos_lz in [-1, 1]) to the primary
+/* D = |L|^2 / (2 T), as L/T = 2D/L: no intermediate exceeds max(L, D). */
+static lvec_real lvec_D_of(lvec_real L, lvec_real T)
+{
+    return (LVEC_R(0.5) * L) * (L / T);
+}
+
+/* L_O, T and cos_lk (all finite, cos_lk in [-1, 1]) to the primary
  * quantities, then the build. */
 static lvec_status lvec_init_from(lvec_state *st, const lvec_cfg *cfg, const lvec_real L_O[3],
-                                  lvec_real T, lvec_real cos_lz, lvec_time_t t0)
+                                  lvec_real T, lvec_real cos_lk, lvec_time_t t0)
 {
     lvec_prim pr;
     lvec_real imax;
@@ -31,14 +37,14 @@ static lvec_status lvec_init_from(lvec_state *st, const lvec_cfg *cfg, const lve
     pr.l_in[0] = L_O[0];
     pr.l_in[1] = L_O[1];
     pr.l_in[2] = L_O[2];
-    pr.D = (LVEC_R(0.5) * pr.L) * (pr.L / T); /* L/T = 2D/L: no intermediate exceeds max(L, D) */
-    pr.cos_lz = cos_lz;
+    pr.D = lvec_D_of(pr.L, T);
+    pr.cos_lk = cos_lk;
     rc = lvec_build(lvec_impl(st), cfg, &pr);
     return rc;
 }
 
 lvec_status LVEC_API(init_lt)(lvec_state *st, const lvec_cfg *cfg, const lvec_real L_O[3],
-                              lvec_real T, lvec_real cos_lz, lvec_time_t t0)
+                              lvec_real T, lvec_real cos_lk, lvec_time_t t0)
 {
     lvec_real v[5];
     lvec_status rc;
@@ -49,18 +55,73 @@ lvec_status LVEC_API(init_lt)(lvec_state *st, const lvec_cfg *cfg, const lvec_re
     v[1] = L_O[1];
     v[2] = L_O[2];
     v[3] = T;
-    v[4] = cos_lz;
+    v[4] = cos_lk;
     if (!lvec_all_finite(v, 5)) {
         return LVEC_E_NONFINITE;
     }
-    if (!(cos_lz >= LVEC_R(-1.0)) || !(cos_lz <= LVEC_R(1.0))) {
-        return LVEC_E_COSZ;
+    if (!(cos_lk >= LVEC_R(-1.0)) || !(cos_lk <= LVEC_R(1.0))) {
+        return LVEC_E_COS_LK;
     }
     rc = lvec_cfg_check(cfg);
     if (rc != LVEC_OK) {
         return rc;
     }
-    return lvec_init_from(st, cfg, L_O, T, cos_lz, t0);
+    return lvec_init_from(st, cfg, L_O, T, cos_lk, t0);
+}
+
+/*
+ * cos_lk of a body state: l.k, except that where l circulates about a
+ * principal axis c with k_c != 0 it carries the sign of F, that of
+ * (l.e_c)(k.e_c) (the component of l on the circulation axis keeps its
+ * sign; l.k itself need not when k is off the principal axes). For k on a
+ * principal axis the two signs agree and nothing changes; for body z with
+ * principal body axes cos_lk is L_B[2] / L as the paper's form has it. A
+ * zero l.k that must carry a minus sign is -LVEC_REAL_MIN. LVEC_OK, or the
+ * principal frame's LVEC_E_INERTIA / LVEC_E_TRIANGLE.
+ */
+static LVEC_COLD lvec_status lvec_init_cos_lk(const lvec_cfg *cfg, const lvec_real L_B[3],
+                                              lvec_real L, lvec_real T, lvec_real *cos_lk)
+{
+    lvec_principal pf;
+    lvec_real kb[3], c;
+    int ax;
+    const lvec_status rc = lvec_principal_of(cfg, &pf);
+    if (rc != LVEC_OK) {
+        return rc;
+    }
+    lvec_torque_axis_B(cfg, kb);
+    if (kb[0] == LVEC_R(0.0) && kb[1] == LVEC_R(0.0) && kb[2] == LVEC_R(1.0)) {
+        c = L_B[2] / L; /* body z: |L_B[2]| <= L but for rounding */
+    } else {
+        c = lvec_dot3(L_B, kb) / L;
+    }
+    c = (c > LVEC_R(1.0)) ? LVEC_R(1.0) : ((c < LVEC_R(-1.0)) ? LVEC_R(-1.0) : c);
+    ax = lvec_polhode_axis(pf.I, lvec_D_of(L, T));
+    if (ax >= 0 && pf.k[ax] != LVEC_R(0.0)) {
+        const lvec_real l_c = pf.V[0][ax] * L_B[0] + pf.V[1][ax] * L_B[1] + pf.V[2][ax] * L_B[2];
+        const bool neg = (pf.k[ax] < LVEC_R(0.0)) != (l_c < LVEC_R(0.0));
+        if (neg != (c < LVEC_R(0.0))) {
+            c = (c == LVEC_R(0.0)) ? -LVEC_REAL_MIN : -c;
+        }
+    }
+    *cos_lk = c;
+    return LVEC_OK;
+}
+
+/* L_B = J omega_B; with principal body axes the three products alone (the
+ * paper's form, bit for bit). */
+static void lvec_inertia_times(const lvec_cfg *cfg, const lvec_real omega_B[3], lvec_real L_B[3])
+{
+    const lvec_real *d = cfg->inertia_B, *o = cfg->inertia_off_B;
+    if (lvec_body_principal(cfg)) {
+        L_B[0] = d[0] * omega_B[0];
+        L_B[1] = d[1] * omega_B[1];
+        L_B[2] = d[2] * omega_B[2];
+    } else {
+        L_B[0] = d[0] * omega_B[0] + o[0] * omega_B[1] + o[1] * omega_B[2];
+        L_B[1] = o[0] * omega_B[0] + d[1] * omega_B[1] + o[2] * omega_B[2];
+        L_B[2] = o[1] * omega_B[0] + o[2] * omega_B[1] + d[2] * omega_B[2];
+    }
 }
 
 /* v_O = q v_B q*, q = (w, x, y, z) unit, scalar first. */
@@ -105,16 +166,19 @@ lvec_status LVEC_API(init_omega)(lvec_state *st, const lvec_cfg *cfg, const lvec
     for (i = 0; i < 4; i++) { /* bound: 4 */
         q[i] = q_BO[i] / qn;
     }
-    for (i = 0; i < 3; i++) { /* bound: 3 */
-        L_B[i] = cfg->inertia_B[i] * omega_B[i];
-    }
+    lvec_inertia_times(cfg, omega_B, L_B);
     T = LVEC_R(0.5) * lvec_dot3(L_B, omega_B);
     L = lvec_sqrt(lvec_dot3(L_B, L_B));
     if (!(L >= LVEC_DOM(LVEC_L_MIN))) {
         return LVEC_E_L_ZERO;
     }
+    if (!(T > LVEC_R(0.0))) {
+        return LVEC_E_ENERGY; /* omega_B J omega_B <= 0: J not positive definite */
+    }
+    rc = lvec_init_cos_lk(cfg, L_B, L, T, &cz);
+    if (rc != LVEC_OK) {
+        return rc;
+    }
     lvec_quat_rotate(q, L_B, L_O);
-    cz = L_B[2] / L; /* |L_B[2]| <= L but for rounding */
-    cz = (cz > LVEC_R(1.0)) ? LVEC_R(1.0) : ((cz < LVEC_R(-1.0)) ? LVEC_R(-1.0) : cz);
     return lvec_init_from(st, cfg, L_O, T, cz, t0);
 }

@@ -3,9 +3,9 @@
  * quantities and rebuild the state through the path of init and restore
  * (state/build.c), from the configuration the state keeps:
  *   - lvec_*_reanchor_epoch: l propagated to t (and renormalised by the
- *     build), |L|, D and cos_lz kept;
+ *     build), |L|, D and cos_lk kept;
  *   - lvec_*_reanchor_l: a measured L_O at t: its direction and |L|; D and
- *     cos_lz kept, so the polhode (F, G) is kept and kappa follows |L|.
+ *     cos_lk kept, so the polhode (F, G) is kept and kappa follows |L|.
  * Either costs an init (the polhode averages are recomputed from the kept D,
  * bit-identically), and leaves nothing that drifts along a chain of
  * re-anchors: every anchor is unit, and the state is always one that a

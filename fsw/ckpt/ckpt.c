@@ -2,7 +2,7 @@
  * ckpt/ckpt.c - checkpoint and restore.
  *
  * A checkpoint holds the primary quantities only: the configuration, as the
- * caller gave it, and the anchor's epoch, direction of L, |L|, D and cos_lz
+ * caller gave it, and the anchor's epoch, direction of L, |L|, D and cos_lk
  * (state/layout.h). Restore decodes them and rebuilds the state through the
  * path of init and re-anchoring (state/build.c), with every check of that
  * path. So a restored state is by construction one the module could have
@@ -24,13 +24,13 @@
  * target of this module).
  *
  * Restore refuses, the state untouched: fewer than 16 bytes, a wrong magic,
- * a length outside [16, LVEC_CKPT_MAX] or beyond len, a wrong CRC, another
+ * a length outside [16, LVEC_F64_CKPT_SIZE] or beyond len, a wrong CRC, another
  * length than this build's (LVEC_E_CORRUPT); another version or precision
  * with a valid CRC (LVEC_E_STATE); contents that the build refuses
  * (LVEC_E_CORRUPT).
  * The payload is written and read by the field tables (state/fields.c): the
  * same descriptors drive both directions. CRC: lvec_crc32 (fsw/lvec_common.c),
- * over at most LVEC_CKPT_MAX - 4 bytes.
+ * over at most LVEC_F64_CKPT_SIZE - 4 bytes.
  */
 
 #define CKPT_MAGIC 0x4B43564Cu

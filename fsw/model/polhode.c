@@ -19,9 +19,10 @@
  *   opposite end     (cn):  <l_o> = 0,              <l_o^2> = a_o^2 (1 - s)
  *   middle axis      (sn):  <l_2> = 0,              <l_2^2> = a_2^2 s
  * and, the cross terms <l_i l_j> vanishing (docs/theory.md), for the torque
- * axis k (components k_i on the sorted axes): F = k_c <l_c>,
- * <(l.k)^2> = sum k_i^2 <l_i^2>. Here k is body z: one k_i is 1, the others 0.
- * The sign of <l_c> is that of l.k at the anchor (cos_lz).
+ * axis k (unit, components k_i on the sorted principal axes, model/
+ * principal.c): F = k_c <l_c>, <(l.k)^2> = sum k_i^2 <l_i^2>. The sign of
+ * F = |k_c| |<l_c>| sign(k_c l_c) is the sign the anchor's cos_lk carries
+ * (api/init.c forms it; for k on a principal axis it is that of l.k).
  *
  * Limits, none of them by dividing through:
  *   - k^2 = 0 (two equal moments with D off the pair, or a pure spin): the
@@ -33,7 +34,7 @@
  *   - Two equal moments and D within LVEC_POLHODE_SNAP (1e-6, relative, the
  *     same in both builds) of the pair: D is taken as the pair's moment and l
  *     as fixed in the body, in the plane of the pair (PURE_SPIN |
- *     EQUAL_MOMENTS): F = cos_lz, <(l.k)^2> = cos_lz^2, t_nut = 0. The snap is
+ *     EQUAL_MOMENTS): F = cos_lk, <(l.k)^2> = cos_lk^2, t_nut = 0. The snap is
  *     physical, not a rounding allowance: a float D cannot tell such a body
  *     from the pair (its D carries ~1e-7 relative), and both builds must
  *     take the same branch for the same body. Its nutation period is very
@@ -41,9 +42,9 @@
  *   - D == I2, moments distinct: SEPARATRIX, k^2 = 1, the K -> infinity
  *     limits: F = 0, <l_2^2> = 1, the others 0; t_nut = 0.
  *   - all moments equal: SPHERE. omega is parallel to L, the body spins
- *     rigidly about l and l.k stays at cos_lz: F = cos_lz,
- *     <(l.k)^2> = cos_lz^2, sep = 0, k^2 = 0, t_nut = 0. (THEORY.md lists
- *     "F = 0, G = 0" for a sphere; that holds only for cos_lz = 0 - the
+ *     rigidly about l and l.k stays at cos_lk: F = cos_lk,
+ *     <(l.k)^2> = cos_lk^2, sep = 0, k^2 = 0, t_nut = 0. (THEORY.md lists
+ *     "F = 0, G = 0" for a sphere; that holds only for cos_lk = 0 - the
  *     full-dynamics reference in sim_host shows L turning for a spherical
  *     inertia with an offset centre of pressure.)
  * Nutation period of l.k in the body frame: dn 2K/beta, cn and sn 4K/beta,
@@ -63,7 +64,7 @@
 
 /** What the polhode averages give. */
 typedef struct {
-    lvec_real F;     /* [-] <l.k>, signed by cos_lz */
+    lvec_real F;     /* [-] <l.k>, with the sign of cos_lk */
     lvec_real G;     /* [-] (3 <(l.k)^2> - 1) / 2 */
     lvec_real k2;    /* [-] elliptic parameter m = k^2 */
     lvec_real m1;    /* [-] 1 - k^2, formed without cancellation */
@@ -80,26 +81,30 @@ typedef struct {
     lvec_real D;     /* [kg m^2] after the snaps */
 } lvec_polhode_in;
 
-/* Sort the moments ascending (a sorting network of three compare-exchanges)
- * and carry body z along. */
-static void lvec_polhode_sort(const lvec_real inertia_B[3], lvec_polhode_in *in)
+/* Sort the principal moments ascending (a sorting network of three
+ * compare-exchanges), carrying the torque axis's components along and, in
+ * pos, where each sorted axis came from. */
+static void lvec_polhode_sort(const lvec_real I_P[3], const lvec_real k_P[3], lvec_polhode_in *in,
+                              int pos[3])
 {
     static const int pa[3] = {0, 1, 0};
     int k;
-    in->I[0] = inertia_B[0];
-    in->I[1] = inertia_B[1];
-    in->I[2] = inertia_B[2];
-    in->k[0] = LVEC_R(0.0);
-    in->k[1] = LVEC_R(0.0);
-    in->k[2] = LVEC_R(1.0); /* body z */
+    for (k = 0; k < 3; k++) { /* bound: 3 */
+        in->I[k] = I_P[k];
+        in->k[k] = k_P[k];
+        pos[k] = k;
+    }
     for (k = 0; k < 3; k++) { /* bound: 3 */
         const int i = pa[k];
         if (in->I[i + 1] < in->I[i]) {
             const lvec_real tv = in->I[i], tk = in->k[i];
+            const int tp = pos[i];
             in->I[i] = in->I[i + 1];
             in->k[i] = in->k[i + 1];
+            pos[i] = pos[i + 1];
             in->I[i + 1] = tv;
             in->k[i + 1] = tk;
+            pos[i + 1] = tp;
         }
     }
 }
@@ -170,18 +175,21 @@ static void lvec_polhode_circ(const lvec_polhode_in *in, lvec_real L, lvec_real 
                                   : (e21 / I[0]) * ((I[2] - D) / D) / (I[1] * I[2]);
         /* 2K = pi/agm: the dn period is 2K/beta, cn and sn 4K/beta */
         const lvec_real per = LVEC_PI / (agm * (L * lvec_sqrt(bq)));
-        r->t_nut = (in->k[c] != LVEC_R(0.0)) ? per : LVEC_R(2.0) * per;
+        /* l.k has the dn period only when k lies on the circulation axis */
+        r->t_nut = (in->k[o] == LVEC_R(0.0) && in->k[1] == LVEC_R(0.0)) ? per : LVEC_R(2.0) * per;
     }
 }
 
 /*
- * inertia_B: principal moments about body x, y, z (any order, validated:
- * in the domain, triangle inequality). L [kg m^2/s] >= LVEC_L_MIN, D [kg m^2]
- * in the moment domain; cos_lz in [-1, 1]. Returns LVEC_OK or LVEC_E_ENERGY
- * (D outside [I1, I3] beyond rounding); out is written only on LVEC_OK.
+ * The principal moments I_P (any order, validated: in the domain, triangle
+ * inequality) and the unit torque axis k_P on those axes (model/
+ * principal.c). L [kg m^2/s] >= LVEC_L_MIN, D [kg m^2] in the moment
+ * domain; cos_lk in [-1, 1]. Returns LVEC_OK or LVEC_E_ENERGY (D outside
+ * [I1, I3] beyond rounding); out is written only on LVEC_OK.
  */
-static LVEC_COLD lvec_status lvec_polhode_avg(const lvec_real inertia_B[3], lvec_real L, lvec_real D,
-                                    lvec_real cos_lz, lvec_real sep_tol, lvec_polhode *out)
+static LVEC_COLD lvec_status lvec_polhode_avg(const lvec_real I_P[3], const lvec_real k_P[3],
+                                              lvec_real L, lvec_real D, lvec_real cos_lk,
+                                              lvec_real sep_tol, lvec_polhode *out)
 {
     lvec_polhode_in in;
     lvec_polhode r = {LVEC_R(0.0), LVEC_R(0.0), LVEC_R(0.0), LVEC_R(1.0), LVEC_R(0.0),
@@ -189,8 +197,8 @@ static LVEC_COLD lvec_status lvec_polhode_avg(const lvec_real inertia_B[3], lvec
     lvec_real F = LVEC_R(0.0), c2 = LVEC_R(0.0), mean_c = LVEC_R(0.0);
     lvec_real mean2[3] = {LVEC_R(0.0), LVEC_R(0.0), LVEC_R(0.0)};
     lvec_real e21, e32, e31;
-    int i;
-    lvec_polhode_sort(inertia_B, &in);
+    int i, pos[3];
+    lvec_polhode_sort(I_P, k_P, &in, pos);
     if (lvec_polhode_snap(&in, D) != LVEC_OK) {
         return LVEC_E_ENERGY;
     }
@@ -201,13 +209,13 @@ static LVEC_COLD lvec_status lvec_polhode_avg(const lvec_real inertia_B[3], lvec
         r.flags |= LVEC_FLAG_EQUAL_MOMENTS;
     }
     if (e31 == LVEC_R(0.0) || (in.D == in.I[1] && (r.flags & LVEC_FLAG_EQUAL_MOMENTS) != 0u)) {
-        /* l fixed in the body (a sphere, or D on an equal pair): l.k = cos_lz for ever */
+        /* l fixed in the body (a sphere, or D on an equal pair): l.k = cos_lk for ever */
         r.regime = (e31 == LVEC_R(0.0)) ? (uint32_t)LVEC_REGIME_SPHERE
                    : (e21 == LVEC_R(0.0)) ? (uint32_t)LVEC_REGIME_AXIS_MIN
                                           : (uint32_t)LVEC_REGIME_AXIS_MAX;
         r.flags |= LVEC_FLAG_PURE_SPIN | LVEC_FLAG_Z_CIRCULATES;
-        F = cos_lz;
-        c2 = cos_lz * cos_lz;
+        F = cos_lk;
+        c2 = cos_lk * cos_lk;
     } else if (in.D == in.I[1]) {
         /* exact separatrix, distinct moments: the K -> infinity limits */
         r.regime = (uint32_t)LVEC_REGIME_SEPARATRIX;
@@ -215,10 +223,10 @@ static LVEC_COLD lvec_status lvec_polhode_avg(const lvec_real inertia_B[3], lvec
         r.m1 = LVEC_R(0.0);
         c2 = in.k[1] * in.k[1];
     } else {
-        const lvec_real sgn = (cos_lz < LVEC_R(0.0)) ? LVEC_R(-1.0) : LVEC_R(1.0);
+        const lvec_real sgn = (cos_lk < LVEC_R(0.0)) ? LVEC_R(-1.0) : LVEC_R(1.0);
         const int c = (in.D > in.I[1]) ? 2 : 0;
         lvec_polhode_circ(&in, L, sgn, &r, &mean_c, mean2);
-        F = (in.k[c] != LVEC_R(0.0)) ? in.k[c] * mean_c : LVEC_R(0.0); /* +0, never -0 */
+        F = (in.k[c] != LVEC_R(0.0)) ? lvec_abs(in.k[c]) * mean_c : LVEC_R(0.0); /* +0, never -0 */
         if (in.k[c] != LVEC_R(0.0)) {
             r.flags |= LVEC_FLAG_Z_CIRCULATES;
         }
@@ -237,4 +245,24 @@ static LVEC_COLD lvec_status lvec_polhode_avg(const lvec_real inertia_B[3], lvec
     }
     *out = r;
     return LVEC_OK;
+}
+
+/*
+ * The principal axis about which l circulates for (I_P, D) - the axis whose
+ * component of l keeps its sign - as an index into I_P, or -1 where l does
+ * not circulate (l fixed in the body: a sphere or D on an equal pair; the
+ * separatrix; D outside the moments). The same sort and snaps as
+ * lvec_polhode_avg, so that init forms cos_lk's sign for the branch the
+ * build takes.
+ */
+static int lvec_polhode_axis(const lvec_real I_P[3], lvec_real D)
+{
+    static const lvec_real k0[3] = {LVEC_R(0.0), LVEC_R(0.0), LVEC_R(0.0)};
+    lvec_polhode_in in;
+    int pos[3];
+    lvec_polhode_sort(I_P, k0, &in, pos);
+    if (lvec_polhode_snap(&in, D) != LVEC_OK || in.D == in.I[1] || in.I[0] == in.I[2]) {
+        return -1;
+    }
+    return (in.D > in.I[1]) ? pos[2] : pos[0];
 }

@@ -1,7 +1,7 @@
 /*
  * state/build.c - the one way a state is written: from a configuration and
  * the primary quantities of an anchor (epoch t0, the direction l_in of L, |L|,
- * D = |L|^2/(2T), cos_lz). Init, re-anchoring and restore all end here, so a
+ * D = |L|^2/(2T), cos_lk). Init, re-anchoring and restore all end here, so a
  * restored state is by construction one that init or re-anchoring wrote, and
  * predicts bit-identically to it.
  *
@@ -106,6 +106,17 @@ static lvec_status lvec_build_prim(const lvec_prim *pr)
                                                                                : LVEC_E_L_ZERO;
 }
 
+/* The principal frame of the configuration (LVEC_E_INERTIA,
+ * LVEC_E_TRIANGLE for a tensor), then the polhode averages (LVEC_E_ENERGY). */
+static LVEC_COLD lvec_status lvec_build_polhode(const lvec_cfg *cfg, const lvec_prim *pr,
+                                                lvec_polhode *ph)
+{
+    lvec_principal pf;
+    const lvec_status rc = lvec_principal_of(cfg, &pf);
+    return (rc == LVEC_OK) ? lvec_polhode_avg(pf.I, pf.k, pr->L, pr->D, pr->cos_lk, cfg->sep_tol, ph)
+                           : rc;
+}
+
 /* The checks of a build after the polhode averages: the orbit, kappa, the
  * anomaly at t0, and l at t0 in the turning frame (nothing written). cfg
  * is checked by the caller. */
@@ -203,7 +214,8 @@ static LVEC_COLD void lvec_model_write(const lvec_cfg *cfg, const lvec_prim *pr,
  * lvec_cfg_check: init and restore run it; a re-anchor passes the model
  * block's copy, which a build wrote after that check and whose integrity the
  * re-anchor verified. Returns LVEC_OK, or the status of the first check
- * that fails (the primary quantities', LVEC_E_L_ZERO, LVEC_E_ENERGY,
+ * that fails (the primary quantities', LVEC_E_L_ZERO, LVEC_E_INERTIA and
+ * LVEC_E_TRIANGLE of a tensor's principal moments, LVEC_E_ENERGY,
  * LVEC_E_PERIOD, LVEC_E_RANGE, LVEC_E_TIME), s untouched. pr must not point
  * into *s; cfg may be the model block's own copy (a re-anchor), nothing
  * else inside *s.
@@ -219,7 +231,7 @@ static lvec_status lvec_build(lvec_state_impl *s, const lvec_cfg *cfg, const lve
     /* the checks, in this order; each step's locals live in its own frame */
     lvec_status rc = lvec_build_prim(pr);
     if (rc == LVEC_OK) {
-        rc = lvec_polhode_avg(cfg->inertia_B, pr->L, pr->D, pr->cos_lz, cfg->sep_tol, &b.ph);
+        rc = lvec_build_polhode(cfg, pr, &b.ph);
     }
     if (rc == LVEC_OK) {
         rc = lvec_build_orbit(cfg, pr, &b);

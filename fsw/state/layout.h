@@ -79,7 +79,7 @@
     X(Real, L, 1, LVEC_L_MIN, LVEC_L_NORM_MAX, LVEC_E_L_ZERO, "kg m^2/s", "|L|")                     \
     X(Real, D, 1, 0.5 * LVEC_INERTIA_MIN, 2.0 * LVEC_INERTIA_MAX, LVEC_E_ENERGY, "kg m^2",         \
       "|L|^2 / (2 T); the polhode holds it to [Imin, Imax] but for rounding")                   \
-    X(Real, cos_lz, 1, -1.0, 1.0, LVEC_E_COSZ, "-", "l.k at the first anchor: sign of F")
+    X(Real, cos_lk, 1, -1.0, 1.0, LVEC_E_COS_LK, "-", "l.k at the first anchor; where l circulates, its sign is F's")
 
 /* largest |L| of an accepted L_O: sqrt(3) LVEC_LCOMP_MAX */
 #define LVEC_L_NORM_MAX 1.7320508075688773e12

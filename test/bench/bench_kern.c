@@ -68,7 +68,8 @@ lvec_real BENCH_NAME(kern_kepler)(lvec_real M, lvec_real e, lvec_real *c, lvec_r
 int BENCH_NAME(kern_polhode)(const lvec_real I[3], lvec_real L, lvec_real D, lvec_real cz)
 {
     lvec_polhode ph;
-    return (int)lvec_polhode_avg(I, L, D, cz, LVEC_R(1.0e-3), &ph);
+    static const lvec_real k_z[3] = {LVEC_R(0.0), LVEC_R(0.0), LVEC_R(1.0)};
+    return (int)lvec_polhode_avg(I, k_z, L, D, cz, LVEC_R(1.0e-3), &ph);
 }
 void BENCH_NAME(kern_agm)(lvec_real m, lvec_real *agm, lvec_real *s) { lvec_ellip_agm(m, LVEC_R(1.0) - m, agm, s); }
 int BENCH_NAME(kern_period)(uint64_t period_ns)

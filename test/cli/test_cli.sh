@@ -220,10 +220,24 @@ awk -v a="$d0" -v b="$d1" 'BEGIN { exit !(b <= 10 * a + 1e-13) }' && ok || ko "t
 "$SIM" --model full "$tmp/gb.scn" >"$tmp/gb1.csv" 2>/dev/null; "$SIM" --model full "$tmp/gbd.scn" >"$tmp/gbd.csv" 2>/dev/null
 cmp -s "$tmp/gb1.csv" "$tmp/gbd.csv" && ok || ko "diagonal inertia_tensor + k_B = 0 0 1: full model differs from inertia"
 "$SIM" "$tmp/gbd.scn" >"$tmp/gbd.csv" 2>/dev/null && "$SIM" "$tmp/gb.scn" >"$tmp/gb1.csv" 2>/dev/null && cmp -s "$tmp/gb1.csv" "$tmp/gbd.csv" && ok || ko "diagonal inertia_tensor: averaged model differs from inertia"
-for m in averaged compare avgode; do
-  bad_file "tensor ($m)" 'inertia_tensor: not supported by the averaged model yet' "$tmp/gbr.scn" --model $m
+# the averaged models take the same general body: the rotated description tracks the
+# diagonal one (the flight module in both precisions, and avgode)
+for m in "averaged double" "averaged float" "avgode double"; do
+  set -- $m
+  "$SIM" --model $1 --precision $2 "$tmp/gb.scn" >"$tmp/ga.csv" 2>/dev/null && ok || ko "general body: $m, diagonal"
+  "$SIM" --model $1 --precision $2 "$tmp/gbr.scn" >"$tmp/gar.csv" 2>"$tmp/gar.err" && ok || ko "general body: $m, rotated: $(head -1 "$tmp/gar.err")"
+  d=$(maxdiff "$tmp/ga.csv" "$tmp/gar.csv")
+  bar=1e-9; [ "$2" = float ] && bar=2e-4
+  awk -v d="$d" -v b="$bar" 'BEGIN { exit !(d < b) }' && ok || ko "general body, $m: rotated description differs by $d (> $bar)"
+  echo "  measured: rotated tensor and k_B vs diagonal body, $m: max |dl| = $d"
 done
-bad k_B_averaged 'k_B: not supported by the averaged model yet' '$a k_B = 0 1 0'
+# and the averaged model follows the full one for the rotated body as for the diagonal one
+"$SIM" --model compare "$tmp/gbr.scn" >"$tmp/gac.csv" 2>/dev/null && ok || ko "general body: compare"
+"$SIM" --model compare "$tmp/gb.scn" >"$tmp/gdc.csv" 2>/dev/null && ok || ko "general body: compare, diagonal"
+ar=$(awk -F, 'NR==1 { for (i = 1; i <= NF; i++) if ($i == "angle") c = i } NR>1 && $c > m { m = $c } END { printf "%.3g", m + 0 }' "$tmp/gac.csv")
+ad=$(awk -F, 'NR==1 { for (i = 1; i <= NF; i++) if ($i == "angle") c = i } NR>1 && $c > m { m = $c } END { printf "%.3g", m + 0 }' "$tmp/gdc.csv")
+echo "  measured: averaged vs full, max angle: rotated tensor $ar rad, diagonal body $ad rad"
+awk -v a="$ar" -v b="$ad" 'BEGIN { exit !(a > 0 && a <= 1.01 * b + 1e-9) }' && ok || ko "general body: averaged vs full $ar, diagonal body $ad"
 bad both_inertia 'inertia_tensor: .*not both' '$a inertia_tensor = 2000 1500 1000 0 0 0'
 bad k_B_not_unit 'k_B: .*unit' '$a k_B = 1 0 1'
 bad k_B_zero 'k_B: .*unit' '$a k_B = 0 0 0'

@@ -140,9 +140,9 @@ static int CH_FN(run_chain)(const chain_spec *sp, chain_res *r)
                 r->why = "restore of an intermediate checkpoint differs";
                 return 0;
             }
-            n = CH_FN(ch_ckpt)(&cfg, d.t0, l_in, d.L, d.D, d.cos_lz, mine);
+            n = CH_FN(ch_ckpt)(&cfg, d.t0, l_in, d.L, d.D, d.cos_lk, mine);
             if (n != used || memcmp(mine, buf, n) != 0) {
-                r->why = "the checkpoint is not the one of (cfg, t, l_in, |L|, D, cos_lz)";
+                r->why = "the checkpoint is not the one of (cfg, t, l_in, |L|, D, cos_lk)";
                 return 0;
             }
             r->restores++;
@@ -160,7 +160,7 @@ static int CH_FN(run_chain)(const chain_spec *sp, chain_res *r)
         if (sp->noisy) {
             CH_P(state) fresh;
             const CH_REAL T = d.L * d.L / (CH_REAL)2 / d.D;
-            if (CH_P(init_lt)(&fresh, &cfg, l_in, T, d.cos_lz, d.t0) != LVEC_OK ||
+            if (CH_P(init_lt)(&fresh, &cfg, l_in, T, d.cos_lk, d.t0) != LVEC_OK ||
                 CH_P(predict)(&fresh, tf, &od) != LVEC_OK) {
                 r->why = "fresh init at the last anchor";
                 return 0;

@@ -38,7 +38,8 @@ static const char *const ck_base_name[CK_NBASE] = {"a0 only", "a1 only", "a0 and
 static inline double ck_period_ms(const lvec_cfg *c);
 
 /** The configuration of a reference state: a0 only, a1 only, or both (with
- *  an integer period_ns as well). */
+ *  an integer period_ns, an inertia tensor and an oblique torque axis as
+ *  well). */
 static inline void ck_base_cfg(int kind, lvec_cfg *cfg)
 {
     (void)lvec_cfg_defaults(cfg);
@@ -54,6 +55,12 @@ static inline void ck_base_cfg(int kind, lvec_cfg *cfg)
     cfg->t_peri = 77 * CK_DAY;
     if (kind == CK_BASE_BOTH) {
         cfg->period_ns = (uint64_t)(ck_period_ms(cfg) * 1e6);
+        /* and a general body: products of inertia, a torque axis off the principal axes */
+        cfg->inertia_off_B[0] = LVEC_R(40.0);
+        cfg->inertia_off_B[1] = LVEC_R(-25.0);
+        cfg->inertia_off_B[2] = LVEC_R(15.0);
+        cfg->k_B[0] = LVEC_R(0.28);
+        cfg->k_B[2] = LVEC_R(0.96);
     }
 }
 

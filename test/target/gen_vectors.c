@@ -163,11 +163,11 @@ static unsigned op_init_omega(unsigned cfg, const double w[3], const double q[4]
     return emit(&in);
 }
 
-static unsigned op_init_lt(unsigned cfg, const double L[3], double T, double cos_lz, int64_t t0,
+static unsigned op_init_lt(unsigned cfg, const double L[3], double T, double cos_lk, int64_t t0,
                            unsigned nulls)
 {
     tv_in in = {TV_INIT_LT, (uint8_t)nulls, (uint8_t)cfg, 0, 0, t0,
-                {fr(L[0]), fr(L[1]), fr(L[2]), fr(T), fr(cos_lz), 0, 0}};
+                {fr(L[0]), fr(L[1]), fr(L[2]), fr(T), fr(cos_lk), 0, 0}};
     t0_cur = t0;
     return emit(&in);
 }
@@ -447,7 +447,7 @@ static void bad_cases(void)
     op_init_lt(good, L, 0.0, 0.5, 0, 0);      /* T = 0 */
     op_init_lt(good, L, 1000.0, 0.5, 0, 0);   /* T above L^2 / (2 Imin) = 125 */
     op_init_lt(good, L, 10.0, 0.5, 0, 0);     /* T below L^2 / (2 Imax) = 62.5 */
-    op_init_lt(good, L, 100.0, 1.5, 0, 0);    /* cos_lz > 1 */
+    op_init_lt(good, L, 100.0, 1.5, 0, 0);    /* cos_lk > 1 */
     op_init_lt(good, L, 100.0, 0.0 / 0.0, 0, 0);
     {
         double Lz[3] = {0, 0, 0}, Li[3] = {1.0 / 0.0, 0, 0};

@@ -37,7 +37,7 @@
  *   stressed state:   unit 4.0e-5 -> 1e-4, nu0 1.4e-6 -> 1e-5 rad,
  *                     dimensional 5.6e-7 -> 1e-5 relative
  * ("state" is the telemetry of lvec_*_diag: F, G, kappa0, kappa1, l0_O,
- * cos_lz unit; L, D, period_nu dimensional.)
+ * cos_lk unit; L, D, period_nu dimensional.)
  * k2, sep and t_nut are never compared with double (they inherit the
  * conditioning of D - I2), only bit-for-bit with the host float build.
  */

@@ -81,7 +81,7 @@ static lvec_status state_res(tv_res *res)
     }
     r[TV_D_L] = (double)d.L;
     r[TV_D_D] = (double)d.D;
-    r[TV_D_COSLZ] = (double)d.cos_lz;
+    r[TV_D_COSLZ] = (double)d.cos_lk;
     r[TV_D_F] = (double)d.F;
     r[TV_D_G] = (double)d.G;
     r[TV_D_K2] = (double)d.k2;
