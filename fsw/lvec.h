@@ -65,14 +65,14 @@ typedef enum lvec_regime {
     LVEC_REGIME_AXIS_MAX = 0,   /**< circulation about the axis of largest moment (D > I2) */
     LVEC_REGIME_AXIS_MIN = 1,   /**< circulation about the axis of smallest moment (D < I2) */
     LVEC_REGIME_SEPARATRIX = 2, /**< D == I2: outside the theory, averages are the limits */
-    LVEC_REGIME_SPHERE = 3      /**< all moments equal: rigid spin about l, F = cos(l, z) */
+    LVEC_REGIME_SPHERE = 3      /**< all moments equal: rigid spin about l, F = cos(l, k) */
 } lvec_regime;
 
 /** Flag bits (lvec_*_diagnostics.flags). */
 #define LVEC_FLAG_NEAR_SEPARATRIX 0x01u /**< |sep| < cfg.sep_tol: averaging unreliable */
 #define LVEC_FLAG_EQUAL_MOMENTS 0x02u   /**< two moments equal (axisymmetric inertia) */
 #define LVEC_FLAG_PURE_SPIN 0x04u       /**< l fixed in the body: no nutation */
-#define LVEC_FLAG_Z_CIRCULATES 0x08u    /**< body z is the circulation axis: F may be != 0 */
+#define LVEC_FLAG_K_CIRCULATES 0x08u    /**< k has a component on the circulation axis (k = body z: z is that axis): F may be != 0 */
 #define LVEC_FLAG_A1 0x10u              /**< kappa1 != 0: the a1 (cos eps) solution is in use */
 #define LVEC_FLAG_A1_ROOTS4 0x20u       /**< a1: the quartic has four real roots */
 #define LVEC_FLAG_A1_EQUILIBRIUM 0x40u  /**< a1: l sits at a relative equilibrium */

@@ -73,7 +73,7 @@ static void test_vectors(void **state)
         if (dG > eg) eg = dG;
         if (dk > ek) ek = dk;
         /* form: dn <=> z circulates (F != 0 possible); cn, sn => F == 0 exactly */
-        bool dn = (o.flags & LVEC_FLAG_Z_CIRCULATES) != 0u;
+        bool dn = (o.flags & LVEC_FLAG_K_CIRCULATES) != 0u;
         if (dF > TOL_FG || dG > TOL_FG || dk > TOL_K2 || dn != (v->form == PV_DN) ||
             (!dn && o.F != LVEC_R(0.0)) || fabs((double)o.m1 - (1.0 - v->k2)) > TOL_K2) {
             print_error("row %u: F %.17g (%.17g) G %.17g (%.17g) k2 %.17g (%.17g) flags %x\n",
@@ -145,7 +145,7 @@ static void test_axisymmetric(void **state)
             if (dG > emax) emax = dG;
             if (dF > 2 * TOL_FG || dG > 2 * TOL_FG || o.k2 != LVEC_R(0.0) ||
                 (o.flags & LVEC_FLAG_EQUAL_MOMENTS) == 0u ||
-                ((o.flags & LVEC_FLAG_Z_CIRCULATES) != 0u) != (sym == 2)) {
+                ((o.flags & LVEC_FLAG_K_CIRCULATES) != 0u) != (sym == 2)) {
                 print_error("body %d th %g: F %.17g (%.17g) G %.17g flags %x\n", b, th,
                             (double)o.F, Fr, (double)o.G, (unsigned)o.flags);
                 fail();
@@ -196,7 +196,7 @@ static void test_pure_spin(void **state)
                 assert_true(o.k2 == LVEC_R(0.0));
                 if (ax == 2) {
                     assert_true(o.F == (lvec_real)sg && o.G == LVEC_R(1.0));
-                    assert_true((o.flags & LVEC_FLAG_Z_CIRCULATES) != 0u);
+                    assert_true((o.flags & LVEC_FLAG_K_CIRCULATES) != 0u);
                 } else {
                     assert_true(o.F == LVEC_R(0.0) && o.G == LVEC_R(-0.5));
                 }
@@ -207,13 +207,13 @@ static void test_pure_spin(void **state)
 
 /* D == I1 == I2 (or I2 == I3 == D): l fixed in the body in the plane of the
  * equal pair, l.k = cos_lk for ever: F = cos_lk, G = P2(cos_lk), flagged
- * PURE_SPIN | EQUAL_MOMENTS | Z_CIRCULATES with t_nut = 0, whether z is in the
+ * PURE_SPIN | EQUAL_MOMENTS | K_CIRCULATES with t_nut = 0, whether z is in the
  * pair or the odd axis (in this plane cos_lk = 0 then: F = 0, G = -1/2). */
 static void test_degenerate(void **state)
 {
     (void)state;
     static const double bodies[4][3] = {{1, 1, 1.8}, {1, 1.8, 1}, {2, 2, 1}, {2, 1, 2}};
-    const uint32_t fixed = LVEC_FLAG_PURE_SPIN | LVEC_FLAG_EQUAL_MOMENTS | LVEC_FLAG_Z_CIRCULATES;
+    const uint32_t fixed = LVEC_FLAG_PURE_SPIN | LVEC_FLAG_EQUAL_MOMENTS | LVEC_FLAG_K_CIRCULATES;
     for (int b = 0; b < 4; b++) {
         const double *I = bodies[b];
         int odd = (I[0] == I[1]) ? 2 : 1;
@@ -254,7 +254,7 @@ static void test_equal_pair_odd_z(void **state)
 {
     (void)state;
     static const double bodies[2][3] = {{1, 1, 1.8}, {2, 2, 1}};
-    const uint32_t fixed = LVEC_FLAG_PURE_SPIN | LVEC_FLAG_EQUAL_MOMENTS | LVEC_FLAG_Z_CIRCULATES;
+    const uint32_t fixed = LVEC_FLAG_PURE_SPIN | LVEC_FLAG_EQUAL_MOMENTS | LVEC_FLAG_K_CIRCULATES;
     for (int b = 0; b < 2; b++) {
         const double *I = bodies[b];
         for (int k = 0; k < 2; k++) {
@@ -284,7 +284,7 @@ static void test_equal_pair_odd_z(void **state)
                     print_message("   |F - cos_lk| / |cos_lk| %.2e (eps / dpair %.2e)\n",
                                   fabs((double)o.F - (double)cz) / fabs((double)cz), cond);
                     assert_true(fabs((double)o.F - (double)cz) <= fabs((double)cz) * cond + 2 * TOL_FG);
-                    assert_true((o.flags & LVEC_FLAG_Z_CIRCULATES) != 0u);
+                    assert_true((o.flags & LVEC_FLAG_K_CIRCULATES) != 0u);
                     assert_true((o.flags & LVEC_FLAG_PURE_SPIN) == 0u && o.t_nut > LVEC_R(0.0));
                 }
             }
@@ -312,7 +312,7 @@ static void test_equal_pair_odd_z(void **state)
         assert_int_equal(lvec_##P##_init_omega(&st, &cfg, wr, q, 0), LVEC_OK);                     \
         assert_int_equal(lvec_##P##_diag(&st, &dg), LVEC_OK);                                      \
         *regime = dg.regime;                                                                       \
-        return dg.flags & (LVEC_FLAG_PURE_SPIN | LVEC_FLAG_EQUAL_MOMENTS | LVEC_FLAG_Z_CIRCULATES | \
+        return dg.flags & (LVEC_FLAG_PURE_SPIN | LVEC_FLAG_EQUAL_MOMENTS | LVEC_FLAG_K_CIRCULATES | \
                            LVEC_FLAG_NEAR_SEPARATRIX);                                             \
     }
 typedef float lvec_f32_real_t;
@@ -324,7 +324,7 @@ DEFINE_BRANCH_OF(f64)
  * 1e4 w_y^2 (relative) above the pair I_x = I_z. For w_y = 1e-6 .. 5e-6
  * (1e-8 .. 2.5e-7, below the float D's own rounding) both builds take l as
  * fixed in the body: F = cos_lk, G = P2(cos_lk), PURE_SPIN | EQUAL_MOMENTS |
- * Z_CIRCULATES; for w_y = 1e-4 (1e-4) both circulate about body y, with the
+ * K_CIRCULATES; for w_y = 1e-4 (1e-4) both circulate about body y, with the
  * symmetric top's averages F = 0, <l_z^2> = sin^2(l, y) / 2. The module's own
  * precision is checked from L and T formed as init_omega forms them; both
  * precisions through the public init and telemetry, in this one binary. */
@@ -333,7 +333,7 @@ static void test_equal_pair_branch(void **state)
     (void)state;
     static const double wys[6] = {1e-6, 2e-6, 3e-6, 4e-6, 5e-6, 1e-4};
     const double I[3] = {1000.0, 2000.0, 1000.0};
-    const uint32_t fixed = LVEC_FLAG_PURE_SPIN | LVEC_FLAG_EQUAL_MOMENTS | LVEC_FLAG_Z_CIRCULATES;
+    const uint32_t fixed = LVEC_FLAG_PURE_SPIN | LVEC_FLAG_EQUAL_MOMENTS | LVEC_FLAG_K_CIRCULATES;
     for (int k = 0; k < 6; k++) {
         const double w[3] = {0.01, wys[k], 0.01};
         const bool snap = wys[k] < 1e-5;
@@ -465,13 +465,13 @@ static void test_brute_force(void **state)
         lvec_polhode o;
         assert_int_equal(run(I, Lb, &o), LVEC_OK);
         double Lm = sqrt(Lb[0] * Lb[0] + Lb[1] * Lb[1] + Lb[2] * Lb[2]);
-        double h = (double)o.t_nut * ((o.flags & LVEC_FLAG_Z_CIRCULATES) ? 2.0 : 1.0) / 4000.0;
+        double h = (double)o.t_nut * ((o.flags & LVEC_FLAG_K_CIRCULATES) ? 2.0 : 1.0) / 4000.0;
         rigid_avg r;
         assert_int_equal(rigid_rk4_average(I, Lb, h, 20, 4000L * 25, &r), 0);
         (void)Lm;
         double dF = fabs((double)o.F - r.avg_lz);
         double dG = fabs((double)o.G - (1.5 * r.avg_lz2 - 0.5));
-        double pr = (o.flags & LVEC_FLAG_Z_CIRCULATES) ? 2.0 * (double)o.t_nut : (double)o.t_nut;
+        double pr = (o.flags & LVEC_FLAG_K_CIRCULATES) ? 2.0 * (double)o.t_nut : (double)o.t_nut;
         double dt = fabs(pr - r.period) / r.period;
         if (dF > ef) ef = dF;
         if (dG > eg) eg = dG;

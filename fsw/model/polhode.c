@@ -213,7 +213,7 @@ static LVEC_COLD lvec_status lvec_polhode_avg(const lvec_real I_P[3], const lvec
         r.regime = (e31 == LVEC_R(0.0)) ? (uint32_t)LVEC_REGIME_SPHERE
                    : (e21 == LVEC_R(0.0)) ? (uint32_t)LVEC_REGIME_AXIS_MIN
                                           : (uint32_t)LVEC_REGIME_AXIS_MAX;
-        r.flags |= LVEC_FLAG_PURE_SPIN | LVEC_FLAG_Z_CIRCULATES;
+        r.flags |= LVEC_FLAG_PURE_SPIN | LVEC_FLAG_K_CIRCULATES;
         F = cos_lk;
         c2 = cos_lk * cos_lk;
     } else if (in.D == in.I[1]) {
@@ -228,7 +228,7 @@ static LVEC_COLD lvec_status lvec_polhode_avg(const lvec_real I_P[3], const lvec
         lvec_polhode_circ(&in, L, sgn, &r, &mean_c, mean2);
         F = (in.k[c] != LVEC_R(0.0)) ? lvec_abs(in.k[c]) * mean_c : LVEC_R(0.0); /* +0, never -0 */
         if (in.k[c] != LVEC_R(0.0)) {
-            r.flags |= LVEC_FLAG_Z_CIRCULATES;
+            r.flags |= LVEC_FLAG_K_CIRCULATES;
         }
         for (i = 0; i < 3; i++) { /* bound: 3 */
             c2 += (in.k[i] * in.k[i]) * mean2[i];
