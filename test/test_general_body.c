@@ -325,6 +325,38 @@ static void test_special_case_and_statuses(void **unused)
     }
 }
 
+/* A spin about the torque axis itself (L parallel to k): cos_lk is +-1 to
+ * rounding, and init must not refuse it for a rounding past 1 (an oblique k
+ * normalised by the module carries one). */
+static void test_spin_about_k(void **unused)
+{
+    int n_ok = 0;
+    (void)unused;
+    for (int n = 0; n < 2000; n++) {
+        body_t b = body_diag();
+        double kn = 0.0;
+        lvec_state st;
+        lvec_cfg c;
+        const double s = (n % 2 == 0) ? 30.0 : -30.0; /* |L| [kg m^2/s], along +k or -k */
+        for (int i = 0; i < 3; i++) {
+            b.k[i] = urand() - 0.5;
+            kn += b.k[i] * b.k[i];
+        }
+        for (int i = 0; i < 3; i++) {
+            b.k[i] /= sqrt(kn);
+            b.w[i] = s * b.k[i] / b.J[i]; /* L_B = J omega = s k */
+        }
+        assert_int_equal(init_body(&st, &b, &c), LVEC_OK);
+        {
+            const lvec_diagnostics d = lvec_test_diag(&st);
+            assert_true(fabs(fabs((double)d.cos_lk) - 1.0) <= 8.0 * (double)LVEC_EPS);
+            assert_true(((double)d.cos_lk > 0.0) == (s > 0.0));
+        }
+        n_ok++;
+    }
+    assert_int_equal(n_ok, 2000);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -332,6 +364,7 @@ int main(void)
         cmocka_unit_test(test_FG_quadrature),
         cmocka_unit_test(test_full_dynamics),
         cmocka_unit_test(test_special_case_and_statuses),
+        cmocka_unit_test(test_spin_about_k),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

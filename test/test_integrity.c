@@ -305,6 +305,8 @@ static void test_checkpoint_layout(void **unused)
     double L2, Dref;
     (void)unused;
     assert_int_equal(lvec_crc32((const uint8_t *)"123456789", 9u), 0xCBF43926u);
+    assert_int_equal(lvec_crc32((const uint8_t *)"123456789", 0u), 0u); /* zlib: crc32 of nothing */
+    assert_int_equal(lvec_crc32(NULL, 9u), 0u);                          /* NULL: 0, nothing read */
     ck_base_cfg(CK_BASE_BOTH, &cfg);
     cfg.t_peri = -123456789012LL;
     assert_int_equal(lvec_init_lt(&st, &cfg, L_O, T, cz, 98765432101LL), LVEC_OK);
