@@ -1,6 +1,6 @@
 # mk/cross.mk - cross builds of the flight module and bare-metal test images
 # run in QEMU. Included by the top Makefile (uses WARN, PRECISIONS, def_*,
-# FSW_SRC from there).
+# FSW_ALL and the quiet prefix Q from there).
 #
 #   make cross          build/<t>/<p>/liblvec.a for t in m4f rv32, p in f32 f64
 #                       (the precision's unity TU and lvec_common.c at -O2; also

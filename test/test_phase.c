@@ -186,8 +186,8 @@ static long double turn_dist(long double a, long double b)
  * against the exact frac(dN f) is then |dN| times the truncation of f (zero
  * for every float f here and for the double f with no bits below 2^-64; below
  * 2^-64 otherwise) plus the rounding of the result to a real, which keeps
- * full relative precision near 0 (both 32-bit words, also in float):
- * EPS |t| + 2^-56. Asserted per point, and the excess over the result's own
+ * full relative precision near 0 in double: EPS |t| + 2^-56, and in float
+ * the truncation to the high word as well (OUT_TRUNC, 2^-32 turn). Asserted per point, and the excess over the result's own
  * rounding: below 2^-32 turn (float) and 2^-60 (double) where f is exact in
  * Q0.64, below 1e6 2^-64 = 2^-44 for the double f that are not. (A fixed
  * absolute bar of 2^-32 / 2^-60 on the result itself would lie below the
@@ -196,7 +196,7 @@ static long double turn_dist(long double a, long double b)
  * roundings, and exactly (as every result) where f has few bits.
  */
 /* The float build forms its result from the high word of dN f mod 2^64
- * only (a 2^-32 turn truncation, 7e-5 arcsec, far below float's own
+ * only (a 2^-32 turn truncation, 3.0e-4 arcsec, far below float's own
  * rounding of the angle); the double build uses all 64 bits. */
 #define OUT_TRUNC (LVEC_DOUBLE ? 0.0L : 0x1p-32L)
 static void test_turn_frac(void **unused)

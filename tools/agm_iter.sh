@@ -5,7 +5,12 @@ set -eu
 cd "$(dirname "$0")/.."
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 for d in 0 1; do
-  build() { gcc -std=c99 -O2 -Ifsw -DLVEC_DOUBLE=$d -DLVEC_AGM_ITER=$1 tools/agm_iter.c fsw/lvec_ellip.c -lm -o "$tmp/a$1"; "$tmp/a$1" > "$tmp/o$1"; }
+  build() {
+    rm -rf "$tmp/fsw" && cp -r fsw "$tmp/fsw"
+    sed -i "s/^#define LVEC_AGM_ITER_F32 .*/#define LVEC_AGM_ITER_F32 $1/; s/^#define LVEC_AGM_ITER_F64 .*/#define LVEC_AGM_ITER_F64 $1/" "$tmp/fsw/lvec_config.h"
+    gcc -std=c99 -O2 -I"$tmp/fsw" -DLVEC_DOUBLE=$d tools/agm_iter.c "$tmp/fsw/lvec_common.c" -lm -o "$tmp/a$1"
+    "$tmp/a$1" > "$tmp/o$1"
+  }
   build 40
   for n in $(seq 1 39); do
     build "$n"

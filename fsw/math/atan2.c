@@ -1,5 +1,5 @@
 /*
- * lvec_atan2.c - atan2(y, x), the angle of the point (x, y), in [-pi, pi],
+ * math/atan2.c - atan2(y, x), the angle of the point (x, y), in [-pi, pi],
  * and its half-plane variant lvec_atan2_hp(y >= 0, x), in [0, pi].
  *
  * Method

@@ -1,5 +1,5 @@
 /*
- * lvec_ellip.c - complete elliptic integrals by the arithmetic-geometric mean.
+ * math/ellip.c - complete elliptic integrals by the arithmetic-geometric mean.
  *
  * Method (Gauss; Abramowitz & Stegun 17.6): a_0 = 1, b_0 = sqrt(m1), c_0^2 = m,
  *   a_{n+1} = (a_n + b_n)/2,  b_{n+1} = sqrt(a_n b_n),  c_{n+1} = c_n^2 / (4 a_{n+1}),

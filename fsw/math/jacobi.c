@@ -1,5 +1,5 @@
 /*
- * lvec_jacobi.c - Jacobi sn, cn, dn by the descending Landen transformation.
+ * math/jacobi.c - Jacobi sn, cn, dn by the descending Landen transformation.
  *
  * Method. With k'_0 = sqrt(m1), k_0 = sqrt(m), the descending Landen moduli
  *     k_{n+1} = (1 - k'_n) / (1 + k'_n) = (k_n / (1 + k'_n))^2,

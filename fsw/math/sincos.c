@@ -1,5 +1,5 @@
 /*
- * lvec_sincos.c - sin(x) and cos(x) together.
+ * math/sincos.c - sin(x) and cos(x) together.
  *
  * Method
  *   1. k = nearest integer to x * 2/pi, by adding and subtracting 1.5 * 2^p

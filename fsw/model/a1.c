@@ -37,8 +37,9 @@
  * is exact integer arithmetic for any dN (orbit/phase.c, lvec_turn_frac, the
  * helper the a0 rotation uses too).
  *
- * Setup is validate-then-write: lvec_a1_plan finds the roots, the reduction,
- * the parameter and the anchor phase's inputs and checks that every one is
+ * Setup is validate-then-write: lvec_a1_libration finds the libration
+ * interval (the roots; it cannot fail), lvec_a1_plan_of the reduction, the
+ * parameter and the anchor phase's inputs, and checks that every one is
  * representable (all that can fail); lvec_a1_write then fills the state's a1
  * block from the plan and cannot fail, so a refused init or re-anchor leaves
  * the caller's state as it was without a copy of it.
@@ -48,7 +49,7 @@
  *   binary64, 100 orbits: <= 2.2e-12 away from separatrices (typically 1e-13),
  *     <= 3.1e-9 within dH = 1e-5 of one (the problem's own eps-conditioning
  *     there is 2e-9); |l| - 1 <= 2.2e-16.
- *   binary32, 10 orbits: <= 1.7e-5 typical, 1.6e-4 on an orbit grazing a
+ *   binary32, 10 orbits: <= 1.7e-5 typical, 2.0e-4 on an orbit grazing a
  *     saddle (eps-conditioning 2e-5).
  * Constants: 2^32 = 0x1p32, 2^-32 = 0x1p-32, 2^-64 = 0x1p-64.
  */
@@ -84,7 +85,7 @@ static int lvec_a1_roots_in(const lvec_real e[5], int k, lvec_real lo, lvec_real
                     const lvec_real *crit, int nc, lvec_real *out)
 {
     int i, j, n = 0;
-    for (i = 0; i <= nc; i++) { /* bound: nc <= 3 */
+    for (i = 0; i <= nc; i++) { /* bound: nc <= 2 (the roots of a cubic's derivative) */
         lvec_real a = (i == 0) ? lo : crit[i - 1];
         lvec_real b = (i == nc) ? hi : crit[i];
         lvec_real fa = lvec_a1_dpoly(e, k, a);
@@ -188,7 +189,7 @@ static lvec_real lvec_a1_ratio_cap2(lvec_real num, lvec_real den)
 #define LVEC_A1_F_FIXED 0x04u    /**< relative equilibrium: l is constant */
 #define LVEC_A1_F_NEAR_SEP 0x08u /**< native m1 < LVEC_A1_SEP_M1: near a separatrix */
 
-/** What lvec_a1_plan finds: every input of the a1 block, checked. */
+/** What lvec_a1_plan_of finds: every input of the a1 block, checked. */
 typedef struct {
     lvec_real l0[3];           /* [-] anchor l in (tau, n, e_r), normalised */
     lvec_real k1, w0, za, zb;  /* [-] */
@@ -337,8 +338,8 @@ static LVEC_COLD lvec_status lvec_a1_phase(lvec_a1_plan *p)
  * Plan the solution through c0 = l at the anchor in (tau, n, e_r) (|c0| = 1
  * to rounding), |k0|, |k1| <= LVEC_KAPPA_MAX, given its libration interval
  * zab from lvec_a1_libration on the same arguments. LVEC_OK or LVEC_E_RANGE (an
- * internal quantity not representable). Fixed cost: at most 10 root
- * brackets of LVEC_A1_BISECT steps and one AGM.
+ * internal quantity not representable). Fixed cost: one AGM (the root
+ * brackets, at most 8 of LVEC_A1_BISECT steps, are lvec_a1_libration's).
  */
 static LVEC_COLD lvec_status lvec_a1_plan_of(lvec_real k0, lvec_real k1, const lvec_real c0[3],
                                              const lvec_real zab[2], lvec_a1_plan *p)

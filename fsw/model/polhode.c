@@ -43,10 +43,10 @@
  *     limits: F = 0, <l_2^2> = 1, the others 0; t_nut = 0.
  *   - all moments equal: SPHERE. omega is parallel to L, the body spins
  *     rigidly about l and l.k stays at cos_lk: F = cos_lk,
- *     <(l.k)^2> = cos_lk^2, sep = 0, k^2 = 0, t_nut = 0. (THEORY.md lists
- *     "F = 0, G = 0" for a sphere; that holds only for cos_lk = 0 - the
+ *     <(l.k)^2> = cos_lk^2, sep = 0, k^2 = 0, t_nut = 0. (The usual
+ *     statement "F = 0, G = 0" for a sphere holds only for cos_lk = 0 - the
  *     full-dynamics reference in sim_host shows L turning for a spherical
- *     inertia with an offset centre of pressure.)
+ *     inertia with an offset centre of pressure; docs/theory.md, section 5.)
  * Nutation period of l.k in the body frame: dn 2K/beta, cn and sn 4K/beta,
  * beta^2 = e32 d1 L^2/(D I1 I2 I3) (AXIS_MAX), e21 d3 L^2/(D I1 I2 I3)
  * (AXIS_MIN); 0 when l is fixed in the body or on the separatrix.

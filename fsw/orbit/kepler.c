@@ -1,5 +1,5 @@
 /*
- * lvec_kepler.c - true anomaly from mean anomaly: E - e sin E = M, then nu.
+ * orbit/kepler.c - true anomaly from mean anomaly: E - e sin E = M, then nu.
  *
  * Method
  *   By symmetry solve for m = |M| in [0, pi] (E in [0, pi]) and restore the

@@ -1,5 +1,5 @@
 /*
- * lvec_phase.c - orbital phase from integer time, in fixed point.
+ * orbit/phase.c - orbital phase from integer time, in fixed point.
  *
  * Method: rate = rate_hi 2^-64 + rate_lo 2^-128 [rev/ms]. For u = |dt| [ms],
  *   u * rate * 2^64 = u * rate_hi + (u * rate_lo) >> 64

@@ -3,7 +3,7 @@
  * FPU (Cortex-M4F, RV32IMF), in integer arithmetic.
  *
  * Why it is here: the flight module takes square roots with
- * __builtin_sqrt (fsw/lvec_math.h, lvec_sqrt). With a single-precision
+ * __builtin_sqrt (lvec_sqrt, fsw/lvec_internal.h). With a single-precision
  * FPU, gcc lowers the double build's __builtin_sqrt to a call of `sqrt`.
  * libgcc has the soft-float arithmetic but no sqrt, and the ports link no
  * libm, so the port supplies it (like memcpy/memset in tgt_libc.c). The
