@@ -301,6 +301,25 @@ static void test_special_case_and_statuses(void **unused)
         assert_memory_equal(o1.l_O, o2.l_O, sizeof o1.l_O);
         assert_true(o1.nu == o2.nu && o1.R == o2.R && o1.rev == o2.rev);
     }
+    {
+        /* k = -z, and k = +-y: the same body, the torque axis reversed or moved */
+        lvec_state s3;
+        lvec_cfg c3;
+        const lvec_diagnostics dz = lvec_test_diag(&s1);
+        b.k[2] = -1.0;
+        assert_int_equal(init_body(&s3, &b, &c3), LVEC_OK);
+        const lvec_diagnostics dm = lvec_test_diag(&s3);
+        assert_true(dm.F == -dz.F && dm.G == dz.G); /* F odd in k, G even */
+        b.k[2] = 0.0;
+        b.k[1] = 1.0;
+        assert_int_equal(init_body(&s3, &b, &c3), LVEC_OK);
+        const lvec_diagnostics dy = lvec_test_diag(&s3);
+        b.k[1] = -1.0;
+        assert_int_equal(init_body(&s3, &b, &c3), LVEC_OK);
+        const lvec_diagnostics dym = lvec_test_diag(&s3);
+        assert_true(dy.F == -dym.F && dy.G == dym.G);
+        b.k[1] = 0.0;
+    }
     for (int i = 0; i < 3; i++) w[i] = (lvec_real)b.w[i];
     for (int i = 0; i < 4; i++) q[i] = (lvec_real)b.q[i];
     {
@@ -357,6 +376,83 @@ static void test_spin_about_k(void **unused)
     assert_int_equal(n_ok, 2000);
 }
 
+/* Edges of the sign rule and of the principal frame, each against the host
+ * quadrature (sim_host/avg_ode.c) where F is defined:
+ *   - l.k exactly 0 at the anchor while l circulates about an axis k has a
+ *     component on: F != 0 all the same (cos_lk is then -LVEC_REAL_MIN or +0);
+ *   - a spherical inertia with an oblique k: l fixed in the body, F = l.k;
+ *   - an indefinite tensor whose omega_B J omega_B is negative: LVEC_E_INERTIA
+ *     (the tensor's status, not the energy's). */
+static void scenario_of(const body_t *b, scenario_t *sc)
+{
+    memset(sc, 0, sizeof *sc);
+    for (int i = 0; i < 6; i++) sc->J_B[i] = b->J[i];
+    for (int i = 0; i < 3; i++) {
+        sc->inertia_B[i] = b->J[i];
+        sc->k_B[i] = b->k[i];
+        sc->omega_B[i] = b->w[i];
+    }
+    for (int i = 0; i < 4; i++) sc->q_BO[i] = b->q[i];
+}
+
+static void test_sign_rule_edges(void **unused)
+{
+    int found = 0;
+    (void)unused;
+    for (int n = 0; n < 1000 && found < 4; n++) {
+        /* k = (kx, 0, kz) with kx^2 + kz^2 == 1 in the build's precision (the module keeps it) */
+        const double ang = 0.96 + 0.3 * urand(); /* kx^2 > 2/3: D > I2, l circulates about z */
+        const lvec_real kx = (lvec_real)sin(ang), kz = (lvec_real)cos(ang);
+        if (kx * kx + LVEC_R(0.0) * LVEC_R(0.0) + kz * kz != LVEC_R(1.0)) continue;
+        for (int sgn = -1; sgn <= 1; sgn += 2) {
+            /* I = (2, 3, 4), L_B = sgn (kz, 0, -kx): exact in both precisions, l.k = 0 exactly */
+            body_t b = {{2.0, 3.0, 4.0, 0.0, 0.0, 0.0},
+                        {(double)kx, 0.0, (double)kz},
+                        {sgn * (double)kz / 2.0, 0.0, -sgn * (double)kx / 4.0},
+                        {1.0, 0.0, 0.0, 0.0}};
+            lvec_state st;
+            lvec_cfg c;
+            scenario_t sc;
+            double F, G;
+            assert_int_equal(init_body(&st, &b, &c), LVEC_OK);
+            const lvec_diagnostics d = lvec_test_diag(&st);
+            scenario_of(&b, &sc);
+            assert_int_equal(avgode_FG(&sc, &F, &G), 0);
+            assert_true(fabs((double)d.cos_lk) <= (double)LVEC_REAL_MIN); /* l.k = 0 */
+            assert_true(fabs(F) > 0.1);                                  /* but F is not */
+            assert_true(fabs((double)d.F - F) <= (LVEC_DOUBLE ? 1e-9 : 1e-5));
+            found++;
+        }
+    }
+    assert_true(found >= 2);
+    {
+        /* a sphere, oblique k: F = l.k, G = P2(l.k) */
+        body_t b = {{1000.0, 1000.0, 1000.0, 0.0, 0.0, 0.0}, {0.6, 0.0, 0.8}, {0.01, 0.02, -0.005}, {1, 0, 0, 0}};
+        lvec_state st;
+        lvec_cfg c;
+        scenario_t sc;
+        double F, G;
+        assert_int_equal(init_body(&st, &b, &c), LVEC_OK);
+        const lvec_diagnostics d = lvec_test_diag(&st);
+        scenario_of(&b, &sc);
+        assert_int_equal(avgode_FG(&sc, &F, &G), 0);
+        assert_int_equal(d.regime, LVEC_REGIME_SPHERE);
+        assert_true(fabs((double)d.F - F) <= 4.0 * (double)LVEC_EPS);
+        assert_true(fabs((double)d.G - G) <= 8.0 * (double)LVEC_EPS);
+    }
+    {
+        /* indefinite: eigenvalues (1000, 1000 + 1100, 1000 - 1100) of [[1000 1100 0] [1100 1000 0] [0 0 800]];
+         * omega along (1, -1, 0) gives omega J omega < 0 */
+        body_t b = {{1000.0, 1000.0, 800.0, 1100.0, 0.0, 0.0}, {0, 0, 0}, {0.01, -0.01, 0.0}, {1, 0, 0, 0}};
+        lvec_state st, before;
+        lvec_cfg c;
+        memset(&st, 0x3C, sizeof st);
+        memcpy(&before, &st, sizeof st);
+        assert_int_equal(init_body(&st, &b, &c), LVEC_E_INERTIA);
+        assert_memory_equal(&st, &before, sizeof st);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -365,6 +461,7 @@ int main(void)
         cmocka_unit_test(test_full_dynamics),
         cmocka_unit_test(test_special_case_and_statuses),
         cmocka_unit_test(test_spin_about_k),
+        cmocka_unit_test(test_sign_rule_edges),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -172,9 +172,9 @@ lvec_status LVEC_API(init_omega)(lvec_state *st, const lvec_cfg *cfg, const lvec
     if (!(L >= LVEC_DOM(LVEC_L_MIN))) {
         return LVEC_E_L_ZERO;
     }
-    if (!(T > LVEC_R(0.0))) {
-        return LVEC_E_ENERGY; /* omega_B J omega_B <= 0: J not positive definite */
-    }
+    /* a tensor that is not positive definite is LVEC_E_INERTIA here; T <= 0
+     * (which only such a tensor, or rounding in a near-singular one, gives)
+     * is then LVEC_E_ENERGY in lvec_init_from */
     rc = lvec_init_cos_lk(cfg, L_B, L, T, &cz);
     if (rc != LVEC_OK) {
         return rc;
