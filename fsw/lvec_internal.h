@@ -135,11 +135,11 @@ static inline lvec_real lvec_wrap_pi(lvec_real x)
     return x;
 }
 
-/** True if v[0..n-1] are all finite (n <= 13 at every call site). */
+/** True if v[0..n-1] are all finite (n <= 9 at every call site). */
 static inline bool lvec_all_finite(const lvec_real *v, int n)
 {
     int i;
-    for (i = 0; i < n; i++) { /* bound: n <= 13 */
+    for (i = 0; i < n; i++) { /* bound: n <= 9 */
         if (!lvec_finite(v[i])) {
             return false;
         }

@@ -85,10 +85,7 @@ static LVEC_COLD lvec_status lvec_init_cos_lk(const lvec_cfg *cfg, const lvec_re
     lvec_principal pf;
     lvec_real kb[3], c;
     int ax;
-    const lvec_status rc = lvec_principal_of(cfg, &pf);
-    if (rc != LVEC_OK) {
-        return rc;
-    }
+    lvec_status rc;
     lvec_torque_axis_B(cfg, kb);
     if (kb[0] == LVEC_R(0.0) && kb[1] == LVEC_R(0.0) && kb[2] == LVEC_R(1.0)) {
         c = L_B[2] / L; /* body z: |L_B[2]| <= L but for rounding */
@@ -96,11 +93,21 @@ static LVEC_COLD lvec_status lvec_init_cos_lk(const lvec_cfg *cfg, const lvec_re
         c = lvec_dot3(L_B, kb) / L;
     }
     c = (c > LVEC_R(1.0)) ? LVEC_R(1.0) : ((c < LVEC_R(-1.0)) ? LVEC_R(-1.0) : c);
+    if (lvec_body_principal(cfg) &&
+        (kb[0] == LVEC_R(0.0)) + (kb[1] == LVEC_R(0.0)) + (kb[2] == LVEC_R(0.0)) >= 2) {
+        *cos_lk = c; /* k on a principal axis: l.k has F's sign (the paper's form) */
+        return LVEC_OK;
+    }
+    rc = lvec_principal_of(cfg, &pf);
+    if (rc != LVEC_OK) {
+        return rc;
+    }
     ax = lvec_polhode_axis(pf.I, lvec_D_of(L, T));
     if (ax >= 0 && pf.k[ax] != LVEC_R(0.0)) {
         const lvec_real l_c = pf.V[0][ax] * L_B[0] + pf.V[1][ax] * L_B[1] + pf.V[2][ax] * L_B[2];
-        const bool neg = (pf.k[ax] < LVEC_R(0.0)) != (l_c < LVEC_R(0.0));
-        if (neg != (c < LVEC_R(0.0))) {
+        const bool k_neg = (pf.k[ax] < LVEC_R(0.0)), l_neg = (l_c < LVEC_R(0.0));
+        const bool c_neg = (c < LVEC_R(0.0));
+        if ((k_neg != l_neg) != c_neg) {
             c = (c == LVEC_R(0.0)) ? -LVEC_REAL_MIN : -c;
         }
     }

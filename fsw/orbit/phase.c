@@ -22,7 +22,9 @@
  *
  * The rate from an integer period (lvec_phase_rate_period) is the exact
  * floor(1e6 2^128 / P): two 128/64 schoolbook divisions in base 2^32 of
- * the normalised divisor (four 64/32 libgcc divisions in all).
+ * the normalised divisor, whose quotient digits come from 32-bit divisions
+ * only (div64_32: one UDIV instruction each on ARMv7-M and RV32M, no libgcc
+ * 64-bit division).
  */
 
 /* 2^64 as a real, exact in both precisions. */
@@ -45,12 +47,66 @@ static inline void mul64(uint64_t a, uint64_t b, uint64_t *hi, uint64_t *lo)
     *hi = mul32(a1, b1) + (p01 >> 32) + (p10 >> 32) + (mid >> 32);
 }
 
+/* One quotient digit of base 2^16 long division: floor(n / v) for a
+ * normalised 32-bit v (bit 31 set) and a true n = nh 2^16 + nl < v 2^16
+ * (nh < v, nl < 2^16), and the remainder n - q v < v in *rem. The digit is
+ * estimated from v's top half by one 32-bit division and corrected at most
+ * twice (Knuth's algorithm D); n - q v is formed modulo 2^32, its true
+ * value being below v. */
+static uint32_t div_digit16(uint32_t nh, uint32_t nl, uint32_t v, uint32_t *rem)
+{
+    const uint32_t vh = v >> 16, vl = v & 0xFFFFu;
+    uint32_t q = nh / vh, r = nh - q * vh;
+    int k;
+    for (k = 0; k < 2; k++) { /* bound: Knuth D needs at most two corrections */
+        if (q >= 0x10000u || q * vl > ((r << 16) | nl)) {
+            q -= 1u;
+            r += vh;
+            if (r < 0x10000u) {
+                continue;
+            }
+        }
+        break;
+    }
+    *rem = ((nh << 16) | nl) - q * v;
+    return q;
+}
+
+/* floor((u1 2^32 + u0) / v) for a normalised 32-bit v (bit 31 set) and
+ * u1 < v (the quotient fits 32 bits), by two base-2^16 digits; the
+ * remainder in *rem. */
+static uint32_t div64_32(uint32_t u1, uint32_t u0, uint32_t v, uint32_t *rem)
+{
+    uint32_t r;
+    const uint32_t qh = div_digit16(u1, u0 >> 16, v, &r);
+    const uint32_t ql = div_digit16(r, u0 & 0xFFFFu, v, rem);
+    return (qh << 16) | ql;
+}
+
+/* floor(r / v1) and r - q v1 for a normalised 32-bit v1 and r < (v1 + 1)
+ * 2^32 (the running remainder of div128_64, below v): a 64/32 division
+ * without libgcc. r's high word is at most v1; at v1 the quotient is
+ * 2^32 + floor(r_lo / v1), one 32-bit division. */
+static uint64_t div_est(uint64_t r, uint32_t v1, uint64_t *rh)
+{
+    const uint32_t r1 = (uint32_t)(r >> 32), r0 = (uint32_t)r;
+    uint32_t rm;
+    uint64_t q;
+    if (r1 >= v1) {
+        q = ((uint64_t)1u << 32) + (uint64_t)(r0 / v1);
+        rm = r0 % v1;
+    } else {
+        q = div64_32(r1, r0, v1, &rm);
+    }
+    *rh = rm;
+    return q;
+}
+
 /* (u1 2^64 + u0) / v for a normalised v (bit 63 set) and u1 < v: the 64-bit
  * quotient, and the remainder in *rem. Schoolbook division in base 2^32
  * (Knuth's algorithm D with two quotient digits): each digit is estimated
- * from the top digit of v by one 64/32 division (libgcc) and corrected at
- * most twice. Differences are formed modulo 2^64: the true values are
- * below v < 2^64. */
+ * from the top digit of v (div_est) and corrected at most twice.
+ * Differences are formed modulo 2^64: the true values are below v < 2^64. */
 static uint64_t div128_64(uint64_t u1, uint64_t u0, uint64_t v, uint64_t *rem)
 {
     const uint64_t base = (uint64_t)1u << 32;
@@ -59,7 +115,8 @@ static uint64_t div128_64(uint64_t u1, uint64_t u0, uint64_t v, uint64_t *rem)
     uint64_t r = u1, q = 0u;
     int d, k;
     for (d = 0; d < 2; d++) { /* bound: two quotient digits */
-        uint64_t qh = r / v1, rh = r - qh * v1;
+        uint64_t rh;
+        uint64_t qh = div_est(r, (uint32_t)v1, &rh);
         for (k = 0; k < 2; k++) { /* bound: Knuth D needs at most two corrections */
             if (qh >= base || qh * v0 > ((rh << 32) | ud[d])) {
                 qh -= 1u;

@@ -19,27 +19,19 @@
 /* Accepted relative disagreement of period_ns with mu, p, e. */
 #define LVEC_PERIOD_TOL LVEC_R(1.0e-3)
 
-/* The model block's copy of a checked configuration: field by field into
- * zeros, so that the float lvec_cfg's tail padding is zero in every state
- * (states from equal inputs are equal bytes). A re-anchor builds from the
- * copy itself: nothing to do. */
-#define LVEC_CFG_COPY(type, name, count, ...) LVEC_COPY_##count(m->cfg.name, cfg->name)
-/* a scalar, or the elements of an array (bound: 3) */
-#define LVEC_COPY_1(dst, src) (dst) = (src);
-#define LVEC_COPY_3(dst, src)                                                                      \
-    for (i = 0; i < 3; i++) { /* bound: 3 */                                                    \
-        (dst)[i] = (src)[i];                                                                       \
-    }
+/* The model block's copy of a checked configuration, its tail padding (the
+ * float lvec_cfg's last 4 bytes; the fields themselves have none,
+ * state/state.c) zeroed, so that states from equal inputs are equal bytes.
+ * A re-anchor builds from the copy itself: nothing to do. */
+#define LVEC_CFG_BYTES (0u LVEC_CFG_INT_FIELDS(LVEC_FIELD_BYTES) LVEC_CFG_REAL_FIELDS(LVEC_FIELD_BYTES, lvec_real))
 
 static void lvec_cfg_store(const lvec_cfg *cfg, lvec_model *m)
 {
-    int i;
     if (cfg == &m->cfg) {
         return;
     }
-    __builtin_memset(&m->cfg, 0, sizeof m->cfg);
-    LVEC_CFG_INT_FIELDS(LVEC_CFG_COPY)
-    LVEC_CFG_REAL_FIELDS(LVEC_CFG_COPY, lvec_real)
+    m->cfg = *cfg;
+    __builtin_memset(&((uint8_t *)&m->cfg)[LVEC_CFG_BYTES], 0, sizeof m->cfg - LVEC_CFG_BYTES);
 }
 
 /* The primary quantities in their ranges (state/layout.h). */

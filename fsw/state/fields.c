@@ -11,7 +11,7 @@
  * refuses it. The walks reach a field through its offset
  * (docs/misra-deviations.md, rule 11.3/11.5: the offset and the type both
  * come from the same table row, so the access has the field's own type).
- * Loop bounds: the table's rows (13 for the configuration, 5 for the
+ * Loop bounds: the table's rows (15 for the configuration, 7 for the
  * anchor), elements per field <= 3, bytes per element <= 8.
  */
 
@@ -56,7 +56,7 @@ static lvec_status lvec_fields_check(const void *rec, const lvec_field *t, size_
 {
     size_t i;
     uint32_t j;
-    for (i = 0u; i < n; i++) { /* bound: n <= 13 */
+    for (i = 0u; i < n; i++) { /* bound: n <= 15 (the configuration's fields) */
         const lvec_real *v = lvec_field_reals(rec, &t[i]);
         for (j = 0u; j < ((t[i].real != 0u) ? (uint32_t)t[i].count : 0u); j++) { /* bound: 3 */
             if (!lvec_finite(v[j])) {
@@ -86,7 +86,7 @@ static uint32_t lvec_fields_put(const void *rec, const lvec_field *t, size_t n, 
     const uint8_t *m = (const uint8_t *)rec;
     size_t i;
     uint32_t j;
-    for (i = 0u; i < n; i++) { /* bound: n <= 13 */
+    for (i = 0u; i < n; i++) { /* bound: n <= 15 (the configuration's fields) */
         const uint32_t bytes = (uint32_t)t[i].size * (uint32_t)t[i].count;
         for (j = 0u; j < bytes; j++) { /* bound: 3 x 8 */
             buf[o + j] = m[(uint32_t)t[i].off + (j - j % t[i].size) + lvec_le_byte(j % t[i].size, t[i].size)];
@@ -103,7 +103,7 @@ static uint32_t lvec_fields_get(void *rec, const lvec_field *t, size_t n, const 
     uint8_t *m = (uint8_t *)rec;
     size_t i;
     uint32_t j;
-    for (i = 0u; i < n; i++) { /* bound: n <= 13 */
+    for (i = 0u; i < n; i++) { /* bound: n <= 15 (the configuration's fields) */
         const uint32_t bytes = (uint32_t)t[i].size * (uint32_t)t[i].count;
         for (j = 0u; j < bytes; j++) { /* bound: 3 x 8 */
             m[(uint32_t)t[i].off + (j - j % t[i].size) + lvec_le_byte(j % t[i].size, t[i].size)] = buf[o + j];
