@@ -69,6 +69,13 @@ lvec_status LVEC_API(init_lt)(lvec_state *st, const lvec_cfg *cfg, const lvec_re
     return lvec_init_from(st, cfg, L_O, T, cos_lk, t0);
 }
 
+/* True if the unit k lies on a body axis (two components zero). */
+static bool lvec_on_body_axis(const lvec_real k[3])
+{
+    const bool z0 = (k[0] == LVEC_R(0.0)), z1 = (k[1] == LVEC_R(0.0)), z2 = (k[2] == LVEC_R(0.0));
+    return (z0 && z1) || (z0 && z2) || (z1 && z2);
+}
+
 /*
  * cos_lk of a body state: l.k, except that where l circulates about a
  * principal axis c with k_c != 0 it carries the sign of F, that of
@@ -93,8 +100,7 @@ static LVEC_COLD lvec_status lvec_init_cos_lk(const lvec_cfg *cfg, const lvec_re
         c = lvec_dot3(L_B, kb) / L;
     }
     c = (c > LVEC_R(1.0)) ? LVEC_R(1.0) : ((c < LVEC_R(-1.0)) ? LVEC_R(-1.0) : c);
-    if (lvec_body_principal(cfg) &&
-        (kb[0] == LVEC_R(0.0)) + (kb[1] == LVEC_R(0.0)) + (kb[2] == LVEC_R(0.0)) >= 2) {
+    if (lvec_body_principal(cfg) && lvec_on_body_axis(kb)) {
         *cos_lk = c; /* k on a principal axis: l.k has F's sign (the paper's form) */
         return LVEC_OK;
     }
