@@ -151,6 +151,28 @@ static void test_diagonal_exact(void **unused)
     }
 }
 
+/* Tiny off-diagonal entries beside distinct diagonal ones, down to the
+ * smallest subnormal: theta = (a_qq - a_pp) / (2 a_pq) would overflow (the
+ * fpe variants trap on it). The rotation must be the identity to rounding
+ * and the eigenvalues the diagonal. Found by make fuzz-short. */
+static void test_tiny_offdiagonal(void **unused)
+{
+    static const lvec_real tiny[] = {LVEC_R(1e-30), LVEC_REAL_MIN, LVEC_REAL_MIN * LVEC_EPS, -LVEC_REAL_MIN};
+    (void)unused;
+    for (size_t n = 0; n < sizeof tiny / sizeof tiny[0]; n++) {
+        lvec_real a[3][3] = {{LVEC_R(3.0), tiny[n], tiny[n]}, {tiny[n], LVEC_R(1.5), tiny[n]},
+                             {tiny[n], tiny[n], LVEC_R(2.25)}};
+        lvec_real w[3], v[3][3];
+        lvec_eigsym3(a, w, v);
+        assert_true(w[0] == LVEC_R(3.0) && w[1] == LVEC_R(1.5) && w[2] == LVEC_R(2.25));
+        for (int i = 0; i < 3; i++) {
+            for (int j = 0; j < 3; j++) {
+                assert_true(fabs((double)v[i][j] - ((i == j) ? 1.0 : 0.0)) <= 1e-20);
+            }
+        }
+    }
+}
+
 static lvec_cfg cfg_of(lvec_real J[3][3], const lvec_real k[3])
 {
     lvec_cfg c;
@@ -251,6 +273,7 @@ static void test_principal_frame(void **unused)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_tiny_offdiagonal), /* first: traps are on until a test traps */
         cmocka_unit_test(test_random_tensors),
         cmocka_unit_test(test_diagonal_exact),
         cmocka_unit_test(test_principal_frame),

@@ -11,8 +11,12 @@
  *     a_pp -= t a_pq, a_qq += t a_pq, a_pq = 0, and for the third index r
  *     a_rp -= s (a_rq + tau a_rp), a_rq += s (a_rp - tau a_rq) (old values),
  * and the same update on the columns p, q of V (V starts as the identity).
- * For |theta| > 1/eps, theta^2 + 1 rounds to theta^2 and t = 1/(2 |theta|)
- * is used directly, so theta^2 never overflows. The off-diagonal sum of
+ * For |theta| > 1/eps, theta^2 + 1 rounds to theta^2 and t = 1/(2 theta)
+ * = a_pq / (a_qq - a_pp) is used directly, tested as
+ * |a_qq - a_pp| eps > |2 a_pq| before any division: theta itself is never
+ * formed there, so neither theta^2 nor theta overflows (a tiny or
+ * subnormal a_pq beside distinct diagonal entries would make theta
+ * overflow: the fuzzer's case). The off-diagonal sum of
  * squares falls quadratically once it is small; LVEC_EIG_SWEEPS
  * (lvec_config.h: 4 float, 5 double) fixed sweeps bring it to the rounding
  * floor over the inertia domain (measured in test/test_eigsym3.c: the
@@ -29,12 +33,17 @@
 static void lvec_eig_rotate(lvec_real a[3][3], lvec_real v[3][3], int p, int q, int r)
 {
     const lvec_real apq = a[p][q];
-    const lvec_real theta = (a[q][q] - a[p][p]) / (LVEC_R(2.0) * apq);
-    const lvec_real at = lvec_abs(theta);
+    const lvec_real diff = a[q][q] - a[p][p];
     lvec_real t, c, s, tau, arp, arq;
     int i;
-    t = (at > LVEC_R(1.0) / LVEC_EPS) ? LVEC_R(0.5) / at : LVEC_R(1.0) / (at + lvec_sqrt(at * at + LVEC_R(1.0)));
-    t = (theta < LVEC_R(0.0)) ? -t : t;
+    if (lvec_abs(diff) * LVEC_EPS > lvec_abs(LVEC_R(2.0) * apq)) {
+        t = apq / diff; /* |theta| > 1/eps: t = 1/(2 theta) */
+    } else {
+        const lvec_real theta = diff / (LVEC_R(2.0) * apq); /* |theta| <= 1/eps */
+        const lvec_real at = lvec_abs(theta);
+        t = LVEC_R(1.0) / (at + lvec_sqrt(at * at + LVEC_R(1.0)));
+        t = (theta < LVEC_R(0.0)) ? -t : t;
+    }
     c = LVEC_R(1.0) / lvec_sqrt(t * t + LVEC_R(1.0));
     s = t * c;
     tau = s / (LVEC_R(1.0) + c);
