@@ -4,7 +4,8 @@
 #   make demo       run lvec-sim on the built-in scenario, show the L track
 #   make test       everything TEST_SUITES lists (below): the one definition of `make test`
 #   make clean
-# Other targets come from mk/*.mk (cross builds, bench, size, robustness, validation).
+# Other targets come from mk/*.mk (cross builds, bench, size, robustness, validation,
+# mutation testing: make mutate).
 
 SHELL := /bin/bash
 # Compiler command lines are shown with V=1.
@@ -110,7 +111,7 @@ accuracy-check: $(HOST)/lvec-accuracy
 # Everything `make test` runs, in one place (the suites are defined here and
 # in mk/*.mk; none of them installs anything: `make test` runs `make deps` first).
 TEST_SUITES := host-tests cli-tests accuracy-check fpe-tests coverage lint fuzz-short \
-               target-smoke target-test target-example layout-check
+               target-smoke target-test target-example layout-check mutate-check
 test:
 	@$(MAKE) --no-print-directory deps
 	@$(MAKE) --no-print-directory test-suites
