@@ -279,6 +279,49 @@ def apply(tree, m):
             os.remove(os.path.join(d, "liblvec.a"))
 
 
+def bin_of(name):
+    """The make target that a test needs built."""
+    if name == CLI:
+        return ["build/host/lvec-sim"]
+    if name == LAYOUT:
+        return []  # make layout-check builds its own
+    return ["build/host/" + name]
+
+
+def run_mutant(tree, m, expect, order, targets, timeouts, a, logdir, row):
+    """Build and test one mutant (applied in tree); fills row's status,
+    killed_by, expect_killed. In two stages: the libraries and the expected
+    killers, which run; then, unless they killed it (or with --all-tests),
+    everything else. The libraries come first: once rebuilt they are newer
+    than every test, so every test is relinked (make treats a missing
+    secondary file as up to date when its own prerequisites are old)."""
+    blog = os.path.join(logdir, m["id"] + ".build.log")
+    stage1 = [b for n in expect for b in bin_of(n)]
+    if not (run_make(tree, LIBS, a.jobs, ["FSW_ALL="], blog) and
+            (not stage1 or run_make(tree, stage1, a.jobs, ["FSW_ALL="], blog + "1"))):
+        row["status"] = "BUILD-ERROR"
+        return
+    killers = []
+    if expect:
+        res = run_tests(tree, expect, a.jobs, timeouts, False, logdir, m["id"])
+        ek = [n for n in expect if res[n][0] != "pass"]
+        row["expect_killed"] = "yes" if ek else "NO"
+        killers += ["%s (%s)" % (n, res[n][0].lower()) for n in ek]
+    if a.all_tests or not killers:
+        if not run_make(tree, targets, a.jobs, ["FSW_ALL="], blog + "2"):
+            row["status"] = "BUILD-ERROR"
+            return
+        rest = [n for n in order if n not in expect]
+        res = run_tests(tree, rest, a.jobs, timeouts, not a.all_tests, logdir, m["id"])
+        killers += ["%s (%s)" % (n, res[n][0].lower()) for n in rest
+                    if n in res and res[n][0] != "pass"]
+    row["killed_by"] = "; ".join(killers)
+    if killers:
+        row["status"] = "killed" if not row["equivalent"] else "KILLED-BUT-LISTED-EQUIVALENT"
+    else:
+        row["status"] = "equivalent" if row["equivalent"] else "SURVIVED"
+
+
 def fmt_s(x):
     return "%.0f s" % x if x < 120 else "%.1f min" % (x / 60.0)
 
@@ -371,30 +414,7 @@ def main():
                "expect_killed": "", "status": "", "seconds": 0.0}
         print("mutate: [%d/%d] %s %s: %s ..." % (i, len(muts), m["id"], m["file"], m["what"]),
               end="", flush=True)
-        blog = os.path.join(logdir, m["id"] + ".build.log")
-        # the libraries first: once rebuilt they are newer than every test, so
-        # every test is relinked (make treats a missing secondary file as up to
-        # date when its own prerequisites are old)
-        if not (run_make(tree, LIBS, a.jobs, ["FSW_ALL="], blog) and
-                run_make(tree, targets, a.jobs, ["FSW_ALL="], blog + "2")):
-            row["status"] = "BUILD-ERROR"
-        else:
-            rest = [n for n in order if n not in expect]
-            killers = []
-            if expect:
-                res = run_tests(tree, expect, a.jobs, timeouts, False, logdir, m["id"])
-                ek = [n for n in expect if res[n][0] != "pass"]
-                row["expect_killed"] = "yes" if ek else "NO"
-                killers += ["%s (%s)" % (n, res[n][0].lower()) for n in ek]
-            if a.all_tests or not killers:
-                res = run_tests(tree, rest, a.jobs, timeouts, not a.all_tests, logdir, m["id"])
-                killers += ["%s (%s)" % (n, st.lower()) for n in rest if n in res
-                            for st in [res[n][0]] if st != "pass"]
-            row["killed_by"] = "; ".join(killers)
-            if killers:
-                row["status"] = "killed" if not row["equivalent"] else "KILLED-BUT-LISTED-EQUIVALENT"
-            else:
-                row["status"] = "equivalent" if row["equivalent"] else "SURVIVED"
+        run_mutant(tree, m, expect, order, targets, timeouts, a, logdir, row)
         row["seconds"] = time.time() - t0
         print(" %s%s (%s)" % (row["status"], (" by " + row["killed_by"]) if row["killed_by"] else "",
                               fmt_s(row["seconds"])), flush=True)
