@@ -130,6 +130,18 @@ static long double nu_ref(const axi_case *c, lvec_time_t t)
                      (long double)c->cfg.e);
 }
 
+/* R = a (1 - e cos E) [m], a = p / (1 - e^2) of the configuration, E from the
+ * reference's Kepler solve at t (the orbit of nu_ref: its mean motion is the one
+ * of period_ns) - not from nu: R = p / (1 + e cos nu) is the module's formula. */
+static long double R_ref(const axi_case *c, lvec_time_t t)
+{
+    const long double e = (long double)c->cfg.e;
+    long double rev;
+    const long double E = ref_E_at(t, c->cfg.t_peri, (long double)MU_SUN,
+                                   (long double)AU * (1.0L - e * e), e, &rev);
+    return (long double)c->cfg.p / (1.0L - e * e) * (1.0L - e * cosl(E));
+}
+
 static void test_axisymmetric_F(void **unused)
 {
     axi_case c;
@@ -400,19 +412,29 @@ static void test_reanchor(void **unused)
 
 /* nu, rev and R against a long-double Kepler solution (test/support/ref_avg.c):
  * rev is the revolution of the nearest perihelion, nu_frac in [-pi, pi),
- * nu continuous, R = p / (1 + e cos nu) at the module's nu. Times are daily over 11 years at
- * e = 0.9, and a sweep across aphelion at 1 s steps. */
+ * nu continuous, R = a (1 - e cos E) from the reference's own E (not from nu).
+ * Times are daily over 11 years at e = 0.9, and a sweep across aphelion at 1 s steps. */
+#define NU_BAR BAR(1e-12, 2e-5) /* [rad] the module's nu against the reference */
+
+/* Allowed |R - R_ref| / R_ref at anomaly nu: cos nu rounded to a few eps, which
+ * 1 + e cos nu amplifies by e / (1 + e cos nu), and the nu error NU_BAR times
+ * |dR/dnu| / R = e |sin nu| / (1 + e cos nu). */
+static double R_bar(long double nu, long double e)
+{
+    const long double q = 1.0L + e * cosl(nu);
+    return (double)(8.0L * (long double)LVEC_EPS * (1.0L + e / q) + e * fabsl(sinl(nu)) / q * NU_BAR);
+}
+
 static void check_anomaly(const axi_case *c, lvec_time_t t, double *worst_nu, double *worst_R)
 {
     const long double PI_L = 3.141592653589793238462643383279503L;
     const long double nu = nu_ref(c, t);
     const long double rev = floorl((nu + PI_L) / (2.0L * PI_L));
     const long double frac = nu - 2.0L * PI_L * rev;
-    const long double p = (long double)c->cfg.p, e = (long double)c->cfg.e;
-    long double R;
+    const long double e = (long double)c->cfg.e;
+    const long double R = R_ref(c, t);
     lvec_out o;
     assert_int_equal(lvec_predict(&c->st, t, &o), LVEC_OK);
-    R = p / (1.0L + e * cosl((long double)o.nu_frac)); /* R of the module's own nu: the formula alone */
     {
         const lvec_real pi_build = (lvec_real)3.14159265358979323846; /* [-pi, pi) of the build's pi */
         assert_true(o.nu_frac >= -pi_build && o.nu_frac < pi_build);
@@ -422,9 +444,7 @@ static void check_anomaly(const axi_case *c, lvec_time_t t, double *worst_nu, do
         *worst_nu = fmax(*worst_nu, (double)fabsl((long double)o.nu_frac - frac));
     }
     *worst_nu = fmax(*worst_nu, (double)(fabsl((long double)o.nu - nu) / (1.0L + fabsl(nu))));
-    /* cos nu comes with nu from Kepler, each to a few eps: R/R moves by e dcos / (1 + e cos nu) */
-    *worst_R = fmax(*worst_R, (double)(fabsl((long double)o.R - R) / R /
-                                       (1.0L + e / (1.0L + e * cosl((long double)o.nu_frac)))));
+    *worst_R = fmax(*worst_R, (double)(fabsl((long double)o.R - R) / R) / R_bar(frac, e));
 }
 
 static void test_anomaly_truth(void **unused)
@@ -443,10 +463,47 @@ static void test_anomaly_truth(void **unused)
     for (k = -200; k <= 200; k++) {
         check_anomaly(&c, t_aph + (lvec_time_t)k * 1000, &wnu, &wR);
     }
-    printf("    nu vs long-double Kepler %.3g rad, R %.3g relative over (1 + e/(1 + e cos nu)) (e = 0.9)\n",
+    printf("    nu vs long-double Kepler %.3g rad, R vs a (1 - e cos E) %.3g of its bar (e = 0.9)\n",
            wnu, wR);
-    assert_true(wnu < BAR(1e-12, 2e-5));
-    assert_true(wR < 8.0 * (double)LVEC_EPS);
+    assert_true(wnu < NU_BAR);
+    assert_true(wR <= 1.0);
+}
+
+/* R at the apsides and on a circle, where it is known without Kepler:
+ * p / (1 + e) at a perihelion passage (nu = 0 exactly: the phase is 0 there),
+ * p / (1 - e) at aphelion (R is stationary in nu: the anomaly's error enters
+ * squared), p at every time for e = 0 (exact: 1 + 0 cos nu = 1). */
+static void test_R_apsides(void **unused)
+{
+    axi_case c;
+    lvec_out o;
+    long double p, e, Rp, Ra;
+    lvec_time_t P_ms;
+    int k;
+    (void)unused;
+    axi_setup(&c, 2.0e-5, 0.9);
+    p = (long double)c.cfg.p;
+    e = (long double)c.cfg.e;
+    Rp = p / (1.0L + e);
+    Ra = p / (1.0L - e);
+    P_ms = (lvec_time_t)(c.cfg.period_ns / 1000000u);
+    assert_int_equal(lvec_predict(&c.st, c.cfg.t_peri, &o), LVEC_OK);
+    assert_true(o.nu_frac == LVEC_R(0.0) && o.rev == 0);
+    assert_true(fabsl((long double)o.R - Rp) <= 2.0L * (long double)LVEC_EPS * Rp);
+    for (k = 20; k <= 24; k++) {
+        /* the aphelia around t0 (within 1 ms of the exact time: M = pi +- 3e-10) */
+        const lvec_time_t t = c.cfg.t_peri + (lvec_time_t)(((uint64_t)(2 * k + 1) * c.cfg.period_ns / 2u +
+                                                            500000u) / 1000000u);
+        assert_int_equal(lvec_predict(&c.st, t, &o), LVEC_OK);
+        assert_true(fabsl((long double)o.R - Ra) <= R_bar(3.141592653589793238L, e) * Ra);
+        assert_true(o.rev == k || o.rev == k + 1); /* the aphelion between perihelia k and k + 1 */
+    }
+    /* a circle */
+    axi_setup(&c, 2.0e-5, 0.0);
+    for (k = 0; k < 100; k++) {
+        assert_int_equal(lvec_predict(&c.st, c.t0 + (lvec_time_t)k * (P_ms / 7 + 13), &o), LVEC_OK);
+        assert_true(o.R == c.cfg.p);
+    }
 }
 
 /* ---- bad input: each gets its status, the state is left as it was -------- */
@@ -560,7 +617,8 @@ int main(void)
         cmocka_unit_test(test_first_integral), cmocka_unit_test(test_F_zero_fixed),
         cmocka_unit_test(test_relabel),        cmocka_unit_test(test_sun_path),
         cmocka_unit_test(test_init_paths),     cmocka_unit_test(test_reanchor),
-        cmocka_unit_test(test_anomaly_truth),  cmocka_unit_test(test_bad_input),
+        cmocka_unit_test(test_anomaly_truth),  cmocka_unit_test(test_R_apsides),
+        cmocka_unit_test(test_bad_input),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

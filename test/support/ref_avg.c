@@ -21,14 +21,19 @@ long double ref_kepler_E(long double M, long double e)
     return E;
 }
 
-long double ref_nu_at(long long t_ms, long long t_peri_ms, long double mu, long double p,
-                      long double e)
+long double ref_E_at(long long t_ms, long long t_peri_ms, long double mu, long double p,
+                            long double e, long double *rev)
 {
     long double n = sqrtl(mu / (p * p * p)) * powl(1.0L - e * e, 1.5L);
     long double M = n * (long double)(t_ms - t_peri_ms) / 1000.0L;
-    long double rev = roundl(M / (2.0L * PI_L));
-    long double Mf = M - 2.0L * PI_L * rev, E, nu;
-    E = ref_kepler_E(Mf, e);
+    *rev = roundl(M / (2.0L * PI_L));
+    return ref_kepler_E(M - 2.0L * PI_L * *rev, e);
+}
+
+long double ref_nu_at(long long t_ms, long long t_peri_ms, long double mu, long double p,
+                      long double e)
+{
+    long double rev, E = ref_E_at(t_ms, t_peri_ms, mu, p, e, &rev), nu;
     nu = 2.0L * atan2l(sqrtl(1.0L + e) * sinl(E / 2.0L), sqrtl(1.0L - e) * cosl(E / 2.0L));
     return 2.0L * PI_L * rev + nu;
 }

@@ -11,6 +11,11 @@
 long double ref_nu_at(long long t_ms, long long t_peri_ms, long double mu, long double p,
                       long double e);
 
+/* Eccentric anomaly in [-pi, pi] at mission time t_ms, and the revolution of the
+ * nearest perihelion in *rev (the Kepler solve of ref_nu_at). */
+long double ref_E_at(long long t_ms, long long t_peri_ms, long double mu, long double p,
+                     long double e, long double *rev);
+
 /* E - e sin E = M to convergence. */
 long double ref_kepler_E(long double M, long double e);
 
