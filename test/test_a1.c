@@ -431,20 +431,15 @@ static void test_separatrix(void **state)
         assert_true(r.err <= 50 * sens * 2.2e-16 + TOL_L);
     }
 #endif
-    /* on it: solved, flagged, finite, and it follows the truth for one orbit.
-     * binary32 may refuse it instead: its rounding of this anchor lands just
-     * outside the separatrix, where lvec_a1_plan_of finds the discriminant of
-     * Q with the wrong sign and returns LVEC_E_RANGE (test_sep_band bounds
-     * where that happens). Any other outcome fails. */
+    /* on it: solved (in both precisions), flagged, finite, and it follows the
+     * truth for one orbit. (binary32 used to refuse it: its rounding of this
+     * anchor lands just outside the separatrix, where the discriminant of Q
+     * came out with the wrong sign; lvec_a1_param now takes dl > 0 with
+     * Qt < 0 as that rounding.) */
     assert_true(sep_point(k0, k1, 0.0, c0, &as));
     a1sol sol;
     lvec_real c0r[3] = {(lvec_real)c0[0], (lvec_real)c0[1], (lvec_real)c0[2]}, c[3];
-    lvec_status st = a1_setup((lvec_real)k0, (lvec_real)k1, c0r, &sol);
-    if (!LVEC_DOUBLE && st == LVEC_E_RANGE) {
-        print_message("on separatrix: LVEC_E_RANGE (binary32, see test_sep_band)\n");
-        return;
-    }
-    assert_int_equal(st, LVEC_OK);
+    assert_int_equal(a1_setup((lvec_real)k0, (lvec_real)k1, c0r, &sol), LVEC_OK);
     print_message("on separatrix: flags %#x, m1 %.2e, period %.1f rad\n", sol.p.flags,
                   (double)sol.p.m1, (double)lvec_a1_period(&sol.p));
     assert_true(sol.p.flags & LVEC_A1_F_NEAR_SEP);
@@ -458,20 +453,14 @@ static void test_separatrix(void **state)
 }
 
 /* Anchors across the separatrix level, y0 shifted by dy in [-2e-5, 2e-5]
- * (step 1e-8): each is planned (finite, unit l over an orbit) or, in binary32
- * only and only within SEP_BAND of the separatrix, refused with LVEC_E_RANGE
- * (measured: 64 of 4001, all within 1.27e-6, on the outer side). */
-#if LVEC_DOUBLE
-#define SEP_BAND 0.0
-#else
-#define SEP_BAND 2e-6
-#endif
+ * (step 1e-8): each is planned, in both precisions, with finite unit l over
+ * an orbit. (binary32 used to refuse 64 of them, all within 1.27e-6 on the
+ * outer side, with LVEC_E_RANGE: the rounding that test_separatrix names.) */
 static void test_sep_band(void **state)
 {
     (void)state;
     double c0[3], as;
     int refused = 0;
-    double dmax = 0;
     assert_true(sep_point(0.0, 3.0, 0.0, c0, &as));
     for (int k = -2000; k <= 2000; k++) {
         const double dy = 1e-8 * k;
@@ -479,11 +468,8 @@ static void test_sep_band(void **state)
         unit(cd);
         const lvec_real cr[3] = {(lvec_real)cd[0], (lvec_real)cd[1], (lvec_real)cd[2]};
         a1sol sol;
-        const lvec_status st = a1_setup(LVEC_R(0.0), LVEC_R(3.0), cr, &sol);
-        if (st != LVEC_OK) {
-            assert_int_equal(st, LVEC_E_RANGE);
+        if (a1_setup(LVEC_R(0.0), LVEC_R(3.0), cr, &sol) != LVEC_OK) {
             refused++;
-            dmax = fmax(dmax, fabs(dy));
             continue;
         }
         for (int j = 0; j < 8; j++) {
@@ -492,9 +478,8 @@ static void test_sep_band(void **state)
             check_unit(c);
         }
     }
-    print_message("separatrix band: %d of 4001 anchors refused (LVEC_E_RANGE), up to |dy| %.2e\n",
-                  refused, dmax);
-    assert_true(dmax <= SEP_BAND);
+    print_message("separatrix band: %d of 4001 anchors refused\n", refused);
+    assert_int_equal(refused, 0);
 }
 
 /* Rigid rotation about Omega = (0, -1, k0) by |Omega| nu (Rodrigues, libm). */
