@@ -4,7 +4,7 @@
  *   1. a scaled scenario (spin 0.3 rad/s, an orbit of two hours): the flight
  *      module (this build's precision, through its public API) stays within
  *      C eps of the full model (DOP853) over two orbits, C = VAL_C, and halving
- *      eps (spin and a0 doubled: kappa0 fixed) divides the error by 1.6 .. 2.4;
+ *      eps (spin and a0 doubled: kappa0 fixed) halves the error (to 1 %);
  *   2. full_run at rtol 1e-12 (what lvec-sim --model full uses) agrees with
  *      the long-double RK4 of test/support/ref_full_ld.h to 1e-7 rad, the
  *      reference's own error being bounded by |ref(h) - ref(2h)|;
@@ -26,7 +26,17 @@
 #include "scenario.h"
 #include "track_plot.h"
 
-#define VAL_C 1.0      /* bar: max angle <= VAL_C eps (measured 0.46 eps) */
+/* Bar: max angle <= VAL_C eps. Measured 0.4576 eps at eps and 0.4567 eps at
+ * eps/2, in f32 and f64 alike: the first-order error constant of the averaging
+ * in this scenario. The bar is 9 % above it (a bar of 1.0 eps = 5.6e-3 rad let
+ * a flight-module error of 3e-3 rad through). */
+#define VAL_C 0.5
+/* Bar on err(eps) / err(eps/2), 2 for an error of first order: measured 2.004
+ * (the second-order term); the bar is 2 +- RATIO_TOL, 5 x that deviation. An
+ * error delta of the flight module that does not scale with eps moves the
+ * ratio by about delta / err(eps/2) (1.27e-3 rad): delta above ~2.5e-5 rad
+ * fails here. */
+#define RATIO_TOL 0.02
 #define ROWS_MAX 2048
 
 static void check_le(const char *what, double value, double bound)
@@ -151,8 +161,8 @@ static void test_first_order(void **state)
     assert_true(fabs(e1 / e2 - 2.0) < 1e-9); /* the scaling halves eps exactly */
     check_le("max angle / eps at eps", err1 / e1, VAL_C);
     check_le("max angle / eps at eps/2", err2 / e2, VAL_C);
-    printf("    measured %-52s %.4f (bar 1.6 .. 2.4)\n", "error ratio eps : eps/2", err1 / err2);
-    assert_true(err1 / err2 >= 1.6 && err1 / err2 <= 2.4);
+    printf("    measured %-52s %.4f (bar 2 +- %.2f)\n", "error ratio eps : eps/2", err1 / err2, RATIO_TOL);
+    assert_true(fabs(err1 / err2 - 2.0) <= RATIO_TOL);
     /* the error is the model's, not rounding: far above the float build's ~1e-6 */
     assert_true(err2 > 1e-4);
 }
