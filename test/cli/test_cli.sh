@@ -37,16 +37,25 @@ awk -F, -v OFS=, 'NR==1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
   { if ($(c["angle"]) > 1e-3 || $(c["eps_torque"]) <= 0 || $(c["eps_orbit"]) <= 0) bad++ } END { exit bad>0 }' "$tmp/cmp.csv" && ok || ko "compare: angle > 1e-3 or eps not positive"
 paste -d, "$tmp/full.csv" "$tmp/cmp.csv" | awk -F, 'NR>1 { d = ($3-$(11+12))^2 + ($4-$(11+13))^2 + ($5-$(11+14))^2; if (d > 1e-24) bad++ } END { exit bad>0 }' && ok || ko "compare full columns differ from --model full"
 
-# --- the a1 term -------------------------------------------------------------------
+# --- the a1 term, against the averaged ODE (--model avgode shares no code with fsw/) ---
 sed -e 's/^a1 .*/a1 = 4.6e-5/' "$DEMO" >"$tmp/a1.scn"
 "$SIM" "$tmp/a1.scn" >"$tmp/a1.csv" 2>/dev/null && ok || ko "a1 scenario rejected"
-cmp -s "$tmp/a1.csv" "$tmp/d.csv" && ko "a1 = 4.6e-5 gives the a1 = 0 track" || ok
 "$SIM" --precision float "$tmp/a1.scn" >"$tmp/a1f.csv" 2>/dev/null && ok || ko "a1 float run"
-paste -d, "$tmp/a1.csv" "$tmp/a1f.csv" | awk -F, -v n=11 'NR>1 { d = 0; for (i = 3; i <= 5; i++) d += ($i - $(i+n))^2; if (sqrt(d) > 1e-4) bad++ } END { exit bad>0 }' && ok || ko "a1: float vs double > 1e-4"
-
-# --- the averaged ODE reference agrees with the flight module (double) --------------
 "$SIM" --model avgode "$tmp/a1.scn" >"$tmp/ode.csv" 2>/dev/null && ok || ko "avgode run"
-paste -d, "$tmp/a1.csv" "$tmp/ode.csv" | awk -F, -v n=11 'NR>1 { d = 0; for (i = 3; i <= 5; i++) d += ($i - $(i+n))^2; if (sqrt(d) > 1e-9) bad++ } END { exit bad>0 }' && ok || ko "avgode vs averaged > 1e-9"
+"$SIM" --model avgode "$DEMO" >"$tmp/ode0.csv" 2>/dev/null && ok || ko "avgode run, a1 = 0"
+# |l - l'| of each row of two CSVs (l in columns 3-5 of both)
+rowdiff() { paste -d, "$1" "$2" | awk -F, -v n=$(head -1 "$1" | awk -F, '{ print NF }') 'NR>1 { d = 0; for (i = 3; i <= 5; i++) d += ($i - $(i+n))^2; printf "%.17g\n", sqrt(d) }'; }
+colmax() { awk '{ x = ($1 < 0) ? -$1 : $1; if (x > m) m = x } END { printf "%.3g", m + 0 }'; }
+d_ode=$(rowdiff "$tmp/a1.csv" "$tmp/ode.csv" | colmax)
+d_ode_f=$(rowdiff "$tmp/a1f.csv" "$tmp/ode.csv" | colmax)
+# the effect of the term, |l(a1) - l(a1 = 0)| row by row, of the module and of the ODE
+eff_ode=$(rowdiff "$tmp/ode.csv" "$tmp/ode0.csv" | colmax)
+d_eff=$(paste -d' ' <(rowdiff "$tmp/a1.csv" "$tmp/d.csv") <(rowdiff "$tmp/ode.csv" "$tmp/ode0.csv") | awk '{ print $1 - $2 }' | colmax)
+echo "  measured: a1 = 4.6e-5 on the demo: its effect on l up to $eff_ode (ODE); module - ODE: l $d_ode (double), $d_ode_f (float), the effect $d_eff"
+awk -v d="$eff_ode" 'BEGIN { exit !(d >= 0.1) }' && ok || ko "a1: the ODE's a1 effect $eff_ode < 0.1: the checks below cannot see the term"
+awk -v d="$d_ode" 'BEGIN { exit !(d <= 1e-9) }' && ok || ko "a1: averaged (double) vs avgode $d_ode > 1e-9"
+awk -v d="$d_ode_f" 'BEGIN { exit !(d <= 1e-4) }' && ok || ko "a1: averaged (float) vs avgode $d_ode_f > 1e-4"
+awk -v d="$d_eff" 'BEGIN { exit !(d <= 2e-9) }' && ok || ko "a1: the module's a1 effect differs from the ODE's by $d_eff > 2e-9"
 
 # --- bad scenarios ---------------------------------------------------------------
 bad_file() { # name, expected text on stderr, scenario path[, options]: exit 2, one line, no CSV
