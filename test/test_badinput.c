@@ -723,6 +723,44 @@ static void test_sun_wrap(void **unused)
     assert_true(seen_up > 0 && seen_down > 0);
 }
 
+/* ---- the horizon: predictions within 1e6 revolutions of the anchor --------
+ * (lvec.h: LVEC_E_TIME for more than 1e6). Exactly 1e6 either way is
+ * accepted, one more is refused: through the revolution argument of
+ * lvec_predict_sun, and by time on an orbit of exactly 1 s (period_ns given),
+ * a quarter of an orbit after a perihelion, where the revolution number is
+ * unambiguous. */
+static void test_horizon(void **unused)
+{
+    static const lvec_real PI_REAL = (lvec_real)3.14159265358979323846;
+    static args a;
+    lvec_out o;
+    int32_t rev0;
+    int sgn;
+    (void)unused;
+    good_args(&a);
+    rev0 = lvec_test_diag(&a.st).rev0;
+    for (sgn = -1; sgn <= 1; sgn += 2) {
+        assert_int_equal(lvec_predict_sun(&a.st, a.s, rev0 + sgn * 1000000, &o), LVEC_OK);
+        assert_int_equal(o.rev, rev0 + sgn * 1000000);
+        assert_int_equal(lvec_predict_sun(&a.st, a.s, rev0 + sgn * 1000001, &o), LVEC_E_TIME);
+    }
+    /* 1 s orbit: n = 2 pi rad/s = sqrt(mu / p^3) (e = 0) */
+    a.cfg.e = LVEC_R(0.0);
+    a.cfg.p = LVEC_R(1.0e6);
+    a.cfg.r0 = LVEC_R(1.0e6);
+    a.cfg.mu = (lvec_real)(4.0 * M_PI * M_PI * 1.0e18);
+    a.cfg.period_ns = 1000000000u;
+    a.cfg.t_peri = 0;
+    assert_int_equal(lvec_init_omega(&a.st, &a.cfg, a.w, a.q, 0), LVEC_OK);
+    assert_int_equal(lvec_test_diag(&a.st).rev0, 0);
+    for (sgn = -1; sgn <= 1; sgn += 2) {
+        assert_int_equal(lvec_predict(&a.st, sgn * 1000000000LL + 250, &o), LVEC_OK);
+        assert_int_equal(o.rev, sgn * 1000000);
+        assert_true(fabs((double)o.nu_frac - (double)PI_REAL / 2.0) < 1e-3);
+        assert_int_equal(lvec_predict(&a.st, sgn * 1000001000LL + 250, &o), LVEC_E_TIME);
+    }
+}
+
 /* ---- status names: each enumerator has its own name ---------------------- */
 static void test_status_names(void **unused)
 {
@@ -756,6 +794,7 @@ int main(void)
         cmocka_unit_test(test_field_sweep),
         cmocka_unit_test(test_status_names),
         cmocka_unit_test(test_sun_wrap),
+        cmocka_unit_test(test_horizon),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
