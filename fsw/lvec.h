@@ -176,6 +176,20 @@ lvec_status lvec_f32_init_omega(lvec_f32_state *st, const lvec_f32_cfg *cfg,
  */
 lvec_status lvec_f32_predict(const lvec_f32_state *st, lvec_time_t t, lvec_f32_out *out);
 
+/**
+ * Predict l_O at the n mission times t[0..n-1] [ms], for ground work (Monte
+ * Carlo, dense tracks): l_O[i] is bit for bit the l_O of lvec_f32_predict(st,
+ * t[i], ...). The state's integrity is checked once and every time before
+ * anything is written, so on any status but LVEC_OK l_O is untouched. t and
+ * l_O must not overlap. n = 0 checks the state only. Loops: one pass over the
+ * n times, then the n predictions in blocks of 8 (fsw/api/batch.c).
+ * @retval LVEC_OK
+ * @retval LVEC_E_NULL (st, t or l_O NULL), LVEC_E_STATE, LVEC_E_CORRUPT,
+ *         LVEC_E_TIME (for any t[i], as lvec_f32_predict)
+ */
+lvec_status lvec_f32_predict_batch(const lvec_f32_state *st, const lvec_time_t *t, size_t n,
+                                   float (*l_O)[3]);
+
 /** lvec_f32_predict and the angles rho, sigma, chi, eps_L. @retval as lvec_f32_predict */
 lvec_status lvec_f32_predict_angles(const lvec_f32_state *st, lvec_time_t t, lvec_f32_out *out,
                                     lvec_f32_angles *ang);
@@ -253,6 +267,8 @@ lvec_status lvec_f64_init_lt(lvec_f64_state *st, const lvec_f64_cfg *cfg, const 
 lvec_status lvec_f64_init_omega(lvec_f64_state *st, const lvec_f64_cfg *cfg,
                                 const double omega_B[3], const double q_BO[4], lvec_time_t t0);
 lvec_status lvec_f64_predict(const lvec_f64_state *st, lvec_time_t t, lvec_f64_out *out);
+lvec_status lvec_f64_predict_batch(const lvec_f64_state *st, const lvec_time_t *t, size_t n,
+                                   double (*l_O)[3]);
 lvec_status lvec_f64_predict_angles(const lvec_f64_state *st, lvec_time_t t, lvec_f64_out *out,
                                     lvec_f64_angles *ang);
 lvec_status lvec_f64_predict_sun(const lvec_f64_state *st, const double s_O[3], int32_t rev,

@@ -87,6 +87,22 @@
  *  adding to the caller's frame (the 512 B stack bar of docs/footprint.md). */
 #define LVEC_COLD __attribute__((__noinline__))
 
+/** The batch's Kepler stage over a block of times (api/batch.c): where GCC
+ *  builds for an x86-64 host with optimisation for speed, its loop is
+ *  compiled at -O3 with every call inlined into it and floating-point
+ *  operations taken as non-trapping, so that the vectoriser turns the
+ *  branches of the solver into selects and runs two (double) or four (float)
+ *  lanes at once; the operations, and so the results, are those of one
+ *  prediction, bit for bit (test/test_batch.c). Speculation raises no
+ *  exception: both sides of each select are finite for every anomaly.
+ *  Everywhere else (targets, -Os, clang, -O0) an ordinary function. */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__OPTIMIZE__) &&       \
+    !defined(__OPTIMIZE_SIZE__)
+#define LVEC_LANES __attribute__((__optimize__("O3", "no-trapping-math"), __flatten__))
+#else
+#define LVEC_LANES
+#endif
+
 /** GCC builtin of the build's precision (__builtin_sqrt or __builtin_sqrtf):
  *  inline instructions, never a libm call, with -fno-math-errno. */
 #if LVEC_DOUBLE

@@ -9,7 +9,8 @@
  *   orbit/   fixed-point orbital phase and turns, Kepler, the anomaly at a time
  *   state/   the layout of a state, its blocks' integrity, the one build path
  *   model/   the polhode averages, the a0 rotation, the a1 solution
- *   api/     configuration, init, predict, sun vector, re-anchor, telemetry
+ *   api/     configuration, init, predict (one time, or many: batch), sun vector,
+ *            re-anchor, telemetry
  *   ckpt/    checkpoint and restore
  */
 #ifndef LVEC_DOUBLE
@@ -40,6 +41,7 @@
 #include "state/build.c"
 #include "api/init.c"
 #include "api/predict.c"
+#include "api/batch.c"
 #include "api/sun.c"
 #include "api/reanchor.c"
 #include "api/diag.c"

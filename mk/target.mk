@@ -5,7 +5,9 @@
 #                      test/target/gen_vectors.c) run in QEMU on m4f and rv32,
 #                      float and double; part of `make test`
 #   make bench         instruction counts in QEMU (-icount shift=0), host
-#                      throughput, and the size and stack figures of make size
+#                      throughput (lvec_predict; lvec_predict_batch against the
+#                      naive libm closed form, with the ratio), and the size and
+#                      stack figures of make size
 #                      -> build/bench.csv (TARGET,PRECISION,NAME,VALUE)
 #   make footprint     build/bench.csv + build/size.txt -> docs/footprint.md
 
@@ -45,12 +47,12 @@ target-test: $(TT_LOGS)
 # ---- bench ------------------------------------------------------------------
 BENCH_DIR := $(BUILD)/bench
 BENCH_DEPS := test/bench/bench_case.h test/bench/bench_host.h $(FSW_ALL)
-$(HOST)/f64/obj/test/bench/bench_host.o $(HOST)/f32/obj/test/bench/bench_host_prec.o \
-  $(HOST)/f64/obj/test/bench/bench_host_prec.o $(HOST)/f32/obj/test/bench/bench_kern.o \
-  $(HOST)/f64/obj/test/bench/bench_kern.o: $(BENCH_DEPS)
+$(HOST)/f64/obj/test/bench/bench_host.o $(foreach p,$(PRECISIONS),$(HOST)/$(p)/obj/test/bench/bench_host_prec.o \
+  $(HOST)/$(p)/obj/test/bench/bench_kern.o $(HOST)/$(p)/obj/test/bench/naive_libm.o): \
+  $(BENCH_DEPS) test/bench/naive_libm.h
 $(HOST)/bench_host: $(HOST)/f64/obj/test/bench/bench_host.o \
   $(foreach p,$(PRECISIONS),$(HOST)/$(p)/obj/test/bench/bench_host_prec.o $(HOST)/$(p)/obj/test/bench/bench_kern.o \
-  ) $(HOST)/f64/liblvec.a
+  $(HOST)/$(p)/obj/test/bench/naive_libm.o) $(HOST)/f64/liblvec.a
 	$(Q)$(CC) $^ -lm -o $@
 $(BENCH_DIR)/host.csv $(BENCH_DIR)/rk4_steps.h &: $(HOST)/bench_host
 	@mkdir -p $(@D)

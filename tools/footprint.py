@@ -244,6 +244,21 @@ def main(argv):
       "the machine is shared, so this figure varies from run to run): %s predictions/s in float, "
       "%s in double.\n" % tuple("?" if thr[p] is None else format(thr[p], ",")
                                for p in ("f32", "f64")))
+    bt = {(p, k): g("host", p, k) for p in ("f32", "f64")
+          for k in ("lvec_predict_batch:per_cpu_s", "naive_libm_l:per_cpu_s", "batch_over_naive:x1000")}
+
+    def cnt(v):
+        return "?" if v is None else format(v, ",")
+    w("`lvec_predict_batch` (l_O only) over 4096 pseudo-random times of the same span, against the "
+      "naive libm closed form (test/bench/naive_libm.c, l_O only) over the same times, per second "
+      "of the thread's CPU time, the best of 5 alternated rounds (bar: 1e7/s in double):\n")
+    w("| precision | `lvec_predict_batch` /s | naive libm /s | ratio |\n|---|---|---|---|")
+    for p in ("f32", "f64"):
+        r = bt[(p, "batch_over_naive:x1000")]
+        w("| %s | %s | %s | %s |" % (p, cnt(bt[(p, "lvec_predict_batch:per_cpu_s")]),
+                                     cnt(bt[(p, "naive_libm_l:per_cpu_s")]),
+                                     "?" if r is None else "%.2f" % (r / 1000.0)))
+    w("")
 
     # ---- sizes ------------------------------------------------------------------
     w("## Sizes (bytes)\n")

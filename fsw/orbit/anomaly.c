@@ -6,7 +6,9 @@
  * equation (orbit/kepler.c). The revolution number is that of the nearest
  * perihelion: nu in [-pi, pi) and nu_total = 2 pi rev + nu. (Kepler can
  * return +pi for a mean anomaly just below pi; that is -pi of the next
- * revolution.)
+ * revolution.) The three steps are apart: the mean anomaly at t, Kepler,
+ * the anomaly of Kepler's nu; lvec_anomaly_at runs them in turn, the batch
+ * (api/batch.c) stage by stage over a block of times.
  */
 
 /** True anomaly at a time: revolution number and nu in [-pi, pi). */
@@ -17,18 +19,26 @@ typedef struct {
     lvec_real sin_nu; /* [-] */
 } lvec_anomaly;
 
-/* Kepler at mission time t. LVEC_E_TIME on time overflow or a revolution
- * count beyond int32. */
-static LVEC_HOT lvec_status lvec_anomaly_at(const lvec_orbit *o, lvec_time_t t, lvec_anomaly *an)
+/* The revolution of the nearest perihelion and the mean anomaly M in [-pi, pi]
+ * at mission time t; false if t - t_peri overflows. */
+static LVEC_HOT bool lvec_mean_anomaly_at(const lvec_orbit *o, lvec_time_t t, int64_t *rev,
+                                          lvec_real *M)
 {
-    int64_t dt, rev;
+    int64_t dt;
     uint64_t frac;
-    lvec_real nu;
     if (!lvec_time_diff(t, o->t_peri, &dt)) {
-        return LVEC_E_TIME;
+        return false;
     }
-    lvec_phase_at(o->rate_hi, o->rate_lo, dt, &rev, &frac);
-    nu = lvec_kepler_nu(lvec_phase_angle(frac), o->e, &an->cos_nu, &an->sin_nu);
+    lvec_phase_at(o->rate_hi, o->rate_lo, dt, rev, &frac);
+    *M = lvec_phase_angle(frac);
+    return true;
+}
+
+/* The anomaly of Kepler's nu (with cos nu, sin nu) in revolution rev: +pi is
+ * -pi of the next. LVEC_E_TIME for a revolution count beyond int32. */
+static LVEC_HOT lvec_status lvec_anomaly_of(int64_t rev, lvec_real nu, lvec_real cos_nu,
+                                            lvec_real sin_nu, lvec_anomaly *an)
+{
     if (nu >= LVEC_PI) {
         nu = -LVEC_PI;
         rev += 1;
@@ -38,5 +48,20 @@ static LVEC_HOT lvec_status lvec_anomaly_at(const lvec_orbit *o, lvec_time_t t, 
     }
     an->rev = (int32_t)rev;
     an->nu = nu;
+    an->cos_nu = cos_nu;
+    an->sin_nu = sin_nu;
     return LVEC_OK;
+}
+
+/* Kepler at mission time t. LVEC_E_TIME on time overflow or a revolution
+ * count beyond int32. */
+static LVEC_HOT lvec_status lvec_anomaly_at(const lvec_orbit *o, lvec_time_t t, lvec_anomaly *an)
+{
+    int64_t rev;
+    lvec_real M, nu, c, s;
+    if (!lvec_mean_anomaly_at(o, t, &rev, &M)) {
+        return LVEC_E_TIME;
+    }
+    nu = lvec_kepler_nu(M, o->e, &c, &s);
+    return lvec_anomaly_of(rev, nu, c, s, an);
 }

@@ -5,9 +5,11 @@
  * atan2f, acosf, sqrtf, fmodf; the double versions in the double build),
  * the mean anomaly as a floating-point product n (t - t_peri), and
  * Newton's method on Kepler's equation from E = M until |dE| < 1e-6
- * (1e-12 in double), at most 50 steps. For the m4f bench only (there is
- * no libm for the RV32 toolchain here). Not accurate at long times in
- * float (the mean anomaly loses digits): it is a cost comparison.
+ * (1e-12 in double), at most 50 steps. naive_predict_l stops at l_O (the
+ * batch comparison of the host bench, bench_host_prec.c), naive_predict adds
+ * the angles (the m4f bench: there is no libm for the RV32 toolchain here).
+ * Not accurate at long times in float (the mean anomaly loses digits): it
+ * is a cost comparison.
  */
 #include <math.h>
 
@@ -36,7 +38,7 @@
 #define TWO_PI LVEC_R(6.283185307179586)
 #define PI_ LVEC_R(3.141592653589793)
 
-volatile lvec_real sink_angles;
+static volatile lvec_real sink_angles;
 
 void naive_setup(naive_anchor *a, const lvec_cfg *cfg, const lvec_diagnostics *d)
 {
@@ -64,13 +66,12 @@ void naive_setup(naive_anchor *a, const lvec_cfg *cfg, const lvec_diagnostics *d
                                         POW(LVEC_R(1.0) - cfg->e * cfg->e, LVEC_R(1.5)) * LVEC_R(1.0e-3);
 }
 
-void naive_predict(const naive_anchor *st, lvec_time_t t, lvec_out *out)
+void naive_predict_l(const naive_anchor *st, lvec_time_t t, lvec_out *out, lvec_real c[3])
 {
     lvec_real n = st->n; /* mean motion [rad/ms] */
     lvec_real Mt = n * (lvec_real)(t - st->t_peri);
     lvec_real rev = (lvec_real)(int32_t)((Mt + PI_) / TWO_PI - (Mt + PI_ < LVEC_R(0.0) ? LVEC_R(1.0) : LVEC_R(0.0)));
-    lvec_real M = FMOD(Mt, TWO_PI), E, nu, cn, sn, phi, cp, sp, c[3], e = st->e;
-    lvec_real rho, sigma, chi, eps_L;
+    lvec_real M = FMOD(Mt, TWO_PI), E, nu, cn, sn, phi, cp, sp, e = st->e;
     if (M >= PI_) {
         M -= TWO_PI;
     } else if (M < -PI_) {
@@ -97,18 +98,24 @@ void naive_predict(const naive_anchor *st, lvec_time_t t, lvec_out *out)
     out->l_O[0] = c[0] * cn + c[2] * sn;
     out->l_O[1] = c[1];
     out->l_O[2] = c[2] * cn - c[0] * sn;
+    out->nu_frac = nu;
+    out->rev = (int32_t)rev;
+    out->nu = TWO_PI * rev + nu;
+    out->R = st->p / (LVEC_R(1.0) + e * cn);
+}
+
+void naive_predict(const naive_anchor *st, lvec_time_t t, lvec_out *out)
+{
+    lvec_real c[3], rho, sigma, chi, eps_L;
+    naive_predict_l(st, t, out, c);
     rho = ACOS(out->l_O[1]);
     sigma = ATAN2(out->l_O[0], out->l_O[2]);
-    chi = sigma - nu;
+    chi = sigma - out->nu_frac;
     if (chi >= PI_) {
         chi -= TWO_PI;
     } else if (chi < -PI_) {
         chi += TWO_PI;
     }
     eps_L = ACOS(c[2]);
-    out->nu_frac = nu;
-    out->rev = (int32_t)rev;
-    out->nu = TWO_PI * rev + nu;
-    out->R = st->p / (LVEC_R(1.0) + e * cn);
     sink_angles = rho + sigma + chi + eps_L; /* the angles, as the flight module's predict_angles gives */
 }

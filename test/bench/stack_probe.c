@@ -22,7 +22,8 @@ typedef struct {
     uint8_t ck[LVEC_CKPT_SIZE];
     size_t used;
     lvec_real L_O[3], s_O[3], T, cz;
-    lvec_time_t t;
+    lvec_time_t t, tb[11];
+    lvec_real lb[11][3];
     int32_t rev;
     int rc;
 } pctx;
@@ -44,6 +45,15 @@ static void p_predict(void *c)
 {
     pctx *p = c;
     p->rc = lvec_predict(&p->st, p->t, &p->out);
+}
+static void p_predict_batch(void *c)
+{
+    pctx *p = c;
+    unsigned i;
+    for (i = 0u; i < 11u; i++) { /* a block and a part of one */
+        p->tb[i] = p->t + (lvec_time_t)i * 86400000;
+    }
+    p->rc = lvec_predict_batch(&p->st, p->tb, 11u, p->lb);
 }
 static void p_predict_angles(void *c)
 {
@@ -102,7 +112,8 @@ static const struct {
 } fns[] = {
     {"lvec_cfg_defaults", p_defaults},         {"lvec_init_omega", p_init_omega},
     {"lvec_init_lt", p_init_lt},               {"lvec_predict", p_predict},
-    {"lvec_predict_angles", p_predict_angles}, {"lvec_predict_sun", p_predict_sun},
+    {"lvec_predict_batch", p_predict_batch},   {"lvec_predict_angles", p_predict_angles},
+    {"lvec_predict_sun", p_predict_sun},
     {"lvec_sun_check", p_sun_check},           {"lvec_reanchor_epoch", p_reanchor_epoch},
     {"lvec_reanchor_l", p_reanchor_l},         {"lvec_diag", p_diag},
     {"lvec_checkpoint", p_checkpoint},         {"lvec_restore", p_restore},
