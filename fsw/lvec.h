@@ -183,12 +183,15 @@ lvec_status lvec_f32_predict(const lvec_f32_state *st, lvec_time_t t, lvec_f32_o
  * anything is written, so on any status but LVEC_OK l_O is untouched. t and
  * l_O must not overlap. n = 0 checks the state only. Loops: one pass over the
  * n times, then the n predictions in blocks of 8 (fsw/api/batch.c).
+ * Built with LVEC_WITH_BATCH (lvec_config.h; the default).
  * @retval LVEC_OK
  * @retval LVEC_E_NULL (st, t or l_O NULL), LVEC_E_STATE, LVEC_E_CORRUPT,
  *         LVEC_E_TIME (for any t[i], as lvec_f32_predict)
  */
+#if LVEC_WITH_BATCH
 lvec_status lvec_f32_predict_batch(const lvec_f32_state *st, const lvec_time_t *t, size_t n,
                                    float (*l_O)[3]);
+#endif
 
 /** lvec_f32_predict and the angles rho, sigma, chi, eps_L. @retval as lvec_f32_predict */
 lvec_status lvec_f32_predict_angles(const lvec_f32_state *st, lvec_time_t t, lvec_f32_out *out,
@@ -267,8 +270,10 @@ lvec_status lvec_f64_init_lt(lvec_f64_state *st, const lvec_f64_cfg *cfg, const 
 lvec_status lvec_f64_init_omega(lvec_f64_state *st, const lvec_f64_cfg *cfg,
                                 const double omega_B[3], const double q_BO[4], lvec_time_t t0);
 lvec_status lvec_f64_predict(const lvec_f64_state *st, lvec_time_t t, lvec_f64_out *out);
+#if LVEC_WITH_BATCH
 lvec_status lvec_f64_predict_batch(const lvec_f64_state *st, const lvec_time_t *t, size_t n,
                                    double (*l_O)[3]);
+#endif
 lvec_status lvec_f64_predict_angles(const lvec_f64_state *st, lvec_time_t t, lvec_f64_out *out,
                                     lvec_f64_angles *ang);
 lvec_status lvec_f64_predict_sun(const lvec_f64_state *st, const double s_O[3], int32_t rev,

@@ -11,6 +11,13 @@
  *                      configuration with a1 != 0 is refused with
  *                      LVEC_E_UNSUPPORTED. Saves about 3 KiB of .text and
  *                      the a1 block of the state (docs/footprint.md).
+ *   LVEC_WITH_BATCH    1 (default): lvec_f32/f64_predict_batch, the call of
+ *                      many times for ground work (fsw/api/batch.c), is built.
+ *                      0: it is not (about 650 B of .text at -Os on M4F);
+ *                      a link with -ffunction-sections and --gc-sections
+ *                      drops it anyway from a program that does not call it.
+ *                      docs/footprint.md's smallest module is built with
+ *                      LVEC_WITH_A1=0 and LVEC_WITH_BATCH=0.
  *
  * Precision is not an option: fsw/lvec_f32.c builds the float module
  * (lvec_f32_*), fsw/lvec_f64.c the double one (lvec_f64_*); compile either or
@@ -31,6 +38,9 @@
 
 #ifndef LVEC_WITH_A1
 #define LVEC_WITH_A1 1
+#endif
+#ifndef LVEC_WITH_BATCH
+#define LVEC_WITH_BATCH 1
 #endif
 
 #define LVEC_KEPLER_ITER_F32 1

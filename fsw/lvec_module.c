@@ -41,7 +41,9 @@
 #include "state/build.c"
 #include "api/init.c"
 #include "api/predict.c"
+#if LVEC_WITH_BATCH
 #include "api/batch.c"
+#endif
 #include "api/sun.c"
 #include "api/reanchor.c"
 #include "api/diag.c"

@@ -54,11 +54,13 @@ static inline lvec_status lvec_predict(const lvec_state *st, lvec_time_t t, lvec
 {
     return LVEC_PREC_(predict)(st, t, out);
 }
+#if LVEC_WITH_BATCH
 static inline lvec_status lvec_predict_batch(const lvec_state *st, const lvec_time_t *t, size_t n,
                                              lvec_real (*l_O)[3])
 {
     return LVEC_PREC_(predict_batch)(st, t, n, l_O);
 }
+#endif
 static inline lvec_status lvec_predict_angles(const lvec_state *st, lvec_time_t t, lvec_out *out,
                                               lvec_angles *ang)
 {

@@ -113,7 +113,7 @@ def main(argv):
          "%s instr" % fmt(gb("state_check")), gb("state_check"), 64, "64 instr"),
         ("prediction core (the state's core block, float, without a1)",
          "%s B" % fmt(gb("size:core_bytes")), gb("size:core_bytes"), 128, "128 B"),
-        ("module .text at -Os, `LVEC_WITH_A1=0`", "%s B" % fmt(gb("size:text_os_noa1")),
+        ("module .text at -Os, `LVEC_WITH_A1=0` `LVEC_WITH_BATCH=0`", "%s B" % fmt(gb("size:text_os_noa1")),
          gb("size:text_os_noa1"), 8 * KIB, "8 KiB"),
         ("module .text at -Os, with a1", "%s B" % fmt(gb("size:text_os")), gb("size:text_os"),
          12 * KIB, "12 KiB"),
@@ -176,7 +176,7 @@ def main(argv):
             if wp is not None and wp[0] > 512:
                 path = rep.stat[(BAR_T, BAR_P, bld, wp[2])][2]
                 w("- Stack, -%s: the worst path is %s (frames in bytes); the state is %s bytes "
-                  "(core %s, a1 %s, model %s); without a1 (-Os, `LVEC_WITH_A1=0`) the worst "
+                  "(core %s, a1 %s, model %s); without a1 and the batch (-Os, `LVEC_WITH_A1=0` `LVEC_WITH_BATCH=0`) the worst "
                   "public function takes %s B." % (
                       bld, path, fmt(gb("sizeof_lvec_state")), fmt(gb("size:core_bytes")),
                       fmt(gb("size:a1_bytes")), fmt(gb("size:model_bytes")),
@@ -267,7 +267,7 @@ def main(argv):
     w("| target precision | build | text | rodata | data | bss |")
     w("|---|---|---|---|---|---|")
     for t, p in TP:
-        for bld, label in (("Os", "-Os"), ("Os-noa1", "-Os, LVEC_WITH_A1=0"), ("O2", "-O2")):
+        for bld, label in (("Os", "-Os"), ("Os-noa1", "-Os, LVEC_WITH_A1=0 LVEC_WITH_BATCH=0"), ("O2", "-O2")):
             tot = rep.sect.get((t, p, bld), {}).get("TOTAL")
             w("| %s %s | %s | %s |" % (t, p, label, " | ".join(fmt(x) for x in tot) if tot
                                        else "? | ? | ? | ?"))

@@ -46,6 +46,7 @@ static void p_predict(void *c)
     pctx *p = c;
     p->rc = lvec_predict(&p->st, p->t, &p->out);
 }
+#if LVEC_WITH_BATCH
 static void p_predict_batch(void *c)
 {
     pctx *p = c;
@@ -55,6 +56,7 @@ static void p_predict_batch(void *c)
     }
     p->rc = lvec_predict_batch(&p->st, p->tb, 11u, p->lb);
 }
+#endif
 static void p_predict_angles(void *c)
 {
     pctx *p = c;
@@ -112,7 +114,10 @@ static const struct {
 } fns[] = {
     {"lvec_cfg_defaults", p_defaults},         {"lvec_init_omega", p_init_omega},
     {"lvec_init_lt", p_init_lt},               {"lvec_predict", p_predict},
-    {"lvec_predict_batch", p_predict_batch},   {"lvec_predict_angles", p_predict_angles},
+#if LVEC_WITH_BATCH
+    {"lvec_predict_batch", p_predict_batch},
+#endif
+    {"lvec_predict_angles", p_predict_angles},
     {"lvec_predict_sun", p_predict_sun},
     {"lvec_sun_check", p_sun_check},           {"lvec_reanchor_epoch", p_reanchor_epoch},
     {"lvec_reanchor_l", p_reanchor_l},         {"lvec_diag", p_diag},
