@@ -1,5 +1,6 @@
 # lvec - top-level build.
-#   make            host library (float + double) and build/host/lvec-sim; installs nothing
+#   make            host libraries (float + double, static and shared), build/host/lvec-sim and the
+#                   ground library of the Python package (build/host/liblvec_ground.so); installs nothing
 #   make deps       the Debian packages the tests and tools need, installed only when missing
 #   make demo       run lvec-sim on the built-in scenario, show the L track
 #   make test       everything TEST_SUITES lists (below): the one definition of `make test`
@@ -30,7 +31,8 @@ FSW_TU := fsw/lvec_f32.c fsw/lvec_f64.c fsw/lvec_common.c
 FSW_ALL := $(shell find fsw -name '*.c' -o -name '*.h')
 PORT_SRC := $(sort $(wildcard port/host/*.c hal/*.c))
 SIM_MAINS := sim_host/main.c sim_host/avg_run.c sim_host/accuracy.c sim_host/validate.c sim_host/montecarlo.c sim_host/plot.c
-SIM_SRC := $(sort $(filter-out $(SIM_MAINS),$(wildcard sim_host/*.c)))
+GROUND_SRC := sim_host/ground.c sim_host/ground_prec.c
+SIM_SRC := $(sort $(filter-out $(SIM_MAINS) $(GROUND_SRC),$(wildcard sim_host/*.c)))
 TEST_SRC := $(sort $(wildcard test/test_*.c))
 TSUP_SRC := $(sort $(wildcard test/support/*.c))
 TESTS := $(patsubst test/%.c,%,$(TEST_SRC))
@@ -45,19 +47,28 @@ VARIANTS := $(PRECISIONS) $(addsuffix -san,$(PRECISIONS))
 prec = $(firstword $(subst -, ,$(1)))
 san = $(if $(findstring -san,$(1)),$(SAN_FLAGS))
 
-.PHONY: all deps demo test test-suites clean host-tests cli-tests
-all: $(HOST)/lvec-sim $(foreach p,$(PRECISIONS),$(HOST)/$(p)/liblvec.a)
+.PHONY: all deps demo test test-suites clean host-tests cli-tests python-tests
+all: $(HOST)/lvec-sim $(foreach p,$(PRECISIONS),$(HOST)/$(p)/liblvec.a) $(GROUND)
 
 # ---- dependencies: every Debian package of every suite, in one step --------
 # (one apt-get at a time: the suites run in parallel under make -j)
+# Python: Debian's interpreter, which sees Debian's python3-* packages (a
+# python3 earlier on PATH may be another build that does not).
+PYTHON := /usr/bin/python3
 DEBIAN_PKGS := libcmocka-dev qemu-system-arm qemu-system-misc lcov libclang-rt-14-dev \
-               gcc-arm-none-eabi gcc-riscv64-unknown-elf clang cppcheck clang-tidy
-DEPS_STAMP := $(BUILD)/.deps
+               gcc-arm-none-eabi gcc-riscv64-unknown-elf clang cppcheck clang-tidy \
+               python3-numpy python3-matplotlib python3-pytest cmake pkg-config
+# The stamp is named after the package list: a list that changes (a package
+# added here) makes `make deps` run again.
+DEPS_STAMP := $(BUILD)/.deps-$(firstword $(shell printf '%s' '$(DEBIAN_PKGS)' | cksum))
 $(DEPS_STAMP): tools/need-pkgs.sh
 	@bash tools/need-pkgs.sh $(DEBIAN_PKGS)
-	@for t in arm-none-eabi-gcc riscv64-unknown-elf-gcc qemu-system-arm qemu-system-riscv32 clang cppcheck; do \
+	@for t in arm-none-eabi-gcc riscv64-unknown-elf-gcc qemu-system-arm qemu-system-riscv32 clang cppcheck \
+	  cmake pkg-config $(PYTHON); do \
 	  command -v $$t >/dev/null || { echo "lvec: $$t not found after make deps" >&2; exit 1; }; done
-	@mkdir -p $(BUILD) && touch $@
+	@$(PYTHON) -c 'import numpy, matplotlib, pytest' || \
+	  { echo "lvec: $(PYTHON) cannot import numpy, matplotlib, pytest after make deps" >&2; exit 1; }
+	@mkdir -p $(BUILD) && rm -f $(BUILD)/.deps $(BUILD)/.deps-* && touch $@
 deps: $(DEPS_STAMP)
 
 # ---- per-variant rules -------------------------------------------------------
@@ -89,6 +100,32 @@ CLI_OBJ := $(HOST)/f64/obj/sim_host/main.o \
 $(HOST)/lvec-sim: $(CLI_OBJ) $(HOST)/f64/libsim.a $(HOST)/f64/liblvec.a
 	$(Q)$(CC) -Wl,--start-group $^ -Wl,--end-group -lm -lpthread -o $@
 
+# ---- the ground library of the Python package (sim_host/python/lvec) ---------
+# One shared library, position-independent: both precisions of the flight
+# module, the host references of sim_host/ and sim_host/ground*.c (ground.h).
+PIC := $(HOST)/pic
+GROUND := $(HOST)/liblvec_ground.so
+$(PIC)/fsw/%.o: fsw/%.c $(FSW_ALL)
+	@mkdir -p $(@D)
+	$(Q)$(CC) $(FSW_FLAGS) -fPIC -c $< -o $@
+define PIC_RULES
+$(PIC)/$(1)/%.o: %.c $(FSW_ALL)
+	@mkdir -p $$(@D)
+	$(Q)$$(CC) $$(HOST_FLAGS) $$(DEPFLAGS) $$(def_$(1)) -fPIC -c $$< -o $$@
+endef
+$(foreach p,$(PRECISIONS),$(eval $(call PIC_RULES,$(p))))
+GROUND_OBJ := $(patsubst fsw/%.c,$(PIC)/fsw/%.o,$(FSW_TU)) \
+              $(patsubst %.c,$(PIC)/f64/%.o,$(SIM_SRC) sim_host/ground.c) \
+              $(foreach p,$(PRECISIONS),$(PIC)/$(p)/sim_host/ground_prec.o $(PIC)/$(p)/sim_host/avg_run.o)
+$(GROUND): $(GROUND_OBJ)
+	$(Q)$(CC) -shared -Wl,-z,defs -o $@ $^ -lm
+
+# The package's tests (pytest): against the CLI's output (build/host/lvec-sim).
+PY_DIR := sim_host/python
+python-tests: $(GROUND) $(HOST)/lvec-sim | $(DEPS_STAMP)
+	@PYTHONPATH=$(CURDIR)/$(PY_DIR) PYTHONDONTWRITEBYTECODE=1 MPLBACKEND=Agg LVEC_SIM=$(CURDIR)/$(HOST)/lvec-sim \
+	  $(PYTHON) -m pytest -q -p no:cacheprovider $(PY_DIR)/tests
+
 # ---- accuracy of the flight module (docs/accuracy.md) ------------------------
 ACC_OBJ := $(HOST)/f64/obj/sim_host/accuracy.o \
            $(HOST)/f32/obj/sim_host/avg_run.o $(HOST)/f64/obj/sim_host/avg_run.o
@@ -109,7 +146,7 @@ accuracy-check: $(HOST)/lvec-accuracy
 
 # Everything `make test` runs, in one place (the suites are defined here and
 # in mk/*.mk; none of them installs anything: `make test` runs `make deps` first).
-TEST_SUITES := host-tests cli-tests accuracy-check fpe-tests coverage lint fuzz-short \
+TEST_SUITES := host-tests cli-tests python-tests accuracy-check fpe-tests coverage lint fuzz-short \
                target-smoke target-test target-example layout-check
 test:
 	@$(MAKE) --no-print-directory deps

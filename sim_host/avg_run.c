@@ -10,8 +10,10 @@
 
 #if LVEC_DOUBLE
 #define AVG_RUN avg_run_f64
+#define AVG_CFG avg_cfg_f64
 #else
 #define AVG_RUN avg_run_f32
+#define AVG_CFG avg_cfg_f32
 #endif
 
 #if LVEC_DOUBLE
@@ -19,9 +21,8 @@ long long avg_time_ms(double t_s)
 {
     return llround(t_s * 1000.0);
 }
-#endif
 
-static const char *status_key(lvec_status s)
+const char *avg_status_key(lvec_status s)
 {
     switch (s) {
     case LVEC_E_INERTIA: return "inertia: moments must be > 0";
@@ -40,6 +41,33 @@ static const char *status_key(lvec_status s)
     default: return "scenario: rejected by the flight module";
     }
 }
+#endif
+
+void AVG_CFG(const scenario_t *sc, lvec_cfg *cfg, lvec_real w[3], lvec_real q[4])
+{
+    int i;
+    lvec_cfg_defaults(cfg);
+    for (i = 0; i < 3; i++) {
+        cfg->inertia_B[i] = (lvec_real)sc->inertia_B[i];
+        w[i] = (lvec_real)sc->omega_B[i];
+    }
+    for (i = 0; i < 4; i++) {
+        q[i] = (lvec_real)sc->q_BO[i];
+    }
+    cfg->a0 = (lvec_real)sc->a0;
+    cfg->a1 = (lvec_real)sc->a1;
+    cfg->r0 = (lvec_real)sc->r0;
+    cfg->mu = (lvec_real)sc->mu;
+    cfg->p = (lvec_real)sc->p;
+    cfg->e = (lvec_real)sc->e;
+    cfg->t_peri = avg_time_ms(sc->t_peri);
+    /* the anomalistic period, computed here in double, as ground would upload it */
+    {
+        double mm = sqrt(sc->mu / (sc->p * sc->p * sc->p)) * pow(1.0 - sc->e * sc->e, 1.5);
+        double P = 2.0 * M_PI / mm * 1e9;
+        cfg->period_ns = (P > 1e6 && P < 4.0e18) ? (uint64_t)llround(P) : 0u;
+    }
+}
 
 int AVG_RUN(const scenario_t *sc, avg_row_fn fn, void *ctx, avg_info_t *info, char *err,
             size_t errlen)
@@ -53,30 +81,10 @@ int AVG_RUN(const scenario_t *sc, avg_row_fn fn, void *ctx, avg_info_t *info, ch
     lvec_status rc;
     long n = scenario_rows(sc), k;
     int i;
-    lvec_cfg_defaults(&cfg);
-    for (i = 0; i < 3; i++) {
-        cfg.inertia_B[i] = (lvec_real)sc->inertia_B[i];
-        w[i] = (lvec_real)sc->omega_B[i];
-    }
-    for (i = 0; i < 4; i++) {
-        q[i] = (lvec_real)sc->q_BO[i];
-    }
-    cfg.a0 = (lvec_real)sc->a0;
-    cfg.a1 = (lvec_real)sc->a1;
-    cfg.r0 = (lvec_real)sc->r0;
-    cfg.mu = (lvec_real)sc->mu;
-    cfg.p = (lvec_real)sc->p;
-    cfg.e = (lvec_real)sc->e;
-    cfg.t_peri = avg_time_ms(sc->t_peri);
-    /* the anomalistic period, computed here in double, as ground would upload it */
-    {
-        double mm = sqrt(sc->mu / (sc->p * sc->p * sc->p)) * pow(1.0 - sc->e * sc->e, 1.5);
-        double P = 2.0 * M_PI / mm * 1e9;
-        cfg.period_ns = (P > 1e6 && P < 4.0e18) ? (uint64_t)llround(P) : 0u;
-    }
+    AVG_CFG(sc, &cfg, w, q);
     rc = lvec_init_omega(&st, &cfg, w, q, avg_time_ms(sc->t_start));
     if (rc != LVEC_OK) {
-        snprintf(err, errlen, "%s (%s)", status_key(rc), lvec_status_name(rc));
+        snprintf(err, errlen, "%s (%s)", avg_status_key(rc), lvec_status_name(rc));
         return 2;
     }
     /* pre-flight: both ends of the grid must be predictable, so no partial CSV */

@@ -8,6 +8,7 @@
 
 #include <stddef.h>
 
+#include "lvec.h"
 #include "scenario.h"
 
 /* Columns of one averaged row, after t. */
@@ -36,7 +37,16 @@ int avg_run_f32(const scenario_t *sc, avg_row_fn fn, void *ctx, avg_info_t *info
 int avg_run_f64(const scenario_t *sc, avg_row_fn fn, void *ctx, avg_info_t *info, char *err,
                 size_t errlen);
 
+/* The flight module's inputs of a scenario, as the runs above pass them:
+ * the configuration (the period in ns computed in double, as ground would
+ * upload it), the body rate and the attitude; the epoch is avg_time_ms(t_start). */
+void avg_cfg_f32(const scenario_t *sc, lvec_f32_cfg *cfg, float w[3], float q[4]);
+void avg_cfg_f64(const scenario_t *sc, lvec_f64_cfg *cfg, double w[3], double q[4]);
+
 /* Mission time [ms] of a time in seconds (rounded to the nearest ms). */
 long long avg_time_ms(double t_s);
+
+/* What a status of the module's init means for a scenario: "KEY: reason". */
+const char *avg_status_key(lvec_status s);
 
 #endif

@@ -199,3 +199,32 @@ int full_run_stoppable(const scenario_t *sc, double rtol, full_row_stop_fn row, 
 {
     return run(sc, rtol, NULL, row, ctx, err, errlen);
 }
+
+int full_run_span(scenario_t *sc, double window, char *err, size_t len)
+{
+    double span = sc->t_end - sc->t_start, lo = 0.0, hi, b;
+    scenario_t s = *sc;
+    int i;
+    if (window > 0.0 && window * 86400.0 < span) {
+        sc->t_end = sc->t_start + window * 86400.0;
+    }
+    b = full_run_step_bound(sc);
+    if (b <= FULL_RUN_MAX_STEPS) {
+        return 0;
+    }
+    /* the largest window that fits (the bound grows with t_end): bisection in days */
+    hi = (sc->t_end - sc->t_start) / 86400.0;
+    for (i = 0; i < 60; i++) {
+        double mid = 0.5 * (lo + hi);
+        s.t_end = sc->t_start + mid * 86400.0;
+        if (full_run_step_bound(&s) <= FULL_RUN_MAX_STEPS) {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    snprintf(err, len, "t_end: the full model's step bound for this span is %.3g steps, beyond its limit of %g "
+                       "(400 steps per spin period at |L|/I_min and per orbit revolution); integrate the first days "
+                       "with --window DAYS with DAYS <= %g", b, FULL_RUN_MAX_STEPS, lo >= 1.0 ? floor(lo) : floor(lo * 1e3) / 1e3);
+    return 2;
+}

@@ -35,6 +35,12 @@ int full_run(const scenario_t *sc, double rtol, full_row_fn row, void *ctx,
  * invalid); it grows with t_end. */
 double full_run_step_bound(const scenario_t *sc);
 
+/* The span the full model integrates (lvec-sim --window): t_end cut to the
+ * first `window` days (0: all), within the step limit. 0; or 2 with
+ * "t_end: ..." in err naming the largest window that fits (sc untouched then
+ * but for the cut). */
+int full_run_span(scenario_t *sc, double window, char *err, size_t len);
+
 /* As full_row_fn, but a non-zero return stops the run. */
 typedef int (*full_row_stop_fn)(double t, double nu, const double l_O[3], void *ctx);
 

@@ -131,37 +131,6 @@ static int kappa_check(const scenario_t *sc, char *err, size_t len)
     return 0;
 }
 
-/* The span the full model integrates: the first `window` days (0: all), and
- * within full_run's step limit; above it, say how many days fit. */
-static int full_span(scenario_t *sc, double window, char *err, size_t len)
-{
-    double span = sc->t_end - sc->t_start, lo = 0.0, hi, b;
-    scenario_t s = *sc;
-    int i;
-    if (window > 0.0 && window * 86400.0 < span) {
-        sc->t_end = sc->t_start + window * 86400.0;
-    }
-    b = full_run_step_bound(sc);
-    if (b <= FULL_RUN_MAX_STEPS) {
-        return 0;
-    }
-    /* the largest window that fits (the bound grows with t_end): bisection in days */
-    hi = (sc->t_end - sc->t_start) / 86400.0;
-    for (i = 0; i < 60; i++) {
-        double mid = 0.5 * (lo + hi);
-        s.t_end = sc->t_start + mid * 86400.0;
-        if (full_run_step_bound(&s) <= FULL_RUN_MAX_STEPS) {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-    }
-    snprintf(err, len, "t_end: the full model's step bound for this span is %.3g steps, beyond its limit of %g "
-                       "(400 steps per spin period at |L|/I_min and per orbit revolution); integrate the first days "
-                       "with --window DAYS with DAYS <= %g", b, FULL_RUN_MAX_STEPS, lo >= 1.0 ? floor(lo) : floor(lo * 1e3) / 1e3);
-    return 2;
-}
-
 /* Output opened at the first row: the run validates everything (init and
  * both ends of the grid) before it emits a row, so a rejected scenario
  * writes no CSV at all, not even a header or an empty file. Every write,
@@ -368,7 +337,7 @@ int main(int argc, char **argv)
         return 2;
     }
     if ((strcmp(model, "full") == 0 || strcmp(model, "compare") == 0) &&
-        full_span(&sc, window, err, sizeof err) != 0) {
+        full_run_span(&sc, window, err, sizeof err) != 0) {
         fprintf(stderr, "lvec-sim: %s\n", err);
         return 2;
     }

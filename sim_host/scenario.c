@@ -399,6 +399,17 @@ int scenario_load_prec(const char *path, int prec, scenario_t *sc, char *err, si
     return 0;
 }
 
+int scenario_key_at(size_t i, const char **key, int *n, size_t *off)
+{
+    if (i >= NKEYS) {
+        return 0;
+    }
+    *key = keys[i].key;
+    *n = keys[i].n;
+    *off = keys[i].off;
+    return 1;
+}
+
 long scenario_rows(const scenario_t *sc)
 {
     double k;

@@ -73,6 +73,10 @@ void scenario_principal(const scenario_t *sc, double I[3]);
 /* 1 if the body is the one the averaged model takes: J diagonal and k = body z. */
 int scenario_principal_z(const scenario_t *sc);
 
+/* Key i of the file format (i = 0, 1, ...): its name, its number of values and
+ * the offset of its first double in scenario_t. 1, or 0 past the last key. */
+int scenario_key_at(size_t i, const char **key, int *n, size_t *off);
+
 /* Number of output rows of the grid. */
 long scenario_rows(const scenario_t *sc);
 
