@@ -4,8 +4,9 @@
 #   make deps       the Debian packages the tests and tools need, installed only when missing
 #   make demo       run lvec-sim on the built-in scenario, show the L track
 #   make test       everything TEST_SUITES lists (below): the one definition of `make test`
+#   make install    PREFIX=/usr/local [DESTDIR=]: headers, libraries, pkg-config, CMake (mk/install.mk)
 #   make clean
-# Other targets come from mk/*.mk (cross builds, bench, size, robustness, validation).
+# Other targets come from mk/*.mk (cross builds, bench, size, robustness, validation, install).
 
 SHELL := /bin/bash
 # Compiler command lines are shown with V=1.
@@ -146,8 +147,8 @@ accuracy-check: $(HOST)/lvec-accuracy
 
 # Everything `make test` runs, in one place (the suites are defined here and
 # in mk/*.mk; none of them installs anything: `make test` runs `make deps` first).
-TEST_SUITES := host-tests cli-tests python-tests accuracy-check fpe-tests coverage lint fuzz-short \
-               target-smoke target-test target-example layout-check
+TEST_SUITES := host-tests cli-tests python-tests consumer-tests accuracy-check fpe-tests coverage lint \
+               fuzz-short target-smoke target-test target-example layout-check
 test:
 	@$(MAKE) --no-print-directory deps
 	@$(MAKE) --no-print-directory test-suites
