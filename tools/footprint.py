@@ -287,14 +287,17 @@ def main(argv):
     w("\n## Worst-case stack (bytes)\n")
     w("Static: tools/stack-report.py on the `-fcallgraph-info=su` graphs (a '+' marks a lower "
       "bound); painted: test/bench/stack_probe.c in QEMU with the -O2 library (includes the "
-      "probe's own call).\n")
+      "probe's own call). The column \"-Os no a1\" is the smallest module (`LVEC_WITH_A1=0` "
+      "`LVEC_WITH_BATCH=0`): '-' where it has no such function.\n")
     fns = rep.functions()
     w("| function | " + " | ".join("%s %s -Os / -Os no a1 / -O2 / painted" % tp for tp in TP) + " |")
     w("|---|" + "---|" * len(TP))
 
     def st(t, p, bld, f):
         s = rep.stat.get((t, p, bld, f))
-        return "?" if s is None else "%d%s" % (s[0], "" if s[1] else "+")
+        if s is None:
+            return "-" if (bld == "Os-noa1" and f == "lvec_predict_batch") else "?"
+        return "%d%s" % (s[0], "" if s[1] else "+")
 
     for f in fns:
         w("| `%s` | " % f + " | ".join(
