@@ -10,7 +10,7 @@
  * anomaly that rounds to +pi is -pi of the next revolution, orbit/anomaly.c),
  * so where both that number and the next pass the revolution bounds the time
  * is good, where neither does it is refused, and only in between (at the
- * edge of the range) is the anomaly solved to decide.
+ * edge of the range) does lvec_*_predict itself decide.
  *
  * The second pass runs the single prediction's steps over blocks of
  * LVEC_BATCH_BLOCK times, stage by stage: the mean anomalies, Kepler for the
@@ -40,14 +40,15 @@ static lvec_rev_range lvec_rev_range_of(int32_t rev0)
     return r;
 }
 
-/* The status lvec_*_predict returns for t, the state's integrity checked. */
-static LVEC_HOT lvec_status lvec_batch_time(const lvec_state_impl *s, lvec_rev_range r,
-                                            lvec_time_t t)
+/* The status lvec_*_predict returns for t, the state's integrity checked;
+ * at the edge of the range, the status it returns. */
+static LVEC_HOT lvec_status lvec_batch_time(const lvec_state *st, lvec_rev_range r, lvec_time_t t)
 {
     int64_t rev;
     lvec_real M;
     bool ok0, ok1;
-    if (!lvec_mean_anomaly_at(&s->core.orb, t, &rev, &M)) {
+    lvec_out o;
+    if (!lvec_mean_anomaly_at(&lvec_cimpl(st)->core.orb, t, &rev, &M)) {
         return LVEC_E_TIME;
     }
     ok0 = rev >= r.lo && rev <= r.hi;         /* Kepler leaves rev */
@@ -58,15 +59,7 @@ static LVEC_HOT lvec_status lvec_batch_time(const lvec_state_impl *s, lvec_rev_r
     if (!ok0 && !ok1) {
         return LVEC_E_TIME;
     }
-    {
-        lvec_anomaly an;
-        lvec_out o;
-        lvec_status rc = lvec_anomaly_at(&s->core.orb, t, &an);
-        if (rc == LVEC_OK) {
-            rc = lvec_eval(s, &an, &o, NULL);
-        }
-        return rc;
-    }
+    return LVEC_API(predict)(st, t, &o);
 }
 
 /* One block of the second pass: the stages' values per time. */
@@ -104,7 +97,7 @@ lvec_status LVEC_API(predict_batch)(const lvec_state *st, const lvec_time_t *t, 
     }
     r = lvec_rev_range_of(s->core.rev0);
     for (i = 0u; i < n; i++) { /* bound: n */
-        rc = lvec_batch_time(s, r, t[i]);
+        rc = lvec_batch_time(st, r, t[i]);
         if (rc != LVEC_OK) {
             return rc;
         }
