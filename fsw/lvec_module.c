@@ -11,7 +11,8 @@
  *   state/   the layout of a state, its blocks' integrity, the one build path
  *   model/   the polhode averages, the principal frame, the a0 rotation, the a1
  *            solution
- *   api/     configuration, init, predict, sun vector, re-anchor, telemetry
+ *   api/     configuration, init, predict (one time, or many: batch), sun vector,
+ *            re-anchor, telemetry
  *   ckpt/    checkpoint and restore
  */
 #ifndef LVEC_DOUBLE
@@ -44,6 +45,9 @@
 #include "state/build.c"
 #include "api/init.c"
 #include "api/predict.c"
+#if LVEC_WITH_BATCH
+#include "api/batch.c"
+#endif
 #include "api/sun.c"
 #include "api/reanchor.c"
 #include "api/diag.c"

@@ -113,7 +113,7 @@ def main(argv):
          "%s instr" % fmt(gb("state_check")), gb("state_check"), 64, "64 instr"),
         ("prediction core (the state's core block, float, without a1)",
          "%s B" % fmt(gb("size:core_bytes")), gb("size:core_bytes"), 128, "128 B"),
-        ("module .text at -Os, `LVEC_WITH_A1=0`", "%s B" % fmt(gb("size:text_os_noa1")),
+        ("module .text at -Os, `LVEC_WITH_A1=0` `LVEC_WITH_BATCH=0`", "%s B" % fmt(gb("size:text_os_noa1")),
          gb("size:text_os_noa1"), 8 * KIB, "8 KiB"),
         ("module .text at -Os, with a1", "%s B" % fmt(gb("size:text_os")), gb("size:text_os"),
          12 * KIB, "12 KiB"),
@@ -176,7 +176,7 @@ def main(argv):
             if wp is not None and wp[0] > 512:
                 path = rep.stat[(BAR_T, BAR_P, bld, wp[2])][2]
                 w("- Stack, -%s: the worst path is %s (frames in bytes); the state is %s bytes "
-                  "(core %s, a1 %s, model %s); without a1 (-Os, `LVEC_WITH_A1=0`) the worst "
+                  "(core %s, a1 %s, model %s); without a1 and the batch (-Os, `LVEC_WITH_A1=0` `LVEC_WITH_BATCH=0`) the worst "
                   "public function takes %s B." % (
                       bld, path, fmt(gb("sizeof_lvec_state")), fmt(gb("size:core_bytes")),
                       fmt(gb("size:a1_bytes")), fmt(gb("size:model_bytes")),
@@ -244,6 +244,21 @@ def main(argv):
       "the machine is shared, so this figure varies from run to run): %s predictions/s in float, "
       "%s in double.\n" % tuple("?" if thr[p] is None else format(thr[p], ",")
                                for p in ("f32", "f64")))
+    bt = {(p, k): g("host", p, k) for p in ("f32", "f64")
+          for k in ("lvec_predict_batch:per_cpu_s", "naive_libm_l:per_cpu_s", "batch_over_naive:x1000")}
+
+    def cnt(v):
+        return "?" if v is None else format(v, ",")
+    w("`lvec_predict_batch` (l_O only) over 4096 pseudo-random times of the same span, against the "
+      "naive libm closed form (test/bench/naive_libm.c, l_O only) over the same times, per second "
+      "of the thread's CPU time, the best of 5 alternated rounds (bar: 1e7/s in double):\n")
+    w("| precision | `lvec_predict_batch` /s | naive libm /s | ratio |\n|---|---|---|---|")
+    for p in ("f32", "f64"):
+        r = bt[(p, "batch_over_naive:x1000")]
+        w("| %s | %s | %s | %s |" % (p, cnt(bt[(p, "lvec_predict_batch:per_cpu_s")]),
+                                     cnt(bt[(p, "naive_libm_l:per_cpu_s")]),
+                                     "?" if r is None else "%.2f" % (r / 1000.0)))
+    w("")
 
     # ---- sizes ------------------------------------------------------------------
     w("## Sizes (bytes)\n")
@@ -252,7 +267,7 @@ def main(argv):
     w("| target precision | build | text | rodata | data | bss |")
     w("|---|---|---|---|---|---|")
     for t, p in TP:
-        for bld, label in (("Os", "-Os"), ("Os-noa1", "-Os, LVEC_WITH_A1=0"), ("O2", "-O2")):
+        for bld, label in (("Os", "-Os"), ("Os-noa1", "-Os, LVEC_WITH_A1=0 LVEC_WITH_BATCH=0"), ("O2", "-O2")):
             tot = rep.sect.get((t, p, bld), {}).get("TOTAL")
             w("| %s %s | %s | %s |" % (t, p, label, " | ".join(fmt(x) for x in tot) if tot
                                        else "? | ? | ? | ?"))
@@ -272,14 +287,17 @@ def main(argv):
     w("\n## Worst-case stack (bytes)\n")
     w("Static: tools/stack-report.py on the `-fcallgraph-info=su` graphs (a '+' marks a lower "
       "bound); painted: test/bench/stack_probe.c in QEMU with the -O2 library (includes the "
-      "probe's own call).\n")
+      "probe's own call). The column \"-Os no a1\" is the smallest module (`LVEC_WITH_A1=0` "
+      "`LVEC_WITH_BATCH=0`): '-' where it has no such function.\n")
     fns = rep.functions()
     w("| function | " + " | ".join("%s %s -Os / -Os no a1 / -O2 / painted" % tp for tp in TP) + " |")
     w("|---|" + "---|" * len(TP))
 
     def st(t, p, bld, f):
         s = rep.stat.get((t, p, bld, f))
-        return "?" if s is None else "%d%s" % (s[0], "" if s[1] else "+")
+        if s is None:
+            return "-" if (bld == "Os-noa1" and f == "lvec_predict_batch") else "?"
+        return "%d%s" % (s[0], "" if s[1] else "+")
 
     for f in fns:
         w("| `%s` | " % f + " | ".join(
