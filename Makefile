@@ -172,16 +172,24 @@ clean:
 $(HOST)/gen_layout_%: tools/gen_layout.c $(FSW_ALL)
 	@mkdir -p $(@D)
 	$(Q)$(CC) $(HOST_FLAGS) $(def_$*) tools/gen_layout.c fsw/lvec_common.c -lm -o $@
-.PHONY: layout-doc layout-check
+.PHONY: layout-doc layout-check loops-doc
 layout-doc: $(HOST)/gen_layout_f32 $(HOST)/gen_layout_f64
 	@bash tools/layout-doc.sh $^ docs/interface.md docs/interface.md
 	@echo "layout-doc: docs/interface.md tables regenerated"
+loops-doc:
+	@$(PYTHON) tools/loop-bounds.py --doc docs/robustness.md docs/robustness.md
+	@echo "loops-doc: docs/robustness.md loop-bound table regenerated"
 layout-check: $(HOST)/gen_layout_f32 $(HOST)/gen_layout_f64
 	@bash tools/layout-doc.sh $^ docs/interface.md $(BUILD)/interface.md.check
 	@diff -q docs/interface.md $(BUILD)/interface.md.check >/dev/null || \
 	  { diff docs/interface.md $(BUILD)/interface.md.check | head -20; \
 	    echo "layout-check: docs/interface.md is stale: run make layout-doc" >&2; exit 1; }
 	@echo "layout-check: docs/interface.md tables match the field tables"
+	@mkdir -p $(BUILD) && $(PYTHON) tools/loop-bounds.py --doc docs/robustness.md $(BUILD)/robustness.md.check
+	@diff -q docs/robustness.md $(BUILD)/robustness.md.check >/dev/null || \
+	  { diff docs/robustness.md $(BUILD)/robustness.md.check | head -20; \
+	    echo "layout-check: the loop-bound table of docs/robustness.md is stale: run make loops-doc" >&2; exit 1; }
+	@echo "layout-check: every loop in fsw/ has a bound comment, docs/robustness.md lists them"
 
 -include $(sort $(wildcard mk/*.mk))
 -include $(shell find $(BUILD) -name '*.d' 2>/dev/null)

@@ -48,8 +48,7 @@ static void lvec_ellip_agm(lvec_real m, lvec_real m1, lvec_real *agm, lvec_real 
     lvec_real t = LVEC_R(1.0);   /* t_n = c_n^2 / m */
     lvec_real w = LVEC_R(0.5);   /* 2^(n-1) */
     lvec_real sum = LVEC_R(0.5); /* 2^(-1) t_0 */
-    /* Bound: LVEC_AGM_ITER steps, fixed (see header). */
-    for (int n = 0; n < LVEC_AGM_ITER; n++) {
+    for (int n = 0; n < LVEC_AGM_ITER; n++) { /* bound: LVEC_AGM_ITER, fixed (see header) */
         lvec_real an = LVEC_R(0.5) * (a + b);
         b = lvec_sqrt(a * b);
         a = an;
