@@ -2,8 +2,8 @@
  * api/cfg.c - configuration defaults and validation, both generated from the
  * configuration table (lvec_fields.h): lvec_*_cfg_defaults sets each field's
  * default; lvec_cfg_check tests every real, in table order, for finiteness
- * and its range, with its status (state/fields.c); then the relations
- * between fields.
+ * and its range, with its status (code generated from the table rows); then
+ * the relations between fields.
  * Restore runs the same check on a checkpoint's configuration (ckpt/ckpt.c),
  * so an init that succeeds writes a checkpoint that restores.
  */
@@ -23,6 +23,36 @@ lvec_status LVEC_API(cfg_defaults)(lvec_cfg *cfg)
     return LVEC_OK;
 }
 
+/* The elements of one real field: the first that is not finite gives
+ * LVEC_E_NONFINITE (from its bits, before any comparison), the first out of
+ * [lo, hi] the field's status. Inline where the build optimises for speed,
+ * so each row of the table below becomes straight code with its range as
+ * constants (the table walk of state/fields.c cost about twice as many
+ * instructions at init). */
+static LVEC_HOT lvec_status lvec_reals_check(const lvec_real *v, int n, lvec_real lo, lvec_real hi,
+                                             lvec_status st)
+{
+    int i;
+    for (i = 0; i < n; i++) { /* bound: n <= 3 (a field's elements) */
+        if (!lvec_finite(v[i])) {
+            return LVEC_E_NONFINITE;
+        }
+        if (!(v[i] >= lo) || !(v[i] <= hi)) {
+            return st;
+        }
+    }
+    return LVEC_OK;
+}
+
+/* One row of the configuration's real fields (lvec_fields.h), in table order:
+ * the same fields, ranges and statuses as the descriptors of state/fields.c,
+ * from the same table. */
+#define LVEC_CFG_CHECK_ROW(type, name, count, lo, hi, st, ...)                                    \
+    if (rc == LVEC_OK) {                                                                           \
+        rc = lvec_reals_check(LVEC_FIRST(cfg->name, count), (count), LVEC_DOM(lo), LVEC_DOM(hi),  \
+                              (st));                                                               \
+    }
+
 /* Every field in its range and the relations between fields (the period's
  * agreement with mu, p, e is checked where the mean motion is formed, and
  * the principal moments of a tensor where it is diagonalised, state/
@@ -30,7 +60,8 @@ lvec_status LVEC_API(cfg_defaults)(lvec_cfg *cfg)
 static lvec_status lvec_cfg_check(const lvec_cfg *cfg)
 {
     const lvec_real *I = cfg->inertia_B;
-    const lvec_status rc = lvec_fields_check(cfg, lvec_cfg_fields, LVEC_NFIELDS(lvec_cfg_fields));
+    lvec_status rc = LVEC_OK;
+    LVEC_CFG_REAL_FIELDS(LVEC_CFG_CHECK_ROW, lvec_real)
     if (rc != LVEC_OK) {
         return rc;
     }
