@@ -568,6 +568,16 @@ static const field_row fields[] = {
     {"cfg.inertia_B[0]", FN_INIT_OMEGA, A(cfg.inertia_B[0]), LVEC_E_INERTIA},
     {"cfg.inertia_B[1]", FN_INIT_LT, A(cfg.inertia_B[1]), LVEC_E_INERTIA},
     {"cfg.inertia_B[2]", FN_INIT_OMEGA, A(cfg.inertia_B[2]), LVEC_E_INERTIA},
+    /* a subnormal product of inertia beside distinct moments: the principal
+     * frame is found without overflow (math/eigsym3.c) */
+    {"cfg.inertia_off_B[0]", FN_INIT_OMEGA, A(cfg.inertia_off_B[0]), LVEC_OK},
+    {"cfg.inertia_off_B[1]", FN_INIT_LT, A(cfg.inertia_off_B[1]), LVEC_OK},
+    {"cfg.inertia_off_B[2]", FN_INIT_OMEGA, A(cfg.inertia_off_B[2]), LVEC_OK},
+    /* k_B zero (body z) in the base arguments: a subnormal component makes
+     * it neither zero nor unit */
+    {"cfg.k_B[0]", FN_INIT_OMEGA, A(cfg.k_B[0]), LVEC_E_AXIS},
+    {"cfg.k_B[1]", FN_INIT_LT, A(cfg.k_B[1]), LVEC_E_AXIS},
+    {"cfg.k_B[2]", FN_INIT_OMEGA, A(cfg.k_B[2]), LVEC_E_AXIS},
     {"cfg.a0", FN_INIT_OMEGA, A(cfg.a0), LVEC_OK},
     {"cfg.a1", FN_INIT_LT, A(cfg.a1), LVEC_OK},
     {"cfg.r0", FN_INIT_OMEGA, A(cfg.r0), LVEC_E_R0},

@@ -71,7 +71,7 @@ static lvec_status lvec_cfg_check(const lvec_cfg *cfg)
     }
     {
         const lvec_real n2 = lvec_dot3(cfg->k_B, cfg->k_B);
-        if (n2 != LVEC_R(0.0) && !(lvec_abs(lvec_sqrt(n2) - LVEC_R(1.0)) <= LVEC_DOM(LVEC_AXIS_UNIT_TOL))) {
+        if (!lvec_axis_default(cfg) && !(lvec_abs(lvec_sqrt(n2) - LVEC_R(1.0)) <= LVEC_DOM(LVEC_AXIS_UNIT_TOL))) {
             return LVEC_E_AXIS;
         }
     }

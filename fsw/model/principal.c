@@ -32,12 +32,20 @@ typedef struct {
     lvec_real V[3][3]; /* [-] V[r][i]: body component r of principal axis i */
 } lvec_principal;
 
+/* True if the configuration leaves the torque axis to its default, body z:
+ * every component exactly zero (+-0). A non-zero k_B, however small, is a
+ * vector to check (lvec_cfg_check: unit within LVEC_AXIS_UNIT_TOL). */
+static bool lvec_axis_default(const lvec_cfg *cfg)
+{
+    return cfg->k_B[0] == LVEC_R(0.0) && cfg->k_B[1] == LVEC_R(0.0) && cfg->k_B[2] == LVEC_R(0.0);
+}
+
 /* k_B / |k_B|, or body z for k_B = 0 (cfg checked: zero or unit within
  * LVEC_AXIS_UNIT_TOL). */
 static void lvec_torque_axis_B(const lvec_cfg *cfg, lvec_real k[3])
 {
     const lvec_real n2 = lvec_dot3(cfg->k_B, cfg->k_B);
-    if (n2 == LVEC_R(0.0)) {
+    if (lvec_axis_default(cfg)) {
         k[0] = LVEC_R(0.0);
         k[1] = LVEC_R(0.0);
         k[2] = LVEC_R(1.0);
