@@ -212,6 +212,20 @@ static void spoil_q_huge(args *a) { a->q[1] = LVEC_REAL_MAX; }
 static void spoil_L_zero(args *a) { a->L[0] = a->L[2] = LVEC_R(0.0); }
 static void spoil_L_huge(args *a) { a->L[0] = LVEC_REAL_MAX; }
 static void spoil_I_big(args *a) { a->cfg.inertia_B[0] = LVEC_R(2.0e9); }
+/* J with Jxy = 2000 beside Jxx = 2000, Jyy = 1500: the 2x2 minor is negative */
+static void spoil_J_indefinite(args *a) { a->cfg.inertia_off_B[0] = LVEC_R(2000.0); }
+static void spoil_J_off_big(args *a) { a->cfg.inertia_off_B[2] = LVEC_R(-2.0e9); }
+/* Jxz = 1400 beside Jxx = 2000, Jzz = 1000 (Jyy = 1500): the principal
+ * moments are 1500 and 1500 +- 1486.6, positive but off the triangle
+ * inequality (2986.6 > 1500 + 13.4) */
+static void spoil_J_triangle(args *a) { a->cfg.inertia_off_B[1] = LVEC_R(1400.0); }
+static void spoil_k_short(args *a) { a->cfg.k_B[2] = LVEC_R(0.5); }
+static void spoil_k_big(args *a) { a->cfg.k_B[0] = LVEC_R(3.0); }
+static void spoil_k_near(args *a)
+{
+    a->cfg.k_B[1] = LVEC_R(0.6);
+    a->cfg.k_B[2] = LVEC_R(0.8) * (LVEC_R(1.0) + LVEC_R(2.0e-3)); /* |k| - 1 = 1.3e-3 */
+}
 static void spoil_p_small(args *a) { a->cfg.p = LVEC_R(0.5); }
 static void spoil_mu_big(args *a) { a->cfg.mu = LVEC_R(2.0e25); }
 static void spoil_r0_big(args *a) { a->cfg.r0 = LVEC_R(2.0e15); }
@@ -450,6 +464,15 @@ static const bad_row rows[] = {
     {"moments REAL_MAX/2", FN_INIT_OMEGA, spoil_I_huge, LVEC_E_INERTIA},
     {"moments REAL_MAX/2", FN_INIT_LT, spoil_I_huge, LVEC_E_INERTIA},
     {"I > 1e9 (domain)", FN_INIT_OMEGA, spoil_I_big, LVEC_E_INERTIA},
+    {"J indefinite (Jxy)", FN_INIT_OMEGA, spoil_J_indefinite, LVEC_E_INERTIA},
+    {"J indefinite (Jxy)", FN_INIT_LT, spoil_J_indefinite, LVEC_E_INERTIA},
+    {"|Jyz| > 1e9 (domain)", FN_INIT_OMEGA, spoil_J_off_big, LVEC_E_INERTIA},
+    {"principal moments off the triangle", FN_INIT_OMEGA, spoil_J_triangle, LVEC_E_TRIANGLE},
+    {"principal moments off the triangle", FN_INIT_LT, spoil_J_triangle, LVEC_E_TRIANGLE},
+    {"|k_B| = 0.5", FN_INIT_OMEGA, spoil_k_short, LVEC_E_AXIS},
+    {"|k_B| = 0.5", FN_INIT_LT, spoil_k_short, LVEC_E_AXIS},
+    {"k_B[0] = 3 (domain)", FN_INIT_OMEGA, spoil_k_big, LVEC_E_AXIS},
+    {"|k_B| - 1 = 1.3e-3", FN_INIT_OMEGA, spoil_k_near, LVEC_E_AXIS},
     {"Iy > 1e9 (domain)", FN_INIT_OMEGA, spoil_I1_big, LVEC_E_INERTIA},
     {"Iz > 1e9 (domain)", FN_INIT_LT, spoil_I2_big, LVEC_E_INERTIA},
     {"Iy > Ix + Iz", FN_INIT_OMEGA, spoil_tri_y, LVEC_E_TRIANGLE},
