@@ -46,11 +46,16 @@ const char *avg_status_key(lvec_status s)
 void AVG_CFG(const scenario_t *sc, lvec_cfg *cfg, lvec_real w[3], lvec_real q[4])
 {
     int i;
+    double J[3][3];
+    /* the scenario's tensor (diag(inertia_B) when given as moments, or when a
+     * caller filled only inertia_B); k_B as given (zero: body z) */
+    scenario_J(sc, J);
     lvec_cfg_defaults(cfg);
+    cfg->inertia_off_B[0] = (lvec_real)J[0][1];
+    cfg->inertia_off_B[1] = (lvec_real)J[0][2];
+    cfg->inertia_off_B[2] = (lvec_real)J[1][2];
     for (i = 0; i < 3; i++) {
-        /* J_B: the scenario's tensor (diag(inertia_B) when given as moments) */
-        cfg->inertia_B[i] = (lvec_real)sc->J_B[i];
-        cfg->inertia_off_B[i] = (lvec_real)sc->J_B[3 + i];
+        cfg->inertia_B[i] = (lvec_real)J[i][i];
         cfg->k_B[i] = (lvec_real)sc->k_B[i];
         w[i] = (lvec_real)sc->omega_B[i];
     }
