@@ -16,8 +16,16 @@
  *                      0: it is not (about 650 B of .text at -Os on M4F);
  *                      a link with -ffunction-sections and --gc-sections
  *                      drops it anyway from a program that does not call it.
+ *   LVEC_WITH_TENSOR   1 (default): any inertia tensor (cfg.inertia_off_B) and
+ *                      torque axis (cfg.k_B) are taken: the build diagonalises
+ *                      J (fsw/math/eigsym3.c) and works in its principal frame.
+ *                      0: only principal body axes (inertia_off_B zero) and a
+ *                      torque axis along a body axis (k_B zero, or +-x, +-y,
+ *                      +-z) are taken, anything else is LVEC_E_UNSUPPORTED;
+ *                      those inputs give bit-identical results in both
+ *                      settings. Saves about 2 KiB of .text at -Os on M4F.
  *                      docs/footprint.md's smallest module is built with
- *                      LVEC_WITH_A1=0 and LVEC_WITH_BATCH=0.
+ *                      LVEC_WITH_A1=0, LVEC_WITH_BATCH=0, LVEC_WITH_TENSOR=0.
  *
  * Precision is not an option: fsw/lvec_f32.c builds the float module
  * (lvec_f32_*), fsw/lvec_f64.c the double one (lvec_f64_*); compile either or
@@ -42,6 +50,9 @@
 #endif
 #ifndef LVEC_WITH_BATCH
 #define LVEC_WITH_BATCH 1
+#endif
+#ifndef LVEC_WITH_TENSOR
+#define LVEC_WITH_TENSOR 1
 #endif
 
 #define LVEC_KEPLER_ITER_F32 1

@@ -63,7 +63,7 @@
     X(LVEC_E_R0, "reference distance outside [1, 1e15] m")                                         \
     X(LVEC_E_SUN, "sun vector not unit, or more than 60 deg out of the orbit plane")               \
     X(LVEC_E_TIME, "time arithmetic would overflow, or too many revolutions from the anchor")      \
-    X(LVEC_E_UNSUPPORTED, "a1 != 0 in a build without the a1 solution (LVEC_WITH_A1 0)")           \
+    X(LVEC_E_UNSUPPORTED, "a1 != 0 without LVEC_WITH_A1, or a tensor or oblique k_B without LVEC_WITH_TENSOR")           \
     X(LVEC_E_QUAT, "quaternion not unit")                                                          \
     X(LVEC_E_STATE, "state not initialised, or of another precision or layout version")            \
     X(LVEC_E_RANGE, "a value or a derived quantity outside the module's range")                    \

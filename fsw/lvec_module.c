@@ -25,7 +25,9 @@
 #include "math/sincos.c"
 #include "math/atan2.c"
 #include "math/ellip.c"
+#if LVEC_WITH_TENSOR
 #include "math/eigsym3.c"
+#endif
 #if LVEC_WITH_A1
 #include "math/jacobi.c"
 #endif

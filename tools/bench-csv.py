@@ -10,7 +10,8 @@ Rows TARGET,PRECISION,NAME,VALUE (header line first), integers:
   - the host rows (build/bench/host.csv: throughput, RK4 step counts);
   - from the `make size` report (SIZE_TXT), per target and precision:
       size:text_os        .text of fsw/lvec_<p>.o + fsw/lvec_common.o, -Os
-      size:text_os_noa1   the same built with LVEC_WITH_A1=0 LVEC_WITH_BATCH=0
+      size:text_os_noa1   the same built with LVEC_WITH_A1=0 LVEC_WITH_BATCH=0 LVEC_WITH_TENSOR=0
+      size:text_os_a1     the same built with LVEC_WITH_BATCH=0 LVEC_WITH_TENSOR=0 (a1 in)
       size:text_o2        the same at -O2 (the library that is linked)
       size:rodata_os, size:rodata_os_noa1, size:data_bss_os   likewise
       stack:max_public    worst static stack over every public function, -O2
@@ -52,7 +53,7 @@ def main(argv):
             if len(fl) == 4:
                 rows.append((fl[0], fl[1], fl[2], int(fl[3])))
     for t, p in size_txt.TARGETS:
-        for build, sfx in (("Os", "_os"), ("Os-noa1", "_os_noa1"), ("O2", "_o2")):
+        for build, sfx in (("Os", "_os"), ("Os-noa1", "_os_noa1"), ("Os-a1", "_os_a1"), ("O2", "_o2")):
             tot = rep.sect.get((t, p, build), {}).get("TOTAL")
             if tot is None:
                 sys.exit("bench-csv: no section sizes for %s %s -%s in %s" % (t, p, build, argv[1]))

@@ -3,7 +3,8 @@
 # Usage: tools/size-report.sh [BUILD_DIR]     (default build; needs `make cross` objects)
 # For each target (m4f, rv32) and precision (f32, f64), and each build of the
 # module - -Os (fsw-Os/), -O2 (fsw/, the library that is linked and benched)
-# and -Os with LVEC_WITH_A1=0 LVEC_WITH_BATCH=0 (fsw-Os-noa1/, the smallest module) - the objects of that precision's
+# -Os with LVEC_WITH_A1=0 LVEC_WITH_BATCH=0 LVEC_WITH_TENSOR=0 (fsw-Os-noa1/, the smallest module)
+# and -Os with a1 but LVEC_WITH_BATCH=0 LVEC_WITH_TENSOR=0 (fsw-Os-a1/) - the objects of that precision's
 # library, fsw/lvec_<p>.o (the unity translation unit) and fsw/lvec_common.o:
 #   - .text/.rodata/.data/.bss bytes per object and in total (from `size -A`,
 #     sections summed by prefix; -ffunction-sections names them .text.<fn>);
@@ -27,11 +28,12 @@ for t in m4f rv32; do
   # shellcheck disable=SC2086
   libgcc=$($pre-gcc $arch -print-libgcc-file-name)
   for p in f32 f64; do
-    for o in Os O2 Os-noa1; do
+    for o in Os O2 Os-noa1 Os-a1; do
       case $o in
         Os) d=$b/$t/$p/fsw-Os ;;
         O2) d=$b/$t/$p/fsw ;;
         Os-noa1) d=$b/$t/$p/fsw-Os-noa1 ;;
+        Os-a1) d=$b/$t/$p/fsw-Os-a1 ;;
       esac
       objs=("$d/lvec_$p.o" "$d/lvec_common.o")
       for f in "${objs[@]}"; do

@@ -7,7 +7,7 @@ Used by tools/bench-csv.py and tools/footprint.py:
     rep.stat[(t, p, build, fn)]    (bytes, exact, path) of the static worst case
     rep.paint[(t, p, fn)]          bytes measured by painting (-O2 library)
 
-t in m4f/rv32, p in f32/f64, build in Os/O2/Os-noa1; fn is the short name
+t in m4f/rv32, p in f32/f64, build in Os/O2/Os-noa1/Os-a1; fn is the short name
 of a public function (lvec_predict for lvec_f32_predict, lvec_crc32 as is).
 """
 import re
@@ -22,7 +22,7 @@ PUBLIC = ["lvec_cfg_defaults", "lvec_init_omega", "lvec_init_lt", "lvec_predict"
           "lvec_crc32"]
 PREDICT_FAMILY = ["lvec_predict", "lvec_predict_angles", "lvec_predict_sun", "lvec_sun_check"]
 TARGETS = [("m4f", "f32"), ("m4f", "f64"), ("rv32", "f32"), ("rv32", "f64")]
-BUILDS = ["Os", "O2", "Os-noa1"]
+BUILDS = ["Os", "O2", "Os-noa1", "Os-a1"]
 
 
 def short(name):

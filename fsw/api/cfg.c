@@ -23,12 +23,15 @@ lvec_status LVEC_API(cfg_defaults)(lvec_cfg *cfg)
     return LVEC_OK;
 }
 
+#ifndef __OPTIMIZE_SIZE__
 /* The elements of one real field: the first that is not finite gives
  * LVEC_E_NONFINITE (from its bits, before any comparison), the first out of
- * [lo, hi] the field's status. Inline where the build optimises for speed,
- * so each row of the table below becomes straight code with its range as
- * constants (the table walk of state/fields.c cost about twice as many
- * instructions at init). */
+ * [lo, hi] the field's status. Where the build optimises for speed it is
+ * inline, and each row of the table below becomes straight code with its
+ * range as constants (the table walk of state/fields.c costs about twice as
+ * many instructions at init); at -Os the walk is used, which is smaller.
+ * Both come from the same table rows, in the same order, with the same
+ * statuses. */
 static LVEC_HOT lvec_status lvec_reals_check(const lvec_real *v, int n, lvec_real lo, lvec_real hi,
                                              lvec_status st)
 {
@@ -53,6 +56,8 @@ static LVEC_HOT lvec_status lvec_reals_check(const lvec_real *v, int n, lvec_rea
                               (st));                                                               \
     }
 
+#endif
+
 /* Every field in its range and the relations between fields (the period's
  * agreement with mu, p, e is checked where the mean motion is formed, and
  * the principal moments of a tensor where it is diagonalised, state/
@@ -60,8 +65,14 @@ static LVEC_HOT lvec_status lvec_reals_check(const lvec_real *v, int n, lvec_rea
 static lvec_status lvec_cfg_check(const lvec_cfg *cfg)
 {
     const lvec_real *I = cfg->inertia_B;
+#ifdef __OPTIMIZE_SIZE__
+    /* -Os: the descriptor walk of state/fields.c (one loop, the ranges in
+     * the table: about 400 B smaller than the rows as code) */
+    const lvec_status rc = lvec_fields_check(cfg, lvec_cfg_fields, LVEC_NFIELDS(lvec_cfg_fields));
+#else
     lvec_status rc = LVEC_OK;
     LVEC_CFG_REAL_FIELDS(LVEC_CFG_CHECK_ROW, lvec_real)
+#endif
     if (rc != LVEC_OK) {
         return rc;
     }
@@ -78,6 +89,11 @@ static lvec_status lvec_cfg_check(const lvec_cfg *cfg)
 #if !LVEC_WITH_A1
     if (cfg->a1 != LVEC_R(0.0)) {
         return LVEC_E_UNSUPPORTED;
+    }
+#endif
+#if !LVEC_WITH_TENSOR
+    if (!lvec_body_form(cfg)) {
+        return LVEC_E_UNSUPPORTED; /* a tensor or an oblique axis: LVEC_WITH_TENSOR 1 */
     }
 #endif
     return LVEC_OK;

@@ -69,13 +69,6 @@ lvec_status LVEC_API(init_lt)(lvec_state *st, const lvec_cfg *cfg, const lvec_re
     return lvec_init_from(st, cfg, L_O, T, cos_lk, t0);
 }
 
-/* True if the unit k lies on a body axis (two components zero). */
-static bool lvec_on_body_axis(const lvec_real k[3])
-{
-    const bool z0 = (k[0] == LVEC_R(0.0)), z1 = (k[1] == LVEC_R(0.0)), z2 = (k[2] == LVEC_R(0.0));
-    return (z0 && z1) || (z0 && z2) || (z1 && z2);
-}
-
 /*
  * cos_lk of a body state: l.k, except that where l circulates about a
  * principal axis c with k_c != 0 it carries the sign of F, that of
@@ -89,13 +82,18 @@ static bool lvec_on_body_axis(const lvec_real k[3])
 static LVEC_COLD lvec_status lvec_init_cos_lk(const lvec_cfg *cfg, const lvec_real L_B[3],
                                               lvec_real L, lvec_real T, lvec_real *cos_lk)
 {
-    lvec_principal pf;
     lvec_real kb[3], c;
+#if LVEC_WITH_TENSOR
+    lvec_principal pf;
     int ax;
     lvec_status rc;
+#endif
+#if !LVEC_WITH_TENSOR
+    (void)T; /* the polhode's circulation axis is needed for an oblique k only */
+#endif
     lvec_torque_axis_B(cfg, kb);
     if (kb[0] == LVEC_R(0.0) && kb[1] == LVEC_R(0.0) && kb[2] == LVEC_R(1.0)) {
-        c = L_B[2] / L; /* body z: |L_B[2]| <= L but for rounding */
+        c = L_B[2] / L; /* body z (the paper's form, bit for bit: -0 stays -0) */
     } else {
         c = lvec_dot3(L_B, kb) / L;
     }
@@ -104,6 +102,7 @@ static LVEC_COLD lvec_status lvec_init_cos_lk(const lvec_cfg *cfg, const lvec_re
         *cos_lk = c; /* k on a principal axis: l.k has F's sign (the paper's form) */
         return LVEC_OK;
     }
+#if LVEC_WITH_TENSOR /* else the configuration check refused any other form */
     rc = lvec_principal_of(cfg, &pf);
     if (rc != LVEC_OK) {
         return rc;
@@ -117,6 +116,7 @@ static LVEC_COLD lvec_status lvec_init_cos_lk(const lvec_cfg *cfg, const lvec_re
             c = (c == LVEC_R(0.0)) ? -LVEC_REAL_MIN : -c;
         }
     }
+#endif
     *cos_lk = c;
     return LVEC_OK;
 }
@@ -125,15 +125,19 @@ static LVEC_COLD lvec_status lvec_init_cos_lk(const lvec_cfg *cfg, const lvec_re
  * paper's form, bit for bit). */
 static void lvec_inertia_times(const lvec_cfg *cfg, const lvec_real omega_B[3], lvec_real L_B[3])
 {
-    const lvec_real *d = cfg->inertia_B, *o = cfg->inertia_off_B;
-    if (lvec_body_principal(cfg)) {
-        L_B[0] = d[0] * omega_B[0];
-        L_B[1] = d[1] * omega_B[1];
-        L_B[2] = d[2] * omega_B[2];
-    } else {
+    const lvec_real *d = cfg->inertia_B;
+#if LVEC_WITH_TENSOR
+    const lvec_real *o = cfg->inertia_off_B;
+    if (!lvec_body_principal(cfg)) {
         L_B[0] = d[0] * omega_B[0] + o[0] * omega_B[1] + o[1] * omega_B[2];
         L_B[1] = o[0] * omega_B[0] + d[1] * omega_B[1] + o[2] * omega_B[2];
         L_B[2] = o[1] * omega_B[0] + o[2] * omega_B[1] + d[2] * omega_B[2];
+    } else
+#endif
+    {
+        L_B[0] = d[0] * omega_B[0];
+        L_B[1] = d[1] * omega_B[1];
+        L_B[2] = d[2] * omega_B[2];
     }
 }
 

@@ -247,6 +247,7 @@ static LVEC_COLD lvec_status lvec_polhode_avg(const lvec_real I_P[3], const lvec
     return LVEC_OK;
 }
 
+#if LVEC_WITH_TENSOR /* init's sign rule for an oblique k needs it */
 /*
  * The principal axis about which l circulates for (I_P, D) - the axis whose
  * component of l keeps its sign - as an index into I_P, or -1 where l does
@@ -266,3 +267,4 @@ static int lvec_polhode_axis(const lvec_real I_P[3], lvec_real D)
     }
     return (in.D > in.I[1]) ? pos[2] : pos[0];
 }
+#endif

@@ -64,6 +64,25 @@ static bool lvec_body_principal(const lvec_cfg *cfg)
            cfg->inertia_off_B[2] == LVEC_R(0.0);
 }
 
+/* True if the unit k lies on a body axis (two components zero). */
+static bool lvec_on_body_axis(const lvec_real k[3])
+{
+    const bool z0 = (k[0] == LVEC_R(0.0)), z1 = (k[1] == LVEC_R(0.0)), z2 = (k[2] == LVEC_R(0.0));
+    return (z0 && z1) || (z0 && z2) || (z1 && z2);
+}
+
+#if !LVEC_WITH_TENSOR
+/* True if the configuration is of the form every build takes (principal
+ * body axes, k along a body axis): LVEC_WITH_TENSOR 0 takes no other. */
+static bool lvec_body_form(const lvec_cfg *cfg)
+{
+    lvec_real kb[3];
+    lvec_torque_axis_B(cfg, kb);
+    return lvec_body_principal(cfg) && lvec_on_body_axis(kb);
+}
+#endif
+
+#if LVEC_WITH_TENSOR
 /* Equal eigenvalues to rounding: each close pair set to its mean. */
 static void lvec_eig_ties(lvec_real w[3])
 {
@@ -80,14 +99,22 @@ static void lvec_eig_ties(lvec_real w[3])
     }
 }
 
+#endif
+
 /* The principal frame of a checked configuration: LVEC_OK, LVEC_E_INERTIA
  * or LVEC_E_TRIANGLE (p written only on LVEC_OK). */
 static LVEC_COLD lvec_status lvec_principal_of(const lvec_cfg *cfg, lvec_principal *p)
 {
-    lvec_real kb[3], a[3][3], w[3], v[3][3];
+    lvec_real kb[3];
     int i, j;
+#if LVEC_WITH_TENSOR
+    lvec_real a[3][3], w[3], v[3][3];
+#endif
     lvec_torque_axis_B(cfg, kb);
-    if (lvec_body_principal(cfg)) {
+#if LVEC_WITH_TENSOR
+    if (lvec_body_principal(cfg))
+#endif
+    {
         for (i = 0; i < 3; i++) {     /* bound: 3 */
             p->I[i] = cfg->inertia_B[i];
             p->k[i] = kb[i];
@@ -97,6 +124,7 @@ static LVEC_COLD lvec_status lvec_principal_of(const lvec_cfg *cfg, lvec_princip
         }
         return LVEC_OK;
     }
+#if LVEC_WITH_TENSOR
     for (i = 0; i < 3; i++) { /* bound: 3 */
         a[i][i] = cfg->inertia_B[i];
     }
@@ -124,4 +152,5 @@ static LVEC_COLD lvec_status lvec_principal_of(const lvec_cfg *cfg, lvec_princip
         }
     }
     return LVEC_OK;
+#endif
 }
