@@ -84,13 +84,15 @@ endef
 $(foreach v,$(VARIANTS),$(eval $(call VARIANT_RULES,$(v))))
 
 # ---- host CLI: links the float and the double flight module ------------------
-CLI_OBJ := $(HOST)/f64/obj/sim_host/main.o \
+# the precision-compiled host files of the float module (the double ones are in f64/libsim.a)
+SIM_F32_OBJ := $(HOST)/f32/obj/sim_host/module_init.o
+CLI_OBJ := $(HOST)/f64/obj/sim_host/main.o $(SIM_F32_OBJ) \
            $(HOST)/f32/obj/sim_host/avg_run.o $(HOST)/f64/obj/sim_host/avg_run.o
 $(HOST)/lvec-sim: $(CLI_OBJ) $(HOST)/f64/libsim.a $(HOST)/f64/liblvec.a
 	$(Q)$(CC) -Wl,--start-group $^ -Wl,--end-group -lm -lpthread -o $@
 
 # ---- accuracy of the flight module (docs/accuracy.md) ------------------------
-ACC_OBJ := $(HOST)/f64/obj/sim_host/accuracy.o \
+ACC_OBJ := $(HOST)/f64/obj/sim_host/accuracy.o $(SIM_F32_OBJ) \
            $(HOST)/f32/obj/sim_host/avg_run.o $(HOST)/f64/obj/sim_host/avg_run.o
 $(HOST)/lvec-accuracy: $(ACC_OBJ) $(HOST)/f64/libtsup.a $(HOST)/f64/libsim.a $(HOST)/f64/liblvec.a
 	$(Q)$(CC) -Wl,--start-group $^ -Wl,--end-group -lm -lpthread -o $@

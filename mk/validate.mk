@@ -11,7 +11,7 @@ VAL_MC ?= 100
 N ?= 200
 SEED ?= 20240601
 
-VAL_OBJ := $(HOST)/f64/obj/sim_host/validate.o $(HOST)/f64/obj/sim_host/montecarlo.o \
+VAL_OBJ := $(HOST)/f64/obj/sim_host/validate.o $(HOST)/f64/obj/sim_host/montecarlo.o $(SIM_F32_OBJ) \
            $(HOST)/f32/obj/sim_host/avg_run.o $(HOST)/f64/obj/sim_host/avg_run.o
 $(HOST)/lvec-validate: $(VAL_OBJ) $(HOST)/f64/libtsup.a $(HOST)/f64/libsim.a $(HOST)/f32/liblvec.a $(HOST)/f64/liblvec.a
 	$(Q)$(CC) -Wl,--start-group $^ -Wl,--end-group -lm -lpthread -o $@

@@ -17,6 +17,7 @@
 #include <string.h>
 
 #include "avg_run.h"
+#include "module_init.h"
 #include "ref_avg.h"
 #include "scenario.h"
 
@@ -191,9 +192,9 @@ int main(int argc, char **argv)
                         fprintf(stderr, "lvec-accuracy: %s\n", err);
                         return 2;
                     }
-                    nu0 = ref_nu_at(avg_time_ms(sc.t_start), 0, MU_SUN, sc.p, sc.e);
+                    nu0 = ref_nu_at(module_time_ms(sc.t_start), 0, MU_SUN, sc.p, sc.e);
                     for (k = 0; k < d.n; k++) {
-                        long double nu = ref_nu_at(avg_time_ms(d.rows[k].t), 0, MU_SUN, sc.p, sc.e), lx[3];
+                        long double nu = ref_nu_at(module_time_ms(d.rows[k].t), 0, MU_SUN, sc.p, sc.e), lx[3];
                         double lxd[3];
                         ref_closed(l0, nu0, nu, kx, lx);
                         lxd[0] = (double)lx[0];

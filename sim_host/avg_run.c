@@ -7,19 +7,16 @@
 #include <stdio.h>
 
 #include "lvec_short.h"
+#include "module_init.h"
 
 #if LVEC_DOUBLE
 #define AVG_RUN avg_run_f64
+#define MODULE_INIT module_init_f64
 #else
 #define AVG_RUN avg_run_f32
+#define MODULE_INIT module_init_f32
 #endif
 
-#if LVEC_DOUBLE
-long long avg_time_ms(double t_s)
-{
-    return llround(t_s * 1000.0);
-}
-#endif
 
 static const char *status_key(lvec_status s)
 {
@@ -49,38 +46,16 @@ int AVG_RUN(const scenario_t *sc, avg_row_fn fn, void *ctx, avg_info_t *info, ch
     lvec_out out;
     lvec_angles ang;
     lvec_diagnostics dg;
-    lvec_real w[3], q[4];
     lvec_status rc;
     long n = scenario_rows(sc), k;
     int i;
-    lvec_cfg_defaults(&cfg);
-    for (i = 0; i < 3; i++) {
-        cfg.inertia_B[i] = (lvec_real)sc->inertia_B[i];
-        w[i] = (lvec_real)sc->omega_B[i];
-    }
-    for (i = 0; i < 4; i++) {
-        q[i] = (lvec_real)sc->q_BO[i];
-    }
-    cfg.a0 = (lvec_real)sc->a0;
-    cfg.a1 = (lvec_real)sc->a1;
-    cfg.r0 = (lvec_real)sc->r0;
-    cfg.mu = (lvec_real)sc->mu;
-    cfg.p = (lvec_real)sc->p;
-    cfg.e = (lvec_real)sc->e;
-    cfg.t_peri = avg_time_ms(sc->t_peri);
-    /* the anomalistic period, computed here in double, as ground would upload it */
-    {
-        double mm = sqrt(sc->mu / (sc->p * sc->p * sc->p)) * pow(1.0 - sc->e * sc->e, 1.5);
-        double P = 2.0 * M_PI / mm * 1e9;
-        cfg.period_ns = (P > 1e6 && P < 4.0e18) ? (uint64_t)llround(P) : 0u;
-    }
-    rc = lvec_init_omega(&st, &cfg, w, q, avg_time_ms(sc->t_start));
+    rc = MODULE_INIT(sc, &cfg, &st);
     if (rc != LVEC_OK) {
         snprintf(err, errlen, "%s (%s)", status_key(rc), lvec_status_name(rc));
         return 2;
     }
     /* pre-flight: both ends of the grid must be predictable, so no partial CSV */
-    if (lvec_predict(&st, avg_time_ms(sc->t_end), &out) != LVEC_OK) {
+    if (lvec_predict(&st, module_time_ms(sc->t_end), &out) != LVEC_OK) {
         snprintf(err, errlen, "t_end: beyond the module's time range from t_start (re-anchor)");
         return 2;
     }
@@ -101,7 +76,7 @@ int AVG_RUN(const scenario_t *sc, avg_row_fn fn, void *ctx, avg_info_t *info, ch
     for (k = 0; k < n; k++) {
         avg_row_t r;
         double t = sc->t_start + (double)k * sc->dt;
-        rc = lvec_predict_angles(&st, avg_time_ms(t), &out, &ang);
+        rc = lvec_predict_angles(&st, module_time_ms(t), &out, &ang);
         if (rc != LVEC_OK) {
             snprintf(err, errlen, "t_end: prediction failed at t = %.17g (%s)", t,
                      lvec_status_name(rc));

@@ -36,7 +36,4 @@ int avg_run_f32(const scenario_t *sc, avg_row_fn fn, void *ctx, avg_info_t *info
 int avg_run_f64(const scenario_t *sc, avg_row_fn fn, void *ctx, avg_info_t *info, char *err,
                 size_t errlen);
 
-/* Mission time [ms] of a time in seconds (rounded to the nearest ms). */
-long long avg_time_ms(double t_s);
-
 #endif

@@ -1,0 +1,43 @@
+/*
+ * module_init.c - a scenario's configuration and initial state of the flight
+ * module (see module_init.h), compiled per precision.
+ */
+#include "module_init.h"
+
+#include <math.h>
+
+#include "lvec_short.h"
+
+#if LVEC_DOUBLE
+#define MODULE_INIT module_init_f64
+#else
+#define MODULE_INIT module_init_f32
+#endif
+
+lvec_status MODULE_INIT(const scenario_t *sc, lvec_cfg *cfg, lvec_state *st)
+{
+    lvec_real w[3], q[4];
+    int i;
+    lvec_cfg_defaults(cfg);
+    for (i = 0; i < 3; i++) {
+        cfg->inertia_B[i] = (lvec_real)sc->inertia_B[i];
+        w[i] = (lvec_real)sc->omega_B[i];
+    }
+    for (i = 0; i < 4; i++) {
+        q[i] = (lvec_real)sc->q_BO[i];
+    }
+    cfg->a0 = (lvec_real)sc->a0;
+    cfg->a1 = (lvec_real)sc->a1;
+    cfg->r0 = (lvec_real)sc->r0;
+    cfg->mu = (lvec_real)sc->mu;
+    cfg->p = (lvec_real)sc->p;
+    cfg->e = (lvec_real)sc->e;
+    cfg->t_peri = module_time_ms(sc->t_peri);
+    /* the anomalistic period, computed here in double, as ground would upload it */
+    {
+        double mm = sqrt(sc->mu / (sc->p * sc->p * sc->p)) * pow(1.0 - sc->e * sc->e, 1.5);
+        double P = 2.0 * M_PI / mm * 1e9;
+        cfg->period_ns = (P > 1e6 && P < 4.0e18) ? (uint64_t)llround(P) : 0u;
+    }
+    return lvec_init_omega(st, cfg, w, q, module_time_ms(sc->t_start));
+}

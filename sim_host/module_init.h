@@ -1,0 +1,24 @@
+/*
+ * module_init.h - the flight module's configuration and initial state of a
+ * scenario, as ground would form them: every field from the scenario, the
+ * integer anomalistic period computed in double, lvec_init_omega at t_start.
+ * module_init.c is compiled once per precision of the flight module
+ * (module_init_f32, module_init_f64); lvec-sim's averaged model, its --fit
+ * and the estimator tests share it.
+ */
+#ifndef LVEC_MODULE_INIT_H
+#define LVEC_MODULE_INIT_H
+
+#include <math.h>
+
+#include "lvec.h"
+#include "scenario.h"
+
+/* Mission time [ms] of a time in seconds (rounded to the nearest ms). */
+static inline long long module_time_ms(double t_s) { return llround(t_s * 1000.0); }
+
+/* cfg from the scenario, then st = lvec_init_omega at t_start: its status. */
+lvec_status module_init_f32(const scenario_t *sc, lvec_f32_cfg *cfg, lvec_f32_state *st);
+lvec_status module_init_f64(const scenario_t *sc, lvec_f64_cfg *cfg, lvec_f64_state *st);
+
+#endif
