@@ -27,8 +27,9 @@
  * A state is opaque storage of a public size: only the calls below read or
  * write it, and lvec_*_diag reports its contents for telemetry. Every call
  * returns a status; on any status but LVEC_OK every object the caller passed
- * is left byte-for-byte as it was, and no output with NaN or Inf is ever
- * returned with LVEC_OK.
+ * is left byte-for-byte as it was (one exception: LVEC_REJECTED of
+ * lvec_*_est_update counts the refusal in the estimator), and no output with
+ * NaN or Inf is ever returned with LVEC_OK.
  *
  * Model assumptions (docs/theory.md, docs/interface.md): a rigid body whose
  * inertia_B are the principal moments and whose body z is the symmetry axis of
@@ -78,6 +79,17 @@ typedef enum lvec_regime {
 #define LVEC_FLAG_A1_EQUILIBRIUM 0x40u  /**< a1: l sits at a relative equilibrium */
 #define LVEC_FLAG_A1_NEAR_SEP 0x80u     /**< a1: near a separatrix of the averaged motion */
 
+/** Flag bits of a prediction's derivatives (lvec_*_jac.flags). */
+#define LVEC_JAC_F_SPLIT 0x01u  /**< kappa1 != 0: derivatives of the splitting propagation (docs/estimation.md) */
+#define LVEC_JAC_F_COARSE 0x02u /**< the splitting's substeps were capped: below its accuracy rule */
+
+/** Flag bits of the estimator (lvec_*_est_out.flags). */
+#define LVEC_EST_F_A1 0x01u       /**< kappa1 (a1) is estimated */
+#define LVEC_EST_F_A0_UNOBS 0x02u /**< F = 0: a0 does not act (kappa0 = 0) and is not estimated */
+#define LVEC_EST_F_A1_UNOBS 0x04u /**< G = 0 with estimate_a1: a1 does not act, not estimated */
+#define LVEC_EST_F_COARSE 0x08u   /**< the last propagation's splitting substeps were capped */
+#define LVEC_EST_F_REJ_RUN 0x10u  /**< 8 or more refusals in a row: consider a re-init */
+
 /* ---- the records of each precision, from the tables of lvec_fields.h ---- */
 
 /** Module configuration. Fill it after lvec_f32_cfg_defaults(). */
@@ -106,6 +118,24 @@ typedef struct lvec_f64_sun_chk { LVEC_SUNCHK_FIELDS(LVEC_DECLARE_FIELD, double)
 typedef struct lvec_f32_diagnostics { LVEC_DIAG_FIELDS(LVEC_DECLARE_FIELD, float) } lvec_f32_diagnostics;
 typedef struct lvec_f64_diagnostics { LVEC_DIAG_FIELDS(LVEC_DECLARE_FIELD, double) } lvec_f64_diagnostics;
 
+/** A prediction's derivatives (lvec_*_predict_jac). */
+typedef struct lvec_f32_jac { LVEC_JAC_FIELDS(LVEC_DECLARE_FIELD, float) } lvec_f32_jac;
+typedef struct lvec_f64_jac { LVEC_JAC_FIELDS(LVEC_DECLARE_FIELD, double) } lvec_f64_jac;
+
+/** The estimator's configuration. Fill it after lvec_f32_est_cfg_defaults(). */
+typedef struct lvec_f32_est_cfg {
+    LVEC_EST_CFG_INT_FIELDS(LVEC_DECLARE_FIELD)
+    LVEC_EST_CFG_REAL_FIELDS(LVEC_DECLARE_FIELD, float)
+} lvec_f32_est_cfg;
+typedef struct lvec_f64_est_cfg {
+    LVEC_EST_CFG_INT_FIELDS(LVEC_DECLARE_FIELD)
+    LVEC_EST_CFG_REAL_FIELDS(LVEC_DECLARE_FIELD, double)
+} lvec_f64_est_cfg;
+
+/** The estimate (lvec_*_est_get). */
+typedef struct lvec_f32_est_out { LVEC_EST_OUT_FIELDS(LVEC_DECLARE_FIELD, float) } lvec_f32_est_out;
+typedef struct lvec_f64_est_out { LVEC_EST_OUT_FIELDS(LVEC_DECLARE_FIELD, double) } lvec_f64_est_out;
+
 /*
  * Module state: caller-owned storage of a fixed size, 8-byte aligned, plain
  * data (put it anywhere, copy it with memcpy). Its contents are private
@@ -122,6 +152,17 @@ typedef struct lvec_f64_diagnostics { LVEC_DIAG_FIELDS(LVEC_DECLARE_FIELD, doubl
 #endif
 typedef struct lvec_f32_state { uint64_t opaque[LVEC_F32_STATE_SIZE / 8u]; } lvec_f32_state;
 typedef struct lvec_f64_state { uint64_t opaque[LVEC_F64_STATE_SIZE / 8u]; } lvec_f64_state;
+
+/*
+ * Estimator: caller-owned storage of a fixed size, 8-byte aligned, plain data,
+ * private contents (fsw/est/layout.h) with an identity word and an integrity
+ * check like a state's blocks; read it through lvec_*_est_get. The same size
+ * with and without LVEC_WITH_A1 (checked at compile time in fsw/est/layout.h).
+ */
+#define LVEC_F32_EST_SIZE 152u
+#define LVEC_F64_EST_SIZE 248u
+typedef struct lvec_f32_est { uint64_t opaque[LVEC_F32_EST_SIZE / 8u]; } lvec_f32_est;
+typedef struct lvec_f64_est { uint64_t opaque[LVEC_F64_EST_SIZE / 8u]; } lvec_f64_est;
 
 /** Bytes of a checkpoint: 12-byte header, configuration, anchor, CRC-32 (docs/interface.md). */
 #define LVEC_F32_CKPT_SIZE 116u
@@ -245,6 +286,85 @@ lvec_status lvec_f32_checkpoint(const lvec_f32_state *st, uint8_t *buf, size_t l
  */
 lvec_status lvec_f32_restore(lvec_f32_state *st, const uint8_t *buf, size_t len);
 
+/**
+ * The prediction at t (as lvec_f32_predict) and its derivatives with respect
+ * to the anchor's l0 on its tangent plane (d1 along jac->b1_O, d2 along
+ * jac->b2_O, in radians), kappa0 and kappa1 (docs/estimation.md). With
+ * kappa1 = 0 every column is in closed form, at any t the prediction
+ * accepts; with kappa1 != 0 (LVEC_JAC_F_SPLIT) out is the exact elliptic
+ * solution and the derivatives are those of the second-order splitting over
+ * |nu(t) - nu0| <= 64 rad, with at most 64 substeps (LVEC_JAC_F_COARSE when
+ * its accuracy rule wanted more).
+ * @retval LVEC_OK
+ * @retval LVEC_E_NULL, LVEC_E_STATE, LVEC_E_CORRUPT (any block), LVEC_E_TIME (as
+ *         lvec_f32_predict), LVEC_E_RANGE (kappa1 != 0 and more than 64 rad of nu
+ *         from the anchor)
+ */
+lvec_status lvec_f32_predict_jac(const lvec_f32_state *st, lvec_time_t t, lvec_f32_out *out,
+                                 lvec_f32_jac *jac);
+
+/**
+ * Fill ecfg with zeros and the defaults (sigma_l0 1e-2 rad, gate 25).
+ * @retval LVEC_OK
+ * @retval LVEC_E_NULL ecfg is NULL
+ */
+lvec_status lvec_f32_est_cfg_defaults(lvec_f32_est_cfg *ecfg);
+
+/**
+ * Set up the estimator from an initialised predictor state st (its orbit,
+ * F, G, r0^2/sqrt(mu p), |L|, and its anchor: l at t0 as the a priori l,
+ * with ecfg->sigma_l0) and the a priori torque of ecfg. st is not changed.
+ * The estimator keeps a copy of the orbit; st's a0 and a1 are not read.
+ * @retval LVEC_OK
+ * @retval LVEC_E_NULL, LVEC_E_STATE, LVEC_E_CORRUPT (st), LVEC_E_NONFINITE,
+ *         LVEC_E_RANGE (a field of ecfg outside its range, or a priori kappa
+ *         or its sigma beyond 1000), LVEC_E_UNSUPPORTED (estimate_a1 or a1 != 0
+ *         in a build with LVEC_WITH_A1 0)
+ */
+lvec_status lvec_f32_est_init(lvec_f32_est *est, const lvec_f32_state *st,
+                              const lvec_f32_est_cfg *ecfg);
+
+/**
+ * One measured unit l_meas_O (OXYZ, | |l| - 1 | <= 1e-3; normalised) with
+ * angular noise sigma [rad] per tangent axis at time t, not before the
+ * estimate's epoch: the propagation to t, then the Kalman update, and the
+ * epoch moves to t.
+ * @retval LVEC_OK        accepted
+ * @retval LVEC_REJECTED  refused by the gate (squared Mahalanobis distance
+ *         above ecfg.gate, or more than 60 deg off): the refusal is counted
+ *         (n_rejected, rej_run, LVEC_EST_F_REJ_RUN) and nothing else changes.
+ *         This is the one status other than LVEC_OK that writes the caller's object.
+ * @retval LVEC_E_NULL, LVEC_E_STATE, LVEC_E_CORRUPT (est), LVEC_E_NONFINITE,
+ *         LVEC_E_RANGE (not unit; sigma outside [1e-9, 0.1]; with kappa1 != 0 more
+ *         than 64 rad of nu from the epoch), LVEC_E_TIME (before the epoch, time
+ *         overflow, more than 1000 orbits), LVEC_E_NUMERIC: est unchanged
+ */
+lvec_status lvec_f32_est_update(lvec_f32_est *est, lvec_time_t t, const float l_meas_O[3],
+                                float sigma);
+
+/**
+ * The estimate at its epoch: l, a0, a1 and their covariance.
+ * @retval LVEC_OK
+ * @retval LVEC_E_NULL, LVEC_E_STATE, LVEC_E_CORRUPT
+ */
+lvec_status lvec_f32_est_get(const lvec_f32_est *est, lvec_f32_est_out *out);
+
+/**
+ * The predictor state with the estimate in it, for the normal prediction
+ * calls: st_out is built (through the path of init) from st_in's kept
+ * configuration with a0 and a1 replaced by the estimator's (st_in's own where
+ * F or G is 0) and anchored at the estimate's epoch on the estimated l; |L|,
+ * D and cos_lz are st_in's. st_out may be st_in; otherwise they must not
+ * overlap. st_in must be the state the estimator was initialised from, or
+ * one made by this call from it (same orbit, F, G, |L|).
+ * @retval LVEC_OK
+ * @retval LVEC_E_NULL, LVEC_E_STATE (est or st_in; st_in of another orbit or body),
+ *         LVEC_E_CORRUPT, LVEC_E_RANGE (an estimated a0 or a1 beyond 1000 N m),
+ *         and the statuses of the build (as lvec_f32_reanchor_l): st_out unchanged
+ */
+lvec_status lvec_f32_est_state(const lvec_f32_est *est, const lvec_f32_state *st_in,
+                               lvec_f32_state *st_out);
+
 /* ---- the double module (fsw/lvec_f64.c): the same calls in double ------- */
 
 lvec_status lvec_f64_cfg_defaults(lvec_f64_cfg *cfg);
@@ -264,6 +384,16 @@ lvec_status lvec_f64_reanchor_l(lvec_f64_state *st, const double L_O[3], lvec_ti
 lvec_status lvec_f64_diag(const lvec_f64_state *st, lvec_f64_diagnostics *diag);
 lvec_status lvec_f64_checkpoint(const lvec_f64_state *st, uint8_t *buf, size_t len, size_t *used);
 lvec_status lvec_f64_restore(lvec_f64_state *st, const uint8_t *buf, size_t len);
+lvec_status lvec_f64_predict_jac(const lvec_f64_state *st, lvec_time_t t, lvec_f64_out *out,
+                                 lvec_f64_jac *jac);
+lvec_status lvec_f64_est_cfg_defaults(lvec_f64_est_cfg *ecfg);
+lvec_status lvec_f64_est_init(lvec_f64_est *est, const lvec_f64_state *st,
+                              const lvec_f64_est_cfg *ecfg);
+lvec_status lvec_f64_est_update(lvec_f64_est *est, lvec_time_t t, const double l_meas_O[3],
+                                double sigma);
+lvec_status lvec_f64_est_get(const lvec_f64_est *est, lvec_f64_est_out *out);
+lvec_status lvec_f64_est_state(const lvec_f64_est *est, const lvec_f64_state *st_in,
+                               lvec_f64_state *st_out);
 
 #ifdef __cplusplus
 }

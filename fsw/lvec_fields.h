@@ -46,6 +46,10 @@
 #define LVEC_L_MIN 1.0e-9       /* [kg m^2/s] smaller |L| is LVEC_E_L_ZERO */
 #define LVEC_UNIT_MAX 2.0       /* [-] per component of q_BO and s_O */
 #define LVEC_PI_RAD 3.14159265358979323846 /* [rad] */
+#define LVEC_EST_SIGMA_MIN 1.0e-9 /* [rad] smallest angular sigma of the estimator */
+#define LVEC_EST_SIGMA_MAX 0.1    /* [rad] largest */
+#define LVEC_EST_UNIT_TOL 1.0e-3  /* [-] accepted | |l_meas_O| - 1 | of a measurement */
+#define LVEC_EST_GATE_MAX 1.0e6   /* [-] largest gate on d^2 */
 
 /* ---- status codes: X(name, meaning) in numeric order from 0 -------------- */
 #define LVEC_STATUS_LIST(X)                                                                        \
@@ -69,7 +73,9 @@
     X(LVEC_E_TOL, "a tolerance outside its range")                                                 \
     X(LVEC_E_COSZ, "cos(L, body z) outside [-1, 1]")                                               \
     X(LVEC_E_PERIOD, "period_ns outside (1 ms, 2^62 ns] or not the orbit of mu, p, e")              \
-    X(LVEC_E_CORRUPT, "integrity check failed, or checkpoint truncated, corrupt or implausible")
+    X(LVEC_E_CORRUPT, "integrity check failed, or checkpoint truncated, corrupt or implausible")   \
+    X(LVEC_REJECTED, "not an error: lvec_*_est_update refused the measurement (gate) and counted it")  \
+    X(LVEC_E_NUMERIC, "the estimator's update would leave a covariance that is not finite or not positive")
 
 /* ---- configuration --------------------------------------------------------
  * X(type, name, count, lo, hi, st, def, unit, doc). Integers first, then the
@@ -141,6 +147,61 @@
     X(Real, kappa1, 1, "-", "a1 G r0^2 / (|L| sqrt(mu p))")                                           \
     X(Real, period_nu, 1, "rad", "period of l in the frame turning with the Sun line (0: at rest)")
 
+/* ---- the estimator's configuration (lvec_*_est_init): the a priori torque
+ * and its sigmas, the a priori sigma of l at the predictor state's anchor,
+ * the gate, the process noise. X(type, name, count, lo, hi, st, def, unit,
+ * doc) as the configuration's. estimate_a1 is 0 or 1 (LVEC_E_RANGE), and 0
+ * with a1 = 0 in a build with LVEC_WITH_A1 0 (LVEC_E_UNSUPPORTED). */
+#define LVEC_EST_CFG_INT_FIELDS(X)                                                                 \
+    X(uint32_t, estimate_a1, 1, 0, 1, LVEC_E_RANGE, 0, "-",                                       \
+      "1: estimate a1 (kappa1) as well; 0: a1 is held at its a priori value")
+#define LVEC_EST_CFG_REAL_FIELDS(X, Real)                                                             \
+    X(Real, a0, 1, -LVEC_TORQUE_MAX, LVEC_TORQUE_MAX, LVEC_E_RANGE, 0, "N m", "a priori a0")         \
+    X(Real, sigma_a0, 1, 0.0, LVEC_TORQUE_MAX, LVEC_E_RANGE, 0, "N m",                               \
+      "its standard deviation (0: a0 held at the a priori value)")                                \
+    X(Real, a1, 1, -LVEC_TORQUE_MAX, LVEC_TORQUE_MAX, LVEC_E_RANGE, 0, "N m", "a priori a1")         \
+    X(Real, sigma_a1, 1, 0.0, LVEC_TORQUE_MAX, LVEC_E_RANGE, 0, "N m",                               \
+      "its standard deviation (read with estimate_a1 only)")                                      \
+    X(Real, sigma_l0, 1, LVEC_EST_SIGMA_MIN, LVEC_EST_SIGMA_MAX, LVEC_E_RANGE, 1.0e-2, "rad",        \
+      "a priori sigma of l at the predictor state's anchor, per tangent axis")                    \
+    X(Real, gate, 1, 1.0, LVEC_EST_GATE_MAX, LVEC_E_RANGE, 25.0, "-",                                \
+      "refusal threshold on a measurement's squared Mahalanobis distance (2 dof; 25: 3.7e-6 false)") \
+    X(Real, q_l, 1, 0.0, 1.0, LVEC_E_RANGE, 0, "rad^2/rad", "random walk of l per radian of nu")    \
+    X(Real, q_k0, 1, 0.0, 1.0, LVEC_E_RANGE, 0, "1/rad", "random walk of kappa0 per radian of nu")  \
+    X(Real, q_k1, 1, 0.0, 1.0, LVEC_E_RANGE, 0, "1/rad", "random walk of kappa1 per radian of nu")
+
+/* ---- the estimate (lvec_*_est_get): X(type, name, count, unit, doc) ------- */
+#define LVEC_EST_OUT_FIELDS(X, Real)                                                                  \
+    X(int64_t, t, 1, "ms", "epoch: the last accepted measurement (the state's anchor before one)") \
+    X(uint32_t, n_used, 1, "-", "measurements accepted")                                           \
+    X(uint32_t, n_rejected, 1, "-", "measurements refused by the gate")                            \
+    X(uint32_t, flags, 1, "-", "LVEC_EST_F_* bits")                                                \
+    X(uint32_t, rej_run, 1, "-", "refusals since the last accepted measurement")                   \
+    X(Real, l_O, 3, "-", "estimated unit l at t in OXYZ")                                             \
+    X(Real, b1_O, 3, "-", "direction of the error d1 (tangent at l_O), OXYZ")                          \
+    X(Real, b2_O, 3, "-", "direction of the error d2: l_O x b1_O")                                    \
+    X(Real, a0, 1, "N m", "estimated a0 (the configuration's where F = 0: LVEC_EST_F_A0_UNOBS)")     \
+    X(Real, a1, 1, "N m", "estimated a1 (the a priori a1 unless estimate_a1)")                       \
+    X(Real, kappa0, 1, "-", "a0 F r0^2 / (|L| sqrt(mu p))")                                            \
+    X(Real, kappa1, 1, "-", "a1 G r0^2 / (|L| sqrt(mu p))")                                            \
+    X(Real, sigma_l, 1, "rad", "sqrt of the larger eigenvalue of the direction's covariance")         \
+    X(Real, sigma_a0, 1, "N m", "sqrt cov[10]")                                                       \
+    X(Real, sigma_a1, 1, "N m", "sqrt cov[15]")                                                       \
+    X(Real, cov, 16, "rad, N m", "covariance of (d1 [rad], d2 [rad], a0 [N m], a1 [N m]), 4 x 4 by rows")
+
+/* ---- a prediction's derivatives (lvec_*_predict_jac) ---------------------- */
+#define LVEC_JAC_FIELDS(X, Real)                                                                      \
+    X(uint32_t, flags, 1, "-", "LVEC_JAC_F_* bits")                                                \
+    X(uint32_t, nsub, 1, "-", "substeps of the splitting (LVEC_JAC_F_SPLIT), else 0")              \
+    X(Real, b1_O, 3, "-", "direction of d1 at the anchor's l0 (tangent), OXYZ")                       \
+    X(Real, b2_O, 3, "-", "direction of d2: l0 x b1_O")                                               \
+    X(Real, dl_d1, 3, "-", "d l_O(t) / d d1: the anchor's l0 turned by d1 [rad] towards b1_O")        \
+    X(Real, dl_d2, 3, "-", "d l_O(t) / d d2")                                                         \
+    X(Real, dl_dk0, 3, "-", "d l_O(t) / d kappa0")                                                    \
+    X(Real, dl_dk1, 3, "-", "d l_O(t) / d kappa1")                                                    \
+    X(Real, dk0_da0, 1, "1/(N m)", "d kappa0 / d a0 = F r0^2 / (|L| sqrt(mu p))")                     \
+    X(Real, dk1_da1, 1, "1/(N m)", "d kappa1 / d a1 = G r0^2 / (|L| sqrt(mu p))")
+
 /* Declares one field of a record: `type name;` (count 1) or `type name[count];`. */
 #define LVEC_DECLARE_FIELD(type, name, count, ...) type name LVEC_DIM_##count;
 #define LVEC_DIM_1
@@ -148,5 +209,7 @@
 #define LVEC_DIM_3 [3]
 #define LVEC_DIM_4 [4]
 #define LVEC_DIM_6 [6]
+#define LVEC_DIM_10 [10]
+#define LVEC_DIM_16 [16]
 
 #endif /* LVEC_FIELDS_H */

@@ -8,8 +8,11 @@
  *   math/    in-house kernels (no libm): sincos, atan2, the AGM, Jacobi sn/cn/dn
  *   orbit/   fixed-point orbital phase and turns, Kepler, the anomaly at a time
  *   state/   the layout of a state, its blocks' integrity, the one build path
- *   model/   the polhode averages, the a0 rotation, the a1 solution
- *   api/     configuration, init, predict, sun vector, re-anchor, telemetry
+ *   model/   the polhode averages, the a0 rotation, the a1 solution, the
+ *            solution's derivatives
+ *   est/     the estimator: its layout and its filter
+ *   api/     configuration, init, predict, derivatives, sun vector,
+ *            re-anchor, telemetry, the estimator's calls
  *   ckpt/    checkpoint and restore
  */
 #ifndef LVEC_DOUBLE
@@ -35,12 +38,17 @@
 #if LVEC_WITH_A1
 #include "model/a1.c"
 #endif
+#include "model/jac.c"
+#include "est/layout.h"
+#include "est/est.c"
 #include "state/fields.c"
 #include "api/cfg.c"
 #include "state/build.c"
 #include "api/init.c"
 #include "api/predict.c"
+#include "api/jac.c"
 #include "api/sun.c"
 #include "api/reanchor.c"
+#include "api/est.c"
 #include "api/diag.c"
 #include "ckpt/ckpt.c"

@@ -23,11 +23,13 @@
 #define LVEC_PREC_(name) lvec_f64_##name
 #define LVEC_STATE_SIZE LVEC_F64_STATE_SIZE
 #define LVEC_CKPT_SIZE LVEC_F64_CKPT_SIZE
+#define LVEC_EST_SIZE LVEC_F64_EST_SIZE
 typedef double lvec_real;
 #else
 #define LVEC_PREC_(name) lvec_f32_##name
 #define LVEC_STATE_SIZE LVEC_F32_STATE_SIZE
 #define LVEC_CKPT_SIZE LVEC_F32_CKPT_SIZE
+#define LVEC_EST_SIZE LVEC_F32_EST_SIZE
 typedef float lvec_real;
 #endif
 
@@ -37,6 +39,10 @@ typedef LVEC_PREC_(out) lvec_out;
 typedef LVEC_PREC_(angles) lvec_angles;
 typedef LVEC_PREC_(sun_chk) lvec_sun_chk;
 typedef LVEC_PREC_(diagnostics) lvec_diagnostics;
+typedef LVEC_PREC_(jac) lvec_jac;
+typedef LVEC_PREC_(est_cfg) lvec_est_cfg;
+typedef LVEC_PREC_(est_out) lvec_est_out;
+typedef LVEC_PREC_(est) lvec_est;
 
 static inline lvec_status lvec_cfg_defaults(lvec_cfg *cfg) { return LVEC_PREC_(cfg_defaults)(cfg); }
 static inline lvec_status lvec_init_lt(lvec_state *st, const lvec_cfg *cfg, const lvec_real L_O[3],
@@ -89,6 +95,32 @@ static inline lvec_status lvec_checkpoint(const lvec_state *st, uint8_t *buf, si
 static inline lvec_status lvec_restore(lvec_state *st, const uint8_t *buf, size_t len)
 {
     return LVEC_PREC_(restore)(st, buf, len);
+}
+static inline lvec_status lvec_predict_jac(const lvec_state *st, lvec_time_t t, lvec_out *out,
+                                           lvec_jac *jac)
+{
+    return LVEC_PREC_(predict_jac)(st, t, out, jac);
+}
+static inline lvec_status lvec_est_cfg_defaults(lvec_est_cfg *ecfg)
+{
+    return LVEC_PREC_(est_cfg_defaults)(ecfg);
+}
+static inline lvec_status lvec_est_init(lvec_est *est, const lvec_state *st, const lvec_est_cfg *ecfg)
+{
+    return LVEC_PREC_(est_init)(est, st, ecfg);
+}
+static inline lvec_status lvec_est_update(lvec_est *est, lvec_time_t t, const lvec_real l_meas_O[3],
+                                          lvec_real sigma)
+{
+    return LVEC_PREC_(est_update)(est, t, l_meas_O, sigma);
+}
+static inline lvec_status lvec_est_get(const lvec_est *est, lvec_est_out *out)
+{
+    return LVEC_PREC_(est_get)(est, out);
+}
+static inline lvec_status lvec_est_state(const lvec_est *est, const lvec_state *st_in, lvec_state *st_out)
+{
+    return LVEC_PREC_(est_state)(est, st_in, st_out);
 }
 
 #endif /* LVEC_SHORT_H */

@@ -22,27 +22,6 @@
 
 #include "lvec_test.h"
 
-#if LVEC_DOUBLE
-typedef uint64_t ubits;
-#define BITS_NAN 0x7ff8000000000000ull
-#define BITS_INF 0x7ff0000000000000ull
-#define BITS_SIGN 0x8000000000000000ull
-#define BITS_DENORM 0x0000000000000001ull
-#else
-typedef uint32_t ubits;
-#define BITS_NAN 0x7fc00000u
-#define BITS_INF 0x7f800000u
-#define BITS_SIGN 0x80000000u
-#define BITS_DENORM 0x00000001u
-#endif
-
-static lvec_real from_bits(ubits b)
-{
-    lvec_real x;
-    memcpy(&x, &b, sizeof x);
-    return x;
-}
-
 /* Special values by kind (no floating-point operation makes them). */
 enum { V_NAN, V_PINF, V_NINF, V_DENORM, V_NKINDS };
 static const char *const vname[V_NKINDS] = {"NaN", "+Inf", "-Inf", "subnormal"};
@@ -72,6 +51,13 @@ typedef struct {
     lvec_angles ang;
     lvec_diagnostics diag;
     lvec_sun_chk chk;
+    lvec_jac jac;         /* lvec_predict_jac */
+    lvec_est est;         /* the estimator, valid unless a row spoils it */
+    lvec_est_cfg ecfg;
+    lvec_est_out eout;
+    lvec_state st2;       /* lvec_est_state's output */
+    lvec_real y[3], sig;  /* a measurement at ty */
+    lvec_time_t ty;
 } args;
 
 #define T_DAY 86400000LL
@@ -113,16 +99,31 @@ static void good_args(args *a)
     assert_int_equal(lvec_init_omega(&a->st, &a->cfg, a->w, a->q, a->t0), LVEC_OK);
     assert_int_equal(lvec_checkpoint(&a->st, a->buf, a->len, &used), LVEC_OK);
     assert_int_equal(used, LVEC_CKPT_SIZE);
+    /* the estimator from that state, and a measurement a day later on the prediction */
+    assert_int_equal(lvec_est_cfg_defaults(&a->ecfg), LVEC_OK);
+    a->ecfg.a0 = LVEC_R(3.0e-5);
+    a->ecfg.sigma_a0 = LVEC_R(7.0e-6);
+    assert_int_equal(lvec_est_init(&a->est, &a->st, &a->ecfg), LVEC_OK);
+    a->ty = a->t0 + T_DAY;
+    {
+        lvec_out o;
+        assert_int_equal(lvec_predict(&a->st, a->ty, &o), LVEC_OK);
+        memcpy(a->y, o.l_O, sizeof a->y);
+    }
+    a->sig = LVEC_R(1e-3);
+    a->st2 = a->st;
 }
 
 /* ---- the call ------------------------------------------------------------ */
 enum {
     FN_INIT_OMEGA, FN_INIT_LT, FN_PREDICT, FN_PREDICT_SUN, FN_SUN_CHECK, FN_REANCHOR_EPOCH,
-    FN_REANCHOR_L, FN_CFG_DEFAULTS, FN_CHECKPOINT, FN_RESTORE, FN_PREDICT_ANGLES, FN_DIAG, FN_N
+    FN_REANCHOR_L, FN_CFG_DEFAULTS, FN_CHECKPOINT, FN_RESTORE, FN_PREDICT_ANGLES, FN_DIAG,
+    FN_PREDICT_JAC, FN_EST_CFG_DEFAULTS, FN_EST_INIT, FN_EST_UPDATE, FN_EST_GET, FN_EST_STATE, FN_N
 };
 static const char *const fn_name[FN_N] = {
     "init_omega", "init_lt", "predict", "predict_sun", "sun_check", "reanchor_epoch",
-    "reanchor_l", "cfg_defaults", "checkpoint", "restore", "predict_angles", "diag"};
+    "reanchor_l", "cfg_defaults", "checkpoint", "restore", "predict_angles", "diag",
+    "predict_jac", "est_cfg_defaults", "est_init", "est_update", "est_get", "est_state"};
 
 #define P(i, p) ((a->null_arg == (i)) ? NULL : (p))
 static lvec_status call(args *a, int fn)
@@ -142,6 +143,12 @@ static lvec_status call(args *a, int fn)
         return lvec_checkpoint(P(1, &a->st), P(2, a->buf), a->len, P(3, &a->used));
     case FN_PREDICT_ANGLES: return lvec_predict_angles(P(1, &a->st), a->t, P(2, &a->out), P(3, &a->ang));
     case FN_DIAG: return lvec_diag(P(1, &a->st), P(2, &a->diag));
+    case FN_PREDICT_JAC: return lvec_predict_jac(P(1, &a->st), a->t, P(2, &a->out), P(3, &a->jac));
+    case FN_EST_CFG_DEFAULTS: return lvec_est_cfg_defaults(P(1, &a->ecfg));
+    case FN_EST_INIT: return lvec_est_init(P(1, &a->est), P(2, &a->st), P(3, &a->ecfg));
+    case FN_EST_UPDATE: return lvec_est_update(P(1, &a->est), a->ty, P(2, a->y), a->sig);
+    case FN_EST_GET: return lvec_est_get(P(1, &a->est), P(2, &a->eout));
+    case FN_EST_STATE: return lvec_est_state(P(1, &a->est), P(2, &a->st), P(3, &a->st2));
     default: return lvec_restore(P(1, &a->st), P(2, a->buf), a->len);
     }
 }
@@ -342,6 +349,25 @@ static void spoil_buf_D(args *a)
     memcpy(&b, &big, sizeof b);
     put_real(a, CK_PRIM_REAL(4), b);
 }
+/* the estimator: never initialised, one bit changed, bad measurements and configurations */
+static void spoil_zero_est(args *a) { memset(&a->est, 0, sizeof a->est); }
+static void spoil_est_byte(args *a) { ((uint8_t *)&a->est)[40] ^= 0x10u; }
+static void spoil_sig_zero(args *a) { a->sig = LVEC_R(0.0); }
+static void spoil_sig_big(args *a) { a->sig = LVEC_R(0.2); }
+static void spoil_y_long(args *a) { a->y[0] = a->y[0] * LVEC_R(1.002) + LVEC_R(0.002); }
+static void spoil_y_huge(args *a) { a->y[1] = LVEC_REAL_MAX; }
+static void spoil_ty_before(args *a) { a->ty = a->t0 - 1; }
+static void spoil_ty_far(args *a) { a->ty = a->t0 + 1100LL * 366 * T_DAY; }
+static void spoil_ecfg_sigl(args *a) { a->ecfg.sigma_l0 = LVEC_R(0.0); }
+static void spoil_ecfg_flag(args *a) { a->ecfg.estimate_a1 = 2u; }
+static void spoil_ecfg_gate(args *a) { a->ecfg.gate = LVEC_R(0.99); }
+static void spoil_ecfg_kappa(args *a) { a->ecfg.a0 = LVEC_R(900.0); }
+static void spoil_other_body(args *a)
+{
+    /* a valid state of another |L|: not the estimator's */
+    lvec_real L[3] = {LVEC_R(540.0), LVEC_R(0.0), LVEC_R(720.0)};
+    assert_int_equal(lvec_reanchor_l(&a->st, L, a->t0), LVEC_OK);
+}
 static void null1(args *a) { a->null_arg = 1u; }
 static void null2(args *a) { a->null_arg = 2u; }
 static void null3(args *a) { a->null_arg = 3u; }
@@ -514,6 +540,47 @@ static const bad_row rows[] = {
     {"mu NaN (CRC valid)", FN_RESTORE, spoil_buf_nan, LVEC_E_CORRUPT},
     {"|L| = 0 (CRC valid)", FN_RESTORE, spoil_buf_L, LVEC_E_CORRUPT},
     {"D > Imax (CRC valid)", FN_RESTORE, spoil_buf_D, LVEC_E_CORRUPT},
+    /* the derivatives and the estimator */
+    {"st NULL", FN_PREDICT_JAC, null1, LVEC_E_NULL},
+    {"out NULL", FN_PREDICT_JAC, null2, LVEC_E_NULL},
+    {"jac NULL", FN_PREDICT_JAC, null3, LVEC_E_NULL},
+    {"zero state", FN_PREDICT_JAC, spoil_zero_state, LVEC_E_STATE},
+    {"core byte changed", FN_PREDICT_JAC, spoil_core_byte, LVEC_E_CORRUPT},
+    {"one byte changed", FN_PREDICT_JAC, spoil_state_byte, LVEC_E_CORRUPT},
+    {"t = INT64_MAX", FN_PREDICT_JAC, spoil_t_max, LVEC_E_TIME},
+    {"t0 + 1.1e6 years", FN_PREDICT_JAC, spoil_t_far, LVEC_E_TIME},
+    {"ecfg NULL", FN_EST_CFG_DEFAULTS, null1, LVEC_E_NULL},
+    {"est NULL", FN_EST_INIT, null1, LVEC_E_NULL},
+    {"st NULL", FN_EST_INIT, null2, LVEC_E_NULL},
+    {"ecfg NULL", FN_EST_INIT, null3, LVEC_E_NULL},
+    {"zero state", FN_EST_INIT, spoil_zero_state, LVEC_E_STATE},
+    {"one byte changed", FN_EST_INIT, spoil_state_byte, LVEC_E_CORRUPT},
+    {"sigma_l0 = 0", FN_EST_INIT, spoil_ecfg_sigl, LVEC_E_RANGE},
+    {"estimate_a1 = 2", FN_EST_INIT, spoil_ecfg_flag, LVEC_E_RANGE},
+    {"gate < 1", FN_EST_INIT, spoil_ecfg_gate, LVEC_E_RANGE},
+    {"a priori |kappa0| > 1000", FN_EST_INIT, spoil_ecfg_kappa, LVEC_E_RANGE},
+    {"est NULL", FN_EST_UPDATE, null1, LVEC_E_NULL},
+    {"l_meas NULL", FN_EST_UPDATE, null2, LVEC_E_NULL},
+    {"zero estimator", FN_EST_UPDATE, spoil_zero_est, LVEC_E_STATE},
+    {"estimator byte changed", FN_EST_UPDATE, spoil_est_byte, LVEC_E_CORRUPT},
+    {"sigma = 0", FN_EST_UPDATE, spoil_sig_zero, LVEC_E_RANGE},
+    {"sigma = 0.2", FN_EST_UPDATE, spoil_sig_big, LVEC_E_RANGE},
+    {"| |l| - 1 | > 1e-3", FN_EST_UPDATE, spoil_y_long, LVEC_E_RANGE},
+    {"l_y = REAL_MAX", FN_EST_UPDATE, spoil_y_huge, LVEC_E_RANGE},
+    {"t before the epoch", FN_EST_UPDATE, spoil_ty_before, LVEC_E_TIME},
+    {"t > 1000 orbits on", FN_EST_UPDATE, spoil_ty_far, LVEC_E_TIME},
+    {"est NULL", FN_EST_GET, null1, LVEC_E_NULL},
+    {"out NULL", FN_EST_GET, null2, LVEC_E_NULL},
+    {"zero estimator", FN_EST_GET, spoil_zero_est, LVEC_E_STATE},
+    {"estimator byte changed", FN_EST_GET, spoil_est_byte, LVEC_E_CORRUPT},
+    {"est NULL", FN_EST_STATE, null1, LVEC_E_NULL},
+    {"st_in NULL", FN_EST_STATE, null2, LVEC_E_NULL},
+    {"st_out NULL", FN_EST_STATE, null3, LVEC_E_NULL},
+    {"zero estimator", FN_EST_STATE, spoil_zero_est, LVEC_E_STATE},
+    {"estimator byte changed", FN_EST_STATE, spoil_est_byte, LVEC_E_CORRUPT},
+    {"zero state", FN_EST_STATE, spoil_zero_state, LVEC_E_STATE},
+    {"one byte changed", FN_EST_STATE, spoil_state_byte, LVEC_E_CORRUPT},
+    {"another body's state", FN_EST_STATE, spoil_other_body, LVEC_E_STATE},
 };
 #define NROWS (sizeof rows / sizeof rows[0])
 
@@ -598,6 +665,19 @@ static const field_row fields[] = {
     {"L_O[0]", FN_REANCHOR_L, A(L[0]), LVEC_OK},
     {"L_O[1]", FN_REANCHOR_L, A(L[1]), LVEC_OK},
     {"L_O[2]", FN_REANCHOR_L, A(L[2]), LVEC_OK},
+    {"ecfg.a0", FN_EST_INIT, A(ecfg.a0), LVEC_OK},
+    {"ecfg.sigma_a0", FN_EST_INIT, A(ecfg.sigma_a0), LVEC_OK},
+    {"ecfg.a1", FN_EST_INIT, A(ecfg.a1), LVEC_OK},
+    {"ecfg.sigma_a1", FN_EST_INIT, A(ecfg.sigma_a1), LVEC_OK},
+    {"ecfg.sigma_l0", FN_EST_INIT, A(ecfg.sigma_l0), LVEC_E_RANGE},
+    {"ecfg.gate", FN_EST_INIT, A(ecfg.gate), LVEC_E_RANGE},
+    {"ecfg.q_l", FN_EST_INIT, A(ecfg.q_l), LVEC_OK},
+    {"ecfg.q_k0", FN_EST_INIT, A(ecfg.q_k0), LVEC_OK},
+    {"ecfg.q_k1", FN_EST_INIT, A(ecfg.q_k1), LVEC_OK},
+    {"l_meas_O[0]", FN_EST_UPDATE, A(y[0]), LVEC_E_RANGE},
+    {"l_meas_O[1]", FN_EST_UPDATE, A(y[1]), LVEC_E_RANGE},
+    {"l_meas_O[2]", FN_EST_UPDATE, A(y[2]), LVEC_E_RANGE},
+    {"sigma", FN_EST_UPDATE, A(sig), LVEC_E_RANGE},
 };
 #undef A
 #define NFIELDS (sizeof fields / sizeof fields[0])
@@ -613,6 +693,20 @@ static int outputs_finite(args *a, int fn)
     if (fn == FN_SUN_CHECK) {
         return isfinite((double)a->chk.nu_sun) && isfinite((double)a->chk.nu_kepler) &&
                isfinite((double)a->chk.dnu);
+    }
+    if (fn == FN_EST_INIT || fn == FN_EST_UPDATE) {
+        lvec_est_out e;
+        if (lvec_est_get(&a->est, &e) != LVEC_OK) {
+            return 0;
+        }
+        v = e.l_O; /* the reals of the record follow the integers (lvec_fields.h) */
+        n = (sizeof e - offsetof(lvec_est_out, l_O)) / sizeof(lvec_real);
+        for (i = 0; i < n; i++) {
+            if (!isfinite((double)v[i])) {
+                return 0;
+            }
+        }
+        return 1;
     }
     if (fn == FN_PREDICT || fn == FN_PREDICT_SUN) {
         o = a->out;
@@ -736,7 +830,7 @@ static void test_status_names(void **unused)
         NAME_OF(LVEC_E_P),       NAME_OF(LVEC_E_MU),       NAME_OF(LVEC_E_R0),        NAME_OF(LVEC_E_SUN),
         NAME_OF(LVEC_E_TIME),    NAME_OF(LVEC_E_UNSUPPORTED), NAME_OF(LVEC_E_QUAT),   NAME_OF(LVEC_E_STATE),
         NAME_OF(LVEC_E_RANGE),   NAME_OF(LVEC_E_TOL),      NAME_OF(LVEC_E_COSZ),      NAME_OF(LVEC_E_PERIOD),
-        NAME_OF(LVEC_E_CORRUPT),
+        NAME_OF(LVEC_E_CORRUPT), NAME_OF(LVEC_REJECTED),  NAME_OF(LVEC_E_NUMERIC),
     };
 #undef NAME_OF
     size_t i;

@@ -1,12 +1,12 @@
 /*
  * gen_layout.c - the tables of docs/interface.md, printed from the field
- * tables themselves (fsw/lvec_fields.h, fsw/state/layout.h), so the page
+ * tables themselves (fsw/lvec_fields.h, fsw/state/layout.h, fsw/est/layout.h), so the page
  * cannot drift from the code. Compiled once per precision (-DLVEC_DOUBLE);
  * tools/layout-doc.sh splices the output into docs/interface.md and
  * `make layout-check` (part of `make test`) fails when the page is stale.
  *
  *   gen_layout records   the public records (precision-free: "real" columns)
- *   gen_layout blocks    this precision's state blocks and checkpoint layout
+ *   gen_layout blocks    this precision's state blocks, checkpoint and estimator layouts
  */
 #include <stdio.h>
 #include <string.h>
@@ -50,6 +50,10 @@ static const char *cell(const char *s)
 #define REC_ROW(type, name, count, unit, doc)                                                       \
     printf("| `%s` | %s%s | %s | %s |\n", #name, type_name(#type), (count) > 1 ? "[" #count "]" : "", \
            unit, cell(doc));
+/* an integer field of the estimator's configuration shows its range too */
+#define ESTCFG_ROW(type, name, count, lo, hi, st, def, unit, doc)                                   \
+    printf("| `%s` | %s%s | %s | %s | `%s` | %s | %s |\n", #name, type_name(#type),                 \
+           (count) > 1 ? "[" #count "]" : "", unit, "[" #lo ", " #hi "]", status_of(st), #def, cell(doc));
 #define STATUS_ROW(name, doc) printf("| %d | `%s` | %s |\n", n++, #name, cell(doc));
 
 static void records(void)
@@ -86,6 +90,23 @@ static void records(void)
     printf("\n### Telemetry: `lvec_f32_diagnostics`, `lvec_f64_diagnostics` (`lvec_*_diag`)\n\n");
     printf("| field | type | unit | meaning |\n|---|---|---|---|\n");
     LVEC_DIAG_FIELDS(REC_ROW, Real)
+    printf("\n### Derivatives: `lvec_f32_jac`, `lvec_f64_jac` (`lvec_*_predict_jac`)\n\n");
+    printf("| field | type | unit | meaning |\n|---|---|---|---|\n");
+    LVEC_JAC_FIELDS(REC_ROW, Real)
+    printf("\n### Estimator configuration: `lvec_f32_est_cfg`, `lvec_f64_est_cfg` (`lvec_*_est_init`)\n\n");
+    printf("Checked by `lvec_*_est_init` like the configuration (`LVEC_E_NONFINITE` for NaN or Inf); "
+           "`lvec_*_est_cfg_defaults` sets the defaults.\n\n");
+    printf("| field | type | unit | range | status | default | meaning |\n");
+    printf("|---|---|---|---|---|---|---|\n");
+    LVEC_EST_CFG_INT_FIELDS(ESTCFG_ROW)
+    LVEC_EST_CFG_REAL_FIELDS(ESTCFG_ROW, Real)
+    printf("\n| domain constant | value |\n|---|---|\n");
+#define DOM(name) printf("| `%s` | %.9g |\n", #name, (double)(name));
+    DOM(LVEC_EST_SIGMA_MIN) DOM(LVEC_EST_SIGMA_MAX) DOM(LVEC_EST_UNIT_TOL) DOM(LVEC_EST_GATE_MAX)
+#undef DOM
+    printf("\n### The estimate: `lvec_f32_est_out`, `lvec_f64_est_out` (`lvec_*_est_get`)\n\n");
+    printf("| field | type | unit | meaning |\n|---|---|---|---|\n");
+    LVEC_EST_OUT_FIELDS(REC_ROW, Real)
     printf("\n### Status codes (`lvec_status`)\n\n| value | name | meaning |\n|---|---|---|\n");
     LVEC_STATUS_LIST(STATUS_ROW)
     printf("\n");
@@ -98,6 +119,7 @@ static void records(void)
 #define CORE_ROW(type, name, count, unit, doc) BLK_ROW("core", type, name, count, unit, doc)
 #define A1_ROW(type, name, count, unit, doc) BLK_ROW("a1", type, name, count, unit, doc)
 #define DER_ROW(type, name, count, unit, doc) BLK_ROW("model", type, name, count, unit, doc)
+#define EST_ROW(type, name, count, unit, doc) BLK_ROW("est", type, name, count, unit, doc)
 
 static void blocks(void)
 {
@@ -153,6 +175,15 @@ static void blocks(void)
         }
     }
     printf("| %u | 4 | CRC-32 (`lvec_crc32`) of bytes 0 .. %u |\n\n", (unsigned)o, (unsigned)o - 1u);
+    printf("### Estimator, %s build (`LVEC_F%d_EST_SIZE` = %zu B, est/layout.h)\n\n", p, 8 * R,
+           sizeof(lvec_est_impl));
+    printf("One block: identity `LVEC_BLOCK_ID('E')` and the integrity sum over every other word, like a "
+           "state block; the same size with and without a1.\n\n");
+    printf("| block | field | offset | bytes | unit | meaning |\n|---|---|---|---|---|---|\n");
+#define BLKTYPE lvec_est_impl
+    LVEC_EST_LAYOUT_FIELDS(EST_ROW, lvec_real)
+#undef BLKTYPE
+    printf("\n");
 }
 
 int main(int argc, char **argv)

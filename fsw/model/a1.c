@@ -64,6 +64,7 @@ static const lvec_real lvec_a1_dfact[4][5] = {{LVEC_R(1.0), LVEC_R(1.0), LVEC_R(
 static lvec_real lvec_a1_dpoly(const lvec_real e[5], int k, lvec_real t)
 {
     const int deg = 4 - k;
+    /* cppcheck-suppress ctuArrayIndex ; false positive: e[5] is read up to e[4] (docs/misra-deviations.md) */
     lvec_real r = e[4] * lvec_a1_dfact[k][deg];
     int i;
     for (i = deg - 1; i >= 0; i--) { /* bound: deg <= 4 */

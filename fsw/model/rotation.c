@@ -57,6 +57,27 @@ static lvec_status lvec_kappa_of(lvec_real a0, lvec_real a1, lvec_real F, lvec_r
     return LVEC_OK;
 }
 
+/* kscale = r0^2 / sqrt(mu p) [s] of a checked configuration: in [1e-20, 1e33]
+ * over the domain of r0, p, mu. */
+static lvec_real lvec_kscale_of(const lvec_cfg *cfg)
+{
+    return (cfg->r0 / lvec_sqrt(cfg->p)) * (cfg->r0 / lvec_sqrt(cfg->mu));
+}
+
+/* The kappa per torque of a model block [1/(N m)]: kf[0] = d kappa0 / d a0 =
+ * F kscale / |L|, kf[1] = d kappa1 / d a1 = G kscale / |L|. LVEC_E_RANGE
+ * where kscale / |L| is not representable (kf untouched). */
+static lvec_status lvec_kappa_per_torque(const lvec_model *m, lvec_real kf[2])
+{
+    const lvec_real kl = lvec_kscale_of(&m->cfg) / m->prim.L;
+    if (!lvec_finite(kl)) {
+        return LVEC_E_RANGE;
+    }
+    kf[0] = m->F * kl;
+    kf[1] = m->G * kl;
+    return LVEC_OK;
+}
+
 /* l_O (unit) at anomaly (cos_nu, sin_nu) in the turning frame (tau, n, e_r). */
 static void lvec_to_turning(const lvec_real l_O[3], lvec_real cos_nu, lvec_real sin_nu,
                             lvec_real c[3])

@@ -106,19 +106,25 @@ static lvec_status lvec_build_prim(const lvec_prim *pr)
                                                                                : LVEC_E_L_ZERO;
 }
 
-/* The checks of a build after the polhode averages: the orbit, kappa, the
- * anomaly at t0, and l at t0 in the turning frame (nothing written). cfg
- * is checked by the caller. */
-static LVEC_COLD lvec_status lvec_build_orbit(const lvec_cfg *cfg, const lvec_prim *pr,
-                                              lvec_build_in *b)
+/** Torque coefficients [N m] that replace the configuration's in a build
+ *  (lvec_*_est_state), in the configuration's range. */
+typedef struct {
+    lvec_real a0, a1;
+} lvec_torque;
+
+/* The checks of a build after the polhode averages: the orbit, kappa of the
+ * torque (tq, or cfg's where tq is NULL), the anomaly at t0, and l at t0 in
+ * the turning frame (nothing written). cfg is checked by the caller. */
+static LVEC_COLD lvec_status lvec_build_orbit(const lvec_cfg *cfg, const lvec_torque *tq,
+                                              const lvec_prim *pr, lvec_build_in *b)
 {
     lvec_anomaly an;
     lvec_real l[3]; /* [-] unit l at t0 in OXYZ */
     lvec_status rc = lvec_orbit_of(cfg, &b->orb);
     if (rc == LVEC_OK) {
-        /* in [1e-20, 1e33] over the domain of r0, p, mu */
-        const lvec_real kscale = (cfg->r0 / lvec_sqrt(cfg->p)) * (cfg->r0 / lvec_sqrt(cfg->mu));
-        rc = lvec_kappa_of(cfg->a0, cfg->a1, b->ph.F, b->ph.G, kscale, pr->L, &b->kap);
+        const lvec_real a0 = (tq != NULL) ? tq->a0 : cfg->a0;
+        const lvec_real a1 = (tq != NULL) ? tq->a1 : cfg->a1;
+        rc = lvec_kappa_of(a0, a1, b->ph.F, b->ph.G, lvec_kscale_of(cfg), pr->L, &b->kap);
     }
     if (rc == LVEC_OK) {
         rc = lvec_anomaly_at(&b->orb, pr->t0, &an);
@@ -176,11 +182,16 @@ static LVEC_COLD void lvec_core_write(const lvec_cfg *cfg, const lvec_build_in *
     lvec_block_seal(core, sizeof *core, LVEC_CORE_ID);
 }
 
-/* The model block: the configuration, the primary quantities, the telemetry. */
-static LVEC_COLD void lvec_model_write(const lvec_cfg *cfg, const lvec_prim *pr, const lvec_build_in *b,
-                             lvec_real period_nu, lvec_model *m)
+/* The model block: the configuration (with the torque tq unless NULL), the
+ * primary quantities, the telemetry. */
+static LVEC_COLD void lvec_model_write(const lvec_cfg *cfg, const lvec_torque *tq, const lvec_prim *pr,
+                                       const lvec_build_in *b, lvec_real period_nu, lvec_model *m)
 {
     lvec_cfg_store(cfg, m);
+    if (tq != NULL) {
+        m->cfg.a0 = tq->a0;
+        m->cfg.a1 = tq->a1;
+    }
     m->prim = *pr;
     lvec_l_unit(pr, m->l0_O);
     m->F = b->ph.F;
@@ -199,16 +210,19 @@ static LVEC_COLD void lvec_model_write(const lvec_cfg *cfg, const lvec_prim *pr,
 }
 
 /*
- * Build *s from cfg and the primary quantities pr. cfg has passed
- * lvec_cfg_check: init and restore run it; a re-anchor passes the model
- * block's copy, which a build wrote after that check and whose integrity the
- * re-anchor verified. Returns LVEC_OK, or the status of the first check
- * that fails (the primary quantities', LVEC_E_L_ZERO, LVEC_E_ENERGY,
- * LVEC_E_PERIOD, LVEC_E_RANGE, LVEC_E_TIME), s untouched. pr must not point
- * into *s; cfg may be the model block's own copy (a re-anchor), nothing
- * else inside *s.
+ * Build *s from cfg, its torque replaced by tq unless tq is NULL, and the
+ * primary quantities pr. cfg
+ * has passed lvec_cfg_check: init and restore run it; a re-anchor passes the
+ * model block's copy, which a build wrote after that check and whose
+ * integrity the re-anchor verified; tq (lvec_*_est_state) holds values in
+ * the range of cfg's a0, a1 (a1 = 0 without LVEC_WITH_A1). Returns LVEC_OK,
+ * or the status of the first check that fails (the primary quantities',
+ * LVEC_E_L_ZERO, LVEC_E_ENERGY, LVEC_E_PERIOD, LVEC_E_RANGE, LVEC_E_TIME),
+ * s untouched. pr and tq must not point into *s; cfg may be the model
+ * block's own copy (a re-anchor), nothing else inside *s.
  */
-static lvec_status lvec_build(lvec_state_impl *s, const lvec_cfg *cfg, const lvec_prim *pr)
+static lvec_status lvec_build_torque(lvec_state_impl *s, const lvec_cfg *cfg, const lvec_torque *tq,
+                                     const lvec_prim *pr)
 {
     lvec_build_in b;
     uint32_t flags;
@@ -222,7 +236,7 @@ static lvec_status lvec_build(lvec_state_impl *s, const lvec_cfg *cfg, const lve
         rc = lvec_polhode_avg(cfg->inertia_B, pr->L, pr->D, pr->cos_lz, cfg->sep_tol, &b.ph);
     }
     if (rc == LVEC_OK) {
-        rc = lvec_build_orbit(cfg, pr, &b);
+        rc = lvec_build_orbit(cfg, tq, pr, &b);
     }
     if (rc != LVEC_OK) {
         return rc;
@@ -239,8 +253,15 @@ static lvec_status lvec_build(lvec_state_impl *s, const lvec_cfg *cfg, const lve
     }
 #endif
     lvec_core_write(cfg, &b, flags, &s->core);
-    lvec_model_write(cfg, pr, &b, period_nu, &s->model);
+    lvec_model_write(cfg, tq, pr, &b, period_nu, &s->model);
     return LVEC_OK;
+}
+
+/* The build with the configuration's own torque: init, re-anchoring, restore
+ * (a tail call: no frame of its own). */
+static lvec_status lvec_build(lvec_state_impl *s, const lvec_cfg *cfg, const lvec_prim *pr)
+{
+    return lvec_build_torque(s, cfg, NULL, pr);
 }
 
 /* The build of a configuration that has not been checked yet (restore): the

@@ -18,7 +18,9 @@
  *              valid around fuzzed contents
  * then a few calls on the state (predict, the sun path, re-anchoring, a
  * checkpoint round trip, a restore of the state's checkpoint with fuzzed
- * bytes, resealed).
+ * bytes, resealed, the derivatives, the estimator: init from the state with
+ * a fuzzed configuration, fuzzed measurements, the estimate, the state with
+ * the estimate).
  *
  * Invariants (abort otherwise):
  *   - every restore follows the rule of test/support/ckpt_rule.h: refused
@@ -29,7 +31,10 @@
  *   - a call that returns LVEC_OK gives finite outputs and | |l| - 1 | <=
  *     CK_UNIT_BAR eps; a call that fails leaves the state byte-identical;
  *   - every state passes its integrity check (every block in use) after
- *     every call, and a valid state's checkpoint restores byte-identically.
+ *     every call, and a valid state's checkpoint restores byte-identically;
+ *   - an estimator call that fails leaves the estimator byte-identical
+ *     (LVEC_REJECTED: the refusal counters only), an accepted one leaves
+ *     an estimator that passes its integrity check with a finite estimate.
  */
 #define _GNU_SOURCE
 #include <fenv.h>
@@ -146,6 +151,94 @@ static void restore_judged(const uint8_t *buf, size_t len)
     check(ck_try(&g_lay, buf, len, &g_tally));
 }
 
+/* Every real of the estimate finite (the reals follow the integers). */
+static void est_finite(const lvec_est *e)
+{
+    lvec_est_out o;
+    const lvec_real *v = o.l_O;
+    size_t i, n = (sizeof o - offsetof(lvec_est_out, l_O)) / sizeof(lvec_real);
+    if (lvec_est_get(e, &o) != LVEC_OK) {
+        abort();
+    }
+    for (i = 0; i < n; i++) {
+        if (!ck_finite(v[i])) {
+            abort();
+        }
+    }
+}
+
+/* A small fuzzed offset: real(s, nominal) where it is finite and within 1, else 0. */
+static lvec_real small(src *s, double nominal)
+{
+    const lvec_real v = real(s, nominal);
+    return (ck_finite(v) && v <= LVEC_R(1.0) && v >= LVEC_R(-1.0)) ? v : LVEC_R(0.0);
+}
+
+/* The estimator on a valid state: init with a fuzzed configuration, fuzzed
+ * measurements (around the prediction), the estimate, the state with it. */
+static lvec_status exercise_est(src *s, lvec_state *st, const lvec_diagnostics *d)
+{
+    lvec_est e, eb;
+    lvec_est_cfg ec;
+    lvec_status rc;
+    int k;
+    lvec_est_cfg_defaults(&ec);
+    ec.a0 = real(s, 2.3e-5);
+    ec.sigma_a0 = real(s, 7e-6);
+    ec.a1 = ((byte(s) & 3u) == 0u) ? real(s, 1e-5) : LVEC_R(0.0);
+    ec.sigma_a1 = real(s, 1e-5);
+    ec.estimate_a1 = byte(s) % 3u;
+    ec.sigma_l0 = real(s, 1e-3);
+    if ((byte(s) & 3u) == 0u) {
+        ec.gate = real(s, 25.0);
+        ec.q_l = real(s, 1e-9);
+        ec.q_k0 = real(s, 1e-9);
+        ec.q_k1 = real(s, 1e-9);
+    }
+    memset(&e, 0x5A, sizeof e);
+    eb = e;
+    rc = lvec_est_init(&e, st, &ec);
+    if (rc != LVEC_OK) {
+        if (memcmp(&e, &eb, sizeof e) != 0) {
+            abort();
+        }
+        return rc;
+    }
+    est_finite(&e);
+    for (k = 0; k < 3 && s->n > 0; k++) {
+        lvec_out o;
+        lvec_real y[3];
+        const lvec_time_t t = d->t0 + (int64_t)(byte(s) | (byte(s) << 8)) * 3600000LL * (int64_t)(1 + byte(s) % 16u);
+        lvec_real sig = real(s, 1e-3);
+        if (lvec_predict(st, t, &o) != LVEC_OK) {
+            o.l_O[0] = small(s, 0.6);
+            o.l_O[1] = small(s, 0.1);
+            o.l_O[2] = small(s, 0.8);
+        }
+        y[0] = o.l_O[0] + small(s, 1e-3);
+        y[1] = o.l_O[1] + small(s, 1e-3);
+        y[2] = o.l_O[2];
+        if ((byte(s) & 7u) == 0u) {
+            y[byte(s) % 3u] = real_raw(s);
+            sig = real_raw(s);
+        }
+        eb = e;
+        rc = lvec_est_update(&e, t, y, sig);
+        if (rc == LVEC_REJECTED) {
+            lvec_est_out a, b;
+            if (lvec_est_get(&eb, &a) != LVEC_OK || lvec_est_get(&e, &b) != LVEC_OK ||
+                b.n_rejected != a.n_rejected + 1u || b.n_used != a.n_used || b.t != a.t ||
+                memcmp(b.cov, a.cov, sizeof a.cov) != 0 || memcmp(b.l_O, a.l_O, sizeof a.l_O) != 0) {
+                abort();
+            }
+        } else if (rc != LVEC_OK && memcmp(&e, &eb, sizeof e) != 0) {
+            abort();
+        }
+        est_finite(&e);
+    }
+    return lvec_est_state(&e, st, st);
+}
+
 /* A few calls on an initialised (or restored) state. */
 static void exercise(src *s, lvec_state *st)
 {
@@ -165,7 +258,7 @@ static void exercise(src *s, lvec_state *st)
         }
         op = byte(s);
         t = i64(s, d.t0);
-        switch (op % 6u) {
+        switch (op % 8u) {
         case 0:
             rc = lvec_predict_angles(st, t, &o, &an);
             if (rc == LVEC_OK) {
@@ -209,6 +302,24 @@ static void exercise(src *s, lvec_state *st)
             }
             break;
         }
+        case 6: {
+            lvec_jac j;
+            rc = lvec_predict_jac(st, t, &o, &j);
+            if (rc == LVEC_OK) {
+                const lvec_real *v = j.b1_O;
+                size_t i, n = (sizeof j - offsetof(lvec_jac, b1_O)) / sizeof(lvec_real);
+                check(ck_out_ok(&o, &g_tally));
+                for (i = 0; i < n; i++) {
+                    if (!ck_finite(v[i])) {
+                        abort();
+                    }
+                }
+            }
+            break;
+        }
+        case 7:
+            rc = exercise_est(s, st, &d);
+            break;
         default: { /* the state's checkpoint with fuzzed bytes, resealed */
             uint8_t buf[LVEC_CKPT_SIZE];
             size_t used;
