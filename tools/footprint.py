@@ -126,6 +126,21 @@ def main(argv):
          192, "192 B"),
         ("the same, -Os static", stack_cell(pred["Os"], None), gb("stack:max_predict_os"), 192,
          "192 B"),
+        ("estimator update (`lvec_est_update`, a0), worst case",
+         "%s instr (mean %s)" % (fmt(gb("lvec_est_update:max")), fmt(gb("lvec_est_update"))),
+         gb("lvec_est_update:max"), 2500, "2500 instr"),
+        ("the same with a1 estimated (`lvec_est_update_a1`, mean)",
+         "%s instr" % fmt(gb("lvec_est_update_a1")), gb("lvec_est_update_a1"), 2500, "2500 instr"),
+        ("derivatives (`lvec_predict_jac`, a1 = 0), worst case",
+         "%s instr (mean %s)" % (fmt(gb("lvec_predict_jac:max")), fmt(gb("lvec_predict_jac"))),
+         gb("lvec_predict_jac:max"), 1500, "1500 instr"),
+        ("the same with a1 in use, one day from the anchor (`lvec_predict_jac_a1_1d`, mean)",
+         "%s instr (%s substeps; 30 days: %s instr, %s substeps)" % (
+             fmt(gb("lvec_predict_jac_a1_1d")), fmt(gb("lvec_predict_jac_a1_1d:nsub")),
+             fmt(gb("lvec_predict_jac_a1_30d")), fmt(gb("lvec_predict_jac_a1_30d:nsub"))),
+         gb("lvec_predict_jac_a1_1d"), 1500, "1500 instr"),
+        ("estimator struct (`lvec_f32_est`)", "%s B" % fmt(gb("sizeof_lvec_est")),
+         gb("sizeof_lvec_est"), 160, "160 B"),
     ]
     w("## The bars (Cortex-M4F, float: -O2 counts, -Os sizes)\n")
     w("| bar | limit | measured | verdict |\n|---|---|---|---|")
@@ -186,7 +201,9 @@ def main(argv):
     # ---- profile ------------------------------------------------------------
     w("## Profile (instructions per call: mean of the nominal case; `:max` over the sweep)\n")
     skip = ("size:", "stack:", "harness:", "sizeof_", "rk4", "naive_libm")
-    rows = [n for n in order if not n.startswith(skip) and any(g(t, p, n) is not None for t, p in TP)]
+    nsub = [n for n in order if n.endswith(":nsub")]
+    rows = [n for n in order if not n.startswith(skip) and n not in nsub and
+            any(g(t, p, n) is not None for t, p in TP)]
     w("| function | " + " | ".join("%s %s" % tp for tp in TP) + " |")
     w("|---|" + "---|" * len(TP))
     for r in rows:
@@ -194,7 +211,14 @@ def main(argv):
     w("\n`state_check` is the integrity check of the blocks a prediction reads (the core; with "
       "the a1 solution in use also the a1 block: `state_check_a1`); `lvec_phase_rate_period` the "
       "exact long division of the integer period (init only, when `period_ns` is set); "
-      "`lvec_init_omega_a1`, `lvec_predict_a1` the same calls with a1 = 2 a0.\n")
+      "`lvec_init_omega_a1`, `lvec_predict_a1` the same calls with a1 = 2 a0. The estimator "
+      "(test/bench/bench.c): `lvec_est_update` the mean of 64 consecutive daily updates with the "
+      "a priori a0 +30 %%, its `:max` the largest of 32 daily updates for each e of the sweep, each "
+      "timed from the same copy of the estimator (the copy's cost removed); `lvec_est_update_a1` "
+      "with a1 estimated (the splitting, κ1 column); `lvec_est_get`, `lvec_est_state` (the build, "
+      "with a1 in use: the elliptic plan), `lvec_est_init` on that estimator; `lvec_predict_jac` at "
+      "the prediction times, `lvec_predict_jac_a1_1d` and `_30d` with a1 = 2 a0, one and 30 days "
+      "from the anchor (the splitting's substeps grow with the span).\n")
 
     # ---- comparisons ----------------------------------------------------------
     w("## Comparisons\n")

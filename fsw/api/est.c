@@ -192,7 +192,7 @@ lvec_status LVEC_API(est_update)(lvec_est *est, lvec_time_t t, const lvec_real l
     if (t < e->t) {
         return LVEC_E_TIME;
     }
-    rc = lvec_anomaly_at(&e->orb, t, &an);
+    rc = lvec_est_anomaly(e, t, &an);
     if (rc == LVEC_OK) {
         rc = lvec_est_prop(e, &an, &pr);
     }

@@ -95,6 +95,13 @@ static lvec_real lvec_abs_sum(const lvec_real *v, int n)
     return a;
 }
 
+/* The anomaly at t of the estimator's orbit, in a frame of its own (Kepler's
+ * locals are not held while the propagation runs). */
+static LVEC_COLD lvec_status lvec_est_anomaly(const lvec_est_impl *e, lvec_time_t t, lvec_anomaly *an)
+{
+    return lvec_anomaly_at(&e->orb, t, an);
+}
+
 /** The state propagated to a measurement's anomaly. */
 typedef struct {
     lvec_real c[3];    /* [-] c- */

@@ -140,8 +140,9 @@ static void lvec_jrot_dk(const lvec_jrot *r, const lvec_real v[3], lvec_real out
 }
 
 /* The kappa1 column at kappa1 = 0 before the rotation: g / W (see the top),
- * for the rotation r by Phi (its s, C) and the whole Phi = W Delta nu. */
-static void lvec_jac_k1_closed(const lvec_jrot *r, lvec_real W, lvec_real Phi, const lvec_real c0[3],
+ * for the rotation r by Phi (its s, C) and the whole Phi = W Delta nu. A
+ * frame of its own: its locals do not add to the splitting's path. */
+static LVEC_COLD void lvec_jac_k1_closed(const lvec_jrot *r, lvec_real W, lvec_real Phi, const lvec_real c0[3],
                                lvec_real g[3])
 {
     const lvec_real wy = r->wy, wz = r->wz, s = r->s;

@@ -14,7 +14,17 @@
  * period; init_lt over m in {0, 0.5, 0.99, 1 - 1e-6} in both regimes,
  * axisymmetric body and sphere; init_omega over 16 rates and attitudes;
  * predict over 32 times per orbit (mean anomaly over the full circle);
- * predict_sun and sun_check over 32 sun directions (full circle).
+ * predict_sun and sun_check over 32 sun directions (full circle); the
+ * estimator's update over 32 daily measurements per e (each timed from the
+ * same copy of the estimator, the copy's own cost removed), predict_jac over
+ * the predict times.
+ * Estimator (nominal case, a priori a0 +30 %, one measurement a day on the
+ * prediction with a1 = 0 plus a deterministic tilt of about 1 mrad): means of
+ * 64 consecutive daily lvec_est_update calls with a0 (and with a1
+ * estimated: lvec_est_update_a1), lvec_est_get, lvec_est_init,
+ * lvec_est_state; lvec_predict_jac at the predict times and, with a1 in
+ * use, one day from the anchor (lvec_predict_jac_a1_1d) and 30 days
+ * (lvec_predict_jac_a1_30d: more substeps of the splitting).
  * Also: the kernels (lvec_sincos, lvec_atan2, lvec_kepler_nu, the polhode
  * averages, the AGM, the exact integer period division, the phase, the
  * integrity check a prediction runs) for the profile, from bench_kern.c
@@ -54,6 +64,11 @@ typedef struct {
     lvec_real L_O[3];
     int32_t rev0;
     lvec_diagnostics dg;
+    lvec_jac jac;
+    lvec_est est, est0;
+    lvec_est_cfg ecfg;
+    lvec_est_out eout;
+    lvec_real ym[3]; /* a measured l */
     uint32_t n;
 #if defined(__arm__)
     naive_anchor na;
@@ -147,6 +162,42 @@ static void f_rk4(void *p)
     bctx *c = p;
     rk4_avg(c->D, c->L_O, c->x, c->y, c->n, c->v); /* D holds kappa0 here */
 }
+static void f_predict_jac(void *p)
+{
+    bctx *c = p;
+    sink = lvec_predict_jac(&c->st, c->t, &c->out, &c->jac);
+}
+static void f_est_update(void *p)
+{
+    bctx *c = p;
+    sink = lvec_est_update(&c->est, c->t, c->ym, LVEC_R(1e-3));
+}
+static void f_est_copy(void *p)
+{
+    bctx *c = p;
+    c->est = c->est0;
+}
+static void f_est_update_from(void *p) /* the update from the same estimator each time */
+{
+    bctx *c = p;
+    c->est = c->est0;
+    sink = lvec_est_update(&c->est, c->t, c->ym, LVEC_R(1e-3));
+}
+static void f_est_get(void *p)
+{
+    bctx *c = p;
+    sink = lvec_est_get(&c->est, &c->eout);
+}
+static void f_est_init(void *p)
+{
+    bctx *c = p;
+    sink = lvec_est_init(&c->est, &c->st, &c->ecfg);
+}
+static void f_est_state(void *p)
+{
+    bctx *c = p;
+    sink = lvec_est_state(&c->est, &c->st, &st2);
+}
 #if defined(__arm__)
 static void f_naive(void *p)
 {
@@ -216,6 +267,39 @@ static int nominal(lvec_real e, uint64_t period_ns)
 
 static lvec_real period_ms(void) { return BENCH_NAME(kern_period_ms)(&C.st); }
 
+#define DAY_MS INT64_C(86400000)
+
+/* The measurement k days after the anchor of C.st: its prediction tilted by
+ * about 1 mrad (deterministic), unit. */
+static int meas_of(unsigned k, lvec_real y[3])
+{
+    lvec_out o;
+    lvec_real n;
+    if (lvec_predict(&C.st, BENCH_T0 + (lvec_time_t)k * DAY_MS, &o) != LVEC_OK) {
+        return 1;
+    }
+    y[0] = o.l_O[0] + LVEC_R(1e-3) * (urand() - LVEC_R(0.5));
+    y[1] = o.l_O[1] + LVEC_R(1e-3) * (urand() - LVEC_R(0.5));
+    y[2] = o.l_O[2] + LVEC_R(1e-3) * (urand() - LVEC_R(0.5));
+    n = BENCH_SQRT(y[0] * y[0] + y[1] * y[1] + y[2] * y[2]);
+    y[0] /= n;
+    y[1] /= n;
+    y[2] /= n;
+    return 0;
+}
+
+/* The estimator of C.st with the a priori a0 +30 % (and a1 estimated). */
+static int est_setup(int with_a1)
+{
+    (void)lvec_est_cfg_defaults(&C.ecfg);
+    C.ecfg.a0 = LVEC_R(1.3) * LVEC_R(2.3e-5);
+    C.ecfg.sigma_a0 = LVEC_R(0.3) * LVEC_R(2.3e-5);
+    C.ecfg.sigma_a1 = LVEC_R(1e-5);
+    C.ecfg.estimate_a1 = with_a1 ? 1u : 0u;
+    C.ecfg.sigma_l0 = LVEC_R(1e-3);
+    return lvec_est_init(&C.est, &C.st, &C.ecfg) != LVEC_OK;
+}
+
 /* D for elliptic parameter m about I3 (about3) or I1, for I = 1000, 1500, 2000. */
 static lvec_real d_for_m(lvec_real m, int about3)
 {
@@ -230,7 +314,7 @@ int main(void)
 {
     static const lvec_real es[5] = {LVEC_R(0.0), LVEC_R(0.0167), LVEC_R(0.5), LVEC_R(0.9),
                                     LVEC_R(0.99)};
-    uint64_t mx[8] = {0}, tot, h64 = 0u;
+    uint64_t mx[10] = {0}, tot, h64 = 0u;
     int bad = 0;
 
     harness8 = run(f_empty, KREP);
@@ -277,6 +361,26 @@ int main(void)
             C.v[i] = (i < 3) ? bench_w[i] : bench_q[i - 3];
         }
         C.t = BENCH_T0;
+        MEAN("lvec_predict_jac", f_predict_jac, C.t = ts[i]);
+        {
+            static lvec_real ys[NMEAN][3];
+            int a1;
+            for (unsigned i = 0; i < NMEAN; i++) {
+                bad |= meas_of(i + 1u, ys[i]);
+            }
+            for (a1 = 0; a1 < 2; a1++) {
+                bad |= est_setup(a1);
+                MEAN(a1 ? "lvec_est_update_a1" : "lvec_est_update", f_est_update,
+                     (C.t = BENCH_T0 + (lvec_time_t)(i + 1u) * DAY_MS, C.ym[0] = ys[i][0],
+                      C.ym[1] = ys[i][1], C.ym[2] = ys[i][2]));
+                bad |= sink != LVEC_OK;
+            }
+            MEAN("lvec_est_get", f_est_get, (void)0);
+            MEAN("lvec_est_state", f_est_state, (void)0);
+            bad |= sink != LVEC_OK;
+            MEAN("lvec_est_init", f_est_init, (void)0);
+            put("sizeof_lvec_est", sizeof(lvec_est));
+        }
         MEAN("lvec_init_omega", f_init_omega, C.v[0] = bench_w[0] + LVEC_R(0.01) * urand());
         {
             lvec_real L = LVEC_R(600.0);
@@ -297,6 +401,12 @@ int main(void)
         bad |= lvec_init_omega(&C.st, &C.cfg, bench_w, bench_q, BENCH_T0) != LVEC_OK;
         bad |= lvec_diag(&C.st, &C.dg) != LVEC_OK || (C.dg.flags & LVEC_FLAG_A1) == 0u;
         MEAN("lvec_predict_a1", f_predict, C.t = ts[i]);
+        MEAN("lvec_predict_jac_a1_1d", f_predict_jac, C.t = BENCH_T0 + DAY_MS + (lvec_time_t)i * 1000);
+        bad |= sink != LVEC_OK || (C.jac.flags & LVEC_JAC_F_SPLIT) == 0u;
+        put("lvec_predict_jac_a1_1d:nsub", C.jac.nsub);
+        MEAN("lvec_predict_jac_a1_30d", f_predict_jac, C.t = BENCH_T0 + 30 * DAY_MS + (lvec_time_t)i * 1000);
+        bad |= sink != LVEC_OK;
+        put("lvec_predict_jac_a1_30d:nsub", C.jac.nsub);
         MEAN("state_check_a1", f_state_check, (void)0);
         C.cfg.a1 = LVEC_R(0.0);
     }
@@ -372,6 +482,26 @@ int main(void)
                 C.y = LVEC_R(6.2831853) * (((lvec_real)k + urand()) / LVEC_R(32.0)) - LVEC_R(3.1415926);
                 n = one(f_kepler);
                 mx[6] = n > mx[6] ? n : mx[6];
+                n = one(f_predict_jac);
+                mx[8] = n > mx[8] ? n : mx[8];
+            }
+            { /* the update: 32 days, each timed from the same copy, the copy removed */
+                uint64_t cp;
+                bad |= est_setup(0);
+                C.est0 = C.est;
+                cp = one(f_est_copy);
+                for (unsigned k = 1; k <= 32; k++) {
+                    uint64_t n;
+                    bad |= meas_of(k, C.ym);
+                    C.t = BENCH_T0 + (lvec_time_t)k * DAY_MS;
+                    n = one(f_est_update_from);
+                    n = n > cp ? n - cp : 0u;
+                    mx[9] = n > mx[9] ? n : mx[9];
+                    C.est = C.est0;
+                    f_est_update(&C);
+                    bad |= sink != LVEC_OK;
+                    C.est0 = C.est;
+                }
             }
             for (unsigned k = 0; k < 16; k++) { /* init_omega: rates and attitudes */
                 lvec_real qn = LVEC_R(0.0);
@@ -432,6 +562,8 @@ int main(void)
     put("lvec_reanchor_epoch:max", mx[5]);
     put("lvec_kepler_nu:max", mx[6]);
     put("lvec_predict_angles:max", mx[7]);
+    put("lvec_predict_jac:max", mx[8]);
+    put("lvec_est_update:max", mx[9]);
     put("sizeof_lvec_state", sizeof(lvec_state));
     put("sizeof_lvec_out", sizeof(lvec_out));
     put("harness:icount_res", TGT_ICOUNT_RES); /* resolution of one counter reading */

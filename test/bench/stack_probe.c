@@ -19,10 +19,15 @@ typedef struct {
     lvec_angles ang;
     lvec_sun_chk chk;
     lvec_diagnostics dg;
+    lvec_jac jac;
+    lvec_est est;
+    lvec_est_cfg ecfg;
+    lvec_est_out eout;
+    lvec_state st2;
     uint8_t ck[LVEC_CKPT_SIZE];
     size_t used;
     lvec_real L_O[3], s_O[3], T, cz;
-    lvec_time_t t;
+    lvec_time_t t, te; /* te: the estimator's measurement time */
     int32_t rev;
     int rc;
 } pctx;
@@ -85,6 +90,36 @@ static void p_restore(void *c)
     pctx *p = c;
     p->rc = lvec_restore(&p->st, p->ck, sizeof p->ck);
 }
+static void p_predict_jac(void *c)
+{
+    pctx *p = c;
+    p->rc = lvec_predict_jac(&p->st, p->t, &p->out, &p->jac);
+}
+static void p_est_cfg_defaults(void *c)
+{
+    pctx *p = c;
+    p->rc = lvec_est_cfg_defaults(&p->ecfg);
+}
+static void p_est_init(void *c)
+{
+    pctx *p = c;
+    p->rc = lvec_est_init(&p->est, &p->st, &p->ecfg);
+}
+static void p_est_update(void *c)
+{
+    pctx *p = c;
+    p->rc = lvec_est_update(&p->est, p->te, p->out.l_O, LVEC_R(1e-3));
+}
+static void p_est_get(void *c)
+{
+    pctx *p = c;
+    p->rc = lvec_est_get(&p->est, &p->eout);
+}
+static void p_est_state(void *c)
+{
+    pctx *p = c;
+    p->rc = lvec_est_state(&p->est, &p->st, &p->st2);
+}
 static void p_status_name(void *c)
 {
     pctx *p = c;
@@ -107,6 +142,9 @@ static const struct {
     {"lvec_reanchor_l", p_reanchor_l},         {"lvec_diag", p_diag},
     {"lvec_checkpoint", p_checkpoint},         {"lvec_restore", p_restore},
     {"lvec_status_name", p_status_name},       {"lvec_crc32", p_crc32},
+    {"lvec_predict_jac", p_predict_jac},       {"lvec_est_cfg_defaults", p_est_cfg_defaults},
+    {"lvec_est_init", p_est_init},             {"lvec_est_update", p_est_update},
+    {"lvec_est_get", p_est_get},               {"lvec_est_state", p_est_state},
 };
 #define NFN (sizeof fns / sizeof fns[0])
 #define NSET 5u
@@ -140,8 +178,18 @@ static int inputs(unsigned k)
     P.s_O[1] = LVEC_R(0.0);
     P.s_O[2] = LVEC_R(-0.8);
     P.t = BENCH_T0 + INT64_C(12345678901);
+    /* the estimator of the state (a1 estimated on the a1 set), its measurement a day on */
+    bad |= lvec_est_cfg_defaults(&P.ecfg) != LVEC_OK;
+    P.ecfg.a0 = LVEC_R(1.3) * P.cfg.a0;
+    P.ecfg.sigma_a0 = LVEC_R(0.3) * P.cfg.a0;
+    P.ecfg.sigma_a1 = LVEC_R(1e-5);
+    P.ecfg.estimate_a1 = (k == 3u) ? 1u : 0u;
+    bad |= lvec_est_init(&P.est, &P.st, &P.ecfg) != LVEC_OK;
+    P.te = BENCH_T0 + INT64_C(86400000);
+    bad |= lvec_predict(&P.st, P.te, &P.out) != LVEC_OK;
     if (k == 4u) {
         P.cfg.inertia_B[0] = LVEC_R(-1.0);
+        P.ecfg.gate = LVEC_R(0.0);
         P.s_O[1] = LVEC_R(0.9);
         P.T = LVEC_R(0.0);
         P.ck[20] ^= 1u;
