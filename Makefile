@@ -85,7 +85,7 @@ $(foreach v,$(VARIANTS),$(eval $(call VARIANT_RULES,$(v))))
 
 # ---- host CLI: links the float and the double flight module ------------------
 # the precision-compiled host files of the float module (the double ones are in f64/libsim.a)
-SIM_F32_OBJ := $(HOST)/f32/obj/sim_host/module_init.o
+SIM_F32_OBJ := $(HOST)/f32/obj/sim_host/module_init.o $(HOST)/f32/obj/sim_host/fit_run.o
 CLI_OBJ := $(HOST)/f64/obj/sim_host/main.o $(SIM_F32_OBJ) \
            $(HOST)/f32/obj/sim_host/avg_run.o $(HOST)/f64/obj/sim_host/avg_run.o
 $(HOST)/lvec-sim: $(CLI_OBJ) $(HOST)/f64/libsim.a $(HOST)/f64/liblvec.a

@@ -2,7 +2,10 @@
  * main.c - lvec-sim, the host CLI (docs/cli.md).
  *   lvec-sim [--model averaged|full|compare|avgode] [--precision double|float]
  *            [--csv FILE] [--rtol R] [--window DAYS] SCENARIO
- * Writes CSV (header first; first five columns t,nu,lx,ly,lz) to stdout or FILE.
+ *   lvec-sim --fit TELEMETRY.csv [--fit-a1] [--sigma S] [--sigma-a0 S] [--sigma-a1 S]
+ *            [--precision double|float] SCENARIO
+ * Writes CSV (header first; first five columns t,nu,lx,ly,lz) to stdout or FILE;
+ * --fit writes key = value lines (a0, sigma_a0, [a1, sigma_a1,] rms, n, rejected).
  * Exit codes: 0 success; 2 bad option or scenario, output failure or failed
  * integration (one line on stderr; a bad scenario writes no CSV).
  */
@@ -15,6 +18,7 @@
 
 #include "avg_ode.h"
 #include "avg_run.h"
+#include "fit_run.h"
 #include "full_run.h"
 #include "module_domain.h"
 #include "scenario.h"
@@ -22,7 +26,9 @@
 #define COMPARE_HEADER AVG_HEADER ",lx_full,ly_full,lz_full,angle,eps_torque,eps_orbit"
 
 #define USAGE "usage: lvec-sim [--model averaged|full|compare|avgode] [--precision double|float]\n" \
-              "                [--csv FILE] [--rtol R] [--window DAYS] SCENARIO\n"
+              "                [--csv FILE] [--rtol R] [--window DAYS] SCENARIO\n"                \
+              "       lvec-sim --fit TELEMETRY.csv [--fit-a1] [--sigma S] [--sigma-a0 S] [--sigma-a1 S]\n" \
+              "                [--precision double|float] SCENARIO\n"
 
 /* --help; docs/cli.md holds the same text (test/cli/test_cli.sh compares them). */
 static const char help_text[] =
@@ -41,6 +47,13 @@ static const char help_text[] =
     "  --rtol R           DOP853 relative tolerance in [1e-14, 1e-3], default 1e-12 (full,\n"
     "                     compare; avgode uses max(R, 1e-13))\n"
     "  --window DAYS      full, compare: integrate only the first DAYS days of the scenario\n"
+    "  --fit FILE         run the flight module's estimator over the telemetry FILE (CSV t,lx,ly,lz\n"
+    "                     and optionally sigma) from the scenario's state at t_start, with its a0\n"
+    "                     and a1 as the a priori values; print a0, sigma_a0, rms, n, rejected\n"
+    "  --fit-a1           estimate a1 as well (prints a1, sigma_a1 too)\n"
+    "  --sigma S          the noise [rad] of rows without a sigma column, default 1e-3\n"
+    "  --sigma-a0 S       a priori sigma of a0 [N m], default |a0|; --sigma-a1: of a1,\n"
+    "                     default max(|a1|, |a0|)\n"
     "  -h, --help         this text, on stdout\n"
     "\n"
     "Step limit (full, compare): the integration is bounded by 1e4 steps + 400 per spin period\n"
@@ -49,7 +62,9 @@ static const char help_text[] =
     "that fits.\n"
     "\n"
     "Exit status: 0 success; 2 for a bad option or scenario, an output that cannot be written\n"
-    "or a failed integration, with one line on stderr (a bad scenario writes no CSV at all).\n";
+    "or a failed integration, with one line on stderr (a bad scenario writes no CSV at all);\n"
+    "for --fit also a malformed telemetry row (its row and line number on stderr, nothing on\n"
+    "stdout).\n";
 
 /* lvec-sim --help: to stdout, checked like any output. */
 static int help(void)
@@ -295,10 +310,72 @@ static int compare_row(double t, double nu, const double l_O[3], void *vctx)
     return 0;
 }
 
+/* A number option's value: finite and > 0, else 2 with one line. */
+static int positive(const char *opt, const char *v, double *out)
+{
+    char *end;
+    *out = strtod(v, &end);
+    if (*end != '\0' || end == v || !isfinite(*out) || !(*out > 0.0)) {
+        fprintf(stderr, "lvec-sim: %s must be a number > 0\n", opt);
+        return 2;
+    }
+    return 0;
+}
+
+/* lvec-sim --fit: the telemetry read and checked whole, the estimator run,
+ * then the keys on stdout (nothing there on any error). */
+static int fit_main(const scenario_t *sc, const char *telem, int fit_a1, double sigma, double sig_a0,
+                    double sig_a1, int use_float)
+{
+    telem_row_t *rows;
+    long n;
+    fit_opt_t opt;
+    fit_out_t r;
+    char err[512];
+    int rc;
+    if (telem_read(telem, sigma, sc->t_start, &rows, &n, err, sizeof err) != 0) {
+        fprintf(stderr, "lvec-sim: --fit %s\n", err);
+        return 2;
+    }
+    opt.sigma_a0 = isnan(sig_a0) ? fabs(sc->a0) : sig_a0;
+    opt.sigma_a1 = isnan(sig_a1) ? fmax(fabs(sc->a1), fabs(sc->a0)) : sig_a1;
+    opt.sigma_l0 = 1e-2;
+    opt.fit_a1 = fit_a1;
+    if (!(opt.sigma_a0 > 0.0) || (fit_a1 && !(opt.sigma_a1 > 0.0))) {
+        free(rows);
+        fprintf(stderr, "lvec-sim: --fit: a0 %s= 0 in the scenario: give its a priori sigma with --sigma-a%d\n",
+                fit_a1 && !(opt.sigma_a1 > 0.0) ? "and a1 " : "", (opt.sigma_a0 > 0.0) ? 1 : 0);
+        return 2;
+    }
+    rc = (use_float ? fit_run_f32 : fit_run_f64)(sc, rows, n, &opt, &r, err, sizeof err);
+    free(rows);
+    if (rc != 0) {
+        fprintf(stderr, "lvec-sim: --fit %s%s%s\n", strncmp(err, "row ", 4) == 0 ? telem : "",
+                strncmp(err, "row ", 4) == 0 ? ": " : "", err);
+        return 2;
+    }
+    errno = 0;
+    if (printf("a0 = %.10g\nsigma_a0 = %.10g\n", r.a0, r.sigma_a0) < 0 ||
+        (fit_a1 && printf("a1 = %.10g\nsigma_a1 = %.10g\n", r.a1, r.sigma_a1) < 0) ||
+        printf("rms = %.6g\nn = %ld\nrejected = %ld\n", r.rms, r.n, r.rejected) < 0 || fflush(stdout) != 0 ||
+        ferror(stdout)) {
+        fprintf(stderr, "lvec-sim: stdout: write failed: %s\n", strerror(errno != 0 ? errno : EIO));
+        return 2;
+    }
+    if (r.a0_unobs) {
+        fprintf(stderr, "lvec-sim: warning: --fit: a0 does not act on this body (F = 0): the a priori a0 is printed\n");
+    }
+    fprintf(stderr, "lvec-sim: fit: %ld rows, %ld accepted, %ld refused by the gate; kappa0=%.9g kappa1=%.9g flags=0x%x (%s precision)\n",
+            n, r.n, r.rejected, r.kappa0, r.kappa1, r.flags, use_float ? "float" : "double");
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
-    const char *model = "averaged", *prec = "double", *csv = NULL, *path = NULL;
+    const char *model = "averaged", *prec = "double", *csv = NULL, *path = NULL, *fit = NULL;
     double rtol = 1e-12, window = 0.0; /* window [d], 0: the whole scenario */
+    double sigma = 1e-3, sig_a0 = NAN, sig_a1 = NAN; /* --fit */
+    int fit_a1 = 0, track_opt = 0, fit_opt = 0;      /* options of the track, of --fit given */
     scenario_t sc;
     char err[512];
     out_ctx ctx;
@@ -307,11 +384,30 @@ int main(int argc, char **argv)
     for (i = 1; i < argc; i++) {
         if (strcmp(argv[i], "--model") == 0 && i + 1 < argc) {
             model = argv[++i];
+            track_opt = 1;
+        } else if (strcmp(argv[i], "--fit") == 0 && i + 1 < argc) {
+            fit = argv[++i];
+        } else if (strcmp(argv[i], "--fit-a1") == 0) {
+            fit_a1 = 1;
+            fit_opt = 1;
+        } else if ((strcmp(argv[i], "--sigma") == 0 || strcmp(argv[i], "--sigma-a0") == 0 ||
+                    strcmp(argv[i], "--sigma-a1") == 0) && i + 1 < argc) {
+            const char *o = argv[i];
+            if (positive(o, argv[++i], strcmp(o, "--sigma") == 0 ? &sigma
+                                       : strcmp(o, "--sigma-a0") == 0 ? &sig_a0 : &sig_a1) != 0) {
+                return 2;
+            }
+            if (strcmp(o, "--sigma") == 0 && !(sigma >= TELEM_SIGMA_MIN && sigma <= TELEM_SIGMA_MAX)) {
+                fprintf(stderr, "lvec-sim: --sigma must be in [%g, %g] rad\n", TELEM_SIGMA_MIN, TELEM_SIGMA_MAX);
+                return 2;
+            }
+            fit_opt = 1;
         } else if (strcmp(argv[i], "--precision") == 0 && i + 1 < argc) {
             prec = argv[++i];
         } else if (strcmp(argv[i], "--rtol") == 0 && i + 1 < argc) {
             char *end;
             rtol = strtod(argv[++i], &end);
+            track_opt = 1;
             if (*end != '\0' || !(rtol >= 1e-14 && rtol <= 1e-3)) {
                 fprintf(stderr, "lvec-sim: --rtol must be a number in [1e-14, 1e-3]\n");
                 return 2;
@@ -319,17 +415,21 @@ int main(int argc, char **argv)
         } else if (strcmp(argv[i], "--window") == 0 && i + 1 < argc) {
             char *end;
             window = strtod(argv[++i], &end);
+            track_opt = 1;
             if (*end != '\0' || end == argv[i] || !isfinite(window) || !(window > 0.0)) {
                 fprintf(stderr, "lvec-sim: --window must be a number of days > 0\n");
                 return 2;
             }
         } else if (strcmp(argv[i], "--csv") == 0 && i + 1 < argc) {
             csv = argv[++i];
+            track_opt = 1;
         } else if (strcmp(argv[i], "-h") == 0 || strcmp(argv[i], "--help") == 0) {
             return help();
         } else if (i + 1 == argc && (strcmp(argv[i], "--model") == 0 || strcmp(argv[i], "--precision") == 0 ||
                                      strcmp(argv[i], "--rtol") == 0 || strcmp(argv[i], "--window") == 0 ||
-                                     strcmp(argv[i], "--csv") == 0)) {
+                                     strcmp(argv[i], "--csv") == 0 || strcmp(argv[i], "--fit") == 0 ||
+                                     strcmp(argv[i], "--sigma") == 0 || strcmp(argv[i], "--sigma-a0") == 0 ||
+                                     strcmp(argv[i], "--sigma-a1") == 0)) {
             fprintf(stderr, "lvec-sim: %s needs a value (lvec-sim --help)\n", argv[i]);
             return 2;
         } else if (argv[i][0] == '-' && argv[i][1] != '\0') {
@@ -355,6 +455,14 @@ int main(int argc, char **argv)
         fprintf(stderr, "lvec-sim: --model must be averaged, full, compare or avgode\n");
         return 2;
     }
+    if (fit != NULL && track_opt) {
+        fprintf(stderr, "lvec-sim: --fit takes none of --model, --csv, --rtol, --window (it prints keys on stdout)\n");
+        return 2;
+    }
+    if (fit == NULL && fit_opt) {
+        fprintf(stderr, "lvec-sim: --fit-a1, --sigma, --sigma-a0 and --sigma-a1 go with --fit\n");
+        return 2;
+    }
     if (window > 0.0 && strcmp(model, "full") != 0 && strcmp(model, "compare") != 0) {
         fprintf(stderr, "lvec-sim: --window applies to --model full and compare only\n");
         return 2;
@@ -366,6 +474,9 @@ int main(int argc, char **argv)
          kappa_check(&sc, err, sizeof err) != 0)) {
         fprintf(stderr, "lvec-sim: %s\n", err);
         return 2;
+    }
+    if (fit != NULL) {
+        return fit_main(&sc, fit, fit_a1, sigma, sig_a0, sig_a1, strcmp(prec, "float") == 0);
     }
     if ((strcmp(model, "full") == 0 || strcmp(model, "compare") == 0) &&
         full_span(&sc, window, err, sizeof err) != 0) {

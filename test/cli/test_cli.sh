@@ -259,6 +259,77 @@ bad_file directory 'is a directory' "$tmp/dir.scn"
 { printf '\357\273\277'; sed -e 's/$/\r/' "$DEMO"; } >"$tmp/crlf.scn"
 "$SIM" "$tmp/crlf.scn" >"$tmp/crlf.csv" 2>"$tmp/crlf.err" && cmp -s "$tmp/crlf.csv" "$tmp/d.csv" && ok || ko "CRLF line ends: $(head -1 "$tmp/crlf.err")"
 
+# --- --fit: the estimator over a telemetry file ------------------------------------------
+# telemetry of the demo's averaged track, one row every 2 days for 10 years, with 1 mrad of
+# Gaussian noise (awk, seeded), sigma column; the a priori a0 30 % high
+noisy() { # CSV of lvec-sim, seed, sigma -> t,lx,ly,lz,sigma
+  awk -F, -v seed="$2" -v s="$3" 'BEGIN { srand(seed); print "t,lx,ly,lz,sigma" }
+    function g() { return sqrt(-2 * log(1 - rand())) * cos(6.283185307179586 * rand()) }
+    NR > 1 { x = $3 + s * g(); y = $4 + s * g(); z = $5 + s * g(); n = sqrt(x*x + y*y + z*z)
+             printf "%s,%.17g,%.17g,%.17g,%g\n", $1, x / n, y / n, z / n, s }' "$1"
+}
+noisy "$tmp/d.csv" 7 1e-3 >"$tmp/tel.csv"
+sed -e 's/^a0 .*/a0 = 2.99e-5/' "$DEMO" >"$tmp/prior.scn"
+"$SIM" --fit "$tmp/tel.csv" "$tmp/prior.scn" >"$tmp/fit.out" 2>"$tmp/fit.err" && ok || ko "--fit run: $(head -1 "$tmp/fit.err")"
+[ "$(cut -d' ' -f1 "$tmp/fit.out" | tr '\n' ' ')" = "a0 sigma_a0 rms n rejected " ] && ok || ko "--fit keys: $(tr '\n' ' ' <"$tmp/fit.out")"
+grep -qvE '^[a-z0-9_]+ = [-+0-9.eE]+$' "$tmp/fit.out" && ko "--fit: a line is not 'key = number': $(cat "$tmp/fit.out")" || ok
+key() { awk -v k="$1" '$1 == k { print $3 }' "$2"; }
+awk -v a="$(key a0 "$tmp/fit.out")" -v s="$(key sigma_a0 "$tmp/fit.out")" 'BEGIN { exit !(s > 0 && (a - 2.3e-5)^2 <= 9 * s * s) }' && ok || ko "--fit: a0 $(key a0 "$tmp/fit.out") not within 3 sigma ($(key sigma_a0 "$tmp/fit.out")) of 2.3e-5"
+[ "$(key n "$tmp/fit.out")" -eq 1827 ] && [ "$(key rejected "$tmp/fit.out")" -eq 0 ] && ok || ko "--fit: n / rejected: $(tr '\n' ' ' <"$tmp/fit.out")"
+awk -v r="$(key rms "$tmp/fit.out")" 'BEGIN { exit !(r > 1.2e-3 && r < 1.6e-3) }' && ok || ko "--fit: rms $(key rms "$tmp/fit.out") is not the noise's sqrt(2) 1e-3"
+echo "  measured: --fit on 10 years of 1 mrad telemetry, a priori +30 %: $(tr '\n' ' ' <"$tmp/fit.out")"
+"$SIM" --fit "$tmp/tel.csv" --fit-a1 --precision float "$tmp/prior.scn" >"$tmp/fit1.out" 2>/dev/null && ok || ko "--fit --fit-a1 float run"
+[ "$(cut -d' ' -f1 "$tmp/fit1.out" | tr '\n' ' ')" = "a0 sigma_a0 a1 sigma_a1 rms n rejected " ] && ok || ko "--fit-a1 keys: $(tr '\n' ' ' <"$tmp/fit1.out")"
+awk -v a="$(key a1 "$tmp/fit1.out")" -v s="$(key sigma_a1 "$tmp/fit1.out")" 'BEGIN { exit !(s > 0 && a * a <= 9 * s * s) }' && ok || ko "--fit-a1: a1 $(key a1 "$tmp/fit1.out") not within 3 sigma of 0"
+# the default sigma (no sigma column) and --sigma
+cut -d, -f1-4 "$tmp/tel.csv" >"$tmp/tel4.csv"
+"$SIM" --fit "$tmp/tel4.csv" "$tmp/prior.scn" 2>/dev/null | cmp -s - "$tmp/fit.out" && ok || ko "--fit: no sigma column is not the default 1e-3"
+"$SIM" --fit "$tmp/tel4.csv" --sigma 2e-3 "$tmp/prior.scn" 2>/dev/null | awk -v s="$(key sigma_a0 "$tmp/fit.out")" '$1 == "sigma_a0" { exit !($3 > 1.5 * s) }' && ok || ko "--sigma 2e-3 does not widen sigma_a0"
+# outliers: 5 rows 0.1 rad off are refused, the estimate stays within 1 sigma
+awk -F, 'BEGIN { OFS = "," } NR == 100 || NR == 400 || NR == 800 || NR == 1200 || NR == 1600 { $2 = $2 + 0.06; $3 = $3 - 0.08; n = sqrt($2*$2 + $3*$3 + $4*$4); $2 /= n; $3 /= n; $4 /= n } { print }' "$tmp/tel.csv" >"$tmp/telo.csv"
+"$SIM" --fit "$tmp/telo.csv" "$tmp/prior.scn" >"$tmp/fito.out" 2>/dev/null && ok || ko "--fit with outliers"
+[ "$(key rejected "$tmp/fito.out")" -eq 5 ] && [ "$(key n "$tmp/fito.out")" -eq 1822 ] && ok || ko "--fit outliers: $(tr '\n' ' ' <"$tmp/fito.out")"
+awk -v a="$(key a0 "$tmp/fito.out")" -v b="$(key a0 "$tmp/fit.out")" -v s="$(key sigma_a0 "$tmp/fit.out")" 'BEGIN { exit !((a - b)^2 < s * s) }' && ok || ko "--fit outliers moved a0 by more than 1 sigma"
+# malformed telemetry: exit 2, the row number on stderr, nothing on stdout
+bad_tel() { # name, expected text on stderr, telemetry file[, options]
+  local name=$1 want=$2 tel=$3; shift 3
+  "$SIM" --fit "$tel" "$@" "$tmp/prior.scn" >"$tmp/bt.out" 2>"$tmp/bt.err"; local rc=$?
+  if [ $rc -ne 2 ]; then ko "$name: exit $rc, want 2"; return; fi
+  if [ -s "$tmp/bt.out" ]; then ko "$name: output on stdout"; return; fi
+  if [ "$(wc -l <"$tmp/bt.err")" -ne 1 ]; then ko "$name: stderr not one line: $(cat "$tmp/bt.err")"; return; fi
+  grep -q -- "$want" "$tmp/bt.err" && ok || ko "$name: stderr lacks '$want': $(cat "$tmp/bt.err")"
+}
+bad_row() { # name, expected text, awk program on the good telemetry
+  awk -F, -v OFS=, "$3" "$tmp/tel.csv" >"$tmp/$1.csv"
+  bad_tel "$1" "$2" "$tmp/$1.csv"
+}
+bad_row time_repeat 'row 10 (line 11): time 1382400 s is not after the row before (1382400 s)' 'NR == 11 { $1 = 8 * 172800 } { print }'
+bad_row time_back 'row 500 (line 501): time .* not after' 'NR == 501 { $1 = 0 } { print }'
+bad_row nan 'row 3 (line 4): column 2 is not finite' 'NR == 4 { $2 = "nan" } { print }'
+bad_row inf_t 'row 7 (line 8): column 1 is not finite' 'NR == 8 { $1 = "inf" } { print }'
+bad_row not_unit 'row 20 (line 21): |l| = .* not unit within 0.001' 'NR == 21 { $2 = $2 * 1.01 } { print }'
+bad_row word 'row 2 (line 3): column 4 is not a number' 'NR == 3 { $4 = "x" } { print }'
+bad_row short 'row 5 (line 6): column 4 is not a number' 'NR == 6 { NF = 3 } { print }'
+bad_row long 'row 5 (line 6): more than 5 columns' 'NR == 6 { $6 = 1 } { print }'
+bad_row sigma_zero 'row 9 (line 10): sigma = 0 is outside' 'NR == 10 { $5 = 0 } { print }'
+bad_row before 'row 1 (line 2): time -10 s is before the scenario' 'NR == 2 { $1 = -10 } { print }'
+bad_row header 'line 1: the header must be' 'NR == 1 { $1 = "time" } { print }'
+head -1 "$tmp/tel.csv" >"$tmp/empty.csv"; bad_tel no_rows 'no rows' "$tmp/empty.csv"
+bad_tel missing 'cannot open' "$tmp/nonexistent.csv"
+# and the options that do not go together
+for o in "--model full" "--csv $tmp/x.csv" "--window 1"; do
+  "$SIM" --fit "$tmp/tel.csv" $o "$tmp/prior.scn" >"$tmp/o.out" 2>"$tmp/o.err"; rc=$?
+  [ $rc -eq 2 ] && [ ! -s "$tmp/o.out" ] && grep -q -- '--fit takes none' "$tmp/o.err" && ok || ko "--fit with $o: exit $rc: $(cat "$tmp/o.err")"
+done
+for o in "--fit-a1" "--sigma 1e-3"; do
+  "$SIM" $o "$DEMO" >/dev/null 2>"$tmp/o.err"; rc=$?
+  [ $rc -eq 2 ] && grep -q 'go with --fit' "$tmp/o.err" && ok || ko "$o without --fit: exit $rc: $(cat "$tmp/o.err")"
+done
+"$SIM" --fit "$tmp/tel.csv" --sigma 0.5 "$tmp/prior.scn" >/dev/null 2>"$tmp/o.err"; [ $? -eq 2 ] && grep -q -- '--sigma must be in' "$tmp/o.err" && ok || ko "--sigma 0.5 accepted"
+sed -e 's/^a0 .*/a0 = 0/' "$DEMO" >"$tmp/a00.scn"
+"$SIM" --fit "$tmp/tel.csv" "$tmp/a00.scn" >/dev/null 2>"$tmp/o.err"; [ $? -eq 2 ] && grep -q -- '--sigma-a0' "$tmp/o.err" && ok || ko "a0 = 0 without --sigma-a0: $(cat "$tmp/o.err")"
+"$SIM" --fit "$tmp/tel.csv" --sigma-a0 3e-5 "$tmp/a00.scn" >"$tmp/fit0.out" 2>/dev/null && awk -v a="$(key a0 "$tmp/fit0.out")" -v s="$(key sigma_a0 "$tmp/fit0.out")" 'BEGIN { exit !((a - 2.3e-5)^2 <= 9 * s * s) }' && ok || ko "a0 = 0 with --sigma-a0 3e-5: $(tr '\n' ' ' <"$tmp/fit0.out")"
+
 # --- --help and docs/cli.md ------------------------------------------------------------
 "$SIM" --help >"$tmp/help.txt" 2>"$tmp/help.err" && [ -s "$tmp/help.txt" ] && [ ! -s "$tmp/help.err" ] && ok || ko "--help: not exit 0 with the text on stdout"
 "$SIM" -h | cmp -s - "$tmp/help.txt" && ok || ko "-h differs from --help"
@@ -277,7 +348,7 @@ for c in $(head -1 "$tmp/cmp.csv" | tr , ' '); do
 done
 grep -q 'docs/cli.md' README.md && ok || ko "README does not link docs/cli.md"
 "$SIM" --help >/dev/full 2>"$tmp/help.err"; [ $? -eq 2 ] && [ "$(wc -l <"$tmp/help.err")" -eq 1 ] && ok || ko "--help >/dev/full: not exit 2 with one line"
-for o in --model --precision --rtol --window --csv; do
+for o in --model --precision --rtol --window --csv --fit --sigma --sigma-a0 --sigma-a1; do
   "$SIM" "$SHORT" $o >/dev/null 2>"$tmp/o.err"; [ $? -eq 2 ] && [ "$(wc -l <"$tmp/o.err")" -eq 1 ] && grep -q -- "$o needs a value" "$tmp/o.err" && ok || ko "$o without a value: $(cat "$tmp/o.err")"
 done
 "$SIM" --bogus "$SHORT" >/dev/null 2>"$tmp/o.err"; [ $? -eq 2 ] && [ "$(wc -l <"$tmp/o.err")" -eq 1 ] && ok || ko "unknown option: not exit 2 with one line: $(cat "$tmp/o.err")"
