@@ -50,23 +50,18 @@ static lvec_status lvec_est_cfg_check(const lvec_est_cfg *ec)
     return LVEC_OK;
 }
 
-/* d kappa / d a of a checked state's model block, 0 below LVEC_EST_KF_MIN
- * (the torque does not act). LVEC_E_RANGE where kscale / |L| exceeds the
- * real's range (checked before the division: nothing overflows). */
+/* d kappa / d a of a checked state's model block (lvec_kappa_per_torque), 0
+ * below LVEC_EST_KF_MIN: the torque does not act. */
 static lvec_status lvec_est_kf_of(const lvec_model *m, lvec_real kf[2])
 {
-    const lvec_real L = m->prim.L;
+    const lvec_status rc = lvec_kappa_per_torque(m, kf);
     int i;
-    if (L < LVEC_R(1.0) && !(lvec_kscale_of(&m->cfg) <= L * LVEC_REAL_MAX)) {
-        return LVEC_E_RANGE;
-    }
-    (void)lvec_kappa_per_torque(m, kf); /* finite now */
-    for (i = 0; i < 2; i++) { /* bound: 2 */
+    for (i = 0; i < 2 && rc == LVEC_OK; i++) { /* bound: 2 */
         if (lvec_abs(kf[i]) < LVEC_EST_KF_MIN) {
             kf[i] = LVEC_R(0.0);
         }
     }
-    return LVEC_OK;
+    return rc;
 }
 
 /* |v f| <= lim for finite v, f and lim >= 1, without overflow. */
@@ -92,7 +87,7 @@ static lvec_status lvec_est_setup(lvec_est_impl *e, const lvec_state_impl *s, co
         }
     }
     if (rc == LVEC_OK) {
-        rc = lvec_anomaly_at(&s->core.orb, m->prim.t0, &an); /* the build's anomaly */
+        rc = lvec_anomaly_call(&s->core.orb, m->prim.t0, &an); /* the build's anomaly */
     }
     if (rc != LVEC_OK) {
         return rc;
@@ -192,7 +187,7 @@ lvec_status LVEC_API(est_update)(lvec_est *est, lvec_time_t t, const lvec_real l
     if (t < e->t) {
         return LVEC_E_TIME;
     }
-    rc = lvec_est_anomaly(e, t, &an);
+    rc = lvec_anomaly_call(&e->orb, t, &an);
     if (rc == LVEC_OK) {
         rc = lvec_est_prop(e, &an, &pr);
     }
@@ -215,7 +210,7 @@ lvec_status LVEC_API(est_update)(lvec_est *est, lvec_time_t t, const lvec_real l
 static void lvec_est_frame(const lvec_est_impl *e, lvec_real l_O[3], lvec_real b1_O[3], lvec_real b2_O[3])
 {
     lvec_real sn, cn, b[2][3];
-    lvec_sincos(e->nu, &sn, &cn);
+    lvec_sincos_call(e->nu, &sn, &cn);
     lvec_from_turning(e->c, cn, sn, l_O);
     if (b1_O != NULL) {
         lvec_tangent_basis(e->c, b[0], b[1]);

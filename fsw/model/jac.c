@@ -210,7 +210,7 @@ static void lvec_split_kick(lvec_real k1, lvec_real h, lvec_jprop *o, bool k1col
     lvec_real *c = o->c;
     lvec_real s, co, C, cx, cy;
     int j;
-    lvec_sincos(kh * c[2], &s, &co);
+    lvec_sincos_call(kh * c[2], &s, &co);
     C = lvec_one_minus_cos(s, co);
     cx = c[0] - (C * c[0] + s * c[1]);
     cy = c[1] + (s * c[0] - C * c[1]);
@@ -229,24 +229,25 @@ static void lvec_split_kick(lvec_real k1, lvec_real h, lvec_jprop *o, bool k1col
 }
 
 /* The substep count of the splitting over |Delta nu| = a (see the top);
- * *coarse when it was capped at LVEC_SPLIT_NMAX. */
+ * *coarse when it was capped at LVEC_SPLIT_NMAX. (The kick's own bound,
+ * |kappa1| h <= pi/4, follows from the first rule, W1 >= |kappa1|: the
+ * caller checks it for a count it is given.) */
 static uint32_t lvec_split_count(lvec_real k0, lvec_real k1, lvec_real a, bool k1col, bool *coarse)
 {
     const lvec_real ak1 = lvec_abs(k1);
     const lvec_real W1 = LVEC_R(1.0) + lvec_abs(k0) + ak1;
     const lvec_real X = LVEC_SPLIT_C * ak1 * W1 * W1 * a * a * a;
+    const lvec_real Y = k1col ? W1 * a : LVEC_R(0.0);
     uint32_t n;
     lvec_real rn = LVEC_R(1.0);
     for (n = 1u; n < LVEC_SPLIT_NMAX; n++) { /* bound: LVEC_SPLIT_NMAX */
         rn = (lvec_real)n;
-        if (rn * rn * rn * LVEC_SPLIT_TOL >= X && rn * LVEC_PI_4 >= ak1 * a &&
-            (!k1col || rn * LVEC_SPLIT_HVAR >= W1 * a)) {
+        if (rn * rn * rn * LVEC_SPLIT_TOL >= X && rn * LVEC_SPLIT_HVAR >= Y) {
             return n;
         }
     }
     rn = (lvec_real)n;
-    *coarse = !(rn * rn * rn * LVEC_SPLIT_TOL >= X) || (k1col && !(rn * LVEC_SPLIT_HVAR >= W1 * a)) ||
-              !(rn * LVEC_PI_4 >= ak1 * a);
+    *coarse = !(rn * rn * rn * LVEC_SPLIT_TOL >= X) || !(rn * LVEC_SPLIT_HVAR >= Y);
     return n;
 }
 #endif
@@ -289,7 +290,7 @@ static lvec_status lvec_jac_prop(lvec_real k0, lvec_real k1, uint32_t mode, uint
             return LVEC_E_RANGE;
         }
         n = (nreq != 0u) ? nreq : lvec_split_count(k0, k1, a, k1col, &coarse);
-        if (n == 0u || !((lvec_real)n * LVEC_PI_4 >= lvec_abs(k1) * a)) {
+        if (!((lvec_real)n * LVEC_PI_4 >= lvec_abs(k1) * a)) {
             return LVEC_E_RANGE; /* the kick angle would leave its range */
         }
         o->flags = LVEC_JAC_F_SPLIT | (coarse ? LVEC_JAC_F_COARSE : 0u);

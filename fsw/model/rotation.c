@@ -65,16 +65,21 @@ static lvec_real lvec_kscale_of(const lvec_cfg *cfg)
 }
 
 /* The kappa per torque of a model block [1/(N m)]: kf[0] = d kappa0 / d a0 =
- * F kscale / |L|, kf[1] = d kappa1 / d a1 = G kscale / |L|. LVEC_E_RANGE
- * where kscale / |L| is not representable (kf untouched). */
+ * F kscale / |L|, kf[1] = d kappa1 / d a1 = G kscale / |L|. In float,
+ * LVEC_E_RANGE where kscale / |L| exceeds the real's range (kf untouched;
+ * checked before the division, so nothing overflows); in double it cannot
+ * (kscale <= 1e33, |L| >= 1e-9). */
 static lvec_status lvec_kappa_per_torque(const lvec_model *m, lvec_real kf[2])
 {
-    const lvec_real kl = lvec_kscale_of(&m->cfg) / m->prim.L;
-    if (!lvec_finite(kl)) {
+    const lvec_real ks = lvec_kscale_of(&m->cfg);
+    const lvec_real L = m->prim.L;
+#if !LVEC_DOUBLE
+    if (L < LVEC_R(1.0) && !(ks <= L * LVEC_REAL_MAX)) {
         return LVEC_E_RANGE;
     }
-    kf[0] = m->F * kl;
-    kf[1] = m->G * kl;
+#endif
+    kf[0] = m->F * (ks / L);
+    kf[1] = m->G * (ks / L);
     return LVEC_OK;
 }
 

@@ -40,3 +40,11 @@ static LVEC_HOT lvec_status lvec_anomaly_at(const lvec_orbit *o, lvec_time_t t, 
     an->nu = nu;
     return LVEC_OK;
 }
+
+/* lvec_anomaly_at in a frame of its own, for the estimator and the
+ * derivatives (one copy of the inline Kepler, and its locals not held while
+ * the caller's deeper calls run). */
+static LVEC_COLD lvec_status lvec_anomaly_call(const lvec_orbit *o, lvec_time_t t, lvec_anomaly *an)
+{
+    return lvec_anomaly_at(o, t, an);
+}
