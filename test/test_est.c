@@ -157,6 +157,14 @@ static void test_bad_input(void **state)
         }
         ROW(lvec_est_state(&e, &st2, &out), LVEC_E_STATE);
         assert_memory_equal(&out, &sts, sizeof out);
+        /* another orbit: a perihelion a day later */
+        {
+            sim_case other = demo;
+            other.sc.t_peri += 86400.0;
+            assert_int_equal(sim_state(&other, 1.3 * demo.a0, demo.l0, &st2), 0);
+        }
+        ROW(lvec_est_state(&e, &st2, &out), LVEC_E_STATE);
+        assert_memory_equal(&out, &sts, sizeof out);
     }
 
     /* lvec_est_init: the struct untouched on every failure */
