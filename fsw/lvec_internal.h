@@ -30,6 +30,7 @@
 #define LVEC_REAL_MIN DBL_MIN
 #define LVEC_PRECISION_ID 64u
 #define LVEC_KEPLER_ITER LVEC_KEPLER_ITER_F64
+#define LVEC_EIG_SWEEPS LVEC_EIG_SWEEPS_F64
 #define LVEC_AGM_ITER LVEC_AGM_ITER_F64
 #define LVEC_JACOBI_ITER LVEC_JACOBI_ITER_F64
 #define LVEC_A1_BISECT LVEC_A1_BISECT_F64
@@ -40,6 +41,7 @@
 #define LVEC_REAL_MIN FLT_MIN
 #define LVEC_PRECISION_ID 32u
 #define LVEC_KEPLER_ITER LVEC_KEPLER_ITER_F32
+#define LVEC_EIG_SWEEPS LVEC_EIG_SWEEPS_F32
 #define LVEC_AGM_ITER LVEC_AGM_ITER_F32
 #define LVEC_JACOBI_ITER LVEC_JACOBI_ITER_F32
 #define LVEC_A1_BISECT LVEC_A1_BISECT_F32
@@ -75,11 +77,13 @@
 
 /** A function on the prediction path: inlined into its callers where the
  *  build optimises for speed (-O2: the instruction counts of docs/
- *  footprint.md), an ordinary function where it optimises for size (-Os). */
-#ifdef __OPTIMIZE_SIZE__
-#define LVEC_HOT
-#else
+ *  footprint.md), an ordinary function where it optimises for size (-Os)
+ *  and where it does not optimise (-O0: a debugger steps through it, and
+ *  coverage counts its branches once, not once per call site). */
+#if defined(__OPTIMIZE__) && !defined(__OPTIMIZE_SIZE__)
 #define LVEC_HOT inline __attribute__((__always_inline__))
+#else
+#define LVEC_HOT
 #endif
 
 /** A large step of a build (the polhode averages, the a1 plan): never
@@ -131,11 +135,11 @@ static inline lvec_real lvec_wrap_pi(lvec_real x)
     return x;
 }
 
-/** True if v[0..n-1] are all finite (n <= 13 at every call site). */
+/** True if v[0..n-1] are all finite (n <= 9 at every call site). */
 static inline bool lvec_all_finite(const lvec_real *v, int n)
 {
     int i;
-    for (i = 0; i < n; i++) { /* bound: n <= 13 */
+    for (i = 0; i < n; i++) { /* bound: n <= 9 */
         if (!lvec_finite(v[i])) {
             return false;
         }

@@ -319,9 +319,9 @@ static void spoil_buf_length_small(args *a) { put_le32(&a->buf[8], 8u); }
 static void spoil_buf_length_huge(args *a) { put_le32(&a->buf[8], 0xFFFFFFF0u); }
 /* Checkpoint payload (fsw/ckpt/ckpt.c): 12-byte header, t_peri, period_ns,
  * the configuration's reals (inertia_B[3], a0, a1, r0, mu, p, e, ...), then
- * t0 and the anchor's reals (l_in[3], L, D, cos_lz). */
+ * t0 and the anchor's reals (l_in[3], L, D, cos_lk). */
 #define CK_CFG_REAL(i) (12u + 16u + (size_t)(i) * sizeof(lvec_real))
-#define CK_PRIM_REAL(i) (12u + 16u + 13u * sizeof(lvec_real) + 8u + (size_t)(i) * sizeof(lvec_real))
+#define CK_PRIM_REAL(i) (12u + 16u + 19u * sizeof(lvec_real) + 8u + (size_t)(i) * sizeof(lvec_real))
 static void put_real(args *a, size_t off, ubits b)
 {
     size_t k;
@@ -335,10 +335,10 @@ static void spoil_buf_e(args *a)
     lvec_real two = LVEC_R(2.0);
     ubits b;
     memcpy(&b, &two, sizeof b);
-    put_real(a, CK_CFG_REAL(8), b); /* e = 2 */
+    put_real(a, CK_CFG_REAL(14), b); /* e = 2 */
 }
 /* a non-finite real inside a correctly sealed checkpoint (mu) */
-static void spoil_buf_nan(args *a) { put_real(a, CK_CFG_REAL(6), BITS_NAN); }
+static void spoil_buf_nan(args *a) { put_real(a, CK_CFG_REAL(12), BITS_NAN); }
 /* |L| = 0 in the anchor */
 static void spoil_buf_L(args *a) { put_real(a, CK_PRIM_REAL(3), 0u); }
 /* D beyond the moments: no torque-free motion has it */
@@ -452,8 +452,8 @@ static const bad_row rows[] = {
     {"T > L^2/(2 Imin)", FN_INIT_LT, spoil_T_high, LVEC_E_ENERGY},
     {"T = 0", FN_INIT_LT, spoil_T_zero, LVEC_E_ENERGY},
     {"T < 0", FN_INIT_LT, spoil_T_neg, LVEC_E_ENERGY},
-    {"cos_lz > 1", FN_INIT_LT, spoil_cz, LVEC_E_COSZ},
-    {"cos_lz < -1", FN_INIT_LT, spoil_cz_neg, LVEC_E_COSZ},
+    {"cos_lk > 1", FN_INIT_LT, spoil_cz, LVEC_E_COS_LK},
+    {"cos_lk < -1", FN_INIT_LT, spoil_cz_neg, LVEC_E_COS_LK},
     /* sun vector */
     {"s = 0", FN_PREDICT_SUN, spoil_sun_zero, LVEC_E_SUN},
     {"|s| = 1.01", FN_PREDICT_SUN, spoil_sun_long, LVEC_E_SUN},
@@ -656,7 +656,7 @@ static const field_row fields[] = {
     {"L_O[1]", FN_INIT_LT, A(L[1]), LVEC_OK},
     {"L_O[2]", FN_INIT_LT, A(L[2]), LVEC_E_ENERGY},
     {"T", FN_INIT_LT, A(T), LVEC_E_ENERGY},
-    {"cos_lz", FN_INIT_LT, A(cz), LVEC_OK},
+    {"cos_lk", FN_INIT_LT, A(cz), LVEC_OK},
     {"s_O[0]", FN_PREDICT_SUN, A(s[0]), LVEC_OK},
     {"s_O[1]", FN_PREDICT_SUN, A(s[1]), LVEC_OK},
     {"s_O[2]", FN_PREDICT_SUN, A(s[2]), LVEC_E_SUN},
@@ -817,6 +817,44 @@ static void test_sun_wrap(void **unused)
     assert_true(seen_up > 0 && seen_down > 0);
 }
 
+/* ---- the horizon: predictions within 1e6 revolutions of the anchor --------
+ * (lvec.h: LVEC_E_TIME for more than 1e6). Exactly 1e6 either way is
+ * accepted, one more is refused: through the revolution argument of
+ * lvec_predict_sun, and by time on an orbit of exactly 1 s (period_ns given),
+ * a quarter of an orbit after a perihelion, where the revolution number is
+ * unambiguous. */
+static void test_horizon(void **unused)
+{
+    static const lvec_real PI_REAL = (lvec_real)3.14159265358979323846;
+    static args a;
+    lvec_out o;
+    int32_t rev0;
+    int sgn;
+    (void)unused;
+    good_args(&a);
+    rev0 = lvec_test_diag(&a.st).rev0;
+    for (sgn = -1; sgn <= 1; sgn += 2) {
+        assert_int_equal(lvec_predict_sun(&a.st, a.s, rev0 + sgn * 1000000, &o), LVEC_OK);
+        assert_int_equal(o.rev, rev0 + sgn * 1000000);
+        assert_int_equal(lvec_predict_sun(&a.st, a.s, rev0 + sgn * 1000001, &o), LVEC_E_TIME);
+    }
+    /* 1 s orbit: n = 2 pi rad/s = sqrt(mu / p^3) (e = 0) */
+    a.cfg.e = LVEC_R(0.0);
+    a.cfg.p = LVEC_R(1.0e6);
+    a.cfg.r0 = LVEC_R(1.0e6);
+    a.cfg.mu = (lvec_real)(4.0 * M_PI * M_PI * 1.0e18);
+    a.cfg.period_ns = 1000000000u;
+    a.cfg.t_peri = 0;
+    assert_int_equal(lvec_init_omega(&a.st, &a.cfg, a.w, a.q, 0), LVEC_OK);
+    assert_int_equal(lvec_test_diag(&a.st).rev0, 0);
+    for (sgn = -1; sgn <= 1; sgn += 2) {
+        assert_int_equal(lvec_predict(&a.st, sgn * 1000000000LL + 250, &o), LVEC_OK);
+        assert_int_equal(o.rev, sgn * 1000000);
+        assert_true(fabs((double)o.nu_frac - (double)PI_REAL / 2.0) < 1e-3);
+        assert_int_equal(lvec_predict(&a.st, sgn * 1000001000LL + 250, &o), LVEC_E_TIME);
+    }
+}
+
 /* ---- status names: each enumerator has its own name ---------------------- */
 static void test_status_names(void **unused)
 {
@@ -829,8 +867,8 @@ static void test_status_names(void **unused)
         NAME_OF(LVEC_E_TRIANGLE), NAME_OF(LVEC_E_L_ZERO),  NAME_OF(LVEC_E_ENERGY),    NAME_OF(LVEC_E_ECC),
         NAME_OF(LVEC_E_P),       NAME_OF(LVEC_E_MU),       NAME_OF(LVEC_E_R0),        NAME_OF(LVEC_E_SUN),
         NAME_OF(LVEC_E_TIME),    NAME_OF(LVEC_E_UNSUPPORTED), NAME_OF(LVEC_E_QUAT),   NAME_OF(LVEC_E_STATE),
-        NAME_OF(LVEC_E_RANGE),   NAME_OF(LVEC_E_TOL),      NAME_OF(LVEC_E_COSZ),      NAME_OF(LVEC_E_PERIOD),
-        NAME_OF(LVEC_E_CORRUPT), NAME_OF(LVEC_REJECTED),  NAME_OF(LVEC_E_NUMERIC),
+        NAME_OF(LVEC_E_RANGE),   NAME_OF(LVEC_E_TOL),      NAME_OF(LVEC_E_COS_LK),    NAME_OF(LVEC_E_PERIOD),
+        NAME_OF(LVEC_E_CORRUPT), NAME_OF(LVEC_E_AXIS),     NAME_OF(LVEC_REJECTED),    NAME_OF(LVEC_E_NUMERIC),
     };
 #undef NAME_OF
     size_t i;
@@ -850,6 +888,7 @@ int main(void)
         cmocka_unit_test(test_field_sweep),
         cmocka_unit_test(test_status_names),
         cmocka_unit_test(test_sun_wrap),
+        cmocka_unit_test(test_horizon),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

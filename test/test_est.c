@@ -272,8 +272,8 @@ static void test_unobservable(void **state)
     c = demo;
     c.sc.omega_B[0] = 0.95;
     c.sc.omega_B[2] = 0.05;
-    c.sc.inertia_B[0] = 1000.0;
-    c.sc.inertia_B[2] = 2000.0;
+    c.sc.inertia_B[0] = c.sc.J_B[0] = 1000.0; /* the moments and the tensor's diagonal */
+    c.sc.inertia_B[2] = c.sc.J_B[2] = 2000.0;
     assert_int_equal(sim_state(&c, c.a0, NULL, &st), 0);
     d = lvec_test_diag(&st);
     assert_true(d.F == LVEC_R(0.0) && d.kappa0 == LVEC_R(0.0));

@@ -1,7 +1,7 @@
 /*
  * state/build.c - the one way a state is written: from a configuration and
  * the primary quantities of an anchor (epoch t0, the direction l_in of L, |L|,
- * D = |L|^2/(2T), cos_lz). Init, re-anchoring and restore all end here, so a
+ * D = |L|^2/(2T), cos_lk). Init, re-anchoring and restore all end here, so a
  * restored state is by construction one that init or re-anchoring wrote, and
  * predicts bit-identically to it.
  *
@@ -19,27 +19,19 @@
 /* Accepted relative disagreement of period_ns with mu, p, e. */
 #define LVEC_PERIOD_TOL LVEC_R(1.0e-3)
 
-/* The model block's copy of a checked configuration: field by field into
- * zeros, so that the float lvec_cfg's tail padding is zero in every state
- * (states from equal inputs are equal bytes). A re-anchor builds from the
- * copy itself: nothing to do. */
-#define LVEC_CFG_COPY(type, name, count, ...) LVEC_COPY_##count(m->cfg.name, cfg->name)
-/* a scalar, or the elements of an array (bound: 3) */
-#define LVEC_COPY_1(dst, src) (dst) = (src);
-#define LVEC_COPY_3(dst, src)                                                                      \
-    for (i = 0; i < 3; i++) { /* bound: 3 */                                                    \
-        (dst)[i] = (src)[i];                                                                       \
-    }
+/* The model block's copy of a checked configuration, its tail padding (the
+ * float lvec_cfg's last 4 bytes; the fields themselves have none,
+ * state/state.c) zeroed, so that states from equal inputs are equal bytes.
+ * A re-anchor builds from the copy itself: nothing to do. */
+#define LVEC_CFG_BYTES (0u LVEC_CFG_INT_FIELDS(LVEC_FIELD_BYTES) LVEC_CFG_REAL_FIELDS(LVEC_FIELD_BYTES, lvec_real))
 
 static void lvec_cfg_store(const lvec_cfg *cfg, lvec_model *m)
 {
-    int i;
     if (cfg == &m->cfg) {
         return;
     }
-    __builtin_memset(&m->cfg, 0, sizeof m->cfg);
-    LVEC_CFG_INT_FIELDS(LVEC_CFG_COPY)
-    LVEC_CFG_REAL_FIELDS(LVEC_CFG_COPY, lvec_real)
+    m->cfg = *cfg;
+    __builtin_memset(&((uint8_t *)&m->cfg)[LVEC_CFG_BYTES], 0, sizeof m->cfg - LVEC_CFG_BYTES);
 }
 
 /* The primary quantities in their ranges (state/layout.h). */
@@ -111,6 +103,17 @@ static lvec_status lvec_build_prim(const lvec_prim *pr)
 typedef struct {
     lvec_real a0, a1;
 } lvec_torque;
+
+/* The principal frame of the configuration (LVEC_E_INERTIA,
+ * LVEC_E_TRIANGLE for a tensor), then the polhode averages (LVEC_E_ENERGY). */
+static LVEC_COLD lvec_status lvec_build_polhode(const lvec_cfg *cfg, const lvec_prim *pr,
+                                                lvec_polhode *ph)
+{
+    lvec_principal pf;
+    const lvec_status rc = lvec_principal_of(cfg, &pf);
+    return (rc == LVEC_OK) ? lvec_polhode_avg(pf.I, pf.k, pr->L, pr->D, pr->cos_lk, cfg->sep_tol, ph)
+                           : rc;
+}
 
 /* The checks of a build after the polhode averages: the orbit, kappa of the
  * torque (tq, or cfg's where tq is NULL), the anomaly at t0, and l at t0 in
@@ -211,15 +214,16 @@ static LVEC_COLD void lvec_model_write(const lvec_cfg *cfg, const lvec_torque *t
 
 /*
  * Build *s from cfg, its torque replaced by tq unless tq is NULL, and the
- * primary quantities pr. cfg
- * has passed lvec_cfg_check: init and restore run it; a re-anchor passes the
- * model block's copy, which a build wrote after that check and whose
- * integrity the re-anchor verified; tq (lvec_*_est_state) holds values in
- * the range of cfg's a0, a1 (a1 = 0 without LVEC_WITH_A1). Returns LVEC_OK,
- * or the status of the first check that fails (the primary quantities',
- * LVEC_E_L_ZERO, LVEC_E_ENERGY, LVEC_E_PERIOD, LVEC_E_RANGE, LVEC_E_TIME),
- * s untouched. pr and tq must not point into *s; cfg may be the model
- * block's own copy (a re-anchor), nothing else inside *s.
+ * primary quantities pr. cfg has passed lvec_cfg_check: init and restore run
+ * it; a re-anchor passes the model block's copy, which a build wrote after
+ * that check and whose integrity the re-anchor verified; tq
+ * (lvec_*_est_state) holds values in the range of cfg's a0, a1 (a1 = 0
+ * without LVEC_WITH_A1). Returns LVEC_OK, or the status of the first check
+ * that fails (the primary quantities', LVEC_E_L_ZERO, LVEC_E_INERTIA and
+ * LVEC_E_TRIANGLE of a tensor's principal moments, LVEC_E_ENERGY,
+ * LVEC_E_PERIOD, LVEC_E_RANGE, LVEC_E_TIME), s untouched. pr and tq must not
+ * point into *s; cfg may be the model block's own copy (a re-anchor),
+ * nothing else inside *s.
  */
 static lvec_status lvec_build_torque(lvec_state_impl *s, const lvec_cfg *cfg, const lvec_torque *tq,
                                      const lvec_prim *pr)
@@ -233,7 +237,7 @@ static lvec_status lvec_build_torque(lvec_state_impl *s, const lvec_cfg *cfg, co
     /* the checks, in this order; each step's locals live in its own frame */
     lvec_status rc = lvec_build_prim(pr);
     if (rc == LVEC_OK) {
-        rc = lvec_polhode_avg(cfg->inertia_B, pr->L, pr->D, pr->cos_lz, cfg->sep_tol, &b.ph);
+        rc = lvec_build_polhode(cfg, pr, &b.ph);
     }
     if (rc == LVEC_OK) {
         rc = lvec_build_orbit(cfg, tq, pr, &b);

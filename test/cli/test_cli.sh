@@ -37,16 +37,25 @@ awk -F, -v OFS=, 'NR==1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
   { if ($(c["angle"]) > 1e-3 || $(c["eps_torque"]) <= 0 || $(c["eps_orbit"]) <= 0) bad++ } END { exit bad>0 }' "$tmp/cmp.csv" && ok || ko "compare: angle > 1e-3 or eps not positive"
 paste -d, "$tmp/full.csv" "$tmp/cmp.csv" | awk -F, 'NR>1 { d = ($3-$(11+12))^2 + ($4-$(11+13))^2 + ($5-$(11+14))^2; if (d > 1e-24) bad++ } END { exit bad>0 }' && ok || ko "compare full columns differ from --model full"
 
-# --- the a1 term -------------------------------------------------------------------
+# --- the a1 term, against the averaged ODE (--model avgode shares no code with fsw/) ---
 sed -e 's/^a1 .*/a1 = 4.6e-5/' "$DEMO" >"$tmp/a1.scn"
 "$SIM" "$tmp/a1.scn" >"$tmp/a1.csv" 2>/dev/null && ok || ko "a1 scenario rejected"
-cmp -s "$tmp/a1.csv" "$tmp/d.csv" && ko "a1 = 4.6e-5 gives the a1 = 0 track" || ok
 "$SIM" --precision float "$tmp/a1.scn" >"$tmp/a1f.csv" 2>/dev/null && ok || ko "a1 float run"
-paste -d, "$tmp/a1.csv" "$tmp/a1f.csv" | awk -F, -v n=11 'NR>1 { d = 0; for (i = 3; i <= 5; i++) d += ($i - $(i+n))^2; if (sqrt(d) > 1e-4) bad++ } END { exit bad>0 }' && ok || ko "a1: float vs double > 1e-4"
-
-# --- the averaged ODE reference agrees with the flight module (double) --------------
 "$SIM" --model avgode "$tmp/a1.scn" >"$tmp/ode.csv" 2>/dev/null && ok || ko "avgode run"
-paste -d, "$tmp/a1.csv" "$tmp/ode.csv" | awk -F, -v n=11 'NR>1 { d = 0; for (i = 3; i <= 5; i++) d += ($i - $(i+n))^2; if (sqrt(d) > 1e-9) bad++ } END { exit bad>0 }' && ok || ko "avgode vs averaged > 1e-9"
+"$SIM" --model avgode "$DEMO" >"$tmp/ode0.csv" 2>/dev/null && ok || ko "avgode run, a1 = 0"
+# |l - l'| of each row of two CSVs (l in columns 3-5 of both)
+rowdiff() { paste -d, "$1" "$2" | awk -F, -v n=$(head -1 "$1" | awk -F, '{ print NF }') 'NR>1 { d = 0; for (i = 3; i <= 5; i++) d += ($i - $(i+n))^2; printf "%.17g\n", sqrt(d) }'; }
+colmax() { awk '{ x = ($1 < 0) ? -$1 : $1; if (x > m) m = x } END { printf "%.3g", m + 0 }'; }
+d_ode=$(rowdiff "$tmp/a1.csv" "$tmp/ode.csv" | colmax)
+d_ode_f=$(rowdiff "$tmp/a1f.csv" "$tmp/ode.csv" | colmax)
+# the effect of the term, |l(a1) - l(a1 = 0)| row by row, of the module and of the ODE
+eff_ode=$(rowdiff "$tmp/ode.csv" "$tmp/ode0.csv" | colmax)
+d_eff=$(paste -d' ' <(rowdiff "$tmp/a1.csv" "$tmp/d.csv") <(rowdiff "$tmp/ode.csv" "$tmp/ode0.csv") | awk '{ print $1 - $2 }' | colmax)
+echo "  measured: a1 = 4.6e-5 on the demo: its effect on l up to $eff_ode (ODE); module - ODE: l $d_ode (double), $d_ode_f (float), the effect $d_eff"
+awk -v d="$eff_ode" 'BEGIN { exit !(d >= 0.1) }' && ok || ko "a1: the ODE's a1 effect $eff_ode < 0.1: the checks below cannot see the term"
+awk -v d="$d_ode" 'BEGIN { exit !(d <= 1e-9) }' && ok || ko "a1: averaged (double) vs avgode $d_ode > 1e-9"
+awk -v d="$d_ode_f" 'BEGIN { exit !(d <= 1e-4) }' && ok || ko "a1: averaged (float) vs avgode $d_ode_f > 1e-4"
+awk -v d="$d_eff" 'BEGIN { exit !(d <= 2e-9) }' && ok || ko "a1: the module's a1 effect differs from the ODE's by $d_eff > 2e-9"
 
 # --- bad scenarios ---------------------------------------------------------------
 bad_file() { # name, expected text on stderr, scenario path[, options]: exit 2, one line, no CSV
@@ -220,10 +229,24 @@ awk -v a="$d0" -v b="$d1" 'BEGIN { exit !(b <= 10 * a + 1e-13) }' && ok || ko "t
 "$SIM" --model full "$tmp/gb.scn" >"$tmp/gb1.csv" 2>/dev/null; "$SIM" --model full "$tmp/gbd.scn" >"$tmp/gbd.csv" 2>/dev/null
 cmp -s "$tmp/gb1.csv" "$tmp/gbd.csv" && ok || ko "diagonal inertia_tensor + k_B = 0 0 1: full model differs from inertia"
 "$SIM" "$tmp/gbd.scn" >"$tmp/gbd.csv" 2>/dev/null && "$SIM" "$tmp/gb.scn" >"$tmp/gb1.csv" 2>/dev/null && cmp -s "$tmp/gb1.csv" "$tmp/gbd.csv" && ok || ko "diagonal inertia_tensor: averaged model differs from inertia"
-for m in averaged compare avgode; do
-  bad_file "tensor ($m)" 'inertia_tensor: not supported by the averaged model yet' "$tmp/gbr.scn" --model $m
+# the averaged models take the same general body: the rotated description tracks the
+# diagonal one (the flight module in both precisions, and avgode)
+for m in "averaged double" "averaged float" "avgode double"; do
+  set -- $m
+  "$SIM" --model $1 --precision $2 "$tmp/gb.scn" >"$tmp/ga.csv" 2>/dev/null && ok || ko "general body: $m, diagonal"
+  "$SIM" --model $1 --precision $2 "$tmp/gbr.scn" >"$tmp/gar.csv" 2>"$tmp/gar.err" && ok || ko "general body: $m, rotated: $(head -1 "$tmp/gar.err")"
+  d=$(maxdiff "$tmp/ga.csv" "$tmp/gar.csv")
+  bar=1e-9; [ "$2" = float ] && bar=2e-4
+  awk -v d="$d" -v b="$bar" 'BEGIN { exit !(d < b) }' && ok || ko "general body, $m: rotated description differs by $d (> $bar)"
+  echo "  measured: rotated tensor and k_B vs diagonal body, $m: max |dl| = $d"
 done
-bad k_B_averaged 'k_B: not supported by the averaged model yet' '$a k_B = 0 1 0'
+# and the averaged model follows the full one for the rotated body as for the diagonal one
+"$SIM" --model compare "$tmp/gbr.scn" >"$tmp/gac.csv" 2>/dev/null && ok || ko "general body: compare"
+"$SIM" --model compare "$tmp/gb.scn" >"$tmp/gdc.csv" 2>/dev/null && ok || ko "general body: compare, diagonal"
+ar=$(awk -F, 'NR==1 { for (i = 1; i <= NF; i++) if ($i == "angle") c = i } NR>1 && $c > m { m = $c } END { printf "%.3g", m + 0 }' "$tmp/gac.csv")
+ad=$(awk -F, 'NR==1 { for (i = 1; i <= NF; i++) if ($i == "angle") c = i } NR>1 && $c > m { m = $c } END { printf "%.3g", m + 0 }' "$tmp/gdc.csv")
+echo "  measured: averaged vs full, max angle: rotated tensor $ar rad, diagonal body $ad rad"
+awk -v a="$ar" -v b="$ad" 'BEGIN { exit !(a > 0 && a <= 1.01 * b + 1e-9) }' && ok || ko "general body: averaged vs full $ar, diagonal body $ad"
 bad both_inertia 'inertia_tensor: .*not both' '$a inertia_tensor = 2000 1500 1000 0 0 0'
 bad k_B_not_unit 'k_B: .*unit' '$a k_B = 1 0 1'
 bad k_B_zero 'k_B: .*unit' '$a k_B = 0 0 0'

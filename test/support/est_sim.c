@@ -35,8 +35,8 @@ int sim_case_load(const char *path, sim_case *c)
     if (scenario_load(path, &c->sc, err, sizeof err) != 0 || avgode_FG(&c->sc, &c->F, &c->G) != 0) {
         return -1;
     }
+    scenario_L_B(&c->sc, LB); /* J omega_B: any tensor */
     for (i = 0; i < 3; i++) {
-        LB[i] = c->sc.inertia_B[i] * c->sc.omega_B[i];
         L += LB[i] * LB[i];
     }
     L = sqrt(L);
@@ -525,7 +525,7 @@ int sim_predict_ahead(const sim_case *c, const long long *t, double (*truth)[3],
         lvec_diag(&st2, &d) != LVEC_OK) {
         return -1;
     }
-    /* the same anchor with the a priori a0: init from the same L, T, cos_lz */
+    /* the same anchor with the a priori a0: init from the same L, T, cos_lk */
     {
         scenario_t sc = c->sc;
         lvec_state tmp;
@@ -538,7 +538,7 @@ int sim_predict_ahead(const sim_case *c, const long long *t, double (*truth)[3],
         for (i = 0; i < 3; i++) {
             L_O[i] = d.L * d.l0_O[i];
         }
-        if (lvec_init_lt(&stp, &cfg, L_O, d.L * d.L / ((lvec_real)2.0 * d.D), d.cos_lz, d.t0) != LVEC_OK) {
+        if (lvec_init_lt(&stp, &cfg, L_O, d.L * d.L / ((lvec_real)2.0 * d.D), d.cos_lk, d.t0) != LVEC_OK) {
             return -1;
         }
     }

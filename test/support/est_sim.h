@@ -56,7 +56,7 @@ double sim_angle(const double a[3], const double b[3]);
 
 /* The predictor state of the case with a0 = a0_prior (a1 the case's) at its
  * t0, anchored on the direction l_dir (unit, OXYZ) with the case's |L|, D
- * and cos_lz (lvec_init_omega, then lvec_reanchor_l). The configuration is
+ * and cos_lk (lvec_init_omega, then lvec_reanchor_l). The configuration is
  * built as sim_host/avg_run.c builds it (with the integer period). 0, or -1. */
 int sim_state(const sim_case *c, double a0_prior, const double l_dir[3], lvec_state *st);
 
