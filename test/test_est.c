@@ -14,7 +14,8 @@
  *   outliers    1 % of the rows 100 sigma off: refused, the estimate within 1 sigma;
  *   full dynamics  telemetry from sim_host's rigid-body integration (scaled scenario);
  *   a 60-day gap, the re-anchored predictor over the following year (the
- *   payoff), the predictor state of lvec_*_est_state, and the sizes.
+ *   payoff), the predictor state of lvec_*_est_state, a general body (a
+ *   tensor with products of inertia, an oblique torque axis), and the sizes.
  * Seeds are fixed; every statistic printed names its seed and count.
  * docs/estimation.md quotes these lines (make est-report).
  */
@@ -626,6 +627,80 @@ static void test_est_state(void **state)
     assert_true(sim_angle(l, le) <= 16.0 * (double)LVEC_EPS);
 }
 
+/* ---- a general body ---------------------------------------------------------- */
+
+/* A tensor with products of inertia and a torque axis off the principal axes
+ * (cfg.inertia_off_B, cfg.k_B): the estimator takes F, G, kscale and |L| of
+ * the state's build and lvec_*_est_state builds through the same path, so
+ * it needs nothing of its own. Noise-free daily measurements of the true
+ * state's prediction for a year, a priori a0 30 % high: a0 recovered, and
+ * the re-anchored predictor against the truth a year later. */
+static void test_general_body(void **state)
+{
+    static const lvec_real w[3] = {LVEC_R(0.05), LVEC_R(0.02), LVEC_R(0.3)};
+    static const lvec_real q[4] = {LVEC_R(0.9238795), LVEC_R(0.0), LVEC_R(0.3826834), LVEC_R(0.0)};
+    const double a0 = 2.3e-5;
+    const lvec_time_t day = 86400000;
+    lvec_cfg cfg;
+    lvec_state truth, prior, post;
+    lvec_est e;
+    lvec_est_cfg ec;
+    lvec_est_out o;
+    lvec_out p0, p1, p2;
+    lvec_diagnostics dt, dp;
+    double l0[3], l1[3], l2[3], err_prior, err_post;
+    int k;
+    (void)state;
+    assert_int_equal(lvec_cfg_defaults(&cfg), LVEC_OK);
+    cfg.inertia_B[0] = LVEC_R(2000.0);
+    cfg.inertia_B[1] = LVEC_R(1500.0);
+    cfg.inertia_B[2] = LVEC_R(1000.0);
+    cfg.inertia_off_B[0] = LVEC_R(60.0);
+    cfg.inertia_off_B[1] = LVEC_R(-40.0);
+    cfg.inertia_off_B[2] = LVEC_R(25.0);
+    cfg.k_B[0] = LVEC_R(0.3);
+    cfg.k_B[2] = LVEC_R(0.954); /* |k_B| - 1 = 6e-5: normalised by the build */
+    cfg.a0 = (lvec_real)a0;
+    cfg.r0 = LVEC_R(1.495978707e11);
+    cfg.mu = LVEC_R(1.32712440018e20);
+    cfg.p = LVEC_R(1.4915e11);
+    cfg.e = LVEC_R(0.0167);
+    assert_int_equal(lvec_init_omega(&truth, &cfg, w, q, 0), LVEC_OK);
+    cfg.a0 = (lvec_real)(1.3 * a0);
+    assert_int_equal(lvec_init_omega(&prior, &cfg, w, q, 0), LVEC_OK);
+    dt = lvec_test_diag(&truth);
+    dp = lvec_test_diag(&prior);
+    assert_true(dt.F != LVEC_R(0.0) && dt.F == dp.F && dt.G == dp.G);
+    assert_int_equal(lvec_est_cfg_defaults(&ec), LVEC_OK);
+    ec.a0 = (lvec_real)(1.3 * a0);
+    ec.sigma_a0 = (lvec_real)(0.5 * a0);
+    ec.sigma_l0 = LVEC_R(1e-3);
+    assert_int_equal(lvec_est_init(&e, &prior, &ec), LVEC_OK);
+    for (k = 1; k <= 365; k++) { /* bound: 365 */
+        assert_int_equal(lvec_predict(&truth, k * day, &p0), LVEC_OK);
+        assert_int_equal(lvec_est_update(&e, k * day, p0.l_O, LVEC_R(1e-4)), LVEC_OK);
+    }
+    assert_int_equal(lvec_est_get(&e, &o), LVEC_OK);
+    assert_true((o.flags & LVEC_EST_F_A0_UNOBS) == 0u);
+    assert_true(fabs((double)o.a0 - a0) <= 3.0 * (double)o.sigma_a0);
+    assert_true(fabs((double)o.a0 - a0) <= 1e-3 * a0);
+    assert_int_equal(lvec_est_state(&e, &prior, &post), LVEC_OK);
+    assert_int_equal(lvec_predict(&truth, 730 * day, &p0), LVEC_OK);
+    assert_int_equal(lvec_predict(&prior, 730 * day, &p1), LVEC_OK);
+    assert_int_equal(lvec_predict(&post, 730 * day, &p2), LVEC_OK);
+    to_d3(p0.l_O, l0);
+    to_d3(p1.l_O, l1);
+    to_d3(p2.l_O, l2);
+    err_prior = sim_angle(l0, l1);
+    err_post = sim_angle(l0, l2);
+    print_message("general body (tensor, k_B oblique, F %.6f G %.6f): a0 %.6e (truth %.6e, %+.2f sigma, "
+                  "sigma_a0/a0 %.2e) after 365 noise-free rows at 1e-4 rad; l two years out: %.2e rad from the "
+                  "truth (a priori a0: %.2e rad)\n",
+                  (double)dt.F, (double)dt.G, (double)o.a0, a0, ((double)o.a0 - a0) / (double)o.sigma_a0,
+                  (double)o.sigma_a0 / a0, err_post, err_prior);
+    assert_true(err_post <= 1e-3 && err_post * 100.0 <= err_prior);
+}
+
 static void test_sizes(void **state)
 {
     (void)state;
@@ -647,7 +722,7 @@ int main(void)
         cmocka_unit_test(test_nees_a1),       cmocka_unit_test(test_outliers),
         cmocka_unit_test(test_full_dynamics), cmocka_unit_test(test_gap),
         cmocka_unit_test(test_predict_year),  cmocka_unit_test(test_est_state),
-        cmocka_unit_test(test_sizes),
+        cmocka_unit_test(test_general_body),  cmocka_unit_test(test_sizes),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
