@@ -353,6 +353,20 @@ sed -e 's/^a0 .*/a0 = 0/' "$DEMO" >"$tmp/a00.scn"
 "$SIM" --fit "$tmp/tel.csv" "$tmp/a00.scn" >/dev/null 2>"$tmp/o.err"; [ $? -eq 2 ] && grep -q -- '--sigma-a0' "$tmp/o.err" && ok || ko "a0 = 0 without --sigma-a0: $(cat "$tmp/o.err")"
 "$SIM" --fit "$tmp/tel.csv" --sigma-a0 3e-5 "$tmp/a00.scn" >"$tmp/fit0.out" 2>/dev/null && awk -v a="$(key a0 "$tmp/fit0.out")" -v s="$(key sigma_a0 "$tmp/fit0.out")" 'BEGIN { exit !((a - 2.3e-5)^2 <= 9 * s * s) }' && ok || ko "a0 = 0 with --sigma-a0 3e-5: $(tr '\n' ' ' <"$tmp/fit0.out")"
 
+# a general body (products of inertia, torque axis off the principal axes): telemetry of the
+# averaged equations integrated numerically (--model avgode, no code shared with fsw/), daily
+# for a year, noise-free; a0 from the a priori +30 % in both precisions
+sed -e 's/^inertia .*/inertia_tensor = 2000 1500 1000 60 -40 25/' -e 's/^t_end .*/t_end = 3.15576e7/' \
+    -e 's/^dt .*/dt = 86400/' "$DEMO" >"$tmp/tens.scn"
+echo "k_B = 0.3 0 0.953939" >>"$tmp/tens.scn"
+"$SIM" --model avgode "$tmp/tens.scn" 2>/dev/null | cut -d, -f1,3-5 >"$tmp/telt.csv"
+sed -e 's/^a0 .*/a0 = 2.99e-5/' "$tmp/tens.scn" >"$tmp/priort.scn"
+for pr in double float; do
+  "$SIM" --fit "$tmp/telt.csv" --sigma 3e-4 --precision $pr "$tmp/priort.scn" >"$tmp/fitt.out" 2>/dev/null && ok || ko "--fit general body ($pr) run"
+  awk -v a="$(key a0 "$tmp/fitt.out")" -v s="$(key sigma_a0 "$tmp/fitt.out")" 'BEGIN { exit !(s > 0 && (a - 2.3e-5)^2 <= 9 * s * s && (a / 2.3e-5 - 1)^2 < 1e-10) }' && ok || ko "--fit general body ($pr): $(tr '\n' ' ' <"$tmp/fitt.out")"
+  echo "  measured: --fit, general body vs avgode, a year daily, a priori +30 % ($pr): $(tr '\n' ' ' <"$tmp/fitt.out")"
+done
+
 # --- --help and docs/cli.md ------------------------------------------------------------
 "$SIM" --help >"$tmp/help.txt" 2>"$tmp/help.err" && [ -s "$tmp/help.txt" ] && [ ! -s "$tmp/help.err" ] && ok || ko "--help: not exit 0 with the text on stdout"
 "$SIM" -h | cmp -s - "$tmp/help.txt" && ok || ko "-h differs from --help"
