@@ -97,7 +97,9 @@ endef
 $(foreach v,$(VARIANTS),$(eval $(call VARIANT_RULES,$(v))))
 
 # ---- host CLI: links the float and the double flight module ------------------
-CLI_OBJ := $(HOST)/f64/obj/sim_host/main.o \
+# the precision-compiled host files of the float module (the double ones are in f64/libsim.a)
+SIM_F32_OBJ := $(HOST)/f32/obj/sim_host/module_init.o $(HOST)/f32/obj/sim_host/fit_run.o
+CLI_OBJ := $(HOST)/f64/obj/sim_host/main.o $(SIM_F32_OBJ) \
            $(HOST)/f32/obj/sim_host/avg_run.o $(HOST)/f64/obj/sim_host/avg_run.o
 $(HOST)/lvec-sim: $(CLI_OBJ) $(HOST)/f64/libsim.a $(HOST)/f64/liblvec.a
 	$(Q)$(CC) -Wl,--start-group $^ -Wl,--end-group -lm -lpthread -o $@
@@ -118,7 +120,8 @@ endef
 $(foreach p,$(PRECISIONS),$(eval $(call PIC_RULES,$(p))))
 GROUND_OBJ := $(patsubst fsw/%.c,$(PIC)/fsw/%.o,$(FSW_TU)) \
               $(patsubst %.c,$(PIC)/f64/%.o,$(SIM_SRC) sim_host/ground.c) \
-              $(foreach p,$(PRECISIONS),$(PIC)/$(p)/sim_host/ground_prec.o $(PIC)/$(p)/sim_host/avg_run.o)
+              $(foreach p,$(PRECISIONS),$(PIC)/$(p)/sim_host/ground_prec.o $(PIC)/$(p)/sim_host/avg_run.o) \
+              $(PIC)/f32/sim_host/module_init.o
 $(GROUND): $(GROUND_OBJ)
 	$(Q)$(CC) -shared -Wl,-z,defs -o $@ $^ -lm
 
@@ -129,7 +132,7 @@ python-tests: $(GROUND) $(HOST)/lvec-sim | $(DEPS_STAMP)
 	  $(PYTHON) -m pytest -q -p no:cacheprovider $(PY_DIR)/tests
 
 # ---- accuracy of the flight module (docs/accuracy.md) ------------------------
-ACC_OBJ := $(HOST)/f64/obj/sim_host/accuracy.o \
+ACC_OBJ := $(HOST)/f64/obj/sim_host/accuracy.o $(SIM_F32_OBJ) \
            $(HOST)/f32/obj/sim_host/avg_run.o $(HOST)/f64/obj/sim_host/avg_run.o
 $(HOST)/lvec-accuracy: $(ACC_OBJ) $(HOST)/f64/libtsup.a $(HOST)/f64/libsim.a $(HOST)/f64/liblvec.a
 	$(Q)$(CC) -Wl,--start-group $^ -Wl,--end-group -lm -lpthread -o $@

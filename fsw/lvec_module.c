@@ -10,9 +10,10 @@
  *   orbit/   fixed-point orbital phase and turns, Kepler, the anomaly at a time
  *   state/   the layout of a state, its blocks' integrity, the one build path
  *   model/   the polhode averages, the principal frame, the a0 rotation, the a1
- *            solution
- *   api/     configuration, init, predict (one time, or many: batch), sun vector,
- *            re-anchor, telemetry
+ *            solution, the solution's derivatives
+ *   est/     the estimator: its layout and its filter
+ *   api/     configuration, init, predict (one time, or many: batch), derivatives,
+ *            sun vector, re-anchor, telemetry, the estimator's calls
  *   ckpt/    checkpoint and restore
  */
 #ifndef LVEC_DOUBLE
@@ -42,6 +43,9 @@
 #if LVEC_WITH_A1
 #include "model/a1.c"
 #endif
+#include "model/jac.c"
+#include "est/layout.h"
+#include "est/est.c"
 #include "state/fields.c"
 #include "api/cfg.c"
 #include "state/build.c"
@@ -50,7 +54,9 @@
 #if LVEC_WITH_BATCH
 #include "api/batch.c"
 #endif
+#include "api/jac.c"
 #include "api/sun.c"
 #include "api/reanchor.c"
+#include "api/est.c"
 #include "api/diag.c"
 #include "ckpt/ckpt.c"

@@ -7,19 +7,25 @@
 #include <stdio.h>
 
 #include "lvec_short.h"
+#include "module_init.h"
 
 #if LVEC_DOUBLE
 #define AVG_RUN avg_run_f64
 #define AVG_CFG avg_cfg_f64
+#define MODULE_CFG module_cfg_f64
+#define MODULE_INIT module_init_f64
 #else
 #define AVG_RUN avg_run_f32
 #define AVG_CFG avg_cfg_f32
+#define MODULE_CFG module_cfg_f32
+#define MODULE_INIT module_init_f32
 #endif
 
 #if LVEC_DOUBLE
+/* module_time_ms (module_init.h) as an exported function, for the ground library */
 long long avg_time_ms(double t_s)
 {
-    return llround(t_s * 1000.0);
+    return module_time_ms(t_s);
 }
 
 const char *avg_status_key(lvec_status s)
@@ -43,38 +49,11 @@ const char *avg_status_key(lvec_status s)
 }
 #endif
 
+/* The flight module's inputs of a scenario (module_init.c), under the name the
+ * ground library exports (sim_host/ground.h). */
 void AVG_CFG(const scenario_t *sc, lvec_cfg *cfg, lvec_real w[3], lvec_real q[4])
 {
-    int i;
-    double J[3][3];
-    /* the scenario's tensor (diag(inertia_B) when given as moments, or when a
-     * caller filled only inertia_B); k_B as given (zero: body z) */
-    scenario_J(sc, J);
-    lvec_cfg_defaults(cfg);
-    cfg->inertia_off_B[0] = (lvec_real)J[0][1];
-    cfg->inertia_off_B[1] = (lvec_real)J[0][2];
-    cfg->inertia_off_B[2] = (lvec_real)J[1][2];
-    for (i = 0; i < 3; i++) {
-        cfg->inertia_B[i] = (lvec_real)J[i][i];
-        cfg->k_B[i] = (lvec_real)sc->k_B[i];
-        w[i] = (lvec_real)sc->omega_B[i];
-    }
-    for (i = 0; i < 4; i++) {
-        q[i] = (lvec_real)sc->q_BO[i];
-    }
-    cfg->a0 = (lvec_real)sc->a0;
-    cfg->a1 = (lvec_real)sc->a1;
-    cfg->r0 = (lvec_real)sc->r0;
-    cfg->mu = (lvec_real)sc->mu;
-    cfg->p = (lvec_real)sc->p;
-    cfg->e = (lvec_real)sc->e;
-    cfg->t_peri = avg_time_ms(sc->t_peri);
-    /* the anomalistic period, computed here in double, as ground would upload it */
-    {
-        double mm = sqrt(sc->mu / (sc->p * sc->p * sc->p)) * pow(1.0 - sc->e * sc->e, 1.5);
-        double P = 2.0 * M_PI / mm * 1e9;
-        cfg->period_ns = (P > 1e6 && P < 4.0e18) ? (uint64_t)llround(P) : 0u;
-    }
+    MODULE_CFG(sc, cfg, w, q);
 }
 
 int AVG_RUN(const scenario_t *sc, avg_row_fn fn, void *ctx, avg_info_t *info, char *err,
@@ -85,18 +64,16 @@ int AVG_RUN(const scenario_t *sc, avg_row_fn fn, void *ctx, avg_info_t *info, ch
     lvec_out out;
     lvec_angles ang;
     lvec_diagnostics dg;
-    lvec_real w[3], q[4];
     lvec_status rc;
     long n = scenario_rows(sc), k;
     int i;
-    AVG_CFG(sc, &cfg, w, q);
-    rc = lvec_init_omega(&st, &cfg, w, q, avg_time_ms(sc->t_start));
+    rc = MODULE_INIT(sc, &cfg, &st);
     if (rc != LVEC_OK) {
         snprintf(err, errlen, "%s (%s)", avg_status_key(rc), lvec_status_name(rc));
         return 2;
     }
     /* pre-flight: both ends of the grid must be predictable, so no partial CSV */
-    if (lvec_predict(&st, avg_time_ms(sc->t_end), &out) != LVEC_OK) {
+    if (lvec_predict(&st, module_time_ms(sc->t_end), &out) != LVEC_OK) {
         snprintf(err, errlen, "t_end: beyond the module's time range from t_start (re-anchor)");
         return 2;
     }
@@ -117,7 +94,7 @@ int AVG_RUN(const scenario_t *sc, avg_row_fn fn, void *ctx, avg_info_t *info, ch
     for (k = 0; k < n; k++) {
         avg_row_t r;
         double t = sc->t_start + (double)k * sc->dt;
-        rc = lvec_predict_angles(&st, avg_time_ms(t), &out, &ang);
+        rc = lvec_predict_angles(&st, module_time_ms(t), &out, &ang);
         if (rc != LVEC_OK) {
             snprintf(err, errlen, "t_end: prediction failed at t = %.17g (%s)", t,
                      lvec_status_name(rc));

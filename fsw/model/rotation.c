@@ -57,6 +57,32 @@ static lvec_status lvec_kappa_of(lvec_real a0, lvec_real a1, lvec_real F, lvec_r
     return LVEC_OK;
 }
 
+/* kscale = r0^2 / sqrt(mu p) [s] of a checked configuration: in [1e-20, 1e33]
+ * over the domain of r0, p, mu. */
+static lvec_real lvec_kscale_of(const lvec_cfg *cfg)
+{
+    return (cfg->r0 / lvec_sqrt(cfg->p)) * (cfg->r0 / lvec_sqrt(cfg->mu));
+}
+
+/* The kappa per torque of a model block [1/(N m)]: kf[0] = d kappa0 / d a0 =
+ * F kscale / |L|, kf[1] = d kappa1 / d a1 = G kscale / |L|. In float,
+ * LVEC_E_RANGE where kscale / |L| exceeds the real's range (kf untouched;
+ * checked before the division, so nothing overflows); in double it cannot
+ * (kscale <= 1e33, |L| >= 1e-9). */
+static lvec_status lvec_kappa_per_torque(const lvec_model *m, lvec_real kf[2])
+{
+    const lvec_real ks = lvec_kscale_of(&m->cfg);
+    const lvec_real L = m->prim.L;
+#if !LVEC_DOUBLE
+    if (L < LVEC_R(1.0) && !(ks <= L * LVEC_REAL_MAX)) {
+        return LVEC_E_RANGE;
+    }
+#endif
+    kf[0] = m->F * (ks / L);
+    kf[1] = m->G * (ks / L);
+    return LVEC_OK;
+}
+
 /* l_O (unit) at anomaly (cos_nu, sin_nu) in the turning frame (tau, n, e_r). */
 static void lvec_to_turning(const lvec_real l_O[3], lvec_real cos_nu, lvec_real sin_nu,
                             lvec_real c[3])
