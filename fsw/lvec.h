@@ -303,6 +303,7 @@ lvec_status lvec_f32_checkpoint(const lvec_f32_state *st, uint8_t *buf, size_t l
  */
 lvec_status lvec_f32_restore(lvec_f32_state *st, const uint8_t *buf, size_t len);
 
+#if LVEC_WITH_EST /* the derivatives and the estimator (lvec_config.h; the default) */
 /**
  * The prediction at t (as lvec_f32_predict) and its derivatives with respect
  * to the anchor's l0 on its tangent plane (d1 along jac->b1_O, d2 along
@@ -381,6 +382,7 @@ lvec_status lvec_f32_est_get(const lvec_f32_est *est, lvec_f32_est_out *out);
  */
 lvec_status lvec_f32_est_state(const lvec_f32_est *est, const lvec_f32_state *st_in,
                                lvec_f32_state *st_out);
+#endif
 
 /* ---- the double module (fsw/lvec_f64.c): the same calls in double ------- */
 
@@ -405,6 +407,7 @@ lvec_status lvec_f64_reanchor_l(lvec_f64_state *st, const double L_O[3], lvec_ti
 lvec_status lvec_f64_diag(const lvec_f64_state *st, lvec_f64_diagnostics *diag);
 lvec_status lvec_f64_checkpoint(const lvec_f64_state *st, uint8_t *buf, size_t len, size_t *used);
 lvec_status lvec_f64_restore(lvec_f64_state *st, const uint8_t *buf, size_t len);
+#if LVEC_WITH_EST
 lvec_status lvec_f64_predict_jac(const lvec_f64_state *st, lvec_time_t t, lvec_f64_out *out,
                                  lvec_f64_jac *jac);
 lvec_status lvec_f64_est_cfg_defaults(lvec_f64_est_cfg *ecfg);
@@ -415,6 +418,7 @@ lvec_status lvec_f64_est_update(lvec_f64_est *est, lvec_time_t t, const double l
 lvec_status lvec_f64_est_get(const lvec_f64_est *est, lvec_f64_est_out *out);
 lvec_status lvec_f64_est_state(const lvec_f64_est *est, const lvec_f64_state *st_in,
                                lvec_f64_state *st_out);
+#endif
 
 #ifdef __cplusplus
 }

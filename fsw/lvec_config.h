@@ -24,8 +24,13 @@
  *                      +-z) are taken, anything else is LVEC_E_UNSUPPORTED;
  *                      those inputs give bit-identical results in both
  *                      settings. Saves about 2 KiB of .text at -Os on M4F.
+ *   LVEC_WITH_EST      1 (default): the derivatives lvec_f32/f64_predict_jac
+ *                      and the on-board estimator lvec_f32/f64_est_* are built.
+ *                      0: they are neither built nor declared (about 5.7 KiB
+ *                      of .text at -Os on M4F with a1).
  *                      docs/footprint.md's smallest module is built with
- *                      LVEC_WITH_A1=0, LVEC_WITH_BATCH=0, LVEC_WITH_TENSOR=0.
+ *                      LVEC_WITH_A1=0 and the three options below it 0, the
+ *                      "with a1" size with the last three 0.
  *
  * Precision is not an option: fsw/lvec_f32.c builds the float module
  * (lvec_f32_*), fsw/lvec_f64.c the double one (lvec_f64_*); compile either or
@@ -53,6 +58,9 @@
 #endif
 #ifndef LVEC_WITH_TENSOR
 #define LVEC_WITH_TENSOR 1
+#endif
+#ifndef LVEC_WITH_EST
+#define LVEC_WITH_EST 1
 #endif
 
 #define LVEC_KEPLER_ITER_F32 1

@@ -43,9 +43,11 @@
 #if LVEC_WITH_A1
 #include "model/a1.c"
 #endif
+#if LVEC_WITH_EST
 #include "model/jac.c"
 #include "est/layout.h"
 #include "est/est.c"
+#endif
 #include "state/fields.c"
 #include "api/cfg.c"
 #include "state/build.c"
@@ -54,9 +56,13 @@
 #if LVEC_WITH_BATCH
 #include "api/batch.c"
 #endif
+#if LVEC_WITH_EST
 #include "api/jac.c"
+#endif
 #include "api/sun.c"
 #include "api/reanchor.c"
+#if LVEC_WITH_EST
 #include "api/est.c"
+#endif
 #include "api/diag.c"
 #include "ckpt/ckpt.c"

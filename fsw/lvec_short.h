@@ -103,6 +103,7 @@ static inline lvec_status lvec_restore(lvec_state *st, const uint8_t *buf, size_
 {
     return LVEC_PREC_(restore)(st, buf, len);
 }
+#if LVEC_WITH_EST
 static inline lvec_status lvec_predict_jac(const lvec_state *st, lvec_time_t t, lvec_out *out,
                                            lvec_jac *jac)
 {
@@ -129,5 +130,6 @@ static inline lvec_status lvec_est_state(const lvec_est *est, const lvec_state *
 {
     return LVEC_PREC_(est_state)(est, st_in, st_out);
 }
+#endif
 
 #endif /* LVEC_SHORT_H */

@@ -114,11 +114,11 @@ def main(argv):
         ("prediction core (the state's core block, float, without a1)",
          "%s B" % fmt(gb("size:core_bytes")), gb("size:core_bytes"), 128, "128 B"),
         ("module .text at -Os, the smallest module (`LVEC_WITH_A1=0` `LVEC_WITH_BATCH=0` "
-         "`LVEC_WITH_TENSOR=0`)", "%s B" % fmt(gb("size:text_os_noa1")),
+         "`LVEC_WITH_TENSOR=0` `LVEC_WITH_EST=0`)", "%s B" % fmt(gb("size:text_os_noa1")),
          gb("size:text_os_noa1"), 8 * KIB, "8 KiB"),
-        ("module .text at -Os, with a1 (`LVEC_WITH_BATCH=0` `LVEC_WITH_TENSOR=0`)",
+        ("module .text at -Os, with a1 (`LVEC_WITH_BATCH=0` `LVEC_WITH_TENSOR=0` `LVEC_WITH_EST=0`)",
          "%s B" % fmt(gb("size:text_os_a1")), gb("size:text_os_a1"), 12 * KIB, "12 KiB"),
-        ("module .text at -Os, the default build (a1, batch and tensor in)",
+        ("module .text at -Os, the default build (a1, batch, tensor, estimator in)",
          "%s B" % fmt(gb("size:text_os")), gb("size:text_os"), 12 * KIB, "12 KiB"),
         ("worst stack, every public function (restore included), -O2 static",
          stack_cell(pub["O2"], pub_p), gb("stack:max_public"), 512, "512 B"),
@@ -194,7 +194,7 @@ def main(argv):
             if wp is not None and wp[0] > 512:
                 path = rep.stat[(BAR_T, BAR_P, bld, wp[2])][2]
                 w("- Stack, -%s: the worst path is %s (frames in bytes); the state is %s bytes "
-                  "(core %s, a1 %s, model %s); without a1 and the batch (-Os, `LVEC_WITH_A1=0` `LVEC_WITH_BATCH=0`) the worst "
+                  "(core %s, a1 %s, model %s); in the smallest module (-Os, `LVEC_WITH_A1=0` and the other options 0) the worst "
                   "public function takes %s B." % (
                       bld, path, fmt(gb("sizeof_lvec_state")), fmt(gb("size:core_bytes")),
                       fmt(gb("size:a1_bytes")), fmt(gb("size:model_bytes")),
@@ -294,8 +294,8 @@ def main(argv):
     w("| target precision | build | text | rodata | data | bss |")
     w("|---|---|---|---|---|---|")
     for t, p in TP:
-        for bld, label in (("Os", "-Os"), ("Os-noa1", "-Os, LVEC_WITH_A1=0 LVEC_WITH_BATCH=0 LVEC_WITH_TENSOR=0"),
-                           ("Os-a1", "-Os, LVEC_WITH_BATCH=0 LVEC_WITH_TENSOR=0"), ("O2", "-O2")):
+        for bld, label in (("Os", "-Os"), ("Os-noa1", "-Os, LVEC_WITH_A1=0 LVEC_WITH_BATCH=0 LVEC_WITH_TENSOR=0 LVEC_WITH_EST=0"),
+                           ("Os-a1", "-Os, LVEC_WITH_BATCH=0 LVEC_WITH_TENSOR=0 LVEC_WITH_EST=0"), ("O2", "-O2")):
             tot = rep.sect.get((t, p, bld), {}).get("TOTAL")
             w("| %s %s | %s | %s |" % (t, p, label, " | ".join(fmt(x) for x in tot) if tot
                                        else "? | ? | ? | ?"))
@@ -316,7 +316,7 @@ def main(argv):
     w("Static: tools/stack-report.py on the `-fcallgraph-info=su` graphs (a '+' marks a lower "
       "bound); painted: test/bench/stack_probe.c in QEMU with the -O2 library (includes the "
       "probe's own call). The column \"-Os no a1\" is the smallest module (`LVEC_WITH_A1=0` "
-      "`LVEC_WITH_BATCH=0` `LVEC_WITH_TENSOR=0`): '-' where it has no such function.\n")
+      "`LVEC_WITH_BATCH=0` `LVEC_WITH_TENSOR=0` `LVEC_WITH_EST=0`): '-' where it has no such function.\n")
     fns = rep.functions()
     w("| function | " + " | ".join("%s %s -Os / -Os no a1 / -O2 / painted" % tp for tp in TP) + " |")
     w("|---|" + "---|" * len(TP))
@@ -324,7 +324,9 @@ def main(argv):
     def st(t, p, bld, f):
         s = rep.stat.get((t, p, bld, f))
         if s is None:
-            return "-" if (bld == "Os-noa1" and f == "lvec_predict_batch") else "?"
+            absent = ("lvec_predict_batch", "lvec_predict_jac", "lvec_est_cfg_defaults", "lvec_est_init",
+                      "lvec_est_update", "lvec_est_get", "lvec_est_state")
+            return "-" if (bld == "Os-noa1" and f in absent) else "?"
         return "%d%s" % (s[0], "" if s[1] else "+")
 
     for f in fns:

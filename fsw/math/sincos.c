@@ -103,6 +103,7 @@ static LVEC_HOT void lvec_sincos(lvec_real x, lvec_real *s, lvec_real *c)
     *c = ((q + 1) & 2) ? -b : b;
 }
 
+#if LVEC_WITH_EST
 /* lvec_sincos in a frame of its own: the one copy the estimator and the
  * derivatives call (model/jac.c, est/, api/jac.c, api/est.c), off the
  * prediction path, where the inline kernel would be copied at every site. */
@@ -110,3 +111,4 @@ static LVEC_COLD void lvec_sincos_call(lvec_real x, lvec_real *s, lvec_real *c)
 {
     lvec_sincos(x, s, c);
 }
+#endif

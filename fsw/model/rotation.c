@@ -64,6 +64,7 @@ static lvec_real lvec_kscale_of(const lvec_cfg *cfg)
     return (cfg->r0 / lvec_sqrt(cfg->p)) * (cfg->r0 / lvec_sqrt(cfg->mu));
 }
 
+#if LVEC_WITH_EST
 /* The kappa per torque of a model block [1/(N m)]: kf[0] = d kappa0 / d a0 =
  * F kscale / |L|, kf[1] = d kappa1 / d a1 = G kscale / |L|. In float,
  * LVEC_E_RANGE where kscale / |L| exceeds the real's range (kf untouched;
@@ -82,6 +83,7 @@ static lvec_status lvec_kappa_per_torque(const lvec_model *m, lvec_real kf[2])
     kf[1] = m->G * (ks / L);
     return LVEC_OK;
 }
+#endif
 
 /* l_O (unit) at anomaly (cos_nu, sin_nu) in the turning frame (tau, n, e_r). */
 static void lvec_to_turning(const lvec_real l_O[3], lvec_real cos_nu, lvec_real sin_nu,

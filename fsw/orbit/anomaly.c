@@ -66,6 +66,7 @@ static LVEC_HOT lvec_status lvec_anomaly_at(const lvec_orbit *o, lvec_time_t t, 
     return lvec_anomaly_of(rev, nu, c, s, an);
 }
 
+#if LVEC_WITH_EST
 /* lvec_anomaly_at in a frame of its own, for the estimator and the
  * derivatives (one copy of the inline Kepler, and its locals not held while
  * the caller's deeper calls run). */
@@ -73,3 +74,4 @@ static LVEC_COLD lvec_status lvec_anomaly_call(const lvec_orbit *o, lvec_time_t 
 {
     return lvec_anomaly_at(o, t, an);
 }
+#endif
