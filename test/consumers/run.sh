@@ -27,7 +27,9 @@ ok "installed tree ($(find "$root" -type f | wc -l) files)"
 export PKG_CONFIG_PATH=$root/lib/pkgconfig PKG_CONFIG_SYSROOT_DIR=$stage
 make -s -C "$here/pkgconfig" O="$out/pkgconfig" >/dev/null
 LD_LIBRARY_PATH=$root/lib "$out/pkgconfig/consumer" >"$out/pkgconfig/run.log" || fail "pkg-config consumer: $(cat "$out/pkgconfig/run.log")"
-ldd "$out/pkgconfig/consumer" | grep -q 'liblvec_f32.so.0' || fail "pkg-config consumer is not linked to liblvec_f32.so.0"
+# (grep -c reads all of ldd's output: grep -q would exit at the first match, and
+# ldd's SIGPIPE then fails the pipeline under pipefail, at random)
+ldd "$out/pkgconfig/consumer" | grep -c 'liblvec_f32.so.0' >/dev/null || fail "pkg-config consumer is not linked to liblvec_f32.so.0"
 "$out/pkgconfig/consumer_static" >>"$out/pkgconfig/run.log" || fail "pkg-config static consumer: $(cat "$out/pkgconfig/run.log")"
 ok "pkg-config consumer (lvec-f32 lvec-f64, shared and static): $(grep -c 'consumer: ok' "$out/pkgconfig/run.log") runs ok"
 unset PKG_CONFIG_PATH PKG_CONFIG_SYSROOT_DIR
