@@ -32,7 +32,8 @@ def_f64 := -DLVEC_DOUBLE=1
 FSW_TU := fsw/lvec_f32.c fsw/lvec_f64.c fsw/lvec_common.c
 FSW_ALL := $(shell find fsw -name '*.c' -o -name '*.h')
 PORT_SRC := $(sort $(wildcard port/host/*.c hal/*.c))
-SIM_MAINS := sim_host/main.c sim_host/avg_run.c sim_host/accuracy.c sim_host/validate.c sim_host/montecarlo.c sim_host/plot.c
+SIM_MAINS := sim_host/main.c sim_host/avg_run.c sim_host/accuracy.c sim_host/validate.c sim_host/montecarlo.c sim_host/plot.c \
+             sim_host/validity.c sim_host/validity_fam.c sim_host/validity_lab.c
 GROUND_SRC := sim_host/ground.c sim_host/ground_prec.c
 SIM_SRC := $(sort $(filter-out $(SIM_MAINS) $(GROUND_SRC),$(wildcard sim_host/*.c)))
 TEST_SRC := $(sort $(wildcard test/test_*.c))

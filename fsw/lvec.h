@@ -78,6 +78,24 @@ typedef enum lvec_regime {
 #define LVEC_FLAG_A1_EQUILIBRIUM 0x40u  /**< a1: l sits at a relative equilibrium */
 #define LVEC_FLAG_A1_NEAR_SEP 0x80u     /**< a1: near a separatrix of the averaged motion */
 
+/** Validity class of an anchor (lvec_*_diagnostics.validity; docs/validity.md). Telemetry, not
+ *  an error: predictions return LVEC_OK in every class, and the caller decides. */
+typedef enum lvec_validity_class {
+    LVEC_VALID = 0,    /**< every assumption of the averaged theory holds; err_bound is calibrated */
+    LVEC_DEGRADED = 1, /**< an assumption holds only marginally, or the bound outgrows the first-order scale */
+    LVEC_INVALID = 2   /**< an assumption fails outright: do not use the prediction for decisions */
+} lvec_validity_class;
+
+/** Reason bits of the class (lvec_*_diagnostics.reasons): which assumption fails or is marginal. */
+#define LVEC_VAL_R_TORQUE 0x01u     /**< torque not small against the spin (eps_torque), or the transverse wobble */
+#define LVEC_VAL_R_ORBIT 0x02u      /**< orbit not slow against the spin (eps_orbit) */
+#define LVEC_VAL_R_NUTATION 0x04u   /**< orbit not slow against the nutation (eps_nut) */
+#define LVEC_VAL_R_SLOWNUT 0x08u    /**< torque not small against the nutation (axial wobble) */
+#define LVEC_VAL_R_RESONANCE 0x10u  /**< precession near a multiple of the nutation (eps_res) */
+#define LVEC_VAL_R_SEPARATRIX 0x20u /**< the torque's wobble of D can reach the separatrix */
+#define LVEC_VAL_R_SECULAR 0x40u    /**< second-order drift per orbit too large (c1) */
+#define LVEC_VAL_R_DOMAIN 0x100u    /**< outside the calibrated domain (k not on a principal axis): no bound claimed */
+
 /* ---- the records of each precision, from the tables of lvec_fields.h ---- */
 
 /** Module configuration. Fill it after lvec_f32_cfg_defaults(). */
@@ -114,11 +132,11 @@ typedef struct lvec_f64_diagnostics { LVEC_DIAG_FIELDS(LVEC_DECLARE_FIELD, doubl
  * layout at compile time in fsw/state/state.c):
  */
 #if LVEC_WITH_A1
-#define LVEC_F32_STATE_SIZE 472u
-#define LVEC_F64_STATE_SIZE 928u
+#define LVEC_F32_STATE_SIZE 520u
+#define LVEC_F64_STATE_SIZE 1016u
 #else
-#define LVEC_F32_STATE_SIZE 288u
-#define LVEC_F64_STATE_SIZE 488u
+#define LVEC_F32_STATE_SIZE 336u
+#define LVEC_F64_STATE_SIZE 576u
 #endif
 typedef struct lvec_f32_state { uint64_t opaque[LVEC_F32_STATE_SIZE / 8u]; } lvec_f32_state;
 typedef struct lvec_f64_state { uint64_t opaque[LVEC_F64_STATE_SIZE / 8u]; } lvec_f64_state;

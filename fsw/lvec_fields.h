@@ -110,6 +110,7 @@
     X(Real, nu, 1, "rad", "true anomaly, continuous: 2 pi rev + nu_frac")                            \
     X(Real, nu_frac, 1, "rad", "true anomaly in [-pi, pi)")                                           \
     X(Real, R, 1, "m", "Sun distance")                                                                \
+    X(Real, err_bound, 1, "rad", "estimated bound on |l_O - l_true|: c0 + c1 |nu - nu at the anchor| (docs/validity.md)") \
     X(int32_t, rev, 1, "rev", "revolution number: nu = 2 pi rev + nu_frac")
 
 /* ---- the angles of a prediction (lvec_*_predict_angles) ------------------- */
@@ -133,6 +134,8 @@
     X(int32_t, rev0, 1, "rev", "revolution number at the anchor")                                  \
     X(uint32_t, regime, 1, "-", "lvec_regime: which axis the polhode circulates about")            \
     X(uint32_t, flags, 1, "-", "LVEC_FLAG_* bits")                                                 \
+    X(uint32_t, validity, 1, "-", "lvec_validity_class: LVEC_VALID, LVEC_DEGRADED, LVEC_INVALID (docs/validity.md)") \
+    X(uint32_t, reasons, 1, "-", "LVEC_VAL_R_* bits: the assumptions that fail or are marginal")   \
     X(Real, nu0, 1, "rad", "true anomaly at the anchor, [-pi, pi)")                                   \
     X(Real, l0_O, 3, "-", "unit l at the anchor in OXYZ")                                             \
     X(Real, L, 1, "kg m^2/s", "|L|")                                                                  \
@@ -145,7 +148,17 @@
     X(Real, t_nut, 1, "s", "nutation period of l.k in the body frame (0: none)")                      \
     X(Real, kappa0, 1, "-", "a0 F r0^2 / (|L| sqrt(mu p)): rate of the a0 motion per radian of nu")  \
     X(Real, kappa1, 1, "-", "a1 G r0^2 / (|L| sqrt(mu p))")                                           \
-    X(Real, period_nu, 1, "rad", "period of l in the frame turning with the Sun line (0: at rest)")
+    X(Real, period_nu, 1, "rad", "period of l in the frame turning with the Sun line (0: at rest)") \
+    X(Real, c0, 1, "rad", "err_bound = c0 + c1 |nu - nu0 - 2 pi rev0|: its constant part")       \
+    X(Real, c1, 1, "rad/rad", "its growth per radian of true anomaly from the anchor")             \
+    X(Real, eps_torque, 1, "-", "torque turning rate at perihelion / spin rate |L|/Imax")          \
+    X(Real, eps_orbit, 1, "-", "orbit rate at perihelion / spin rate")                             \
+    X(Real, eps_nut, 1, "-", "orbit rate at perihelion x nutation period / 2 pi (0: no nutation)")  \
+    X(Real, eps_res, 1, "rad", "wobble of the nearest resonant line (torque rate / detuning)")     \
+    X(Real, res, 1, "-", "resonance proximity: smallest detuning |n w_p - j w_n| / w_p (1: none)") \
+    X(Real, sep_margin, 1, "-", "distance to the separatrix / the torque's excursion of D (1e30: none)") \
+    X(Real, W, 1, "rad", "periodic wobble estimate (c0 = 1.5 W + rounding)")                       \
+    X(Real, S, 1, "rad/rad", "secular strength (c1 = 0.25 S + rounding)")
 
 /* Declares one field of a record: `type name;` (count 1) or `type name[count];`. */
 #define LVEC_DECLARE_FIELD(type, name, count, ...) type name LVEC_DIM_##count;

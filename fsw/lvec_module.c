@@ -9,8 +9,8 @@
  *            3x3 eigen-decomposition, Jacobi sn/cn/dn
  *   orbit/   fixed-point orbital phase and turns, Kepler, the anomaly at a time
  *   state/   the layout of a state, its blocks' integrity, the one build path
- *   model/   the polhode averages, the principal frame, the a0 rotation, the a1
- *            solution
+ *   model/   the polhode averages, the principal frame, the a0 rotation, the
+ *            validity indicators and error bound, the a1 solution
  *   api/     configuration, init, predict (one time, or many: batch), sun vector,
  *            re-anchor, telemetry
  *   ckpt/    checkpoint and restore
@@ -37,6 +37,7 @@
 #include "model/polhode.c"
 #include "model/principal.c"
 #include "model/rotation.c"
+#include "model/validity.c"
 #if LVEC_WITH_A1
 #include "model/a1.c"
 #endif

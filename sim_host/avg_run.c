@@ -45,12 +45,15 @@ const char *avg_status_key(lvec_status s)
 
 void AVG_CFG(const scenario_t *sc, lvec_cfg *cfg, lvec_real w[3], lvec_real q[4])
 {
+    double J[3][3];
     int i;
     lvec_cfg_defaults(cfg);
+    /* the scenario's tensor: J_B, or diag(inertia_B) when J_B is all zero (a scenario_t built
+     * field by field, as the Monte Carlo draws them) */
+    scenario_J(sc, J);
     for (i = 0; i < 3; i++) {
-        /* J_B: the scenario's tensor (diag(inertia_B) when given as moments) */
-        cfg->inertia_B[i] = (lvec_real)sc->J_B[i];
-        cfg->inertia_off_B[i] = (lvec_real)sc->J_B[3 + i];
+        cfg->inertia_B[i] = (lvec_real)J[i][i];
+        cfg->inertia_off_B[i] = (lvec_real)J[i == 0 ? 0 : (i == 1 ? 0 : 1)][i == 0 ? 1 : 2];
         cfg->k_B[i] = (lvec_real)sc->k_B[i];
         w[i] = (lvec_real)sc->omega_B[i];
     }
@@ -95,11 +98,11 @@ int AVG_RUN(const scenario_t *sc, avg_row_fn fn, void *ctx, avg_info_t *info, ch
         snprintf(err, errlen, "t_end: beyond the module's time range from t_start (re-anchor)");
         return 2;
     }
+    if (lvec_diag(&st, &dg) != LVEC_OK) {
+        snprintf(err, errlen, "scenario: telemetry of the flight module's state failed");
+        return 2;
+    }
     if (info != NULL) {
-        if (lvec_diag(&st, &dg) != LVEC_OK) {
-            snprintf(err, errlen, "scenario: telemetry of the flight module's state failed");
-            return 2;
-        }
         info->F = (double)dg.F;
         info->G = (double)dg.G;
         info->kappa0 = (double)dg.kappa0;
@@ -108,6 +111,19 @@ int AVG_RUN(const scenario_t *sc, avg_row_fn fn, void *ctx, avg_info_t *info, ch
         info->t_nut = (double)dg.t_nut;
         info->regime = dg.regime;
         info->flags = dg.flags;
+        info->validity = dg.validity;
+        info->reasons = dg.reasons;
+        info->c0 = (double)dg.c0;
+        info->c1 = (double)dg.c1;
+        info->kappa1 = (double)dg.kappa1;
+        info->eps_torque = (double)dg.eps_torque;
+        info->eps_orbit = (double)dg.eps_orbit;
+        info->eps_nut = (double)dg.eps_nut;
+        info->eps_res = (double)dg.eps_res;
+        info->res = (double)dg.res;
+        info->sep_margin = (double)dg.sep_margin;
+        info->W = (double)dg.W;
+        info->S = (double)dg.S;
     }
     for (k = 0; k < n; k++) {
         avg_row_t r;
@@ -129,6 +145,8 @@ int AVG_RUN(const scenario_t *sc, avg_row_fn fn, void *ctx, avg_info_t *info, ch
         r.eps_L = (double)ang.eps_L;
         r.R = (double)out.R;
         r.rev = (long)out.rev;
+        r.validity = (int)dg.validity;
+        r.err_bound = (double)out.err_bound;
         if (fn(&r, ctx) != 0) {
             snprintf(err, errlen, "output: write failed");
             return 2;

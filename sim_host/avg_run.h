@@ -12,8 +12,11 @@
 #include "scenario.h"
 
 /* Columns of one averaged row, after t. */
-#define AVG_NCOL 10
-#define AVG_HEADER "t,nu,lx,ly,lz,rho,sigma,chi,eps_L,R,rev"
+#define AVG_NCOL 12
+/* The columns of an averaged run: the prediction, then the module's validity class and
+ * err_bound [rad] (docs/validity.md); the compare CSV puts those two last. */
+#define AVG_HEADER_BASE "t,nu,lx,ly,lz,rho,sigma,chi,eps_L,R,rev"
+#define AVG_HEADER AVG_HEADER_BASE ",validity,err_bound"
 
 typedef struct {
     double t;        /* [s] */
@@ -22,11 +25,16 @@ typedef struct {
     double rho, sigma, chi, eps_L; /* [rad] */
     double R;        /* [m] */
     long rev;        /* [rev] */
+    int validity;    /* the module's lvec_validity_class of the anchor (-1: not the module's row) */
+    double err_bound; /* [rad] the module's error bound (docs/validity.md); NaN: not the module's row */
 } avg_row_t;
 
 typedef struct {
     double F, G, kappa0, k2, sep, t_nut; /* from the module's state */
     unsigned regime, flags;
+    /* the module's validity (lvec_*_diag, docs/validity.md) */
+    unsigned validity, reasons;
+    double c0, c1, kappa1, eps_torque, eps_orbit, eps_nut, eps_res, res, sep_margin, W, S;
 } avg_info_t;
 
 typedef int (*avg_row_fn)(const avg_row_t *row, void *ctx);

@@ -118,6 +118,8 @@ static int keep_avg(const avg_row_t *r, void *vctx)
     o[8] = r->eps_L;
     o[9] = r->R;
     o[10] = (double)r->rev;
+    o[11] = (double)r->validity;
+    o[12] = r->err_bound;
     return 0;
 }
 

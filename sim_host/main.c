@@ -19,7 +19,7 @@
 #include "module_domain.h"
 #include "scenario.h"
 
-#define COMPARE_HEADER AVG_HEADER ",lx_full,ly_full,lz_full,angle,eps_torque,eps_orbit"
+#define COMPARE_HEADER AVG_HEADER_BASE ",lx_full,ly_full,lz_full,angle,eps_torque,eps_orbit,validity,err_bound"
 
 #define USAGE "usage: lvec-sim [--model averaged|full|compare|avgode] [--precision double|float]\n" \
               "                [--csv FILE] [--rtol R] [--window DAYS] SCENARIO\n"
@@ -61,6 +61,34 @@ static int help(void)
     return 0;
 }
 
+/* The module's validity class and reason bits (lvec.h, docs/validity.md) as text. */
+static const char *validity_name(unsigned v)
+{
+    return v == LVEC_VALID ? "VALID" : (v == LVEC_DEGRADED ? "DEGRADED" : "INVALID");
+}
+
+static const char *reasons_text(unsigned r, char *b, size_t n)
+{
+    static const struct {
+        unsigned bit;
+        const char *name;
+    } names[] = {{LVEC_VAL_R_TORQUE, "torque"},         {LVEC_VAL_R_ORBIT, "orbit"},
+                 {LVEC_VAL_R_NUTATION, "nutation"},     {LVEC_VAL_R_SLOWNUT, "slow-nutation"},
+                 {LVEC_VAL_R_RESONANCE, "resonance"},   {LVEC_VAL_R_SEPARATRIX, "separatrix"},
+                 {LVEC_VAL_R_SECULAR, "secular"},       {LVEC_VAL_R_DOMAIN, "outside-calibrated-domain"}};
+    size_t i, k = 0;
+    b[0] = '\0';
+    for (i = 0; i < sizeof names / sizeof names[0]; i++) {
+        if ((r & names[i].bit) != 0u && k < n) {
+            k += (size_t)snprintf(b + k, n - k, "%s%s", k > 0 ? " " : "", names[i].name);
+        }
+    }
+    if (k == 0) {
+        snprintf(b, n, "none");
+    }
+    return b;
+}
+
 /* The angles of a row from l_O and nu (full model rows; same definitions as fsw). */
 static void row_from_l(avg_row_t *r, double t, double nu, const double l[3], const scenario_t *sc)
 {
@@ -78,6 +106,8 @@ static void row_from_l(avg_row_t *r, double t, double nu, const double l[3], con
     r->sigma = remainder(r->chi + nf, 2.0 * M_PI);
     r->R = sc->p / (1.0 + sc->e * cn);
     r->rev = lround((nu - nf) / (2.0 * M_PI));
+    r->validity = -1; /* a reference model's row: no class, no bound (nan in the CSV) */
+    r->err_bound = NAN;
 }
 
 static double angle(const double a[3], const double b[3])
@@ -190,9 +220,9 @@ static int print_avg(const avg_row_t *r, void *vctx)
         return 1;
     }
     errno = 0;
-    if (fprintf(c->f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%ld\n", r->t,
-                r->nu, r->l_O[0], r->l_O[1], r->l_O[2], r->rho, r->sigma, r->chi, r->eps_L, r->R,
-                r->rev) < 0) {
+    if (fprintf(c->f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%ld,", r->t, r->nu,
+                r->l_O[0], r->l_O[1], r->l_O[2], r->rho, r->sigma, r->chi, r->eps_L, r->R, r->rev) < 0 ||
+        (r->validity >= 0 ? fprintf(c->f, "%d,%.17g\n", r->validity, r->err_bound) : fprintf(c->f, "nan,nan\n")) < 0) {
         return out_fail(c, "write failed", errno);
     }
     return 0;
@@ -235,9 +265,10 @@ static int compare_row(double t, double nu, const double l_O[3], void *vctx)
         c->worst = a;
     }
     errno = 0;
-    if (fprintf(c->f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%ld,%.17g,%.17g,%.17g,%.6e,%.6e,%.6e\n",
+    if (fprintf(c->f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%ld,%.17g,%.17g,%.17g,%.6e,%.6e,%.6e,%d,%.17g\n",
                 t, r->nu, r->l_O[0], r->l_O[1], r->l_O[2], r->rho, r->sigma, r->chi, r->eps_L, r->R,
-                r->rev, l_O[0], l_O[1], l_O[2], a, full_eps_torque(c->sc, t), full_eps_orbit(c->sc, t)) < 0) {
+                r->rev, l_O[0], l_O[1], l_O[2], a, full_eps_torque(c->sc, t), full_eps_orbit(c->sc, t),
+                r->validity, r->err_bound) < 0) {
         return out_fail(c, "write failed", errno);
     }
     return 0;
@@ -374,9 +405,19 @@ int main(int argc, char **argv)
                     ctx.worst, scenario_rows(&sc), full_eps_torque(&sc, sc.t_start),
                     full_eps_orbit(&sc, sc.t_start));
         }
-        fprintf(stderr, "lvec-sim: %ld rows, %s model, %s precision; F=%.9g G=%.9g kappa0=%.9g k2=%.9g regime=%u flags=0x%x\n",
+        fprintf(stderr, "lvec-sim: %ld rows, %s model, %s precision; F=%.9g G=%.9g kappa0=%.9g k2=%.9g regime=%u flags=0x%x",
                 scenario_rows(&sc), model, prec, info.F, info.G, info.kappa0, info.k2, info.regime,
                 info.flags);
+        if (strcmp(model, "averaged") == 0 || strcmp(model, "compare") == 0) {
+            /* the module's validity, on the same line (one summary line) */
+            char rs[160];
+            fprintf(stderr, "; validity %s reasons=0x%03x (%s); err_bound = %.3e + %.3e |nu - nu0| rad; "
+                            "eps_torque=%.3e eps_orbit=%.3e eps_nut=%.3e eps_res=%.3e res=%.3e sep_margin=%.3e W=%.3e S=%.3e",
+                    validity_name(info.validity), info.reasons, reasons_text(info.reasons, rs, sizeof rs), info.c0,
+                    info.c1, info.eps_torque, info.eps_orbit, info.eps_nut, info.eps_res, info.res, info.sep_margin,
+                    info.W, info.S);
+        }
+        fputc('\n', stderr);
     }
     return 0;
 }

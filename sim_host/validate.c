@@ -421,7 +421,7 @@ int main(int argc, char **argv)
     int mc_same = 0, k;
     char loadavg[64] = "?";
     const char *mc_note = "";
-    char mc_note_buf[640];
+    char mc_note_buf[900];
     static const char *mc_class[MC_NCLASS] = {"all", "body z circulating (F != 0)", "F = 0",
                                               "eps_nut <= 0.02 (any F)"};
     FILE *md = NULL;
@@ -485,19 +485,26 @@ int main(int argc, char **argv)
         smp2 = calloc((size_t)mc_n, sizeof *smp2);
         if (smp2 == NULL || mc_run(mc_n, seed, 2, smp2, &mc2) != 0) return 2;
         {
-            long big = 0, big_f0 = 0, big_slow = 0;
+            long big = 0, big_f0 = 0, big_slow = 0, big_flag = 0, ok_valid = 0, n_valid = 0;
             for (i = 0; i < mc_n; i++) {
-                if (!smp2[i].ok || !(smp2[i].err > 10.0 * smp2[i].eps)) continue;
+                if (!smp2[i].ok) continue;
+                if (smp2[i].vcls == LVEC_VALID) {
+                    n_valid++;
+                    ok_valid += smp2[i].err <= 10.0 * smp2[i].eps;
+                }
+                if (!(smp2[i].err > 10.0 * smp2[i].eps)) continue;
                 big++;
                 big_f0 += !smp2[i].z_circ;
                 big_slow += smp2[i].eps_nut > MC_NUT_MAX;
+                big_flag += smp2[i].vcls != LVEC_VALID;
             }
             snprintf(mc_note_buf, sizeof mc_note_buf,
                      "%ld of the %ld samples have angle > 10 eps: %ld of them with F = 0 (body z not the circulation "
-                     "axis, so the averaged L stays fixed) and %ld with eps_nut > %.2f (a slow nutation). The rest have a "
-                     "fast nutation; a resonance between nutation and precession, which the theory excludes, is the "
-                     "suspected cause there (not investigated further; the samples are reproducible from the seed).",
-                     big, mc_n, big_f0, big_slow, MC_NUT_MAX);
+                     "axis, so the averaged L stays fixed) and %ld with eps_nut > %.2f (a slow nutation). docs/validity.md "
+                     "finds the causes (the wobble of a slow nutation, resonances between precession and nutation, the "
+                     "separatrix, a second-order drift) and defines a validity class: it flags %ld of these %ld as DEGRADED "
+                     "or INVALID; %ld of its %ld VALID samples are within 10 eps.",
+                     big, mc_n, big_f0, big_slow, MC_NUT_MAX, big_flag, big, ok_valid, n_valid);
             mc_note = mc_note_buf;
         }
         mc_same = 1;
@@ -626,7 +633,7 @@ int main(int argc, char **argv)
         }
         fprintf(md, "\nBar: <= 1e-7 rad at rtol 1e-12. `test/test_validate.c` checks the same on a shorter run.\n\n");
         if (mc_n > 0) {
-            fprintf(md, "## Monte Carlo\n\n%ld dispersed scenarios (seed %llu; `make montecarlo N=...` runs another size), "
+            fprintf(md, "## Monte Carlo\n\n%ld dispersed scenarios (seed %llu; `make montecarlo-legacy N=...` runs another size), "
                         "dispersion as in `sim_host/montecarlo.h`: moments in [1, 3] kg m^2 in any order, attitude uniform, "
                         "body direction of L uniform (|sep| < %.2f redrawn: the separatrix is excluded), |L|/I_max = 0.3 rad/s, "
                         "e in [0, 0.6], eps log-uniform in [2e-3, 1e-2], a0 of either sign with eps_torque 0.3 .. 1 x eps, one "

@@ -20,6 +20,8 @@ lvec_status LVEC_API(diag)(const lvec_state *st, lvec_diagnostics *diag)
     diag->rev0 = s->core.rev0;
     diag->regime = m->regime;
     diag->flags = s->core.flags;
+    diag->validity = m->validity;
+    diag->reasons = m->reasons;
     diag->nu0 = s->core.nu0;
     diag->l0_O[0] = m->l0_O[0];
     diag->l0_O[1] = m->l0_O[1];
@@ -35,5 +37,15 @@ lvec_status LVEC_API(diag)(const lvec_state *st, lvec_diagnostics *diag)
     diag->kappa0 = m->kappa0;
     diag->kappa1 = m->kappa1;
     diag->period_nu = m->period_nu;
+    diag->c0 = s->core.c0;
+    diag->c1 = s->core.c1;
+    diag->eps_torque = m->eps_torque;
+    diag->eps_orbit = m->eps_orbit;
+    diag->eps_nut = m->eps_nut;
+    diag->eps_res = m->eps_res;
+    diag->res = m->res;
+    diag->sep_margin = m->sep_margin;
+    diag->W = m->W;
+    diag->S = m->S;
     return LVEC_OK;
 }

@@ -11,6 +11,9 @@
  *   chi = atan2(l.tau, l.e_r), rho = atan2(|l x n|, l.n),
  *   eps_L = atan2(|l x e_r|, l.e_r), sigma = chi + nu, each wrapped to
  *   [-pi, pi) where it is an azimuth.
+ * Every prediction carries err_bound = c0 + c1 |2 pi dN + d| [rad], the
+ * error bound of the anchor's validity (model/validity.c, docs/validity.md);
+ * the class itself is telemetry (lvec_*_diag): the status stays LVEC_OK.
  */
 
 /** Largest |rev - rev0| a prediction accepts (re-anchor beyond). The phase
@@ -51,6 +54,7 @@ static LVEC_HOT lvec_status lvec_eval(const lvec_state_impl *s, const lvec_anoma
     out->rev = an->rev;
     out->nu = LVEC_2PI * (lvec_real)an->rev + an->nu;
     out->R = core->orb.p / (LVEC_R(1.0) + core->orb.e * an->cos_nu);
+    out->err_bound = core->c0 + core->c1 * lvec_abs(LVEC_2PI * (lvec_real)dN + d);
     return LVEC_OK;
 }
 

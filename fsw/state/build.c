@@ -101,12 +101,37 @@ static lvec_status lvec_build_prim(const lvec_prim *pr)
 /* The principal frame of the configuration (LVEC_E_INERTIA,
  * LVEC_E_TRIANGLE for a tensor), then the polhode averages (LVEC_E_ENERGY). */
 static LVEC_COLD lvec_status lvec_build_polhode(const lvec_cfg *cfg, const lvec_prim *pr,
-                                                lvec_polhode *ph)
+                                                lvec_build_in *b)
 {
     lvec_principal pf;
     const lvec_status rc = lvec_principal_of(cfg, &pf);
-    return (rc == LVEC_OK) ? lvec_polhode_avg(pf.I, pf.k, pr->L, pr->D, pr->cos_lk, cfg->sep_tol, ph)
+    return (rc == LVEC_OK) ? lvec_polhode_avg(pf.I, pf.k, pr->L, pr->D, pr->cos_lk, cfg->sep_tol, &b->ph)
                            : rc;
+}
+
+/* The first write of a build, after every check: the validity indicators, class and bound
+ * (model/validity.c; cannot fail) into the core's c0, c1 and the model block's telemetry,
+ * before the two blocks are completed and sealed. The principal frame is formed again here
+ * (for principal body axes a copy), so that no check step's frame carries it. */
+static LVEC_COLD void lvec_validity_write(const lvec_cfg *cfg, const lvec_prim *pr, const lvec_build_in *b,
+                                          lvec_core *core, lvec_model *m)
+{
+    lvec_principal pf;
+    lvec_validity v;
+    (void)lvec_principal_of(cfg, &pf); /* LVEC_OK: lvec_build_polhode has passed it */
+    lvec_validity_of(pf.I, pf.k, cfg, pr->L, pr->D, b->ph.t_nut, b->ph.F, &b->kap, &v);
+    core->c0 = v.c0;
+    core->c1 = v.c1;
+    m->eps_torque = v.eps_torque;
+    m->eps_orbit = v.eps_orbit;
+    m->eps_nut = v.eps_nut;
+    m->eps_res = v.eps_res;
+    m->res = v.res;
+    m->sep_margin = v.sep_margin;
+    m->W = v.W;
+    m->S = v.S;
+    m->validity = v.cls;
+    m->reasons = v.reasons;
 }
 
 /* The checks of a build after the polhode averages: the orbit, kappa, the
@@ -223,7 +248,7 @@ static lvec_status lvec_build(lvec_state_impl *s, const lvec_cfg *cfg, const lve
     /* the checks, in this order; each step's locals live in its own frame */
     lvec_status rc = lvec_build_prim(pr);
     if (rc == LVEC_OK) {
-        rc = lvec_build_polhode(cfg, pr, &b.ph);
+        rc = lvec_build_polhode(cfg, pr, &b);
     }
     if (rc == LVEC_OK) {
         rc = lvec_build_orbit(cfg, pr, &b);
@@ -242,6 +267,7 @@ static lvec_status lvec_build(lvec_state_impl *s, const lvec_cfg *cfg, const lve
         return rc;
     }
 #endif
+    lvec_validity_write(cfg, pr, &b, &s->core, &s->model);
     lvec_core_write(cfg, &b, flags, &s->core);
     lvec_model_write(cfg, pr, &b, period_nu, &s->model);
     return LVEC_OK;

@@ -40,7 +40,9 @@
     X(Real, cB, 3, "-", "")                                                                           \
     X(Real, cC, 3, "-", "")                                                                           \
     X(Real, sun_nu_tol, 1, "rad", "cfg.sun_nu_tol")                                                   \
-    X(Real, sun_unit_tol, 1, "-", "cfg.sun_unit_tol")
+    X(Real, sun_unit_tol, 1, "-", "cfg.sun_unit_tol")                                                \
+    X(Real, c0, 1, "rad", "err_bound = c0 + c1 |nu - nu_anchor| (model/validity.c)")                \
+    X(Real, c1, 1, "rad/rad", "")
 
 #define LVEC_A1_FIELDS(X, Real)                                                                       \
     X(uint32_t, id, 1, "-", "LVEC_BLOCK_ID('A')")                                                  \
@@ -94,6 +96,16 @@
     X(Real, kappa0, 1, "-", "a0 F kscale / |L|")                                                      \
     X(Real, kappa1, 1, "-", "a1 G kscale / |L|")                                                      \
     X(Real, period_nu, 1, "rad", "period of l in the turning frame (0: at rest there)")               \
+    X(Real, eps_torque, 1, "-", "validity indicators (model/validity.c)")                            \
+    X(Real, eps_orbit, 1, "-", "")                                                                    \
+    X(Real, eps_nut, 1, "-", "")                                                                      \
+    X(Real, eps_res, 1, "rad", "")                                                                    \
+    X(Real, res, 1, "-", "")                                                                          \
+    X(Real, sep_margin, 1, "-", "")                                                                   \
+    X(Real, W, 1, "rad", "")                                                                          \
+    X(Real, S, 1, "rad/rad", "")                                                                      \
+    X(uint32_t, validity, 1, "-", "lvec_validity_class")                                           \
+    X(uint32_t, reasons, 1, "-", "LVEC_VAL_R_*")                                                   \
     X(uint32_t, regime, 1, "-", "lvec_regime")                                                     \
     LVEC_MODEL_PAD(X)
 

@@ -18,8 +18,12 @@ rows=$(($(wc -l <"$tmp/d.csv") - 1))
 awk -F, 'NR>1 { n = sqrt($3*$3+$4*$4+$5*$5); if (n < 1-1e-12 || n > 1+1e-12) bad++ } END { exit bad>0 }' "$tmp/d.csv" && ok || ko "l not unit"
 awk -F, 'NR>2 && $2 <= prev { bad++ } { prev = $2 } END { exit bad>0 }' "$tmp/d.csv" && ok || ko "nu not increasing"
 awk -F, 'NR>1 && ($1 - (NR-2)*172800) != 0 { bad++ } END { exit bad>0 }' "$tmp/d.csv" && ok || ko "t grid"
+# the module's validity class and error bound, the last two columns (docs/validity.md)
+[ "$(head -1 "$tmp/d.csv" | cut -d, -f11-)" = "rev,validity,err_bound" ] && ok || ko "validity columns: $(head -1 "$tmp/d.csv")"
+awk -F, 'NR>1 { if ($12 != 0 && $12 != 1 && $12 != 2) bad++; if (!($13 > 0)) bad++; if (NR>2 && $13 < prev) bad++; prev = $13 } END { exit bad>0 }' "$tmp/d.csv" && ok || ko "validity not 0/1/2, or err_bound not positive and growing from the anchor"
+tail -1 "$tmp/d.err" | grep -q '^lvec-sim: 1827 rows, .*; validity \(VALID\|DEGRADED\|INVALID\) reasons=0x[0-9a-f]* (.*); err_bound = .* eps_torque=.* eps_nut=.* sep_margin=' && ok || ko "validity summary missing on stderr: $(cat "$tmp/d.err")"
 "$SIM" --model averaged --precision float "$DEMO" >"$tmp/f.csv" 2>/dev/null && ok || ko "float run"
-paste -d, "$tmp/d.csv" "$tmp/f.csv" | awk -F, -v n=11 'NR>1 { d = 0; for (i = 3; i <= 5; i++) d += ($i - $(i+n))^2; if (sqrt(d) > 1e-4) bad++ } END { exit bad>0 }' && ok || ko "float vs double > 1e-4"
+paste -d, "$tmp/d.csv" "$tmp/f.csv" | awk -F, -v n=13 'NR>1 { d = 0; for (i = 3; i <= 5; i++) d += ($i - $(i+n))^2; if (sqrt(d) > 1e-4) bad++ } END { exit bad>0 }' && ok || ko "float vs double > 1e-4"
 cmp -s "$tmp/d.csv" "$tmp/f.csv" && ko "float output identical to double (not the float build?)" || ok
 "$SIM" --csv "$tmp/out.csv" "$DEMO" >"$tmp/stdout" 2>/dev/null && ok || ko "--csv run"
 [ ! -s "$tmp/stdout" ] && cmp -s "$tmp/out.csv" "$tmp/d.csv" && ok || ko "--csv output differs from stdout run"
@@ -29,13 +33,14 @@ SHORT=test/cli/short.scn
 "$SIM" --model full "$SHORT" >"$tmp/full.csv" 2>/dev/null && ok || ko "full run"
 [ "$(head -1 "$tmp/full.csv")" = "$(head -1 "$tmp/d.csv")" ] && ok || ko "full header differs from averaged"
 [ "$(($(wc -l <"$tmp/full.csv") - 1))" -eq 21 ] && ok || ko "full rows != 21"
+awk -F, 'NR>1 && ($12 != "nan" || $13 != "nan") { bad++ } END { exit bad>0 }' "$tmp/full.csv" && ok || ko "full: validity, err_bound not nan (not the module)"
 awk -F, 'NR>1 { n = sqrt($3*$3+$4*$4+$5*$5); if (n < 1-1e-12 || n > 1+1e-12) bad++ } END { exit bad>0 }' "$tmp/full.csv" && ok || ko "full: l not unit"
 "$SIM" --model compare "$SHORT" >"$tmp/cmp.csv" 2>"$tmp/cmp.err" && ok || ko "compare run"
-head -1 "$tmp/cmp.csv" | grep -q '^t,nu,lx,ly,lz,.*,angle,eps_torque,eps_orbit$' && ok || ko "compare header: $(head -1 "$tmp/cmp.csv")"
+head -1 "$tmp/cmp.csv" | grep -q '^t,nu,lx,ly,lz,.*,rev,lx_full,.*,angle,eps_torque,eps_orbit,validity,err_bound$' && ok || ko "compare header: $(head -1 "$tmp/cmp.csv")"
 grep -q 'compare: max angle' "$tmp/cmp.err" && ok || ko "compare summary missing on stderr"
 awk -F, -v OFS=, 'NR==1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
   { if ($(c["angle"]) > 1e-3 || $(c["eps_torque"]) <= 0 || $(c["eps_orbit"]) <= 0) bad++ } END { exit bad>0 }' "$tmp/cmp.csv" && ok || ko "compare: angle > 1e-3 or eps not positive"
-paste -d, "$tmp/full.csv" "$tmp/cmp.csv" | awk -F, 'NR>1 { d = ($3-$(11+12))^2 + ($4-$(11+13))^2 + ($5-$(11+14))^2; if (d > 1e-24) bad++ } END { exit bad>0 }' && ok || ko "compare full columns differ from --model full"
+paste -d, "$tmp/full.csv" "$tmp/cmp.csv" | awk -F, 'NR>1 { d = ($3-$(13+12))^2 + ($4-$(13+13))^2 + ($5-$(13+14))^2; if (d > 1e-24) bad++ } END { exit bad>0 }' && ok || ko "compare full columns differ from --model full"
 
 # --- the a1 term, against the averaged ODE (--model avgode shares no code with fsw/) ---
 sed -e 's/^a1 .*/a1 = 4.6e-5/' "$DEMO" >"$tmp/a1.scn"
@@ -169,7 +174,7 @@ want=$(awk 'BEGIN { printf "%.3g", sqrt(1.14) - 1 }')
 qscn "$(awk 'BEGIN { n = sqrt(1.14); printf "%.17g %.17g %.17g %.17g", 1/n, 0.2/n, -0.1/n, 0.3/n }')"
 "$SIM" "$tmp/q.scn" >"$tmp/qn.csv" 2>"$tmp/qn.err" && ok || ko "unit q_BO run"
 grep -q 'q_BO' "$tmp/qn.err" && ko "warning for a unit q_BO: $(cat "$tmp/qn.err")" || ok
-paste -d, "$tmp/q.csv" "$tmp/qn.csv" | awk -F, -v n=11 'NR>1 { d = 0; for (i = 3; i <= 5; i++) d += ($i - $(i+n))^2; if (sqrt(d) > 1e-13) bad++ } END { exit bad>0 }' && ok || ko "q_BO: normalised run differs from the unit-q run"
+paste -d, "$tmp/q.csv" "$tmp/qn.csv" | awk -F, -v n=13 'NR>1 { d = 0; for (i = 3; i <= 5; i++) d += ($i - $(i+n))^2; if (sqrt(d) > 1e-13) bad++ } END { exit bad>0 }' && ok || ko "q_BO: normalised run differs from the unit-q run"
 qscn '1.0009 0 0 0'; "$SIM" "$tmp/q.scn" >/dev/null 2>"$tmp/q.err"; grep -q 'q_BO' "$tmp/q.err" && ko "warning at | |q| - 1 | = 9e-4 <= 1e-3" || ok
 qscn '0.9989 0 0 0'; "$SIM" "$tmp/q.scn" >/dev/null 2>"$tmp/q.err"; grep -q 'q_BO: .*normalised.*by -0.0011' "$tmp/q.err" && ok || ko "no warning at |q| - 1 = -1.1e-3: $(cat "$tmp/q.err")"
 

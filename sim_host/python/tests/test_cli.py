@@ -6,7 +6,7 @@ import pytest
 import lvec
 from conftest import DEMO, SHORT
 
-AVG_COLS = ["t", "nu", "lx", "ly", "lz", "rho", "sigma", "chi", "eps_L", "R", "rev"]
+AVG_COLS = ["t", "nu", "lx", "ly", "lz", "rho", "sigma", "chi", "eps_L", "R", "rev", "validity", "err_bound"]
 
 
 @pytest.mark.parametrize("precision", ["double", "float"])
@@ -24,7 +24,7 @@ def test_averaged_and_batch_equal_the_cli(sim, precision):
     assert np.array_equal(l.astype(np.float64), np.column_stack([cli["lx"], cli["ly"], cli["lz"]]))
     # and every output of predict_angles
     f = sc.init().predict_full(sc.t_ms)
-    for c in ("nu", "R", "rho", "sigma", "chi", "eps_L"):
+    for c in ("nu", "R", "rho", "sigma", "chi", "eps_L", "err_bound"):
         assert np.array_equal(f[c].astype(np.float64), cli[c]), c
     assert np.array_equal(f["rev"], cli["rev"].astype(np.int32))
 

@@ -1,0 +1,400 @@
+/*
+ * model/validity.c - when the averaged theory can be trusted: the validity
+ * indicators of an anchor, its class (LVEC_VALID, LVEC_DEGRADED,
+ * LVEC_INVALID) with the reasons, and the constants of the error bound
+ *   err_bound = c0 + c1 |nu - nu_anchor|   [rad]
+ * that every prediction reports (docs/validity.md gives the evidence for
+ * each constant and law; sim_host/validity_ref.c is the independent double
+ * reference of the study these values are checked against).
+ *
+ * Computed once per build (init, re-anchor, restore) from what the module
+ * knows: the principal moments and the torque axis on them, |L|, D, the
+ * polhode's t_nut and F, the torque coefficients, the orbit and kappa.
+ *
+ * Domain of the calibration: the study's bodies have the torque axis k on a
+ * principal axis (k = body z of principal body axes, any ordering of the
+ * moments). Here k_P is taken as on a principal axis when its components off
+ * that axis are within LVEC_VAL_AXIS_TOL (a rounding allowance of the
+ * principal frame, not a calibrated margin); that axis plays body z. For any
+ * other k the indicators are formed about the principal axis nearest k, the
+ * class is at least LVEC_DEGRADED with LVEC_VAL_R_DOMAIN, and the bound is
+ * the trivial c0 = pi, c1 = 0 (no calibrated bound exists there).
+ *
+ * Every intermediate stays finite over the whole input domain (the module's
+ * FP-trap tests): the ratios and products of unbounded quantities saturate
+ * at LVEC_VAL_BIG.
+ */
+
+/* Constants of the study (docs/validity.md; the same values as sim_host/validity_ref.h). */
+#define LVEC_VAL_DN_AX LVEC_R(0.55) /* axial wobble per unit amplitude, dn */
+#define LVEC_VAL_CN_AX LVEC_R(1.0)  /* ... cn and sn */
+#define LVEC_VAL_C0 LVEC_R(1.5)     /* c0 = C0 W + NUM0 u */
+#define LVEC_VAL_C1 LVEC_R(0.25)    /* c1 = C1 S + NUM1 u (|kappa0| + |kappa1|)^2 */
+#define LVEC_VAL_LAG LVEC_R(2.0)    /* weight of the lag term in S */
+#define LVEC_VAL_NUM0 LVEC_R(16.0)
+#define LVEC_VAL_NUM1 LVEC_R(4.0)
+#define LVEC_VAL_H_REF LVEC_R(5.0) /* [orbits] horizon the class speaks for */
+#define LVEC_VAL_B_EPS LVEC_R(20.0) /* VALID: bound over H_REF orbits <= B_EPS eps ... */
+#define LVEC_VAL_B_ABS LVEC_R(0.05) /* ... and <= B_ABS [rad] */
+#define LVEC_VAL_EPS_DEG LVEC_R(0.02)
+#define LVEC_VAL_EPS_INV LVEC_R(0.1)
+#define LVEC_VAL_NUT_DEG LVEC_R(0.05)
+#define LVEC_VAL_NUT_INV LVEC_R(0.5)
+#define LVEC_VAL_SEP_DEG LVEC_R(3.0)
+#define LVEC_VAL_SEP_INV LVEC_R(1.0)
+#define LVEC_VAL_W_INV LVEC_R(0.3) /* [rad] */
+/* Largest |k_P| component off the chosen principal axis taken as on it. */
+#define LVEC_VAL_AXIS_TOL LVEC_R(1.0e-4)
+/* "No limit", and where the ratios and products saturate (fits float). */
+#define LVEC_VAL_BIG LVEC_R(1.0e30)
+#define LVEC_VAL_IBIG LVEC_R(1.0e-30)
+/* Iterations of lvec_val_mean_inv: <= 10 measured in double down to 1 - k^2 = 1e-12. */
+#define LVEC_VAL_MEAN_ITER 12
+#if LVEC_DOUBLE
+#define LVEC_VAL_MEANTOL LVEC_R(1.0e-17)
+#else
+#define LVEC_VAL_MEANTOL LVEC_R(3.0e-8)
+#endif
+
+/** What a build stores of the validity (core: c0, c1; model block: the rest). */
+typedef struct {
+    lvec_real eps_torque, eps_orbit, eps_nut, eps_ax, eps_res, res, sep_margin, S, W;
+    lvec_real c0, c1;
+    uint32_t cls, reasons;
+} lvec_validity;
+
+/* x / y for x, y >= 0, LVEC_VAL_BIG where it would exceed it (and for 0 / 0: no limit). */
+static lvec_real lvec_val_div(lvec_real x, lvec_real y)
+{
+    return (y > x * LVEC_VAL_IBIG) ? x / y : LVEC_VAL_BIG;
+}
+
+/* x y for 0 <= x, y <= LVEC_VAL_BIG, LVEC_VAL_BIG where it would exceed it. */
+static lvec_real lvec_val_mul(lvec_real x, lvec_real y)
+{
+    return (y <= LVEC_R(1.0) || x <= LVEC_VAL_BIG / y) ? x * y : LVEC_VAL_BIG;
+}
+
+static lvec_real lvec_val_max(lvec_real x, lvec_real y) { return (x > y) ? x : y; }
+static lvec_real lvec_val_min(lvec_real x, lvec_real y) { return (x < y) ? x : y; }
+
+/*
+ * <1/(1 + Q sn^2(u|m))> over a period, m1 = 1 - m in (0, 1], Q >= 0: Pi(-Q|m)/K(m) by the
+ * Gauss transformation (docs/validity.md): 1 - Q S, S = sum_n (prod_{j<n} e_j) / (2 p_n^2),
+ * e_n = (p_n^2 - q_n^2) / (8 p_n^2), q_n = a_n b_n / p_n, p_{n+1} = (p_n + q_n) / 2, (a, b)
+ * the AGM of (1, sqrt(m1)), p_0 = sqrt(1 + Q).
+ */
+static lvec_real lvec_val_mean_inv(lvec_real Q, lvec_real m1)
+{
+    lvec_real a = LVEC_R(1.0), b = lvec_sqrt(m1), p = lvec_sqrt(LVEC_R(1.0) + Q);
+    lvec_real prod = LVEC_R(1.0), S = LVEC_R(0.0);
+    int n;
+    for (n = 0; n < LVEC_VAL_MEAN_ITER; n++) { /* bound: LVEC_VAL_MEAN_ITER */
+        const lvec_real ip2 = LVEC_R(1.0) / (p * p), q = a * b / p, term = prod * LVEC_R(0.5) * ip2;
+        lvec_real an;
+        S += term;
+        if (term <= LVEC_VAL_MEANTOL * S) {
+            break;
+        }
+        prod *= (p * p - q * q) * ip2 * LVEC_R(0.125);
+        p = LVEC_R(0.5) * (p + q);
+        an = LVEC_R(0.5) * (a + b);
+        b = lvec_sqrt(a * b);
+        a = an;
+    }
+    return LVEC_R(1.0) - Q * S;
+}
+
+/* The working values of one evaluation. */
+typedef struct {
+    lvec_real I1, I2, I3;      /* [kg m^2] sorted moments */
+    lvec_real L, D;            /* [kg m^2/s], [kg m^2] (D clamped to [I1, I3]) */
+    lvec_real A0, A1, rate;    /* [rad/s] torque rates at perihelion: a0, a1 and their sum */
+    lvec_real fl;              /* [rad/s] orbit rate at perihelion: the detuning floor */
+    lvec_real wp, wn;          /* [rad/s] precession and nutation rates (wn 0: none) */
+    lvec_real tr0, tr1, ax0, ax1, rs0, rs1; /* [s] lines per unit torque rate, a0 and a1 */
+    uint32_t zs;               /* sorted position of k's axis (ties low) */
+    int form;                  /* -1 l fixed in the body, 0 dn (k circulates), 1 cn, 2 sn */
+} lvec_val_work;
+
+/* The principal axis nearest k (largest |k_i|, the first of equals) and whether k lies on it;
+ * the moments with that axis last. */
+static bool lvec_val_axis(const lvec_real I_P[3], const lvec_real k_P[3], lvec_real Iz[3])
+{
+    const lvec_real a0 = lvec_abs(k_P[0]), a1 = lvec_abs(k_P[1]), a2 = lvec_abs(k_P[2]);
+    uint32_t z = 2u;
+    lvec_real off;
+    if (a0 > a1 && a0 > a2) {
+        z = 0u;
+    } else if (a1 > a2) {
+        z = 1u;
+    } else {
+        /* k nearest principal axis 3 */
+    }
+    Iz[0] = I_P[(z + 1u) % 3u];
+    Iz[1] = I_P[(z + 2u) % 3u];
+    Iz[2] = I_P[z];
+    off = lvec_val_max(lvec_abs(k_P[(z + 1u) % 3u]), lvec_abs(k_P[(z + 2u) % 3u]));
+    return off <= LVEC_VAL_AXIS_TOL;
+}
+
+/* Sort the moments (three compare-exchanges) and find k's sorted position, ties low. */
+static void lvec_val_sort(const lvec_real Iz[3], lvec_val_work *w)
+{
+    lvec_real a = Iz[0], b = Iz[1], c = Iz[2], t;
+    if (a > b) { t = a; a = b; b = t; }
+    if (b > c) { t = b; b = c; c = t; }
+    if (a > b) { t = a; a = b; b = t; }
+    w->I1 = a;
+    w->I2 = b;
+    w->I3 = c;
+    w->zs = 0u;
+    if (Iz[0] < Iz[2]) {
+        w->zs++;
+    }
+    if (Iz[1] < Iz[2]) {
+        w->zs++;
+    }
+}
+
+/* l fixed in the body (sphere, pure spin, on an equal pair): rigid rotation about l, one line. */
+static void lvec_val_fixed(lvec_real F, lvec_val_work *w)
+{
+    const lvec_real c = lvec_abs(F), sn = lvec_sqrt(lvec_val_max(LVEC_R(0.0), LVEC_R(1.0) - c * c));
+    w->wp = w->L / w->D;
+    w->tr0 = sn / w->wp;
+    w->tr1 = (c * sn + LVEC_R(0.5) * sn * sn) / w->wp;
+}
+
+/* The geometry of a circulating polhode: circulation axis c (Ic), the other end axis (Io). */
+typedef struct {
+    lvec_real Ic, Io, dc, dof, ecm, eom, d2, e31, m1, Q;
+} lvec_val_circ;
+
+/* The lines of the dn form (k circulates: l.k = a dn): the transverse lines wp + j wn, the
+ * axial wobble, and the nearest resonant lines wp - j wn (j = 1..3) and, with a1, 2 wp - j wn
+ * (j = 1..5): within each family the bound is the same, so the largest is at the integer j
+ * nearest wp/wn (2 wp/wn), clipped to the family's range. Returns the smallest detuning. */
+static lvec_real lvec_val_dn(const lvec_val_circ *g, lvec_val_work *w)
+{
+    const lvec_real a2 = lvec_val_min((g->Ic / w->D) * (g->dof / g->e31), LVEC_R(1.0));
+    const lvec_real a = lvec_sqrt(a2), sm1 = lvec_sqrt(g->m1);
+    const lvec_real smax = lvec_sqrt(lvec_val_max(LVEC_R(0.0), LVEC_R(1.0) - a2 * g->m1));
+    const lvec_real smin = lvec_sqrt(lvec_val_max(LVEC_R(0.0), LVEC_R(1.0) - a2));
+    const lvec_real psi = lvec_val_div(LVEC_R(0.5) * w->L * lvec_abs(LVEC_R(1.0) / g->Io - LVEC_R(1.0) / g->Ic) *
+                                           (g->Q / (LVEC_R(1.0) + g->Q)), w->wn);
+    const lvec_real x1 = lvec_val_min(LVEC_R(1.0), LVEC_R(0.5) * (lvec_val_mul(smax, psi) + LVEC_R(0.5) * (smax - smin)));
+    const lvec_real rr = lvec_val_div(w->wp, w->wn);
+    const lvec_real h1 = rr + LVEC_R(0.5), h2 = LVEC_R(2.0) * rr + LVEC_R(0.5); /* rounded below */
+    lvec_real d, e, jr1 = LVEC_R(3.0), jr2 = LVEC_R(5.0);
+    if (rr < LVEC_R(3.5)) {
+        jr1 = lvec_val_max(LVEC_R(1.0), (lvec_real)(int32_t)h1);
+    }
+    if (rr < LVEC_R(2.75)) {
+        jr2 = lvec_val_max(LVEC_R(1.0), (lvec_real)(int32_t)h2);
+    }
+    d = lvec_abs(w->wp - jr1 * w->wn);
+    e = lvec_abs(LVEC_R(2.0) * w->wp - jr2 * w->wn);
+    w->tr0 = smax / w->wp;
+    w->tr1 = (a * smax + LVEC_R(0.5) * smax * smax) / w->wp;
+    w->ax0 = lvec_val_div(LVEC_VAL_DN_AX * a * (LVEC_R(1.0) - sm1), w->wn);
+    w->ax1 = lvec_val_div(LVEC_VAL_DN_AX * LVEC_R(0.5) * a2 * (LVEC_R(1.0) - g->m1), w->wn);
+    w->rs0 = lvec_val_div(x1, lvec_val_max(d, w->fl));
+    w->rs1 = lvec_val_max(lvec_val_div(a * x1, lvec_val_max(d, w->fl)),
+                          lvec_val_div(lvec_val_min(LVEC_R(1.0), LVEC_R(2.0) * x1), lvec_val_max(e, w->fl)));
+    return (w->A1 > LVEC_R(0.0)) ? lvec_val_min(d, LVEC_R(0.5) * e) : d;
+}
+
+/* The lines of the F = 0 forms (l.k = a cn or a sn: odd lines of wn): k's transverse lines
+ * wp + j wn, j odd; k k^T's lines: l.k g at wp + even j wn, g^2 at 2 wp + even j wn.
+ * Returns the smallest detuning. */
+static lvec_real lvec_val_cnsn(const lvec_val_circ *g, lvec_val_work *w)
+{
+    const lvec_real wp = w->wp, wn = w->wn, fl = w->fl;
+    const lvec_real d1 = lvec_abs(wp - wn), d3 = lvec_abs(wp - LVEC_R(3.0) * wn);
+    const lvec_real d2l = lvec_abs(wp - LVEC_R(2.0) * wn);
+    const lvec_real e2 = lvec_abs(LVEC_R(2.0) * wp - LVEC_R(2.0) * wn), e4 = lvec_abs(LVEC_R(2.0) * wp - LVEC_R(4.0) * wn);
+    const lvec_real a2 = lvec_val_min((w->form == 1) ? (g->Io / w->D) * (g->dc / g->e31)
+                                                     : (w->I2 / w->D) * (g->dc / g->ecm),
+                                      LVEC_R(1.0));
+    const lvec_real a = lvec_sqrt(a2);
+    lvec_real dmin = lvec_val_min(d1, d3);
+    w->tr0 = LVEC_R(1.0) / (wp + wn);
+    w->tr1 = LVEC_R(0.5) * a * (LVEC_R(1.0) / wp + LVEC_R(1.0) / (wp + LVEC_R(2.0) * wn)) + LVEC_R(0.25) / wp +
+             LVEC_R(1.0) / (LVEC_R(2.0) * wp + LVEC_R(2.0) * wn);
+    w->ax0 = lvec_val_div(LVEC_VAL_CN_AX * a, wn);
+    w->ax1 = lvec_val_div(LVEC_VAL_CN_AX * LVEC_R(0.25) * a2, wn);
+    w->rs0 = lvec_val_max(lvec_val_div(LVEC_R(1.0), lvec_val_max(d1, fl)),
+                          lvec_val_div(LVEC_R(0.2), lvec_val_max(d3, fl)));
+    w->rs1 = lvec_val_max(lvec_val_div(LVEC_R(0.5) * a, lvec_val_max(d2l, fl)),
+                          lvec_val_max(lvec_val_div(LVEC_R(1.0), lvec_val_max(e2, fl)),
+                                       lvec_val_div(LVEC_R(0.4), lvec_val_max(e4, fl))));
+    if (w->A1 > LVEC_R(0.0)) {
+        dmin = lvec_val_min(dmin, lvec_val_min(d2l, LVEC_R(0.5) * lvec_val_min(e2, e4)));
+    }
+    return dmin;
+}
+
+/* Distance to the separatrix in units of the torque's excursion of D over the motion:
+ * dD/dt = 2 D A e_r.(k x u), u_i = l_i (1 - D/I_i): a fast part (|u| <= max |1 - D/I|, lines
+ * near wp) and a slow part along l, 2 D^2 A (1/I_x - 1/I_y) l_x l_y (e_r.l), at the nutation
+ * frequency; x, y the axes other than k's, a_x, a_y the amplitudes of l along them. */
+static lvec_real lvec_val_sep(const lvec_val_circ *g, const lvec_val_work *w)
+{
+    const lvec_real I1 = w->I1, I2 = w->I2, I3 = w->I3, D = w->D;
+    const lvec_real sA = (I1 / D) * ((I3 - D) / g->e31), sB = (I3 / D) * ((D - I1) / g->e31);
+    const lvec_real sM = (I2 / D) * (g->dc / g->ecm);
+    const lvec_real sx = (w->zs == 0u) ? sM : sA, sy = (w->zs == 2u) ? sM : sB;
+    const lvec_real Ix = (w->zs == 0u) ? I2 : I1, Iy = (w->zs == 2u) ? I2 : I3;
+    const lvec_real axy = lvec_sqrt(lvec_val_min(LVEC_R(1.0), sx) * lvec_val_min(LVEC_R(1.0), sy));
+    const lvec_real umax = lvec_val_max(lvec_abs(LVEC_R(1.0) - D / I3), D / I1 - LVEC_R(1.0));
+    const lvec_real slow = lvec_val_div(D * lvec_abs(LVEC_R(1.0) / Ix - LVEC_R(1.0) / Iy) * axy, w->wn);
+    const lvec_real dD = lvec_val_mul(LVEC_R(2.0) * D, lvec_val_mul(w->rate, umax / w->wp + slow));
+    if (I2 == I1 || I2 == I3) {
+        return LVEC_VAL_BIG; /* two equal moments: no separatrix to cross (as the module's flag) */
+    }
+    return lvec_val_div(g->d2, dD);
+}
+
+/* A circulating polhode (I1 < D < I3, t_nut > 0): precession, nutation, lines, separatrix. */
+static void lvec_val_circulating(lvec_val_work *w, lvec_validity *v)
+{
+    const bool amax = w->D > w->I2;
+    const uint32_t c = amax ? 2u : 0u;
+    lvec_val_circ g;
+    lvec_real dmin;
+    g.Ic = amax ? w->I3 : w->I1;
+    g.Io = amax ? w->I1 : w->I3;
+    g.dc = amax ? w->I3 - w->D : w->D - w->I1;
+    g.dof = amax ? w->D - w->I1 : w->I3 - w->D;
+    g.ecm = amax ? w->I3 - w->I2 : w->I2 - w->I1;
+    g.eom = amax ? w->I2 - w->I1 : w->I3 - w->I2;
+    g.d2 = lvec_abs(w->D - w->I2);
+    g.e31 = w->I3 - w->I1;
+    /* d2 > 0 (D = I2 is the separatrix, handled by the caller), dof > 0 and ecm > 0 (an equal
+     * pair at the circulation end would put D at the end point, l fixed in the body) */
+    g.m1 = lvec_val_min(LVEC_R(1.0), (g.d2 / g.dof) * (g.e31 / g.ecm));
+    g.Q = (g.Ic / g.Io) * (g.eom / g.ecm);
+    w->wp = w->L / g.Ic + w->L * (LVEC_R(1.0) / g.Io - LVEC_R(1.0) / g.Ic) * lvec_val_mean_inv(g.Q, g.m1);
+    /* between |L|/Imax and |L|/Imin, also where the sum cancels in rounding (Imax/Imin ~ 1/eps) */
+    w->wp = lvec_val_min(lvec_val_max(w->wp, w->L / w->I3), w->L / w->I1);
+    v->eps_nut = lvec_val_div(w->fl, w->wn);
+    if (w->zs == c) {
+        w->form = 0;
+    } else {
+        w->form = (w->zs == 2u - c) ? 1 : 2;
+    }
+    dmin = (w->form == 0) ? lvec_val_dn(&g, w) : lvec_val_cnsn(&g, w);
+    v->res = dmin / w->wp;
+    v->sep_margin = lvec_val_sep(&g, w);
+}
+
+/* The class from the indicators: INVALID where an assumption fails outright, DEGRADED where it
+ * holds only marginally or the bound over LVEC_VAL_H_REF orbits exceeds the first-order scale. */
+static void lvec_val_class(lvec_real eps_tr, lvec_validity *v)
+{
+    const lvec_real h = LVEC_2PI * LVEC_VAL_H_REF, eps = lvec_val_max(v->eps_torque, v->eps_orbit);
+    const lvec_real lim = lvec_val_min(LVEC_VAL_B_EPS * eps, LVEC_VAL_B_ABS);
+    const uint32_t wob = (v->eps_res > v->eps_ax && v->eps_res > eps_tr)
+                             ? LVEC_VAL_R_RESONANCE
+                             : ((v->eps_ax > eps_tr) ? LVEC_VAL_R_SLOWNUT : LVEC_VAL_R_TORQUE);
+    uint32_t inv = 0u, deg = 0u;
+    inv |= (v->eps_torque > LVEC_VAL_EPS_INV) ? LVEC_VAL_R_TORQUE : 0u;
+    deg |= (v->eps_torque > LVEC_VAL_EPS_DEG) ? LVEC_VAL_R_TORQUE : 0u;
+    inv |= (v->eps_orbit > LVEC_VAL_EPS_INV) ? LVEC_VAL_R_ORBIT : 0u;
+    deg |= (v->eps_orbit > LVEC_VAL_EPS_DEG) ? LVEC_VAL_R_ORBIT : 0u;
+    inv |= (v->eps_nut > LVEC_VAL_NUT_INV) ? LVEC_VAL_R_NUTATION : 0u;
+    deg |= (v->eps_nut > LVEC_VAL_NUT_DEG) ? LVEC_VAL_R_NUTATION : 0u;
+    inv |= (v->sep_margin < LVEC_VAL_SEP_INV) ? LVEC_VAL_R_SEPARATRIX : 0u;
+    deg |= (v->sep_margin < LVEC_VAL_SEP_DEG) ? LVEC_VAL_R_SEPARATRIX : 0u;
+    inv |= (v->W > LVEC_VAL_W_INV) ? wob : 0u;
+    if (v->c0 + v->c1 * h > lim) {
+        /* the bound outgrows the first-order scale: blame the larger of its two parts, and
+         * within the wobble the largest of its three lines */
+        deg |= (v->c1 * h > v->c0) ? LVEC_VAL_R_SECULAR : wob;
+    }
+    v->reasons |= inv | deg;
+    if (inv != 0u) {
+        v->cls = (uint32_t)LVEC_INVALID;
+    } else if (v->reasons != 0u) {
+        v->cls = (uint32_t)LVEC_DEGRADED;
+    } else {
+        v->cls = (uint32_t)LVEC_VALID;
+    }
+}
+
+/* Indicators, class, reasons and the bound's constants of an anchor (inputs checked by the
+ * build: moments in the domain, I_P and k_P of the principal frame, L, D, the polhode's t_nut
+ * and F, kappa; cfg checked). */
+static LVEC_COLD void lvec_validity_of(const lvec_real I_P[3], const lvec_real k_P[3], const lvec_cfg *cfg,
+                                       lvec_real L, lvec_real D, lvec_real t_nut, lvec_real F,
+                                       const lvec_kappa *kap, lvec_validity *v)
+{
+    lvec_val_work w;
+    lvec_real Iz[3], g, eps_tr, kk;
+    const bool on_axis = lvec_val_axis(I_P, k_P, Iz);
+    const lvec_real rp = cfg->p / (LVEC_R(1.0) + cfg->e);
+    lvec_val_sort(Iz, &w);
+    w.L = L;
+    w.D = lvec_val_min(lvec_val_max(D, w.I1), w.I3);
+    /* orbit and torque at perihelion */
+    g = cfg->r0 / rp;
+    w.fl = (lvec_sqrt(cfg->mu / cfg->p) / cfg->p) * ((LVEC_R(1.0) + cfg->e) * (LVEC_R(1.0) + cfg->e));
+    w.A0 = lvec_val_div(lvec_val_mul(lvec_val_mul(lvec_abs(cfg->a0), g), g), L);
+    w.A1 = lvec_val_div(lvec_val_mul(lvec_val_mul(lvec_abs(cfg->a1), g), g), L);
+    w.rate = lvec_val_min(w.A0 + w.A1, LVEC_VAL_BIG);
+    v->eps_torque = lvec_val_div(lvec_val_mul(w.rate, w.I3), L);
+    v->eps_orbit = lvec_val_div(w.fl * w.I3, L);
+    w.wn = (t_nut > LVEC_R(0.0)) ? lvec_val_div(LVEC_2PI, t_nut) : LVEC_R(0.0);
+    w.tr0 = LVEC_R(0.0);
+    w.tr1 = LVEC_R(0.0);
+    w.ax0 = LVEC_R(0.0);
+    w.ax1 = LVEC_R(0.0);
+    w.rs0 = LVEC_R(0.0);
+    w.rs1 = LVEC_R(0.0);
+    w.form = -1;
+    v->eps_nut = LVEC_R(0.0);
+    v->res = LVEC_R(1.0);
+    v->sep_margin = LVEC_VAL_BIG;
+    v->reasons = on_axis ? 0u : LVEC_VAL_R_DOMAIN;
+    if (w.I1 < w.I2 && w.I2 < w.I3 && w.D == w.I2) {
+        w.form = 3; /* on the separatrix (lvec_regime SEPARATRIX) */
+    } else if (!(w.I3 > w.I1) || !(w.D > w.I1) || !(w.D < w.I3) || !(t_nut > LVEC_R(0.0))) {
+        lvec_val_fixed(F, &w);
+    } else {
+        lvec_val_circulating(&w, v);
+    }
+    if (w.form == 3) {
+        /* on the separatrix: the averaged theory does not hold, no bound */
+        v->sep_margin = LVEC_R(0.0);
+        v->eps_ax = LVEC_R(0.0);
+        v->eps_res = LVEC_R(0.0);
+        v->W = LVEC_R(0.0);
+        v->S = LVEC_R(0.0);
+        v->c0 = LVEC_PI;
+        v->c1 = LVEC_R(0.0);
+        v->reasons |= LVEC_VAL_R_SEPARATRIX;
+        v->cls = (uint32_t)LVEC_INVALID;
+        return;
+    }
+    eps_tr = lvec_val_mul(w.A0, w.tr0) + lvec_val_mul(w.A1, w.tr1);
+    v->eps_ax = lvec_val_mul(w.A0, w.ax0) + lvec_val_mul(w.A1, w.ax1);
+    v->eps_res = lvec_val_mul(w.A0, w.rs0) + lvec_val_mul(w.A1, w.rs1);
+    v->W = eps_tr + v->eps_ax + v->eps_res;
+    /* secular strength: the lag of the body behind the moving L and the near-resonant lines
+     * (every form); for F = 0 the nutation lines and the torque's tilt of l in the body */
+    v->S = lvec_val_mul(lvec_val_div(w.rate, w.fl),
+                        LVEC_VAL_LAG * lvec_val_div(w.rate, w.wp) + v->eps_res +
+                            ((w.form > 0) ? v->eps_ax + lvec_val_div(w.rate, w.wn) : LVEC_R(0.0)));
+    /* the module's own rounding (docs/accuracy.md) */
+    kk = lvec_abs(kap->k0) + lvec_abs(kap->k1);
+    v->c0 = lvec_val_min(LVEC_VAL_C0 * v->W + LVEC_VAL_NUM0 * (LVEC_R(0.5) * LVEC_EPS), LVEC_VAL_BIG);
+    v->c1 = lvec_val_min(LVEC_VAL_C1 * v->S + LVEC_VAL_NUM1 * (LVEC_R(0.5) * LVEC_EPS) * kk * kk, LVEC_VAL_BIG);
+    lvec_val_class(eps_tr, v);
+    if (!on_axis) {
+        /* outside the calibrated domain: no bound is claimed */
+        v->c0 = LVEC_PI;
+        v->c1 = LVEC_R(0.0);
+        v->cls = (v->cls == (uint32_t)LVEC_INVALID) ? v->cls : (uint32_t)LVEC_DEGRADED;
+    }
+}
