@@ -9,8 +9,9 @@
  *            3x3 eigen-decomposition, Jacobi sn/cn/dn
  *   orbit/   fixed-point orbital phase and turns, Kepler, the anomaly at a time
  *   state/   the layout of a state, its blocks' integrity, the one build path
- *   model/   the polhode averages, the principal frame, the a0 rotation, the a1
- *            solution, the solution's derivatives
+ *   model/   the polhode averages, the principal frame, the a0 rotation, the
+ *            validity indicators and error bound, the a1 solution, the
+ *            solution's derivatives
  *   est/     the estimator: its layout and its filter
  *   api/     configuration, init, predict (one time, or many: batch), derivatives,
  *            sun vector, re-anchor, telemetry, the estimator's calls
@@ -40,6 +41,7 @@
 #include "model/polhode.c"
 #include "model/principal.c"
 #include "model/rotation.c"
+#include "model/validity.c"
 #if LVEC_WITH_A1
 #include "model/a1.c"
 #endif

@@ -77,11 +77,11 @@ int AVG_RUN(const scenario_t *sc, avg_row_fn fn, void *ctx, avg_info_t *info, ch
         snprintf(err, errlen, "t_end: beyond the module's time range from t_start (re-anchor)");
         return 2;
     }
+    if (lvec_diag(&st, &dg) != LVEC_OK) {
+        snprintf(err, errlen, "scenario: telemetry of the flight module's state failed");
+        return 2;
+    }
     if (info != NULL) {
-        if (lvec_diag(&st, &dg) != LVEC_OK) {
-            snprintf(err, errlen, "scenario: telemetry of the flight module's state failed");
-            return 2;
-        }
         info->F = (double)dg.F;
         info->G = (double)dg.G;
         info->kappa0 = (double)dg.kappa0;
@@ -90,6 +90,19 @@ int AVG_RUN(const scenario_t *sc, avg_row_fn fn, void *ctx, avg_info_t *info, ch
         info->t_nut = (double)dg.t_nut;
         info->regime = dg.regime;
         info->flags = dg.flags;
+        info->validity = dg.validity;
+        info->reasons = dg.reasons;
+        info->c0 = (double)dg.c0;
+        info->c1 = (double)dg.c1;
+        info->kappa1 = (double)dg.kappa1;
+        info->eps_torque = (double)dg.eps_torque;
+        info->eps_orbit = (double)dg.eps_orbit;
+        info->eps_nut = (double)dg.eps_nut;
+        info->eps_res = (double)dg.eps_res;
+        info->res = (double)dg.res;
+        info->sep_margin = (double)dg.sep_margin;
+        info->W = (double)dg.W;
+        info->S = (double)dg.S;
     }
     for (k = 0; k < n; k++) {
         avg_row_t r;
@@ -111,6 +124,8 @@ int AVG_RUN(const scenario_t *sc, avg_row_fn fn, void *ctx, avg_info_t *info, ch
         r.eps_L = (double)ang.eps_L;
         r.R = (double)out.R;
         r.rev = (long)out.rev;
+        r.validity = (int)dg.validity;
+        r.err_bound = (double)out.err_bound;
         if (fn(&r, ctx) != 0) {
             snprintf(err, errlen, "output: write failed");
             return 2;
