@@ -325,10 +325,12 @@ static void lvec_val_class(lvec_real eps_tr, lvec_validity *v)
 
 /* Indicators, class, reasons and the bound's constants of an anchor (inputs checked by the
  * build: moments in the domain, I_P and k_P of the principal frame, L, D, the polhode's t_nut
- * and F, kappa; cfg checked). */
+ * and F, kappa; cfg checked, its orbit used; a0, a1 the torque the build uses: cfg's, or
+ * the estimator's in its place). */
 static LVEC_COLD void lvec_validity_of(const lvec_real I_P[3], const lvec_real k_P[3], const lvec_cfg *cfg,
-                                       lvec_real L, lvec_real D, lvec_real t_nut, lvec_real F,
-                                       const lvec_kappa *kap, lvec_validity *v)
+                                       lvec_real a0, lvec_real a1, lvec_real L, lvec_real D,
+                                       lvec_real t_nut, lvec_real F, const lvec_kappa *kap,
+                                       lvec_validity *v)
 {
     lvec_val_work w;
     lvec_real Iz[3], g, eps_tr, kk;
@@ -340,8 +342,8 @@ static LVEC_COLD void lvec_validity_of(const lvec_real I_P[3], const lvec_real k
     /* orbit and torque at perihelion */
     g = cfg->r0 / rp;
     w.fl = (lvec_sqrt(cfg->mu / cfg->p) / cfg->p) * ((LVEC_R(1.0) + cfg->e) * (LVEC_R(1.0) + cfg->e));
-    w.A0 = lvec_val_div(lvec_val_mul(lvec_val_mul(lvec_abs(cfg->a0), g), g), L);
-    w.A1 = lvec_val_div(lvec_val_mul(lvec_val_mul(lvec_abs(cfg->a1), g), g), L);
+    w.A0 = lvec_val_div(lvec_val_mul(lvec_val_mul(lvec_abs(a0), g), g), L);
+    w.A1 = lvec_val_div(lvec_val_mul(lvec_val_mul(lvec_abs(a1), g), g), L);
     w.rate = lvec_val_min(w.A0 + w.A1, LVEC_VAL_BIG);
     v->eps_torque = lvec_val_div(lvec_val_mul(w.rate, w.I3), L);
     v->eps_orbit = lvec_val_div(w.fl * w.I3, L);

@@ -119,13 +119,15 @@ static LVEC_COLD lvec_status lvec_build_polhode(const lvec_cfg *cfg, const lvec_
  * (model/validity.c; cannot fail) into the core's c0, c1 and the model block's telemetry,
  * before the two blocks are completed and sealed. The principal frame is formed again here
  * (for principal body axes a copy), so that no check step's frame carries it. */
-static LVEC_COLD void lvec_validity_write(const lvec_cfg *cfg, const lvec_prim *pr, const lvec_build_in *b,
-                                          lvec_core *core, lvec_model *m)
+static LVEC_COLD void lvec_validity_write(const lvec_cfg *cfg, const lvec_torque *tq, const lvec_prim *pr,
+                                          const lvec_build_in *b, lvec_core *core, lvec_model *m)
 {
     lvec_principal pf;
     lvec_validity v;
     (void)lvec_principal_of(cfg, &pf); /* LVEC_OK: lvec_build_polhode has passed it */
-    lvec_validity_of(pf.I, pf.k, cfg, pr->L, pr->D, b->ph.t_nut, b->ph.F, &b->kap, &v);
+    /* the torque the build uses (the estimator's in place of cfg's: lvec_*_est_state) */
+    lvec_validity_of(pf.I, pf.k, cfg, (tq != NULL) ? tq->a0 : cfg->a0, (tq != NULL) ? tq->a1 : cfg->a1,
+                     pr->L, pr->D, b->ph.t_nut, b->ph.F, &b->kap, &v);
     core->c0 = v.c0;
     core->c1 = v.c1;
     m->eps_torque = v.eps_torque;
@@ -281,7 +283,7 @@ static lvec_status lvec_build_torque(lvec_state_impl *s, const lvec_cfg *cfg, co
         return rc;
     }
 #endif
-    lvec_validity_write(cfg, pr, &b, &s->core, &s->model);
+    lvec_validity_write(cfg, tq, pr, &b, &s->core, &s->model);
     lvec_core_write(cfg, &b, flags, &s->core);
     lvec_model_write(cfg, tq, pr, &b, period_nu, &s->model);
     return LVEC_OK;
