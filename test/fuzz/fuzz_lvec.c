@@ -208,7 +208,10 @@ static lvec_status exercise_est(src *s, lvec_state *st, const lvec_diagnostics *
     for (k = 0; k < 3 && s->n > 0; k++) {
         lvec_out o;
         lvec_real y[3];
-        const lvec_time_t t = d->t0 + (int64_t)(byte(s) | (byte(s) << 8)) * 3600000LL * (int64_t)(1 + byte(s) % 16u);
+        /* up to 3.8e12 ms after the anchor, saturated at INT64_MAX (no signed
+         * overflow in the harness for an anchor near the end of the time range) */
+        const int64_t dt = (int64_t)(byte(s) | (byte(s) << 8)) * 3600000LL * (int64_t)(1 + byte(s) % 16u);
+        const lvec_time_t t = (d->t0 > INT64_MAX - dt) ? INT64_MAX : d->t0 + dt;
         lvec_real sig = real(s, 1e-3);
         if (lvec_predict(st, t, &o) != LVEC_OK) {
             o.l_O[0] = small(s, 0.6);
