@@ -107,6 +107,14 @@ typedef enum lvec_validity_class {
 #define LVEC_VAL_R_SEPARATRIX 0x20u /**< the torque's wobble of D can reach the separatrix */
 #define LVEC_VAL_R_SECULAR 0x40u    /**< second-order drift per orbit too large (c1) */
 #define LVEC_VAL_R_DOMAIN 0x100u    /**< outside the calibrated domain (k not on a principal axis): no bound claimed */
+/** Attitude flag bits (lvec_*_diagnostics.att_flags). */
+#define LVEC_ATT_F_CMIN 0x01u       /**< the polhode circulates about the axis of smallest moment */
+#define LVEC_ATT_F_AXISYM 0x02u     /**< two equal moments: the elementary regular precession */
+#define LVEC_ATT_F_RIGID 0x04u      /**< l fixed in the body (a sphere, a spin in a plane of equal moments) */
+#define LVEC_ATT_F_PURE_SPIN 0x08u  /**< D at the circulation axis's moment: no nutation */
+#define LVEC_ATT_F_NEAR_SEP 0x10u   /**< |sep| < cfg.sep_tol: the phase rates are ill-conditioned */
+#define LVEC_ATT_F_TRUNC 0x20u      /**< so near the separatrix that the theta series' tail exceeds 4 eps */
+#define LVEC_ATT_F_FIRST_ORDER 0x40u /**< the torque's first-order phase corrections are in use (a0 != 0, F != 0) */
 
 /* ---- the records of each precision, from the tables of lvec_fields.h ---- */
 
@@ -131,6 +139,14 @@ typedef struct lvec_f64_angles { LVEC_ANGLES_FIELDS(LVEC_DECLARE_FIELD, double) 
 /** Result of a sun-vector consistency check. */
 typedef struct lvec_f32_sun_chk { LVEC_SUNCHK_FIELDS(LVEC_DECLARE_FIELD, float) } lvec_f32_sun_chk;
 typedef struct lvec_f64_sun_chk { LVEC_SUNCHK_FIELDS(LVEC_DECLARE_FIELD, double) } lvec_f64_sun_chk;
+
+/** The body's attitude at a time (lvec_*_predict_attitude). */
+typedef struct lvec_f32_att { LVEC_ATT_OUT_FIELDS(LVEC_DECLARE_FIELD, float) } lvec_f32_att;
+typedef struct lvec_f64_att { LVEC_ATT_OUT_FIELDS(LVEC_DECLARE_FIELD, double) } lvec_f64_att;
+
+/** Illumination statistics of the torque axis over the tumbling cycle (lvec_*_illum). */
+typedef struct lvec_f32_illum_stat { LVEC_ILLUM_OUT_FIELDS(LVEC_DECLARE_FIELD, float) } lvec_f32_illum_stat;
+typedef struct lvec_f64_illum_stat { LVEC_ILLUM_OUT_FIELDS(LVEC_DECLARE_FIELD, double) } lvec_f64_illum_stat;
 
 /** Telemetry: what the state knows, for ground (lvec_*_diag). */
 typedef struct lvec_f32_diagnostics { LVEC_DIAG_FIELDS(LVEC_DECLARE_FIELD, float) } lvec_f32_diagnostics;
@@ -161,12 +177,20 @@ typedef struct lvec_f64_est_out { LVEC_EST_OUT_FIELDS(LVEC_DECLARE_FIELD, double
  * next call would return LVEC_E_CORRUPT. Sizes in bytes (checked against the
  * layout at compile time in fsw/state/state.c):
  */
-#if LVEC_WITH_A1
-#define LVEC_F32_STATE_SIZE 520u
-#define LVEC_F64_STATE_SIZE 1016u
+#if LVEC_WITH_ATTITUDE
+/* the illumination (32 / 56) and attitude (280 / 608) blocks, and the anchor's attitude (24 / 48) */
+#define LVEC_ATT_BYTES_F32_ 336u
+#define LVEC_ATT_BYTES_F64_ 712u
 #else
-#define LVEC_F32_STATE_SIZE 336u
-#define LVEC_F64_STATE_SIZE 576u
+#define LVEC_ATT_BYTES_F32_ 0u
+#define LVEC_ATT_BYTES_F64_ 0u
+#endif
+#if LVEC_WITH_A1
+#define LVEC_F32_STATE_SIZE (520u + LVEC_ATT_BYTES_F32_)
+#define LVEC_F64_STATE_SIZE (1016u + LVEC_ATT_BYTES_F64_)
+#else
+#define LVEC_F32_STATE_SIZE (336u + LVEC_ATT_BYTES_F32_)
+#define LVEC_F64_STATE_SIZE (576u + LVEC_ATT_BYTES_F64_)
 #endif
 typedef struct lvec_f32_state { uint64_t opaque[LVEC_F32_STATE_SIZE / 8u]; } lvec_f32_state;
 typedef struct lvec_f64_state { uint64_t opaque[LVEC_F64_STATE_SIZE / 8u]; } lvec_f64_state;
@@ -182,9 +206,15 @@ typedef struct lvec_f64_state { uint64_t opaque[LVEC_F64_STATE_SIZE / 8u]; } lve
 typedef struct lvec_f32_est { uint64_t opaque[LVEC_F32_EST_SIZE / 8u]; } lvec_f32_est;
 typedef struct lvec_f64_est { uint64_t opaque[LVEC_F64_EST_SIZE / 8u]; } lvec_f64_est;
 
-/** Bytes of a checkpoint: 12-byte header, configuration, anchor, CRC-32 (docs/interface.md). */
+/** Bytes of a checkpoint: 12-byte header, configuration, anchor (with its
+ *  attitude, LVEC_WITH_ATTITUDE), CRC-32 (docs/interface.md). */
+#if LVEC_WITH_ATTITUDE
+#define LVEC_F32_CKPT_SIZE 164u
+#define LVEC_F64_CKPT_SIZE 288u
+#else
 #define LVEC_F32_CKPT_SIZE 140u
 #define LVEC_F64_CKPT_SIZE 240u
+#endif
 
 /* ---- calls without a precision (fsw/lvec_common.c) ---------------------- */
 
@@ -401,6 +431,48 @@ lvec_status lvec_f32_est_get(const lvec_f32_est *est, lvec_f32_est_out *out);
 lvec_status lvec_f32_est_state(const lvec_f32_est *est, const lvec_f32_state *st_in,
                                lvec_f32_state *st_out);
 #endif
+/**
+ * The body's attitude at mission time t [ms] (docs/attitude.md): the
+ * torque-free Euler-Poinsot motion from the anchor's attitude, in the frame
+ * of the averaged L at t (parallel transport along the closed form, with
+ * the torque's first-order phase corrections). Fixed cost at any horizon.
+ * The state's attitude comes from lvec_f32_init_omega or
+ * lvec_f32_reanchor_attitude and is kept by the other re-anchors.
+ * @retval LVEC_OK
+ * @retval LVEC_E_NULL, LVEC_E_STATE, LVEC_E_CORRUPT, LVEC_E_TIME (as lvec_f32_predict)
+ * @retval LVEC_E_NO_ATTITUDE the state knows no attitude (lvec_f32_init_lt)
+ * @retval LVEC_E_ATT_A1      cfg.a1 != 0: not modelled
+ * @retval LVEC_E_RANGE       a phase rate of this body beyond 1 turn/ms
+ * @retval LVEC_E_UNSUPPORTED a build with LVEC_WITH_ATTITUDE 0
+ */
+lvec_status lvec_f32_predict_attitude(const lvec_f32_state *st, lvec_time_t t, lvec_f32_att *att);
+
+/**
+ * Statistics of cos eps = k . e_r over the tumbling cycle at mission time t
+ * [ms]: its mean F (l . e_r), its range over the polhode and the precession
+ * about l, and the mean of cos^2 eps, with l the averaged L of lvec_f32_predict
+ * (a1 solution included). Needs no attitude.
+ * @retval LVEC_OK
+ * @retval as lvec_f32_predict, and LVEC_E_UNSUPPORTED (LVEC_WITH_ATTITUDE 0)
+ */
+lvec_status lvec_f32_illum(const lvec_f32_state *st, lvec_time_t t, lvec_f32_illum_stat *ill);
+
+/**
+ * Re-anchor the fast phases to a measured attitude q_BO (body -> OXYZ, unit
+ * within cfg.quat_unit_tol) and body rate omega_B [rad/s] at t: the new
+ * anchor's L direction is q (J omega_B), the polhode phase comes from the
+ * direction of J omega_B and the precession phase from q_BO; |L| and D (of
+ * L and of the attitude) are kept, so the phase rates are kept (a state
+ * without an attitude takes the attitude's from its |L| and D). The error
+ * this leaves grows with the horizon and the inertia's uncertainty
+ * (docs/attitude.md, "Re-anchoring and the error budget").
+ * @retval LVEC_OK
+ * @retval LVEC_E_NULL, LVEC_E_STATE, LVEC_E_CORRUPT, LVEC_E_NONFINITE, LVEC_E_QUAT,
+ *         LVEC_E_RANGE (|omega_B[i]| > 1e3), LVEC_E_L_ZERO, LVEC_E_TIME,
+ *         LVEC_E_ATT_A1, LVEC_E_UNSUPPORTED (LVEC_WITH_ATTITUDE 0)
+ */
+lvec_status lvec_f32_reanchor_attitude(lvec_f32_state *st, lvec_time_t t, const float q_BO[4],
+                                       const float omega_B[3]);
 
 /* ---- the double module (fsw/lvec_f64.c): the same calls in double ------- */
 
@@ -437,6 +509,10 @@ lvec_status lvec_f64_est_get(const lvec_f64_est *est, lvec_f64_est_out *out);
 lvec_status lvec_f64_est_state(const lvec_f64_est *est, const lvec_f64_state *st_in,
                                lvec_f64_state *st_out);
 #endif
+lvec_status lvec_f64_predict_attitude(const lvec_f64_state *st, lvec_time_t t, lvec_f64_att *att);
+lvec_status lvec_f64_illum(const lvec_f64_state *st, lvec_time_t t, lvec_f64_illum_stat *ill);
+lvec_status lvec_f64_reanchor_attitude(lvec_f64_state *st, lvec_time_t t, const double q_BO[4],
+                                       const double omega_B[3]);
 
 #ifdef __cplusplus
 }

@@ -32,6 +32,15 @@
  *                      LVEC_WITH_A1=0 and the three options below it 0, the
  *                      "with a1" size with the last three 0.
  *
+ *   LVEC_WITH_ATTITUDE 1 (default): the body's attitude and the
+ *                      illumination statistics are built in (lvec_*_predict_
+ *                      attitude, lvec_*_illum, lvec_*_reanchor_attitude;
+ *                      fsw/model/attitude.c, att_frame.c, att_mean.c,
+ *                      illum.c, fsw/api/attitude.c), with their state
+ *                      blocks and the anchor's attitude in the checkpoint.
+ *                      0: neither their code nor their bytes are built; the
+ *                      three calls return LVEC_E_UNSUPPORTED.
+ *
  * Precision is not an option: fsw/lvec_f32.c builds the float module
  * (lvec_f32_*), fsw/lvec_f64.c the double one (lvec_f64_*); compile either or
  * both (docs/interface.md, "Precision and names").
@@ -44,6 +53,7 @@
  *   LVEC_JACOBI_ITER_F32/_F64   Landen steps of sn, cn  (fsw/math/jacobi.c)
  *   LVEC_A1_BISECT_F32/_F64     bisection steps a root  (fsw/model/a1.c)
  *   LVEC_EIG_SWEEPS_F32/_F64    Jacobi sweeps of the inertia tensor (fsw/math/eigsym3.c)
+ *   LVEC_THETA_TERMS_F32/_F64   terms of the attitude's theta series (fsw/model/attitude.c)
  *
  * This header includes nothing.
  */
@@ -63,6 +73,10 @@
 #define LVEC_WITH_EST 1
 #endif
 
+#ifndef LVEC_WITH_ATTITUDE
+#define LVEC_WITH_ATTITUDE 1
+#endif
+
 #define LVEC_KEPLER_ITER_F32 1
 #define LVEC_KEPLER_ITER_F64 2
 #define LVEC_AGM_ITER_F32 9
@@ -75,5 +89,9 @@
  * the fifth is margin */
 #define LVEC_EIG_SWEEPS_F32 5
 #define LVEC_EIG_SWEEPS_F64 5
+/* the tail 2 q^(J (J + 1)) of the theta series stays below eps down to
+ * m1 ~ 2e-10 (float) and 3e-12 (double): nome 0.67 and 0.71 (docs/attitude.md) */
+#define LVEC_THETA_TERMS_F32 6
+#define LVEC_THETA_TERMS_F64 10
 
 #endif /* LVEC_CONFIG_H */

@@ -67,7 +67,7 @@
     X(LVEC_E_R0, "reference distance outside [1, 1e15] m")                                         \
     X(LVEC_E_SUN, "sun vector not unit, or more than 60 deg out of the orbit plane")               \
     X(LVEC_E_TIME, "time arithmetic would overflow, or too many revolutions from the anchor")      \
-    X(LVEC_E_UNSUPPORTED, "a1 != 0 without LVEC_WITH_A1, or a tensor or oblique k_B without LVEC_WITH_TENSOR")           \
+    X(LVEC_E_UNSUPPORTED, "a1 != 0 without LVEC_WITH_A1, a tensor or oblique k_B without LVEC_WITH_TENSOR, or an attitude call without LVEC_WITH_ATTITUDE")           \
     X(LVEC_E_QUAT, "quaternion not unit")                                                          \
     X(LVEC_E_STATE, "state not initialised, or of another precision or layout version")            \
     X(LVEC_E_RANGE, "a value or a derived quantity outside the module's range")                    \
@@ -77,7 +77,9 @@
     X(LVEC_E_CORRUPT, "integrity check failed, or checkpoint truncated, corrupt or implausible")    \
     X(LVEC_E_AXIS, "torque axis k_B neither zero nor unit within 1e-3")                            \
     X(LVEC_REJECTED, "not an error: lvec_*_est_update refused the measurement (gate) and counted it") \
-    X(LVEC_E_NUMERIC, "the estimator's update would leave a covariance that is not finite or not positive")
+    X(LVEC_E_NUMERIC, "the estimator's update would leave a covariance that is not finite or not positive") \
+    X(LVEC_E_NO_ATTITUDE, "the state knows no attitude: initialised by init_lt (lvec_*_reanchor_attitude gives it one)") \
+    X(LVEC_E_ATT_A1, "no attitude prediction with a1 != 0: the frame of L along the a1 solution is not modelled")
 
 /* ---- configuration --------------------------------------------------------
  * X(type, name, count, lo, hi, st, def, unit, doc). Integers first, then the
@@ -134,6 +136,19 @@
     X(int32_t, rev, 1, "rev", "revolution number that goes with nu_sun at t")                      \
     X(bool, mismatch, 1, "-", "|dnu| > cfg.sun_nu_tol")
 
+/* ---- the body's attitude at a time (lvec_*_predict_attitude) -------------- */
+#define LVEC_ATT_OUT_FIELDS(X, Real)                                                                  \
+    X(Real, q_BO, 4, "-", "attitude, body -> OXYZ, unit, scalar first")                               \
+    X(Real, omega_B, 3, "rad/s", "body rate in the body frame")                                        \
+    X(Real, phase, 1, "rad", "polhode phase x = pi u / (2 K) in [-pi, pi) (0: l fixed in the body)")
+
+/* ---- illumination of the torque axis over the tumbling cycle (lvec_*_illum) */
+#define LVEC_ILLUM_OUT_FIELDS(X, Real)                                                                \
+    X(Real, cos_eps_mean, 1, "-", "mean of cos eps = k . e_r over the polhode and the precession: F (l . e_r)") \
+    X(Real, cos_eps_min, 1, "-", "least cos eps over the cycle")                                       \
+    X(Real, cos_eps_max, 1, "-", "largest cos eps over the cycle")                                     \
+    X(Real, cos2_eps_mean, 1, "-", "mean of cos^2 eps over the cycle")
+
 /* ---- telemetry (lvec_*_diag) ---------------------------------------------- */
 #define LVEC_DIAG_FIELDS(X, Real)                                                                     \
     X(int64_t, t0, 1, "ms", "epoch of the anchor")                                                 \
@@ -164,7 +179,13 @@
     X(Real, res, 1, "-", "resonance proximity: smallest detuning |n w_p - j w_n| / w_p (1: none)") \
     X(Real, sep_margin, 1, "-", "distance to the separatrix / the torque's excursion of D (1e30: none)") \
     X(Real, W, 1, "rad", "periodic wobble estimate (c0 = 1.5 W + rounding)")                       \
-    X(Real, S, 1, "rad/rad", "secular strength (c1 = 0.25 S + rounding)")
+    X(Real, S, 1, "rad/rad", "secular strength (c1 = 0.25 S + rounding)") \
+    X(Real, omega_x, 1, "rad/s", "polhode phase rate of the attitude (0: none known, or l fixed in the body)") \
+    X(Real, omega_psi, 1, "rad/s", "mean precession rate of the attitude about L (0: none known)")   \
+    X(Real, att_L, 1, "kg m^2/s", "|L| of the attitude's motion, mean over the fast motion (0: none known)") \
+    X(Real, att_D, 1, "kg m^2", "D of the attitude's motion, mean (0: none known)")                  \
+    X(uint32_t, att_status, 1, "-", "lvec_status lvec_*_predict_attitude returns: LVEC_OK if an attitude is known") \
+    X(uint32_t, att_flags, 1, "-", "LVEC_ATT_F_* bits of the attitude")
 
 /* ---- the estimator's configuration (lvec_*_est_init): the a priori torque
  * and its sigmas, the a priori sigma of l at the predictor state's anchor,

@@ -34,6 +34,7 @@
 #define LVEC_AGM_ITER LVEC_AGM_ITER_F64
 #define LVEC_JACOBI_ITER LVEC_JACOBI_ITER_F64
 #define LVEC_A1_BISECT LVEC_A1_BISECT_F64
+#define LVEC_THETA_TERMS LVEC_THETA_TERMS_F64
 #else
 #define LVEC_R(x) (x##f)
 #define LVEC_EPS FLT_EPSILON
@@ -45,6 +46,7 @@
 #define LVEC_AGM_ITER LVEC_AGM_ITER_F32
 #define LVEC_JACOBI_ITER LVEC_JACOBI_ITER_F32
 #define LVEC_A1_BISECT LVEC_A1_BISECT_F32
+#define LVEC_THETA_TERMS LVEC_THETA_TERMS_F32
 #endif
 
 /** The definition of a public call of this precision: LVEC_API(predict) is
@@ -60,6 +62,9 @@
 #define LVEC_DOM(x) ((lvec_real)(x))
 /** The largest real below x (x a power of two): the upper end of [0, x). */
 #define LVEC_BELOW(x) ((x) - (x) * ((double)LVEC_EPS / 2.0))
+
+/** 1 / (2 pi 1000): [rev/ms] per [rad/s] */
+#define REV_MS_PER_RAD_S LVEC_R(1.59154943091895335768883763372514362e-4)
 
 #define LVEC_PI LVEC_R(3.14159265358979323846)
 #define LVEC_2PI LVEC_R(6.28318530717958647693)

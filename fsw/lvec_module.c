@@ -6,15 +6,17 @@
  * are defined through LVEC_API (lvec_internal.h) with the names of lvec.h.
  *
  *   math/    in-house kernels (no libm): sincos, atan2, the AGM, the symmetric
- *            3x3 eigen-decomposition, Jacobi sn/cn/dn
+ *            3x3 eigen-decomposition, quaternions, Jacobi sn/cn/dn
  *   orbit/   fixed-point orbital phase and turns, Kepler, the anomaly at a time
  *   state/   the layout of a state, its blocks' integrity, the one build path
  *   model/   the polhode averages, the principal frame, the a0 rotation, the
  *            validity indicators and error bound, the a1 solution, the
- *            solution's derivatives
+ *            solution's derivatives, the body's attitude (its torque-free
+ *            motion, the frame of the averaged L, the mean elements) and the
+ *            illumination
  *   est/     the estimator: its layout and its filter
  *   api/     configuration, init, predict (one time, or many: batch), derivatives,
- *            sun vector, re-anchor, telemetry, the estimator's calls
+ *            sun vector, re-anchor, attitude, telemetry, the estimator's calls
  *   ckpt/    checkpoint and restore
  */
 #ifndef LVEC_DOUBLE
@@ -30,7 +32,8 @@
 #if LVEC_WITH_TENSOR
 #include "math/eigsym3.c"
 #endif
-#if LVEC_WITH_A1
+#include "math/quat.c"
+#if LVEC_WITH_A1 || LVEC_WITH_ATTITUDE
 #include "math/jacobi.c"
 #endif
 #include "orbit/phase.c"
@@ -50,6 +53,12 @@
 #include "est/layout.h"
 #include "est/est.c"
 #endif
+#if LVEC_WITH_ATTITUDE
+#include "model/attitude.c"
+#include "model/att_frame.c"
+#include "model/att_mean.c"
+#include "model/illum.c"
+#endif
 #include "state/fields.c"
 #include "api/cfg.c"
 #include "state/build.c"
@@ -62,6 +71,7 @@
 #include "api/jac.c"
 #endif
 #include "api/sun.c"
+#include "api/attitude.c"
 #include "api/reanchor.c"
 #if LVEC_WITH_EST
 #include "api/est.c"

@@ -43,6 +43,8 @@ typedef LVEC_PREC_(jac) lvec_jac;
 typedef LVEC_PREC_(est_cfg) lvec_est_cfg;
 typedef LVEC_PREC_(est_out) lvec_est_out;
 typedef LVEC_PREC_(est) lvec_est;
+typedef LVEC_PREC_(att) lvec_att;
+typedef LVEC_PREC_(illum_stat) lvec_illum_stat;
 
 static inline lvec_status lvec_cfg_defaults(lvec_cfg *cfg) { return LVEC_PREC_(cfg_defaults)(cfg); }
 static inline lvec_status lvec_init_lt(lvec_state *st, const lvec_cfg *cfg, const lvec_real L_O[3],
@@ -131,5 +133,18 @@ static inline lvec_status lvec_est_state(const lvec_est *est, const lvec_state *
     return LVEC_PREC_(est_state)(est, st_in, st_out);
 }
 #endif
+static inline lvec_status lvec_predict_attitude(const lvec_state *st, lvec_time_t t, lvec_att *att)
+{
+    return LVEC_PREC_(predict_attitude)(st, t, att);
+}
+static inline lvec_status lvec_illum(const lvec_state *st, lvec_time_t t, lvec_illum_stat *ill)
+{
+    return LVEC_PREC_(illum)(st, t, ill);
+}
+static inline lvec_status lvec_reanchor_attitude(lvec_state *st, lvec_time_t t,
+                                                 const lvec_real q_BO[4], const lvec_real omega_B[3])
+{
+    return LVEC_PREC_(reanchor_attitude)(st, t, q_BO, omega_B);
+}
 
 #endif /* LVEC_SHORT_H */

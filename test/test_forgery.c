@@ -352,7 +352,7 @@ static void test_layout_and_bases(void **unused)
     int k;
     (void)unused;
     assert_int_equal(g_lay.end, LVEC_CKPT_SIZE - 4u);
-    assert_int_equal(g_lay.n, 2u + 19u + 1u + 6u);
+    assert_int_equal(g_lay.n, 2u + 19u + 1u + 6u + 6u); /* + the anchor's attitude */
     for (k = 0; k < CK_NBASE; k++) {
         lvec_state st, back;
         uint8_t buf[LVEC_CKPT_SIZE];

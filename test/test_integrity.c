@@ -1,15 +1,18 @@
 /*
  * test_integrity.c - the state's blocks and their integrity checks, and
- * checkpoint/restore (layout version 3: three blocks, a checkpoint of the
- * configuration and the anchor's primary quantities).
+ * checkpoint/restore (layout version 4: five blocks, a checkpoint of the
+ * configuration and the anchor's primary quantities, its attitude included).
  *   - the state has no padding and one writer: inits into storage pre-filled
  *     with different bytes are byte-identical, and so are re-anchored and
  *     restored states; each block opens with its identity; the a1 block is
  *     all zero when not in use;
  *   - every single-bit flip of every byte of every block, one at a time:
- *       core, and a1 when in use: refused by predict, predict_sun, sun_check
- *         and by every other reader (re-anchoring, diag, checkpoint);
- *       model: refused by reanchor_epoch, reanchor_l, diag and checkpoint;
+ *       core, and a1 when in use: refused by every reader (the predictions,
+ *         the attitude and illumination, re-anchoring, diag, checkpoint);
+ *       illum, att: refused by lvec_*_illum resp. lvec_*_predict_attitude
+ *         and by the readers of every block (the re-anchors, diag,
+ *         checkpoint); the other predictions are bit-identical;
+ *       model: refused by the re-anchors, diag and checkpoint;
  *         the predictions, which do not read it, are bit-identical;
  *       a1 not in use (no LVEC_FLAG_A1): changes nothing at all;
  *     a refusing call leaves the state and its outputs as they were;
@@ -83,7 +86,9 @@ static void test_no_padding(void **unused)
     assert_int_equal(sizeof(lvec_state), sizeof(lvec_state_impl));
     assert_int_equal(offsetof(lvec_state_impl, core), 0u);
     assert_int_equal(offsetof(lvec_state_impl, a1), sizeof(lvec_core));
-    assert_int_equal(offsetof(lvec_state_impl, model), sizeof(lvec_core) + sizeof(lvec_a1blk));
+    assert_int_equal(offsetof(lvec_state_impl, illum), sizeof(lvec_core) + sizeof(lvec_a1blk));
+    assert_int_equal(offsetof(lvec_state_impl, att), offsetof(lvec_state_impl, illum) + sizeof(lvec_illumblk));
+    assert_int_equal(offsetof(lvec_state_impl, model), offsetof(lvec_state_impl, att) + sizeof(lvec_attblk));
     for (kind = 0; kind < CK_NBASE; kind++) {
         lvec_state a, b;
         const lvec_state_impl *s = lvec_cimpl(&a);
@@ -97,6 +102,20 @@ static void test_no_padding(void **unused)
         assert_memory_equal(&a, &b, sizeof a);
         assert_int_equal(word(&s->core), LVEC_BLOCK_ID('C'));
         assert_int_equal(word(&s->model), LVEC_BLOCK_ID('M'));
+        assert_int_equal(word(&s->illum), LVEC_BLOCK_ID('I')); /* always in use */
+        assert_int_equal(word(&s->att), LVEC_BLOCK_ID('T'));
+        if (kind == CK_BASE_A0) {
+            assert_int_equal(s->att.status, LVEC_OK);
+        } else {
+            /* a1 != 0: no attitude, the block zero but for its identity, check and status */
+            lvec_attblk z;
+            memcpy(&z, &s->att, sizeof z);
+            assert_int_equal(z.status, LVEC_E_ATT_A1);
+            z.id = 0u;
+            z.check = 0u;
+            z.status = 0u;
+            assert_true(all_zero(&z, sizeof z));
+        }
         if (kind == CK_BASE_A0) {
             assert_true(all_zero(&s->a1, sizeof s->a1)); /* not in use: no identity */
         } else {
@@ -118,49 +137,61 @@ static void test_no_padding(void **unused)
 /* What each reader of a state gives: statuses, and the outputs (zeroed
  * first: lvec_out has padding in the double build). */
 typedef struct {
-    lvec_status rc[7];
+    lvec_status rc[10];
     lvec_out o_t, o_s;
     lvec_sun_chk chk;
+    lvec_att att;
+    lvec_illum_stat ill;
     lvec_diagnostics d;
     uint8_t ck[LVEC_CKPT_SIZE];
     size_t used;
-    lvec_state after_epoch, after_l; /* the state after each re-anchor */
+    lvec_state after_epoch, after_l, after_att; /* the state after each re-anchor */
 } readers;
 
-enum { R_PREDICT, R_SUN, R_SUNCHK, R_EPOCH, R_L, R_DIAG, R_CKPT, NR };
-static const char *const r_name[NR] = {"predict", "predict_sun", "sun_check", "reanchor_epoch",
-                                       "reanchor_l", "diag", "checkpoint"};
+enum { R_PREDICT, R_SUN, R_SUNCHK, R_ATT, R_ILLUM, R_EPOCH, R_L, R_REATT, R_DIAG, R_CKPT, NR };
+static const char *const r_name[NR] = {"predict", "predict_sun", "sun_check", "predict_attitude",
+                                       "illum", "reanchor_epoch", "reanchor_l", "reanchor_attitude",
+                                       "diag", "checkpoint"};
+#define RB(k) (1u << (k))
+/* the readers of every block (check_all): the re-anchors, diag, checkpoint */
+#define R_ALLBLK (RB(R_EPOCH) | RB(R_L) | RB(R_REATT) | RB(R_DIAG) | RB(R_CKPT))
 
 static void read_all(const lvec_state *st, readers *r)
 {
     const lvec_real sun[3] = {LVEC_R(0.6), LVEC_R(0.0), LVEC_R(-0.8)};
     const lvec_real L[3] = {LVEC_R(100.0), LVEC_R(200.0), LVEC_R(700.0)};
+    const lvec_real w[3] = {LVEC_R(0.021), LVEC_R(-0.01), LVEC_R(0.39)};
+    const lvec_real q[4] = {LVEC_R(0.0), LVEC_R(0.6), LVEC_R(0.8), LVEC_R(0.0)};
     memset(r, 0xE7, sizeof *r);
     r->rc[R_PREDICT] = lvec_predict(st, 1000 * CK_DAY, &r->o_t);
     r->rc[R_SUN] = lvec_predict_sun(st, sun, 2, &r->o_s);
     r->rc[R_SUNCHK] = lvec_sun_check(st, sun, 1000 * CK_DAY, &r->chk);
+    r->rc[R_ATT] = lvec_predict_attitude(st, 1000 * CK_DAY, &r->att);
+    r->rc[R_ILLUM] = lvec_illum(st, 1000 * CK_DAY, &r->ill);
     r->rc[R_DIAG] = lvec_diag(st, &r->d);
     r->rc[R_CKPT] = lvec_checkpoint(st, r->ck, sizeof r->ck, &r->used);
     r->after_epoch = *st;
     r->rc[R_EPOCH] = lvec_reanchor_epoch(&r->after_epoch, 1000 * CK_DAY);
     r->after_l = *st;
     r->rc[R_L] = lvec_reanchor_l(&r->after_l, L, 1000 * CK_DAY);
+    r->after_att = *st;
+    r->rc[R_REATT] = lvec_reanchor_attitude(&r->after_att, 1000 * CK_DAY, q, w);
 }
-
-/* How a flip in a block must show: refused by every reader, refused by the
- * model's readers only, or not at all. */
-enum { SHOW_ALL, SHOW_MODEL, SHOW_NONE };
 
 typedef struct {
     unsigned long flips, refused, corrupt, state, missed[NR], differ;
 } flip_count;
 
-/* Flip every bit of [off, off + n) of good; check each reader against the
- * unflipped results. */
-static void flip_block(const lvec_state *good, const readers *ok, size_t off, size_t n, int show,
+/* Flip every bit of [off, off + n) of good; the readers in `refuse` must
+ * refuse every flip (LVEC_E_CORRUPT or LVEC_E_STATE) and leave their
+ * outputs and the state as they were; the others must give what they gave
+ * for the unflipped state, outputs included (they do not read the block). */
+static void flip_block(const lvec_state *good, const readers *ok, size_t off, size_t n, unsigned refuse,
                        flip_count *c)
 {
     size_t bit;
+    readers untouched;
+    memset(&untouched, 0xE7, sizeof untouched);
     for (bit = 0; bit < 8u * n; bit++) {
         lvec_state s = *good, copy;
         readers r;
@@ -171,8 +202,7 @@ static void flip_block(const lvec_state *good, const readers *ok, size_t off, si
         assert_memory_equal(&s, &copy, sizeof s); /* const readers leave it alone */
         c->flips++;
         for (k = 0; k < NR; k++) {
-            const int must_refuse = show == SHOW_ALL || (show == SHOW_MODEL && k >= R_EPOCH);
-            if (must_refuse) {
+            if ((refuse & RB(k)) != 0u) {
                 if (r.rc[k] == LVEC_E_CORRUPT || r.rc[k] == LVEC_E_STATE) {
                     c->refused++;
                     c->corrupt += (r.rc[k] == LVEC_E_CORRUPT);
@@ -184,37 +214,41 @@ static void flip_block(const lvec_state *good, const readers *ok, size_t off, si
                 c->differ++;
             }
         }
-        if (show == SHOW_ALL || show == SHOW_MODEL) {
-            /* refusals leave the state and every output as they were */
-            readers untouched;
-            memset(&untouched, 0xE7, sizeof untouched);
+        /* a refusing reader leaves its outputs (and the state) as they were;
+         * one that does not read the block gives what it gave */
+#define SAME_OR_UNTOUCHED(k, field)                                                                \
+    assert_memory_equal(&r.field,                                                                  \
+                        ((refuse & RB(k)) != 0u) ? (const void *)&untouched.field : (const void *)&ok->field, \
+                        sizeof r.field)
+        SAME_OR_UNTOUCHED(R_PREDICT, o_t);
+        SAME_OR_UNTOUCHED(R_SUN, o_s);
+        SAME_OR_UNTOUCHED(R_SUNCHK, chk);
+        SAME_OR_UNTOUCHED(R_ATT, att);
+        SAME_OR_UNTOUCHED(R_ILLUM, ill);
+        SAME_OR_UNTOUCHED(R_DIAG, d);
+        SAME_OR_UNTOUCHED(R_CKPT, ck);
+        SAME_OR_UNTOUCHED(R_CKPT, used);
+#undef SAME_OR_UNTOUCHED
+        if ((refuse & R_ALLBLK) != 0u) {
             assert_memory_equal(&r.after_epoch, &copy, sizeof copy);
             assert_memory_equal(&r.after_l, &copy, sizeof copy);
-            assert_memory_equal(&r.d, &untouched.d, sizeof r.d);
-            assert_memory_equal(r.ck, untouched.ck, sizeof r.ck);
-            assert_memory_equal(&r.used, &untouched.used, sizeof r.used);
-        }
-        if (show == SHOW_ALL) {
-            readers untouched;
-            memset(&untouched, 0xE7, sizeof untouched);
-            assert_memory_equal(&r.o_t, &untouched.o_t, sizeof r.o_t);
-            assert_memory_equal(&r.o_s, &untouched.o_s, sizeof r.o_s);
-            assert_memory_equal(&r.chk, &untouched.chk, sizeof r.chk);
+            assert_memory_equal(&r.after_att, &copy, sizeof copy);
         } else {
-            /* predictions do not read the model (or an unused a1 block) */
-            assert_memory_equal(&r.o_t, &ok->o_t, sizeof r.o_t);
-            assert_memory_equal(&r.o_s, &ok->o_s, sizeof r.o_s);
-            assert_memory_equal(&r.chk, &ok->chk, sizeof r.chk);
-        }
-        if (show == SHOW_NONE) {
-            /* nothing else reads it: same telemetry, same checkpoint, and a
-             * re-anchor writes the same state as from the unflipped one */
-            assert_memory_equal(&r.d, &ok->d, sizeof r.d);
-            assert_memory_equal(r.ck, ok->ck, sizeof r.ck);
+            /* nothing reads it: a re-anchor writes the same state as from the unflipped one */
             assert_memory_equal(&r.after_epoch, &ok->after_epoch, sizeof r.after_epoch);
             assert_memory_equal(&r.after_l, &ok->after_l, sizeof r.after_l);
+            assert_memory_equal(&r.after_att, &ok->after_att, sizeof r.after_att);
         }
     }
+}
+
+static unsigned popcount(unsigned m)
+{
+    unsigned n = 0;
+    for (; m != 0u; m &= m - 1u) {
+        n++;
+    }
+    return n;
 }
 
 static void test_bit_flips(void **unused)
@@ -222,30 +256,34 @@ static void test_bit_flips(void **unused)
     int kind, k;
     (void)unused;
     for (kind = 0; kind < CK_NBASE; kind++) {
-        static const char *const blk[3] = {"core", "a1", "model"};
-        const size_t off[3] = {offsetof(lvec_state_impl, core), offsetof(lvec_state_impl, a1),
-                               offsetof(lvec_state_impl, model)};
-        const size_t len[3] = {sizeof(lvec_core), sizeof(lvec_a1blk), sizeof(lvec_model)};
-        const int show[3] = {SHOW_ALL, (kind == CK_BASE_A0) ? SHOW_NONE : SHOW_ALL, SHOW_MODEL};
+        enum { B_CORE, B_A1, B_ILLUM, B_ATT, B_MODEL, NB };
+        static const char *const blk[NB] = {"core", "a1", "illum", "att", "model"};
+        const size_t off[NB] = {offsetof(lvec_state_impl, core), offsetof(lvec_state_impl, a1),
+                                offsetof(lvec_state_impl, illum), offsetof(lvec_state_impl, att),
+                                offsetof(lvec_state_impl, model)};
+        const size_t len[NB] = {sizeof(lvec_core), sizeof(lvec_a1blk), sizeof(lvec_illumblk),
+                                sizeof(lvec_attblk), sizeof(lvec_model)};
+        /* who must refuse a flip in each block */
+        const unsigned every = (1u << NR) - 1u;
+        const unsigned refuse[NB] = {every, (kind == CK_BASE_A0) ? 0u : every, RB(R_ILLUM) | R_ALLBLK,
+                                     RB(R_ATT) | R_ALLBLK, R_ALLBLK};
         lvec_state good;
         readers ok;
         int b;
         make_state(kind, &good);
         read_all(&good, &ok);
         for (k = 0; k < NR; k++) {
-            assert_int_equal(ok.rc[k], LVEC_OK);
+            /* with a1 != 0 the attitude is not modelled */
+            const lvec_status want = (kind != CK_BASE_A0 && (k == R_ATT || k == R_REATT)) ? LVEC_E_ATT_A1 : LVEC_OK;
+            assert_int_equal(ok.rc[k], want);
         }
-        for (b = 0; b < 3; b++) {
+        for (b = 0; b < NB; b++) {
             flip_count c;
             memset(&c, 0, sizeof c);
-            flip_block(&good, &ok, off[b], len[b], show[b], &c);
-            printf("    %-9s %-5s %5lu bit flips (%s): %lu refusals (%lu LVEC_E_CORRUPT, %lu "
+            flip_block(&good, &ok, off[b], len[b], refuse[b], &c);
+            printf("    %-9s %-5s %5lu bit flips, %2u readers refuse each: %lu refusals (%lu LVEC_E_CORRUPT, %lu "
                    "LVEC_E_STATE)",
-                   ck_base_name[kind], blk[b], c.flips,
-                   show[b] == SHOW_ALL ? "every reader refuses"
-                   : show[b] == SHOW_MODEL ? "model readers refuse, predictions unchanged"
-                                           : "not in use, nothing changes",
-                   c.refused, c.corrupt, c.state);
+                   ck_base_name[kind], blk[b], c.flips, popcount(refuse[b]), c.refused, c.corrupt, c.state);
             for (k = 0; k < NR; k++) {
                 if (c.missed[k] != 0u) {
                     printf("; MISSED by %s: %lu", r_name[k], c.missed[k]);
@@ -257,9 +295,7 @@ static void test_bit_flips(void **unused)
             }
             assert_int_equal(c.differ, 0);
             assert_int_equal(c.flips, 8u * len[b]);
-            assert_int_equal(c.refused, c.flips * (show[b] == SHOW_ALL    ? (unsigned long)NR
-                                                   : show[b] == SHOW_MODEL ? 4ul
-                                                                           : 0ul));
+            assert_int_equal(c.refused, c.flips * popcount(refuse[b]));
         }
     }
 }
@@ -284,6 +320,8 @@ static uint32_t crc32_ref(const uint8_t *p, size_t n)
     }
     return ~c;
 }
+
+static lvec_real lvec_sqrtr(lvec_real x) { return lvec_sqrt(x); }
 
 static lvec_real real_at(const uint8_t *b, size_t off)
 {
@@ -314,11 +352,11 @@ static void test_checkpoint_layout(void **unused)
     memset(buf, 0xEE, sizeof buf);
     assert_int_equal(lvec_checkpoint(&st, buf, sizeof buf, &used), LVEC_OK);
     assert_int_equal(used, LVEC_CKPT_SIZE);
-    assert_int_equal(used, LVEC_DOUBLE ? 240u : 140u);
-    assert_int_equal(used, 36u + 25u * R + 4u);
+    assert_int_equal(used, LVEC_DOUBLE ? 288u : 164u);
+    assert_int_equal(used, 36u + 31u * R + 4u);
     /* header */
     assert_memory_equal(buf, "LVCK", 4);
-    assert_int_equal(ck_le(&buf[4], 2), 3u); /* layout version 3 */
+    assert_int_equal(ck_le(&buf[4], 2), 4u); /* layout version 4 */
     assert_int_equal(ck_le(&buf[6], 2), LVEC_DOUBLE ? 64u : 32u);
     assert_int_equal(ck_le(&buf[8], 4), LVEC_CKPT_SIZE);
     /* configuration: integers, then reals, in table order */
@@ -352,10 +390,36 @@ static void test_checkpoint_layout(void **unused)
     assert_true(real_at(buf, 36u + 23u * R) == d.D);
     assert_true(__builtin_fabs((double)d.D - Dref) <= 4.0 * (double)LVEC_EPS * Dref);
     assert_true(real_at(buf, 36u + 24u * R) == cz);
+    /* the anchor's attitude: none known after init_lt (all zero) */
+    for (i = 0; i < 6; i++) {
+        assert_true(real_at(buf, 36u + (25u + i) * R) == LVEC_R(0.0));
+    }
     /* the table walk of ckpt_rule.h agrees with these offsets */
-    assert_int_equal(g_lay.end, 36u + 25u * R);
+    assert_int_equal(g_lay.end, 36u + 31u * R);
     assert_int_equal(ck_find(&g_lay, "t0", 0)->off, 28u + 19u * R);
     assert_int_equal(ck_find(&g_lay, "cos_lk", 0)->off, 36u + 24u * R);
+    assert_int_equal(ck_find(&g_lay, "att_q", 0)->off, 36u + 25u * R);
+    assert_int_equal(ck_find(&g_lay, "att_D", 0)->off, 36u + 30u * R);
+    /* with an attitude (init_omega, torque-free): q as given (normalised), and
+     * the attitude's actions are L's (no torque: nothing to convert) */
+    {
+        const lvec_real w[3] = {LVEC_R(0.02), LVEC_R(-0.01), LVEC_R(0.4)};
+        const lvec_real q[4] = {LVEC_R(0.6), LVEC_R(0.0), LVEC_R(0.0), LVEC_R(0.8)};
+        lvec_state sa;
+        lvec_cfg ca;
+        uint8_t ba[LVEC_CKPT_SIZE];
+        lvec_diagnostics da;
+        ck_base_cfg(CK_BASE_A0, &ca);
+        ca.a0 = LVEC_R(0.0);
+        assert_int_equal(lvec_init_omega(&sa, &ca, w, q, 0), LVEC_OK);
+        assert_int_equal(lvec_checkpoint(&sa, ba, sizeof ba, &used), LVEC_OK);
+        assert_int_equal(lvec_diag(&sa, &da), LVEC_OK);
+        for (i = 0; i < 4; i++) {
+            assert_true(real_at(ba, 36u + (25u + i) * R) == q[i] / lvec_sqrtr(q[0] * q[0] + q[3] * q[3]));
+        }
+        assert_true(real_at(ba, 36u + 29u * R) == da.L);
+        assert_true(real_at(ba, 36u + 30u * R) == da.D);
+    }
     /* CRC, and nothing written beyond */
     assert_int_equal(ck_le(&buf[LVEC_CKPT_SIZE - 4], 4), crc32_ref(buf, LVEC_CKPT_SIZE - 4));
     for (i = LVEC_CKPT_SIZE; i < sizeof buf; i++) {
@@ -489,7 +553,7 @@ static void test_restore_refuses(void **unused)
         /* another version or precision, CRC valid: LVEC_E_STATE; wrong magic: CORRUPT */
         {
             static const size_t at[3] = {4u, 6u, 0u};
-            static const uint16_t val[3][3] = {{2u, 4u, 0xFFFFu}, {16u, LVEC_DOUBLE ? 32u : 64u, 0u},
+            static const uint16_t val[3][3] = {{3u, 5u, 0xFFFFu}, {16u, LVEC_DOUBLE ? 32u : 64u, 0u},
                                                {0x4C56u, 0u, 0xFFFFu}};
             int f, v;
             for (f = 0; f < 3; f++) {

@@ -114,9 +114,9 @@ def main(argv):
         ("prediction core (the state's core block, float, without a1)",
          "%s B" % fmt(gb("size:core_bytes")), gb("size:core_bytes"), 128, "128 B"),
         ("module .text at -Os, the smallest module (`LVEC_WITH_A1=0` `LVEC_WITH_BATCH=0` "
-         "`LVEC_WITH_TENSOR=0` `LVEC_WITH_EST=0`)", "%s B" % fmt(gb("size:text_os_noa1")),
+         "`LVEC_WITH_TENSOR=0` `LVEC_WITH_EST=0` `LVEC_WITH_ATTITUDE=0`)", "%s B" % fmt(gb("size:text_os_noa1")),
          gb("size:text_os_noa1"), 8 * KIB, "8 KiB"),
-        ("module .text at -Os, with a1 (`LVEC_WITH_BATCH=0` `LVEC_WITH_TENSOR=0` `LVEC_WITH_EST=0`)",
+        ("module .text at -Os, with a1 (`LVEC_WITH_BATCH=0` `LVEC_WITH_TENSOR=0` `LVEC_WITH_EST=0` `LVEC_WITH_ATTITUDE=0`)",
          "%s B" % fmt(gb("size:text_os_a1")), gb("size:text_os_a1"), 12 * KIB, "12 KiB"),
         ("module .text at -Os, the default build (a1, batch, tensor, estimator in)",
          "%s B" % fmt(gb("size:text_os")), gb("size:text_os"), 12 * KIB, "12 KiB"),
@@ -294,8 +294,8 @@ def main(argv):
     w("| target precision | build | text | rodata | data | bss |")
     w("|---|---|---|---|---|---|")
     for t, p in TP:
-        for bld, label in (("Os", "-Os"), ("Os-noa1", "-Os, LVEC_WITH_A1=0 LVEC_WITH_BATCH=0 LVEC_WITH_TENSOR=0 LVEC_WITH_EST=0"),
-                           ("Os-a1", "-Os, LVEC_WITH_BATCH=0 LVEC_WITH_TENSOR=0 LVEC_WITH_EST=0"), ("O2", "-O2")):
+        for bld, label in (("Os", "-Os"), ("Os-noa1", "-Os, LVEC_WITH_A1=0 LVEC_WITH_BATCH=0 LVEC_WITH_TENSOR=0 LVEC_WITH_EST=0 LVEC_WITH_ATTITUDE=0"),
+                           ("Os-a1", "-Os, LVEC_WITH_BATCH=0 LVEC_WITH_TENSOR=0 LVEC_WITH_EST=0 LVEC_WITH_ATTITUDE=0"), ("O2", "-O2")):
             tot = rep.sect.get((t, p, bld), {}).get("TOTAL")
             w("| %s %s | %s | %s |" % (t, p, label, " | ".join(fmt(x) for x in tot) if tot
                                        else "? | ? | ? | ?"))
@@ -316,7 +316,7 @@ def main(argv):
     w("Static: tools/stack-report.py on the `-fcallgraph-info=su` graphs (a '+' marks a lower "
       "bound); painted: test/bench/stack_probe.c in QEMU with the -O2 library (includes the "
       "probe's own call). The column \"-Os no a1\" is the smallest module (`LVEC_WITH_A1=0` "
-      "`LVEC_WITH_BATCH=0` `LVEC_WITH_TENSOR=0` `LVEC_WITH_EST=0`): '-' where it has no such function.\n")
+      "`LVEC_WITH_BATCH=0` `LVEC_WITH_TENSOR=0` `LVEC_WITH_EST=0` `LVEC_WITH_ATTITUDE=0`): '-' where it has no such function.\n")
     fns = rep.functions()
     w("| function | " + " | ".join("%s %s -Os / -Os no a1 / -O2 / painted" % tp for tp in TP) + " |")
     w("|---|" + "---|" * len(TP))

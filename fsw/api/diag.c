@@ -47,5 +47,20 @@ lvec_status LVEC_API(diag)(const lvec_state *st, lvec_diagnostics *diag)
     diag->sep_margin = m->sep_margin;
     diag->W = m->W;
     diag->S = m->S;
+#if LVEC_WITH_ATTITUDE
+    diag->omega_x = lvec_att_rate_of(s->att.wx_hi, s->att.wx_lo);
+    diag->omega_psi = lvec_att_rate_of(s->att.wp_hi, s->att.wp_lo);
+    diag->att_L = m->prim.att_L;
+    diag->att_D = m->prim.att_D;
+    diag->att_status = s->att.status;
+    diag->att_flags = s->att.flags;
+#else
+    diag->omega_x = LVEC_R(0.0);
+    diag->omega_psi = LVEC_R(0.0);
+    diag->att_L = LVEC_R(0.0);
+    diag->att_D = LVEC_R(0.0);
+    diag->att_status = (uint32_t)LVEC_E_UNSUPPORTED;
+    diag->att_flags = 0u;
+#endif
     return LVEC_OK;
 }

@@ -301,5 +301,12 @@ lvec_status LVEC_API(est_state)(const lvec_est *est, const lvec_state *st_in, lv
     pr = si->model.prim;
     pr.t0 = e->t;
     lvec_est_frame(e, pr.l_in, NULL, NULL);
-    return lvec_build_torque(lvec_impl(st_out), &si->model.cfg, &tq, &pr);
+#if LVEC_WITH_ATTITUDE
+    /* the attitude st_in predicts at the epoch, turned onto the estimated l (as lvec_*_reanchor_l) */
+    rc = lvec_reanchor_att(si, e->t, pr.l_in, &pr);
+    if (rc != LVEC_OK) {
+        return rc;
+    }
+#endif
+    return lvec_build_torque(lvec_impl(st_out), &si->model.cfg, &tq, &pr, false);
 }

@@ -10,10 +10,11 @@ static lvec_real lvec_D_of(lvec_real L, lvec_real T)
     return (LVEC_R(0.5) * L) * (L / T);
 }
 
-/* L_O, T and cos_lk (all finite, cos_lk in [-1, 1]) to the primary
- * quantities, then the build. */
+/* L_O, T and cos_lk (all finite, cos_lk in [-1, 1]) and the attitude q
+ * (unit; NULL: none known) to the primary quantities, then the build (the
+ * attitude's actions those of L and T, measured). */
 static lvec_status lvec_init_from(lvec_state *st, const lvec_cfg *cfg, const lvec_real L_O[3],
-                                  lvec_real T, lvec_real cos_lk, lvec_time_t t0)
+                                  lvec_real T, lvec_real cos_lk, const lvec_real *q, lvec_time_t t0)
 {
     lvec_prim pr;
     lvec_real imax;
@@ -39,7 +40,20 @@ static lvec_status lvec_init_from(lvec_state *st, const lvec_cfg *cfg, const lve
     pr.l_in[2] = L_O[2];
     pr.D = lvec_D_of(pr.L, T);
     pr.cos_lk = cos_lk;
-    rc = lvec_build(lvec_impl(st), cfg, &pr);
+#if LVEC_WITH_ATTITUDE
+    {
+        int i;
+        const bool has = (q != NULL) && (cfg->a1 == LVEC_R(0.0));
+        for (i = 0; i < 4; i++) { /* bound: 4 */
+            pr.att_q[i] = has ? q[i] : LVEC_R(0.0);
+        }
+        pr.att_L = has ? pr.L : LVEC_R(0.0);
+        pr.att_D = has ? pr.D : LVEC_R(0.0);
+    }
+#else
+    (void)q;
+#endif
+    rc = lvec_build(lvec_impl(st), cfg, &pr, true);
     return rc;
 }
 
@@ -66,7 +80,7 @@ lvec_status LVEC_API(init_lt)(lvec_state *st, const lvec_cfg *cfg, const lvec_re
     if (rc != LVEC_OK) {
         return rc;
     }
-    return lvec_init_from(st, cfg, L_O, T, cos_lk, t0);
+    return lvec_init_from(st, cfg, L_O, T, cos_lk, NULL, t0);
 }
 
 /*
@@ -141,35 +155,17 @@ static void lvec_inertia_times(const lvec_cfg *cfg, const lvec_real omega_B[3], 
     }
 }
 
-/* v_O = q v_B q*, q = (w, x, y, z) unit, scalar first. */
-static void lvec_quat_rotate(const lvec_real q[4], const lvec_real v_B[3], lvec_real v_O[3])
+/*
+ * A measured body state (finite omega_B [rad/s] and q_BO, cfg checked): the
+ * unit q, L_B = J omega_B, |L_B| and T. LVEC_OK, or LVEC_E_RANGE
+ * (|omega_B[i]| > 1e3), LVEC_E_QUAT (q not unit within cfg.quat_unit_tol),
+ * LVEC_E_L_ZERO. Shared by init_omega and reanchor_attitude.
+ */
+static lvec_status lvec_body_measured(const lvec_cfg *cfg, const lvec_real omega_B[3], const lvec_real q_BO[4],
+                                      lvec_real q[4], lvec_real L_B[3], lvec_real *L, lvec_real *T)
 {
-    const lvec_real w = q[0], x = q[1], y = q[2], z = q[3];
-    v_O[0] = (LVEC_R(1.0) - LVEC_R(2.0) * (y * y + z * z)) * v_B[0] +
-             LVEC_R(2.0) * (x * y - w * z) * v_B[1] + LVEC_R(2.0) * (x * z + w * y) * v_B[2];
-    v_O[1] = LVEC_R(2.0) * (x * y + w * z) * v_B[0] +
-             (LVEC_R(1.0) - LVEC_R(2.0) * (x * x + z * z)) * v_B[1] +
-             LVEC_R(2.0) * (y * z - w * x) * v_B[2];
-    v_O[2] = LVEC_R(2.0) * (x * z - w * y) * v_B[0] + LVEC_R(2.0) * (y * z + w * x) * v_B[1] +
-             (LVEC_R(1.0) - LVEC_R(2.0) * (x * x + y * y)) * v_B[2];
-}
-
-lvec_status LVEC_API(init_omega)(lvec_state *st, const lvec_cfg *cfg, const lvec_real omega_B[3],
-                                 const lvec_real q_BO[4], lvec_time_t t0)
-{
-    lvec_real q[4], qn, L_B[3], L_O[3], T, L, cz;
-    lvec_status rc;
+    lvec_real qn;
     int i;
-    if (st == NULL || cfg == NULL || omega_B == NULL || q_BO == NULL) {
-        return LVEC_E_NULL;
-    }
-    if (!lvec_all_finite(omega_B, 3) || !lvec_all_finite(q_BO, 4)) {
-        return LVEC_E_NONFINITE;
-    }
-    rc = lvec_cfg_check(cfg);
-    if (rc != LVEC_OK) {
-        return rc;
-    }
     if (!lvec_all_within(omega_B, 3, LVEC_DOM(LVEC_OMEGA_MAX))) {
         return LVEC_E_RANGE;
     }
@@ -184,10 +180,28 @@ lvec_status LVEC_API(init_omega)(lvec_state *st, const lvec_cfg *cfg, const lvec
         q[i] = q_BO[i] / qn;
     }
     lvec_inertia_times(cfg, omega_B, L_B);
-    T = LVEC_R(0.5) * lvec_dot3(L_B, omega_B);
-    L = lvec_sqrt(lvec_dot3(L_B, L_B));
-    if (!(L >= LVEC_DOM(LVEC_L_MIN))) {
-        return LVEC_E_L_ZERO;
+    *T = LVEC_R(0.5) * lvec_dot3(L_B, omega_B);
+    *L = lvec_sqrt(lvec_dot3(L_B, L_B));
+    return (*L >= LVEC_DOM(LVEC_L_MIN)) ? LVEC_OK : LVEC_E_L_ZERO;
+}
+
+lvec_status LVEC_API(init_omega)(lvec_state *st, const lvec_cfg *cfg, const lvec_real omega_B[3],
+                                 const lvec_real q_BO[4], lvec_time_t t0)
+{
+    lvec_real q[4], L_B[3], L_O[3], T, L, cz;
+    lvec_status rc;
+    if (st == NULL || cfg == NULL || omega_B == NULL || q_BO == NULL) {
+        return LVEC_E_NULL;
+    }
+    if (!lvec_all_finite(omega_B, 3) || !lvec_all_finite(q_BO, 4)) {
+        return LVEC_E_NONFINITE;
+    }
+    rc = lvec_cfg_check(cfg);
+    if (rc == LVEC_OK) {
+        rc = lvec_body_measured(cfg, omega_B, q_BO, q, L_B, &L, &T);
+    }
+    if (rc != LVEC_OK) {
+        return rc;
     }
     /* a tensor that is not positive definite is LVEC_E_INERTIA here; T <= 0
      * (which only such a tensor, or rounding in a near-singular one, gives)
@@ -197,5 +211,5 @@ lvec_status LVEC_API(init_omega)(lvec_state *st, const lvec_cfg *cfg, const lvec
         return rc;
     }
     lvec_quat_rotate(q, L_B, L_O);
-    return lvec_init_from(st, cfg, L_O, T, cz, t0);
+    return lvec_init_from(st, cfg, L_O, T, cz, q, t0);
 }

@@ -22,15 +22,25 @@
  *  |d|Omega|/d kappa0| eps |kappa0| (docs/accuracy.md). */
 #define LVEC_DREV_MAX 1000000
 
-/* l at anomaly an into out, and (c_out not NULL) in the turning frame.
- * LVEC_E_TIME if an->rev is too far from rev0; out untouched then. */
-static LVEC_HOT lvec_status lvec_eval(const lvec_state_impl *s, const lvec_anomaly *an, lvec_out *out,
-                             lvec_real *c_out)
+/* Where a prediction is on its solution: dN whole orbits and d = nu - nu0
+ * [rad] from the anchor, and (a0 rotation) the cosine and sine of the
+ * rotation's phase (1, 0 on the a1 solution). */
+typedef struct {
+    int32_t dN;
+    lvec_real d;
+    lvec_real cs[2];
+} lvec_where;
+
+/* l at anomaly an into out, and (c_out not NULL) in the turning frame; where
+ * it is into *w (may be NULL). LVEC_E_TIME if an->rev is too far from rev0;
+ * out untouched then. */
+static LVEC_HOT lvec_status lvec_eval_at(const lvec_state_impl *s, const lvec_anomaly *an, lvec_out *out,
+                                         lvec_real *c_out, lvec_where *w)
 {
     const lvec_core *core = &s->core;
     const int64_t dn64 = (int64_t)an->rev - (int64_t)core->rev0;
     const lvec_real d = an->nu - core->nu0;
-    lvec_real c[3];
+    lvec_real c[3], cs[2] = {LVEC_R(1.0), LVEC_R(0.0)};
     int32_t dN;
     if (dn64 > LVEC_DREV_MAX || dn64 < -LVEC_DREV_MAX) {
         return LVEC_E_TIME;
@@ -42,7 +52,13 @@ static LVEC_HOT lvec_status lvec_eval(const lvec_state_impl *s, const lvec_anoma
     } else
 #endif
     {
-        lvec_rot_eval(core, dN, d, c);
+        lvec_rot_eval(core, dN, d, c, cs);
+    }
+    if (w != NULL) {
+        w->dN = dN;
+        w->d = d;
+        w->cs[0] = cs[0];
+        w->cs[1] = cs[1];
     }
     lvec_from_turning(c, an->cos_nu, an->sin_nu, out->l_O);
     if (c_out != NULL) {
@@ -56,6 +72,13 @@ static LVEC_HOT lvec_status lvec_eval(const lvec_state_impl *s, const lvec_anoma
     out->R = core->orb.p / (LVEC_R(1.0) + core->orb.e * an->cos_nu);
     out->err_bound = core->c0 + core->c1 * lvec_abs(LVEC_2PI * (lvec_real)dN + d);
     return LVEC_OK;
+}
+
+/* l at anomaly an (lvec_eval_at without where it is). */
+static LVEC_HOT lvec_status lvec_eval(const lvec_state_impl *s, const lvec_anomaly *an, lvec_out *out,
+                                      lvec_real *c_out)
+{
+    return lvec_eval_at(s, an, out, c_out, NULL);
 }
 
 /* The angles of c = l in (tau, n, e_r) at anomaly nu. The sines are >= 0

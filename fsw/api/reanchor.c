@@ -6,6 +6,9 @@
  *     build), |L|, D and cos_lk kept;
  *   - lvec_*_reanchor_l: a measured L_O at t: its direction and |L|; D and
  *     cos_lk kept, so the polhode (F, G) is kept and kappa follows |L|.
+ * Both carry the attitude (LVEC_WITH_ATTITUDE) to the new anchor: the one
+ * predicted at t (for reanchor_l turned by the minimal rotation from the
+ * predicted l to the measured one), with its actions (att_L, att_D) kept.
  * Either costs an init (the polhode averages are recomputed from the kept D,
  * bit-identically), and leaves nothing that drifts along a chain of
  * re-anchors: every anchor is unit, and the state is always one that a
@@ -15,7 +18,7 @@
 /* The kept configuration and a new anchor: the build. */
 static lvec_status lvec_reanchor(lvec_state_impl *s, const lvec_prim *pr)
 {
-    return lvec_build(s, &s->model.cfg, pr);
+    return lvec_build(s, &s->model.cfg, pr, false);
 }
 
 lvec_status LVEC_API(reanchor_epoch)(lvec_state *st, lvec_time_t t)
@@ -44,6 +47,12 @@ lvec_status LVEC_API(reanchor_epoch)(lvec_state *st, lvec_time_t t)
     pr.l_in[0] = out.l_O[0];
     pr.l_in[1] = out.l_O[1];
     pr.l_in[2] = out.l_O[2];
+#if LVEC_WITH_ATTITUDE
+    rc = lvec_reanchor_att(s, t, NULL, &pr);
+    if (rc != LVEC_OK) {
+        return rc;
+    }
+#endif
     return lvec_reanchor(s, &pr);
 }
 
@@ -75,5 +84,11 @@ lvec_status LVEC_API(reanchor_l)(lvec_state *st, const lvec_real L_O[3], lvec_ti
     if (!(pr.L >= LVEC_DOM(LVEC_L_MIN))) {
         return LVEC_E_L_ZERO;
     }
+#if LVEC_WITH_ATTITUDE
+    rc = lvec_reanchor_att(s, t, L_O, &pr);
+    if (rc != LVEC_OK) {
+        return rc;
+    }
+#endif
     return lvec_reanchor(s, &pr);
 }

@@ -2,8 +2,9 @@
  * ckpt/ckpt.c - checkpoint and restore.
  *
  * A checkpoint holds the primary quantities only: the configuration, as the
- * caller gave it, and the anchor's epoch, direction of L, |L|, D and cos_lk
- * (state/layout.h). Restore decodes them and rebuilds the state through the
+ * caller gave it, and the anchor's epoch, direction of L, |L|, D and cos_lk,
+ * and (LVEC_WITH_ATTITUDE) its attitude q_BO and that attitude's mean |L|
+ * and D (state/layout.h). Restore decodes them and rebuilds the state through the
  * path of init and re-anchoring (state/build.c), with every check of that
  * path. So a restored state is by construction one the module could have
  * written, it predicts bit-identically to the state that was checkpointed,
@@ -25,7 +26,8 @@
  *
  * Restore refuses, the state untouched: fewer than 16 bytes, a wrong magic,
  * a length outside [16, LVEC_F64_CKPT_SIZE] or beyond len, a wrong CRC, another
- * length than this build's (LVEC_E_CORRUPT); another version or precision
+ * length than this build's (LVEC_E_CORRUPT: also a checkpoint of a build with
+ * another LVEC_WITH_ATTITUDE); another version or precision
  * with a valid CRC (LVEC_E_STATE); contents that the build refuses
  * (LVEC_E_CORRUPT).
  * The payload is written and read by the field tables (state/fields.c): the

@@ -36,6 +36,7 @@
  * Constants: pi/2 = 0x1.921fb54442d18p+0 (1.5707963267948966).
  */
 
+#if LVEC_WITH_A1
 /** Landen moduli of one parameter m; filled by lvec_jacobi_init. */
 typedef struct {
     lvec_real kc[LVEC_JACOBI_ITER];  /* [-] k'_n, complementary modulus at step n */
@@ -44,12 +45,12 @@ typedef struct {
     lvec_real K;                     /* [-] quarter period K(m) */
     lvec_real th_per_u;              /* [-] pi / (2 K) */
 } lvec_jacobi_prep;
+#endif
 
-/* The Landen moduli of m (complement m1 >= LVEC_REAL_MIN, m + m1 = 1 to
- * rounding, both in [0, 1]; the caller checks) and K = pi / (2 agm), agm the
- * AGM of 1 and sqrt(m1) (lvec_ellip_agm: K from it rounds less than
- * prod (1 + k_n)). Written into *jp directly; cannot fail. */
-static void lvec_jacobi_init(lvec_real m, lvec_real m1, lvec_real agm, lvec_jacobi_prep *jp)
+/* The descending Landen moduli of m (complement m1 >= LVEC_REAL_MIN, m + m1
+ * = 1 to rounding, both in [0, 1]; the caller checks): k'_n into kc (may be
+ * NULL), k_{n+1} into k, 1 - k_{n+1} into k1m. Cannot fail. */
+static void lvec_landen(lvec_real m, lvec_real m1, lvec_real *kc_out, lvec_real *k, lvec_real *k1m)
 {
     lvec_real kk = lvec_sqrt(m);
     lvec_real kc = lvec_sqrt(m1);
@@ -59,30 +60,42 @@ static void lvec_jacobi_init(lvec_real m, lvec_real m1, lvec_real agm, lvec_jaco
          * relative error of k_n ~ 1 at every step), else from k_n */
         const lvec_real t = kk / (LVEC_R(1.0) + kc);
         kk = (kc < LVEC_R(0.5)) ? (LVEC_R(1.0) - kc) / (LVEC_R(1.0) + kc) : t * t;
-        jp->kc[n] = kc;
-        jp->k[n] = kk;
-        jp->k1m[n] = LVEC_R(2.0) * kc / (LVEC_R(1.0) + kc);
+        if (kc_out != NULL) {
+            kc_out[n] = kc;
+        }
+        k[n] = kk;
+        k1m[n] = LVEC_R(2.0) * kc / (LVEC_R(1.0) + kc);
         kc = LVEC_R(2.0) * lvec_sqrt(kc) / (LVEC_R(1.0) + kc);
     }
+}
+
+#if LVEC_WITH_A1
+/* The Landen moduli of m (as lvec_landen) and K = pi / (2 agm), agm the AGM
+ * of 1 and sqrt(m1) (lvec_ellip_agm: K from it rounds less than
+ * prod (1 + k_n)). Written into *jp directly; cannot fail. */
+static void lvec_jacobi_init(lvec_real m, lvec_real m1, lvec_real agm, lvec_jacobi_prep *jp)
+{
+    lvec_landen(m, m1, jp->kc, jp->k, jp->k1m);
     jp->th_per_u = agm;
     jp->K = LVEC_PI_2 / agm;
 }
+#endif
 
-static void lvec_jacobi_theta(const lvec_jacobi_prep *jp, lvec_real theta, lvec_real *sn,
-                       lvec_real *cn, lvec_real *dn)
+/* sn, cn, dn at theta = pi u / (2K) from s = sin theta, c = cos theta: the
+ * ascending Landen steps over the moduli k, k1m of lvec_landen. */
+static LVEC_HOT void lvec_jacobi_up(const lvec_real *kl, const lvec_real *k1m, lvec_real s, lvec_real c,
+                                    lvec_real *sn, lvec_real *cn, lvec_real *dn)
 {
-    lvec_real s, c, d = LVEC_R(1.0);
+    lvec_real d = LVEC_R(1.0);
     int n;
-
-    lvec_sincos(theta, &s, &c);
     for (n = LVEC_JACOBI_ITER - 1; n >= 0; n--) { /* bound: LVEC_JACOBI_ITER */
-        lvec_real k = jp->k[n];
+        lvec_real k = kl[n];
         lvec_real ks2 = k * s * s;
         lvec_real inv = LVEC_R(1.0) / (LVEC_R(1.0) + ks2);
         lvec_real cd = c * d;
         /* dn = (1 - k s^2)/(1 + k s^2): the form without cancellation */
         d = (ks2 < LVEC_R(0.5)) ? LVEC_R(1.0) - LVEC_R(2.0) * ks2 * inv
-                                : (jp->k1m[n] + k * c * c) * inv;
+                                : (k1m[n] + k * c * c) * inv;
         s = (LVEC_R(1.0) + k) * s * inv;
         c = cd * inv;
     }
@@ -91,7 +104,19 @@ static void lvec_jacobi_theta(const lvec_jacobi_prep *jp, lvec_real theta, lvec_
     *dn = d;
 }
 
-static lvec_real lvec_jacobi_theta_inv(const lvec_jacobi_prep *jp, lvec_real s, lvec_real c)
+#if LVEC_WITH_A1
+static void lvec_jacobi_theta(const lvec_jacobi_prep *jp, lvec_real theta, lvec_real *sn,
+                       lvec_real *cn, lvec_real *dn)
+{
+    lvec_real s, c;
+    lvec_sincos(theta, &s, &c);
+    lvec_jacobi_up(jp->k, jp->k1m, s, c, sn, cn, dn);
+}
+#endif
+
+/* theta in [-pi, pi] with (sn, cn)(theta) along (s, c), over the moduli
+ * kc (k'_n) and k of lvec_landen (setup only). */
+static lvec_real lvec_jacobi_inv(const lvec_real *kcs, const lvec_real *ks, lvec_real s, lvec_real c)
 {
     lvec_real r, theta, w = LVEC_R(1.0);
     int n;
@@ -112,8 +137,8 @@ static lvec_real lvec_jacobi_theta_inv(const lvec_jacobi_prep *jp, lvec_real s, 
     c /= r;
     theta = lvec_atan2(s, c);
     for (n = 0; n < LVEC_JACOBI_ITER; n++) { /* bound: LVEC_JACOBI_ITER */
-        lvec_real kc = jp->kc[n];
-        lvec_real omk = jp->k[n] * (LVEC_R(1.0) + kc); /* 1 - k'_n, no cancellation */
+        lvec_real kc = kcs[n];
+        lvec_real omk = ks[n] * (LVEC_R(1.0) + kc); /* 1 - k'_n, no cancellation */
         lvec_real sc = s * c;
         lvec_real dn = lvec_sqrt(c * c + kc * kc * s * s);
         w *= LVEC_R(0.5);
@@ -124,3 +149,10 @@ static lvec_real lvec_jacobi_theta_inv(const lvec_jacobi_prep *jp, lvec_real s, 
     }
     return theta;
 }
+
+#if LVEC_WITH_A1
+static lvec_real lvec_jacobi_theta_inv(const lvec_jacobi_prep *jp, lvec_real s, lvec_real c)
+{
+    return lvec_jacobi_inv(jp->kc, jp->k, s, c);
+}
+#endif

@@ -72,6 +72,10 @@ typedef struct {
     lvec_real t_nut; /* [s] period of l.k in the body frame; 0 if l is fixed in the body */
     uint32_t regime; /* lvec_regime */
     uint32_t flags;  /* LVEC_FLAG_* of the polhode (NEAR_SEPARATRIX against sep_tol) */
+#if LVEC_WITH_ATTITUDE
+    lvec_real amp[3]; /* [-] amplitudes a_i of l on the sorted axes (circulation; else 0) */
+    lvec_real ks[3];  /* [-] the torque axis on the sorted axes */
+#endif
 } lvec_polhode;
 
 /* The sorted moments and the sorted position of the torque axis. */
@@ -166,6 +170,11 @@ static void lvec_polhode_circ(const lvec_polhode_in *in, lvec_real L, lvec_real 
     a22 = (I[1] / D) * (dc / ecm);
     lvec_ellip_agm(k2, m1, &agm, &s);
     *mean_c = sgn * lvec_sqrt((ac2 > LVEC_R(1.0)) ? LVEC_R(1.0) : ac2) * agm;
+#if LVEC_WITH_ATTITUDE
+    r->amp[c] = lvec_sqrt((ac2 > LVEC_R(1.0)) ? LVEC_R(1.0) : ac2);
+    r->amp[o] = lvec_sqrt((ao2 > LVEC_R(1.0)) ? LVEC_R(1.0) : ao2);
+    r->amp[1] = lvec_sqrt((a22 > LVEC_R(1.0)) ? LVEC_R(1.0) : a22);
+#endif
     mean2[c] = ((ac2 > LVEC_R(1.0)) ? LVEC_R(1.0) : ac2) * (LVEC_R(1.0) - k2 * s);
     mean2[o] = ((ao2 > LVEC_R(1.0)) ? LVEC_R(1.0) : ao2) * (LVEC_R(1.0) - s);
     mean2[1] = ((a22 > LVEC_R(1.0)) ? LVEC_R(1.0) : a22) * s;
@@ -193,7 +202,11 @@ static LVEC_COLD lvec_status lvec_polhode_avg(const lvec_real I_P[3], const lvec
 {
     lvec_polhode_in in;
     lvec_polhode r = {LVEC_R(0.0), LVEC_R(0.0), LVEC_R(0.0), LVEC_R(1.0), LVEC_R(0.0),
-                      LVEC_R(0.0), 0u, 0u};
+                      LVEC_R(0.0), 0u, 0u
+#if LVEC_WITH_ATTITUDE
+                      , {LVEC_R(0.0), LVEC_R(0.0), LVEC_R(0.0)}, {LVEC_R(0.0), LVEC_R(0.0), LVEC_R(0.0)}
+#endif
+    };
     lvec_real F = LVEC_R(0.0), c2 = LVEC_R(0.0), mean_c = LVEC_R(0.0);
     lvec_real mean2[3] = {LVEC_R(0.0), LVEC_R(0.0), LVEC_R(0.0)};
     lvec_real e21, e32, e31;
@@ -202,6 +215,11 @@ static LVEC_COLD lvec_status lvec_polhode_avg(const lvec_real I_P[3], const lvec
     if (lvec_polhode_snap(&in, D) != LVEC_OK) {
         return LVEC_E_ENERGY;
     }
+#if LVEC_WITH_ATTITUDE
+    r.ks[0] = in.k[0];
+    r.ks[1] = in.k[1];
+    r.ks[2] = in.k[2];
+#endif
     e21 = in.I[1] - in.I[0];
     e32 = in.I[2] - in.I[1];
     e31 = in.I[2] - in.I[0];

@@ -122,13 +122,16 @@ static void lvec_rot_anchor(const lvec_kappa *k, const lvec_real c0[3], lvec_cor
     core->turn_q64 = lvec_turn_q64(k->w_m1); /* w_m1 < KAPPA_MAX < 2^31 */
 }
 
-/* l in (tau, n, e_r) after dN whole orbits and d = nu - nu0 [rad] (|d| < 2 pi). */
-static void lvec_rot_eval(const lvec_core *core, int32_t dN, lvec_real d, lvec_real c[3])
+/* l in (tau, n, e_r) after dN whole orbits and d = nu - nu0 [rad] (|d| < 2 pi),
+ * and the cosine and sine of the rotation's phase phi in cs. */
+static void lvec_rot_eval(const lvec_core *core, int32_t dN, lvec_real d, lvec_real c[3], lvec_real cs[2])
 {
     const lvec_real f = lvec_turn_frac(dN, core->turn_q64);
     const lvec_real phi = d + (core->w_m1 * d + LVEC_2PI * f);
     lvec_real cp, sp;
     lvec_sincos(phi, &sp, &cp);
+    cs[0] = cp;
+    cs[1] = sp;
     c[0] = core->cB[0] * cp + core->cC[0] * sp;
     c[1] = core->cA_nr[0] + core->cB[1] * cp + core->cC[1] * sp;
     c[2] = core->cA_nr[1] + core->cB[2] * cp + core->cC[2] * sp;

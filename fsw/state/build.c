@@ -1,21 +1,22 @@
 /*
  * state/build.c - the one way a state is written: from a configuration and
  * the primary quantities of an anchor (epoch t0, the direction l_in of L, |L|,
- * D = |L|^2/(2T), cos_lk). Init, re-anchoring and restore all end here, so a
+ * D = |L|^2/(2T), cos_lk, and its attitude: q_BO, the attitude's |L| and D). Init, re-anchoring and restore all end here, so a
  * restored state is by construction one that init or re-anchoring wrote, and
  * predicts bit-identically to it.
  *
  * Validate, then write: every check that can fail runs first, on the inputs
  * and on small locals (the orbit, the polhode averages, kappa, the anomaly
- * at t0, the a1 plan); only then are the three blocks written and sealed.
+ * at t0, the a1 plan); only then are the blocks written and sealed. The
+ * attitude's own steps (model/attitude.c) cannot fail: a body whose phase
+ * rates the fixed point cannot hold gets an attitude block whose status says
+ * so, and the L prediction still works.
  * On any error the caller's state is untouched, without a copy of it.
  *
  * l_in is normalised here: an init passes L_O, a re-anchor the propagated l,
  * so a chain of re-anchors keeps |l| = 1 to rounding at every anchor.
  */
 
-/* 1 / (2 pi 1000): [rev/ms] per [rad/s] */
-#define REV_MS_PER_RAD_S LVEC_R(1.59154943091895335768883763372514362e-4)
 /* Accepted relative disagreement of period_ns with mu, p, e. */
 #define LVEC_PERIOD_TOL LVEC_R(1.0e-3)
 
@@ -86,16 +87,48 @@ static void lvec_l_unit(const lvec_prim *pr, lvec_real l[3])
     l[2] = pr->l_in[2] / n;
 }
 
-/* The checks of a build on the primary quantities: their ranges, and l_in
- * long enough to give a direction. */
-static lvec_status lvec_build_prim(const lvec_prim *pr)
+#if LVEC_WITH_ATTITUDE
+/* True if the anchor holds an attitude (att_q not all zero). */
+static bool lvec_prim_has_att(const lvec_prim *pr)
+{
+    return (pr->att_q[0] != LVEC_R(0.0)) || (pr->att_q[1] != LVEC_R(0.0)) ||
+           (pr->att_q[2] != LVEC_R(0.0)) || (pr->att_q[3] != LVEC_R(0.0));
+}
+
+/* The anchor's attitude: none (all zero), or a unit att_q (within the
+ * configuration's tolerance) with att_L >= LVEC_L_MIN; att_D is checked
+ * against the principal moments (lvec_build_polhode). */
+static lvec_status lvec_prim_att_check(const lvec_cfg *cfg, const lvec_prim *pr)
+{
+    const lvec_real *q = pr->att_q;
+    if (!lvec_prim_has_att(pr)) {
+        return (pr->att_L == LVEC_R(0.0) && pr->att_D == LVEC_R(0.0)) ? LVEC_OK : LVEC_E_QUAT;
+    }
+    if (!(lvec_abs(lvec_sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]) - LVEC_R(1.0)) <=
+          cfg->quat_unit_tol)) {
+        return LVEC_E_QUAT;
+    }
+    return (pr->att_L >= LVEC_DOM(LVEC_L_MIN)) ? LVEC_OK : LVEC_E_L_ZERO;
+}
+#endif
+
+/* The checks of a build on the primary quantities: their ranges, l_in long
+ * enough to give a direction, and the anchor's attitude. */
+static lvec_status lvec_build_prim(const lvec_cfg *cfg, const lvec_prim *pr)
 {
     const lvec_status rc = lvec_prim_check(pr);
     if (rc != LVEC_OK) {
         return rc;
     }
-    return (lvec_sqrt(lvec_dot3(pr->l_in, pr->l_in)) >= LVEC_DOM(LVEC_L_MIN)) ? LVEC_OK
-                                                                               : LVEC_E_L_ZERO;
+    if (!(lvec_sqrt(lvec_dot3(pr->l_in, pr->l_in)) >= LVEC_DOM(LVEC_L_MIN))) {
+        return LVEC_E_L_ZERO;
+    }
+#if LVEC_WITH_ATTITUDE
+    return lvec_prim_att_check(cfg, pr);
+#else
+    (void)cfg;
+    return LVEC_OK;
+#endif
 }
 
 /** Torque coefficients [N m] that replace the configuration's in a build
@@ -110,9 +143,26 @@ static LVEC_COLD lvec_status lvec_build_polhode(const lvec_cfg *cfg, const lvec_
                                                 lvec_build_in *b)
 {
     lvec_principal pf;
-    const lvec_status rc = lvec_principal_of(cfg, &pf);
-    return (rc == LVEC_OK) ? lvec_polhode_avg(pf.I, pf.k, pr->L, pr->D, pr->cos_lk, cfg->sep_tol, &b->ph)
-                           : rc;
+    lvec_status rc = lvec_principal_of(cfg, &pf);
+    if (rc == LVEC_OK) {
+        rc = lvec_polhode_avg(pf.I, pf.k, pr->L, pr->D, pr->cos_lk, cfg->sep_tol, &b->ph);
+    }
+#if LVEC_WITH_ATTITUDE
+    /* the attitude's D: within the moments but for rounding, as D */
+    if (rc == LVEC_OK && lvec_prim_has_att(pr)) {
+        const lvec_real tol = LVEC_R(8.0) * LVEC_EPS;
+        lvec_real lo = pf.I[0], hi = pf.I[0];
+        int i;
+        for (i = 1; i < 3; i++) { /* bound: 3 */
+            lo = (pf.I[i] < lo) ? pf.I[i] : lo;
+            hi = (pf.I[i] > hi) ? pf.I[i] : hi;
+        }
+        if (!(pr->att_D >= lo * (LVEC_R(1.0) - tol)) || !(pr->att_D <= hi * (LVEC_R(1.0) + tol))) {
+            rc = LVEC_E_ENERGY;
+        }
+    }
+#endif
+    return rc;
 }
 
 /* The first write of a build, after every check: the validity indicators, class and bound
@@ -198,6 +248,82 @@ static LVEC_COLD lvec_status lvec_build_a1(const lvec_build_in *b, const lvec_re
 }
 #endif
 
+#if LVEC_WITH_ATTITUDE
+/* The anchor's attitude into the attitude block a (zeroed first; sealed by
+ * the caller): the torque-free motion of the principal frame through l and
+ * q = att_q / |att_q|, its anchor phases, the frame's constants. measured:
+ * att_L and att_D are a measurement's, converted first to their means
+ * (model/att_mean.c) when the torque acts (a0 != 0): *Lm, *Dm receive the
+ * actions the block is built from (the anchor's as given otherwise). The
+ * status: LVEC_OK, LVEC_E_ATT_A1 (a1 != 0), LVEC_E_NO_ATTITUDE, or
+ * LVEC_E_RANGE (a rate of this body beyond the fixed point's range; the
+ * block then holds nothing but its status). Cannot fail otherwise. */
+static LVEC_COLD lvec_status lvec_build_att_motion(const lvec_cfg *cfg, const lvec_torque *tq,
+                                                   const lvec_prim *pr, const lvec_build_in *b,
+                                                   const lvec_real cA_e,
+                                                   bool measured, lvec_attblk *a, lvec_real *Lm,
+                                                   lvec_real *Dm)
+{
+    lvec_principal pf;
+    lvec_att_aux x;
+    lvec_real q[4], l_O[3], l_B[3], k_B[3], sn0, cn0, qn;
+    const lvec_real kscale = (cfg->r0 / lvec_sqrt(cfg->p)) * (cfg->r0 / lvec_sqrt(cfg->mu));
+    /* the torque the build uses (the estimator's in place of cfg's: lvec_*_est_state) */
+    const lvec_real a0 = (tq != NULL) ? tq->a0 : cfg->a0;
+    const lvec_real a1 = (tq != NULL) ? tq->a1 : cfg->a1;
+    lvec_status rc;
+    int i;
+    *Lm = pr->att_L;
+    *Dm = pr->att_D;
+    if (a1 != LVEC_R(0.0)) {
+        return LVEC_E_ATT_A1;
+    }
+    if (!lvec_prim_has_att(pr)) {
+        return LVEC_E_NO_ATTITUDE;
+    }
+    qn = lvec_sqrt(lvec_dot3(&pr->att_q[1], &pr->att_q[1]) + pr->att_q[0] * pr->att_q[0]);
+    for (i = 0; i < 4; i++) { /* bound: 4 */
+        q[i] = pr->att_q[i] / qn;
+    }
+    (void)lvec_principal_of(cfg, &pf); /* checked by the build's polhode step */
+    lvec_torque_axis_B(cfg, k_B);
+    lvec_l_unit(pr, l_O);
+    lvec_quat_unrotate(q, l_O, l_B);
+    lvec_sincos(b->nu0, &sn0, &cn0);
+    rc = lvec_att_setup(pf.I, pf.V, *Lm, *Dm, l_B, k_B, cfg->sep_tol, a, &x);
+    if (rc == LVEC_OK && measured && a0 != LVEC_R(0.0)) {
+        const lvec_real rr = cfg->r0 * (LVEC_R(1.0) + cfg->e * cn0) / cfg->p; /* r0 / R */
+        lvec_att_anchor(a, x.lC, q, pr->t0);
+        lvec_att_mean(a, &x, q, k_B, a0 * rr * rr, cn0, sn0, Lm, Dm);
+        __builtin_memset(a, 0, sizeof *a);
+        rc = lvec_att_setup(pf.I, pf.V, *Lm, *Dm, l_B, k_B, cfg->sep_tol, a, &x);
+    }
+    if (rc == LVEC_OK) {
+        lvec_att_anchor(a, x.lC, q, pr->t0);
+        rc = lvec_att_frame_init(a, &x, &b->kap, cA_e, cn0, sn0, a0 * kscale);
+    }
+    return rc;
+}
+
+/* The illumination and attitude blocks (after the core: the frame reads its
+ * rotation constants). *Lm, *Dm: the attitude's actions for the model's
+ * primary quantities. Cannot fail. */
+static LVEC_COLD void lvec_build_att(const lvec_cfg *cfg, const lvec_torque *tq, const lvec_prim *pr,
+                                     const lvec_build_in *b, bool measured, lvec_state_impl *s, lvec_real *Lm, lvec_real *Dm)
+{
+    lvec_attblk *a = &s->att;
+    lvec_status rc;
+    lvec_illum_write(&b->ph, pr->cos_lk, &s->illum);
+    __builtin_memset(a, 0, sizeof *a);
+    rc = lvec_build_att_motion(cfg, tq, pr, b, s->core.cA_nr[1], measured, a, Lm, Dm);
+    if (rc != LVEC_OK) {
+        __builtin_memset(a, 0, sizeof *a);
+    }
+    a->status = (uint32_t)rc;
+    lvec_block_seal(a, sizeof *a, LVEC_ATT_ID);
+}
+#endif
+
 /* The core from the checked inputs. */
 static LVEC_COLD void lvec_core_write(const lvec_cfg *cfg, const lvec_build_in *b, uint32_t flags,
                             lvec_core *core)
@@ -213,9 +339,10 @@ static LVEC_COLD void lvec_core_write(const lvec_cfg *cfg, const lvec_build_in *
 }
 
 /* The model block: the configuration (with the torque tq unless NULL), the
- * primary quantities, the telemetry. */
+ * primary quantities (with the attitude's actions as built), the telemetry. */
 static LVEC_COLD void lvec_model_write(const lvec_cfg *cfg, const lvec_torque *tq, const lvec_prim *pr,
-                                       const lvec_build_in *b, lvec_real period_nu, lvec_model *m)
+                                       const lvec_build_in *b, lvec_real period_nu, const lvec_real att_LD[2],
+                                       lvec_model *m)
 {
     lvec_cfg_store(cfg, m);
     if (tq != NULL) {
@@ -223,6 +350,12 @@ static LVEC_COLD void lvec_model_write(const lvec_cfg *cfg, const lvec_torque *t
         m->cfg.a1 = tq->a1;
     }
     m->prim = *pr;
+#if LVEC_WITH_ATTITUDE
+    m->prim.att_L = att_LD[0];
+    m->prim.att_D = att_LD[1];
+#else
+    (void)att_LD;
+#endif
     lvec_l_unit(pr, m->l0_O);
     m->F = b->ph.F;
     m->G = b->ph.G;
@@ -250,19 +383,23 @@ static LVEC_COLD void lvec_model_write(const lvec_cfg *cfg, const lvec_torque *t
  * LVEC_E_TRIANGLE of a tensor's principal moments, LVEC_E_ENERGY,
  * LVEC_E_PERIOD, LVEC_E_RANGE, LVEC_E_TIME), s untouched. pr and tq must not
  * point into *s; cfg may be the model block's own copy (a re-anchor),
- * nothing else inside *s.
+ * nothing else inside *s. measured: the anchor's attitude actions (att_L,
+ * att_D) are a measurement's, to be converted to their means (init_omega,
+ * and lvec_*_reanchor_attitude of a state that had none); the model keeps
+ * the converted ones, so that a restore (not measured) rebuilds the same state.
  */
 static lvec_status lvec_build_torque(lvec_state_impl *s, const lvec_cfg *cfg, const lvec_torque *tq,
-                                     const lvec_prim *pr)
+                                     const lvec_prim *pr, bool measured)
 {
     lvec_build_in b;
     uint32_t flags;
     lvec_real period_nu;
+    lvec_real att_LD[2] = {LVEC_R(0.0), LVEC_R(0.0)}; /* the attitude's actions as built */
 #if LVEC_WITH_A1
     lvec_real zab[2] = {LVEC_R(0.0), LVEC_R(0.0)}; /* [-] libration interval of the a1 solution */
 #endif
     /* the checks, in this order; each step's locals live in its own frame */
-    lvec_status rc = lvec_build_prim(pr);
+    lvec_status rc = lvec_build_prim(cfg, pr);
     if (rc == LVEC_OK) {
         rc = lvec_build_polhode(cfg, pr, &b);
     }
@@ -285,15 +422,20 @@ static lvec_status lvec_build_torque(lvec_state_impl *s, const lvec_cfg *cfg, co
 #endif
     lvec_validity_write(cfg, tq, pr, &b, &s->core, &s->model);
     lvec_core_write(cfg, &b, flags, &s->core);
-    lvec_model_write(cfg, tq, pr, &b, period_nu, &s->model);
+#if LVEC_WITH_ATTITUDE
+    lvec_build_att(cfg, tq, pr, &b, measured, s, &att_LD[0], &att_LD[1]);
+#else
+    (void)measured;
+#endif
+    lvec_model_write(cfg, tq, pr, &b, period_nu, att_LD, &s->model);
     return LVEC_OK;
 }
 
 /* The build with the configuration's own torque: init, re-anchoring, restore
  * (a tail call: no frame of its own). */
-static lvec_status lvec_build(lvec_state_impl *s, const lvec_cfg *cfg, const lvec_prim *pr)
+static lvec_status lvec_build(lvec_state_impl *s, const lvec_cfg *cfg, const lvec_prim *pr, bool measured)
 {
-    return lvec_build_torque(s, cfg, NULL, pr);
+    return lvec_build_torque(s, cfg, NULL, pr, measured);
 }
 
 /* The build of a configuration that has not been checked yet (restore): the
@@ -301,5 +443,5 @@ static lvec_status lvec_build(lvec_state_impl *s, const lvec_cfg *cfg, const lve
 static lvec_status lvec_rebuild(lvec_state_impl *s, const lvec_cfg *cfg, const lvec_prim *pr)
 {
     const lvec_status rc = lvec_cfg_check(cfg);
-    return (rc == LVEC_OK) ? lvec_build(s, cfg, pr) : rc;
+    return (rc == LVEC_OK) ? lvec_build(s, cfg, pr, false) : rc;
 }

@@ -1,12 +1,16 @@
 /*
  * state/layout.h - the layout of a state, in one table per block. Internal.
  *
- * A state is three blocks, split by who reads them:
+ * A state is up to five blocks, split by who reads them:
  *   core   what lvec_*_predict, _predict_sun and _sun_check read: the orbit
  *          phase, the anchor, the rotation constants, the flags. Checked by
  *          every call.
  *   a1     the elliptic-function solution of the a1 cos(eps) term: present
  *          with LVEC_WITH_A1, in use (and checked) only with LVEC_FLAG_A1.
+ *   illum  the polhode's range of l.k for the illumination statistics
+ *          (LVEC_WITH_ATTITUDE): read and checked by lvec_*_illum.
+ *   att    the body's attitude (LVEC_WITH_ATTITUDE): read and checked by
+ *          lvec_*_predict_attitude; its status says whether one is known.
  *   model  the configuration and the anchor's primary quantities that every
  *          re-anchor and restore rebuilds the state from, and the telemetry.
  *          Checked by re-anchoring, lvec_*_diag and lvec_*_checkpoint.
@@ -25,7 +29,7 @@
 #define LVEC_LAYOUT_H
 
 /** Layout version of the state and of the checkpoint. */
-#define LVEC_LAYOUT_VERSION 3u
+#define LVEC_LAYOUT_VERSION 4u
 
 #define LVEC_CORE_FIELDS(X, Real)                                                                     \
     X(uint32_t, id, 1, "-", "LVEC_BLOCK_ID('C')")                                                  \
@@ -64,6 +68,55 @@
     X(Real, m1, 1, "-", "1 - m of the native parameter: small near a separatrix of the a1 motion")   \
     X(lvec_jacobi_prep, jp, 1, "-", "Landen moduli of the parameter m")
 
+/* The illumination statistics' constants (LVEC_WITH_ATTITUDE): the
+ * polhode's range of l.k, which lvec_*_illum reads with l(t). Always in use. */
+#define LVEC_ILLUM_FIELDS(X, Real)                                                                    \
+    X(uint32_t, id, 1, "-", "LVEC_BLOCK_ID('I')")                                                  \
+    X(uint32_t, check, 1, "-", "integrity sum over the block's other words")                       \
+    X(Real, F, 1, "-", "<l.k> over the polhode: the model's F")                                      \
+    X(Real, c2, 1, "-", "<(l.k)^2> over the polhode: (2 G + 1) / 3")                                 \
+    X(Real, lo, 2, "-", "least l.k over the polhode, and sqrt(1 - lo^2)")                            \
+    X(Real, hi, 2, "-", "largest l.k over the polhode, and sqrt(1 - hi^2)")
+
+/* The body's attitude (LVEC_WITH_ATTITUDE): the torque-free Euler-Poinsot
+ * motion in the canonical principal frame (a, b, c) and its anchor, and the
+ * frame of the averaged L it rides in (model/attitude.c, model/att_frame.c).
+ * Always in use: status tells lvec_*_predict_attitude whether an attitude is
+ * known (LVEC_OK) or why not; without one the block is zero but for its id,
+ * check and status. */
+#define LVEC_ATT_FIELDS(X, Real)                                                                      \
+    X(uint32_t, id, 1, "-", "LVEC_BLOCK_ID('T')")                                                  \
+    X(uint32_t, check, 1, "-", "integrity sum over the block's other words")                       \
+    X(uint32_t, status, 1, "-", "what lvec_*_predict_attitude returns: LVEC_OK or why none is known") \
+    X(uint32_t, flags, 1, "-", "LVEC_ATT_F_*")                                                     \
+    X(int64_t, t0, 1, "ms", "epoch of the anchor")                                                 \
+    X(uint64_t, x0, 1, "2^-64 turn", "polhode phase x = pi u / (2K) at t0")                        \
+    X(uint64_t, wx_hi, 1, "2^-64 turn/ms", "polhode phase rate in fixed point: wx_hi 2^-64 ...")  \
+    X(uint64_t, wx_lo, 1, "2^-128 turn/ms", "... + wx_lo 2^-128 turn/ms")                          \
+    X(uint64_t, wp_hi, 1, "2^-64 turn/ms", "mean precession rate about L, the same way")          \
+    X(uint64_t, wp_lo, 1, "2^-128 turn/ms", "")                                                    \
+    X(uint64_t, tw_orbit, 1, "2^-64 turn", "secular twist of the precession phase per orbit")     \
+    X(uint64_t, dx_orbit, 1, "2^-64 turn", "secular first-order shift of the polhode phase per orbit") \
+    X(Real, q_CB, 4, "-", "body -> canonical frame (a, b, c): c the circulation axis, l . e_c > 0")  \
+    X(Real, q_OF0, 4, "-", "the anchor's L frame (z = l at t0) -> OXYZ, the anchor's phases folded in") \
+    X(Real, amp, 3, "-", "l = (A_a cn, A_b sn, A_c dn) on (a, b, c); l itself for a rigid spin")    \
+    X(Real, wl, 3, "rad/s", "|L| / I_a, |L| / I_b, |L| / I_c")                                       \
+    X(Real, r, 1, "-", "|A_b| / A_a, finite at a pure spin")                                         \
+    X(Real, gam, LVEC_THETA_TERMS, "-", "theta series Theta(x + i y): cos 2jx coefficients")         \
+    X(Real, del, LVEC_THETA_TERMS, "-", "its sin 2jx coefficients")                                  \
+    X(Real, lk, LVEC_JACOBI_ITER, "-", "descending Landen moduli k_1 .. k_N of the polhode's m")     \
+    X(Real, lk1m, LVEC_JACOBI_ITER, "-", "1 - k_n")                                                  \
+    X(Real, hnu0, 2, "-", "cos(nu0/2), -sin(nu0/2): the turn by -nu0 about Y")                       \
+    X(Real, w_ne, 2, "-", "(n, e_r) components of the axis l turns about in the turning frame")      \
+    X(Real, tw_z, 1, "turn", "twist of the precession phase per unit Z = int l.e_r dnu")             \
+    X(Real, dx_z, 1, "turn", "first-order shift of the polhode phase per unit Z")                    \
+    X(Real, inv_w, 1, "-", "1 / |Omega|")
+
+/* Array bounds of the attitude block (LVEC_DIM_##count pastes the name). */
+#define LVEC_DIM_LVEC_THETA_TERMS [LVEC_THETA_TERMS]
+#define LVEC_DIM_LVEC_JACOBI_ITER [LVEC_JACOBI_ITER]
+
+
 /* The orbit as a prediction reads it (a sub-block of the core). */
 #define LVEC_ORBIT_FIELDS(X, Real)                                                                    \
     X(int64_t, t_peri, 1, "ms", "mission time of a perihelion")                                    \
@@ -81,7 +134,25 @@
     X(Real, L, 1, LVEC_L_MIN, LVEC_L_NORM_MAX, LVEC_E_L_ZERO, "kg m^2/s", "|L|")                     \
     X(Real, D, 1, 0.5 * LVEC_INERTIA_MIN, 2.0 * LVEC_INERTIA_MAX, LVEC_E_ENERGY, "kg m^2",         \
       "|L|^2 / (2 T); the polhode holds it to [Imin, Imax] but for rounding")                   \
-    X(Real, cos_lk, 1, -1.0, 1.0, LVEC_E_COS_LK, "-", "l.k at the first anchor; where l circulates, its sign is F's")
+    X(Real, cos_lk, 1, -1.0, 1.0, LVEC_E_COS_LK, "-", "l.k at the first anchor; where l circulates, its sign is F's") \
+    LVEC_PRIM_ATT_FIELDS(X, Real)
+
+/* The anchor's attitude (LVEC_WITH_ATTITUDE): all zero when none is known
+ * (init_lt; a1 != 0). att_L and att_D are the actions of the attitude's
+ * torque-free motion, averaged over the fast motion (model/att_mean.c):
+ * a build from a measured attitude converts the measured ones and stores
+ * these, so that a restore rebuilds the same state without converting. */
+#if LVEC_WITH_ATTITUDE
+#define LVEC_PRIM_ATT_FIELDS(X, Real)                                                                 \
+    X(Real, att_q, 4, -LVEC_UNIT_MAX, LVEC_UNIT_MAX, LVEC_E_QUAT, "-",                              \
+      "attitude q_BO at the anchor, unit within cfg.quat_unit_tol (normalised); 0 0 0 0: none known") \
+    X(Real, att_L, 1, 0.0, LVEC_L_NORM_MAX, LVEC_E_L_ZERO, "kg m^2/s",                               \
+      "|L| of the attitude's torque-free motion, mean over the fast motion (0: none)")             \
+    X(Real, att_D, 1, 0.0, 2.0 * LVEC_INERTIA_MAX, LVEC_E_ENERGY, "kg m^2",                          \
+      "D of that motion, mean (0: none); within the principal moments but for rounding")
+#else
+#define LVEC_PRIM_ATT_FIELDS(X, Real)
+#endif
 
 /* largest |L| of an accepted L_O: sqrt(3) LVEC_LCOMP_MAX */
 #define LVEC_L_NORM_MAX 1.7320508075688773e12
@@ -134,6 +205,16 @@ typedef struct LVEC_MAY_ALIAS {
 } lvec_a1blk;
 #endif
 
+#if LVEC_WITH_ATTITUDE
+typedef struct LVEC_MAY_ALIAS {
+    LVEC_ILLUM_FIELDS(LVEC_DECLARE_FIELD, lvec_real)
+} lvec_illumblk;
+
+typedef struct LVEC_MAY_ALIAS {
+    LVEC_ATT_FIELDS(LVEC_DECLARE_FIELD, lvec_real)
+} lvec_attblk;
+#endif
+
 /** The primary quantities of an anchor: what a checkpoint holds with the configuration. */
 typedef struct {
     LVEC_PRIM_INT_FIELDS(LVEC_DECLARE_RANGED)
@@ -153,6 +234,10 @@ typedef struct LVEC_MAY_ALIAS {
     lvec_core core;
 #if LVEC_WITH_A1
     lvec_a1blk a1;
+#endif
+#if LVEC_WITH_ATTITUDE
+    lvec_illumblk illum;
+    lvec_attblk att;
 #endif
     lvec_model model;
 } lvec_state_impl;

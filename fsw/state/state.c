@@ -35,6 +35,11 @@ LVEC_STATIC_ASSERT(core_no_pad, sizeof(lvec_core) == 0u LVEC_CORE_FIELDS(LVEC_FI
 #if LVEC_WITH_A1
 LVEC_STATIC_ASSERT(a1_no_pad, sizeof(lvec_a1blk) == 0u LVEC_A1_FIELDS(LVEC_FIELD_BYTES, lvec_real));
 #endif
+#if LVEC_WITH_ATTITUDE
+LVEC_STATIC_ASSERT(illum_no_pad, sizeof(lvec_illumblk) == 0u LVEC_ILLUM_FIELDS(LVEC_FIELD_BYTES, lvec_real));
+LVEC_STATIC_ASSERT(att_no_pad, sizeof(lvec_attblk) == 0u LVEC_ATT_FIELDS(LVEC_FIELD_BYTES, lvec_real));
+LVEC_STATIC_ASSERT(att_words, (sizeof(lvec_illumblk) % 8u) == 0u && (sizeof(lvec_attblk) % 8u) == 0u);
+#endif
 LVEC_STATIC_ASSERT(prim_no_pad, sizeof(lvec_prim) == 0u LVEC_PRIM_INT_FIELDS(LVEC_FIELD_BYTES)
                                                          LVEC_PRIM_REAL_FIELDS(LVEC_FIELD_BYTES, lvec_real));
 LVEC_STATIC_ASSERT(model_no_pad,
@@ -113,6 +118,8 @@ static LVEC_HOT lvec_status lvec_block_check(const void *blk, size_t bytes, uint
 #define LVEC_CORE_ID LVEC_BLOCK_ID('C')
 #define LVEC_A1_ID LVEC_BLOCK_ID('A')
 #define LVEC_MODEL_ID LVEC_BLOCK_ID('M')
+#define LVEC_ILLUM_ID LVEC_BLOCK_ID('I')
+#define LVEC_ATT_ID LVEC_BLOCK_ID('T')
 
 /* The blocks a prediction reads: the core, and the a1 block when in use. */
 static LVEC_HOT lvec_status lvec_check_predict(const lvec_state_impl *s)
@@ -126,10 +133,40 @@ static LVEC_HOT lvec_status lvec_check_predict(const lvec_state_impl *s)
     return rc;
 }
 
+#if LVEC_WITH_ATTITUDE
+/* The blocks lvec_*_illum reads: a prediction's and the illumination block. */
+static LVEC_HOT lvec_status lvec_check_illum(const lvec_state_impl *s)
+{
+    lvec_status rc = lvec_check_predict(s);
+    if (rc == LVEC_OK) {
+        rc = lvec_block_check(&s->illum, sizeof s->illum, LVEC_ILLUM_ID);
+    }
+    return rc;
+}
+
+/* The blocks lvec_*_predict_attitude reads: a prediction's and the attitude block. */
+static LVEC_HOT lvec_status lvec_check_att(const lvec_state_impl *s)
+{
+    lvec_status rc = lvec_check_predict(s);
+    if (rc == LVEC_OK) {
+        rc = lvec_block_check(&s->att, sizeof s->att, LVEC_ATT_ID);
+    }
+    return rc;
+}
+#endif
+
 /* Every block in use (re-anchoring, checkpoint). */
 static lvec_status lvec_check_all(const lvec_state_impl *s)
 {
     lvec_status rc = lvec_check_predict(s);
+#if LVEC_WITH_ATTITUDE
+    if (rc == LVEC_OK) {
+        rc = lvec_block_check(&s->illum, sizeof s->illum, LVEC_ILLUM_ID);
+    }
+    if (rc == LVEC_OK) {
+        rc = lvec_block_check(&s->att, sizeof s->att, LVEC_ATT_ID);
+    }
+#endif
     if (rc == LVEC_OK) {
         rc = lvec_block_check(&s->model, sizeof s->model, LVEC_MODEL_ID);
     }

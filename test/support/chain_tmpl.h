@@ -18,13 +18,14 @@
         o += sizeof(type);                                                                         \
     }
 static size_t CH_FN(ch_ckpt)(const CH_P(cfg) * cfg, int64_t t0, const CH_REAL l_in[3], CH_REAL L,
-                             CH_REAL D, CH_REAL cz, uint8_t *b)
+                             CH_REAL D, CH_REAL cz, const CH_REAL att[6], uint8_t *b)
 {
-    const CH_REAL tail[6] = {l_in[0], l_in[1], l_in[2], L, D, cz};
+    /* the anchor, and its attitude: q, the attitude's |L| and D */
+    const CH_REAL tail[12] = {l_in[0], l_in[1], l_in[2], L, D, cz, att[0], att[1], att[2], att[3], att[4], att[5]};
     size_t o = 12u, n;
     int j;
     memcpy(b, "LVCK", 4);
-    b[4] = 3u; /* layout version */
+    b[4] = 4u; /* layout version */
     b[5] = 0u;
     b[6] = (uint8_t)(8u * sizeof(CH_REAL)); /* precision */
     b[7] = 0u;
@@ -46,6 +47,34 @@ static size_t CH_FN(ch_ckpt)(const CH_P(cfg) * cfg, int64_t t0, const CH_REAL l_
         }
     }
     return n;
+}
+
+/* q turned by the minimal rotation from the unit u to the direction of v,
+ * as lvec_*_reanchor_l turns the predicted attitude onto a measured l
+ * (fsw/api/attitude.c), operation for operation. */
+static void CH_FN(ch_turn)(const CH_REAL u[3], const CH_REAL vin[3], CH_REAL q[4])
+{
+    const CH_REAL one = (CH_REAL)1;
+    const CH_REAL n = one / (CH_REAL)sqrt((double)(vin[0] * vin[0] + vin[1] * vin[1] + vin[2] * vin[2]));
+    const CH_REAL v[3] = {vin[0] * n, vin[1] * n, vin[2] * n};
+    CH_REAL g[4], gi, r[4];
+    g[0] = one + (u[0] * v[0] + u[1] * v[1] + u[2] * v[2]);
+    g[1] = u[1] * v[2] - u[2] * v[1];
+    g[2] = u[2] * v[0] - u[0] * v[2];
+    g[3] = u[0] * v[1] - u[1] * v[0];
+    gi = one / (CH_REAL)sqrt((double)(g[0] * g[0] + g[1] * g[1] + g[2] * g[2] + g[3] * g[3]));
+    g[0] *= gi;
+    g[1] *= gi;
+    g[2] *= gi;
+    g[3] *= gi;
+    r[0] = g[0] * q[0] - g[1] * q[1] - g[2] * q[2] - g[3] * q[3];
+    r[1] = g[0] * q[1] + g[1] * q[0] + g[2] * q[3] - g[3] * q[2];
+    r[2] = g[0] * q[2] - g[1] * q[3] + g[2] * q[0] + g[3] * q[1];
+    r[3] = g[0] * q[3] + g[1] * q[2] - g[2] * q[1] + g[3] * q[0];
+    q[0] = r[0];
+    q[1] = r[1];
+    q[2] = r[2];
+    q[3] = r[3];
 }
 
 static void CH_FN(ch_cfg)(const chain_spec *sp, CH_P(cfg) * cfg)
@@ -87,6 +116,7 @@ static int CH_FN(run_chain)(const chain_spec *sp, chain_res *r)
     CH_P(diagnostics) d;
     uint8_t buf[LVEC_F64_CKPT_SIZE], mine[LVEC_F64_CKPT_SIZE];
     CH_REAL l_in[3] = {0, 0, 0};
+    CH_REAL att[6] = {0, 0, 0, 0, 0, 0}; /* the anchor's attitude a re-anchor takes: q, |L|, D */
     long k;
     memset(r, 0, sizeof *r);
     CH_FN(ch_cfg)(sp, &cfg);
@@ -98,12 +128,22 @@ static int CH_FN(run_chain)(const chain_spec *sp, chain_res *r)
     for (k = 1; k <= sp->n; k++) {
         const int64_t t = sp->t0 + k * sp->step;
         int i;
+        CH_P(att) a;
+        /* the attitude a re-anchor at t takes: the one predicted there */
+        if (CH_P(predict_attitude)(&st, t, &a) != LVEC_OK || CH_P(predict)(&st, t, &o) != LVEC_OK) {
+            r->why = "predict_attitude before re-anchor";
+            return 0;
+        }
+        for (i = 0; i < 4; i++) {
+            att[i] = a.q_BO[i];
+        }
         if (sp->noisy) {
             double L[3];
             ch_meas(sp, t, L);
             for (i = 0; i < 3; i++) {
                 l_in[i] = (CH_REAL)L[i];
             }
+            CH_FN(ch_turn)(o.l_O, l_in, att); /* reanchor_l turns it onto the measured l */
             if (CH_P(reanchor_l)(&st, l_in, t) != LVEC_OK) {
                 r->why = "reanchor_l";
                 return 0;
@@ -140,9 +180,11 @@ static int CH_FN(run_chain)(const chain_spec *sp, chain_res *r)
                 r->why = "restore of an intermediate checkpoint differs";
                 return 0;
             }
-            n = CH_FN(ch_ckpt)(&cfg, d.t0, l_in, d.L, d.D, d.cos_lk, mine);
+            att[4] = d.att_L;
+            att[5] = d.att_D;
+            n = CH_FN(ch_ckpt)(&cfg, d.t0, l_in, d.L, d.D, d.cos_lk, att, mine);
             if (n != used || memcmp(mine, buf, n) != 0) {
-                r->why = "the checkpoint is not the one of (cfg, t, l_in, |L|, D, cos_lk)";
+                r->why = "the checkpoint is not the one of (cfg, t, l_in, |L|, D, cos_lk, the attitude)";
                 return 0;
             }
             r->restores++;

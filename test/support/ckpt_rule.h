@@ -95,7 +95,7 @@ typedef struct {
     lvec_status st;   /* the status that refuses a value outside it */
 } ck_elem;
 
-#define CK_MAX_ELEMS 32
+#define CK_MAX_ELEMS 40
 
 typedef struct {
     ck_elem e[CK_MAX_ELEMS];
