@@ -135,7 +135,7 @@ lvec_status LVEC_API(est_init)(lvec_est *est, const lvec_state *st, const lvec_e
         return LVEC_E_NULL;
     }
     s = lvec_cimpl(st);
-    rc = lvec_check_all(s);
+    rc = lvec_check_model(s); /* the blocks lvec_est_setup reads */
     if (rc == LVEC_OK) {
         rc = lvec_est_cfg_check(ecfg);
     }

@@ -4,11 +4,12 @@
  *
  * The prediction is lvec_*_predict's, bit for bit. The derivatives come from
  * the anchor as the model block keeps it: l0_O turned into the frame of the
- * anchor's anomaly nu0 (whose sine and cosine lvec_sincos gives: the same
- * within rounding as the build's), kappa0 and kappa1; d1, d2 lie along the
+ * anchor's anomaly nu0 (by the sine and cosine the build formed, which the
+ * model block keeps: no sincos here), kappa0 and kappa1; d1, d2 lie along the
  * tangent basis of that l0 (jac->b1_O, jac->b2_O). The columns, found in the
  * frame turning with the Sun line, are turned into OXYZ at nu(t) like l.
- * The call reads every block (the model block's kappa, F, G and |L|).
+ * The call reads the prediction's blocks and the model block (its kappa, F, G
+ * and |L|), not the attitude's.
  */
 
 lvec_status LVEC_API(predict_jac)(const lvec_state *st, lvec_time_t t, lvec_out *out, lvec_jac *jac)
@@ -26,7 +27,7 @@ lvec_status LVEC_API(predict_jac)(const lvec_state *st, lvec_time_t t, lvec_out 
     }
     s = lvec_cimpl(st);
     m = &s->model;
-    rc = lvec_check_all(s);
+    rc = lvec_check_model(s); /* not the attitude's blocks: the call does not read them */
     if (rc == LVEC_OK) {
         rc = lvec_anomaly_at(&s->core.orb, t, &an);
     }
@@ -44,7 +45,8 @@ lvec_status LVEC_API(predict_jac)(const lvec_state *st, lvec_time_t t, lvec_out 
         mode |= LVEC_PROP_SPLIT;
     }
 #endif
-    lvec_sincos(s->core.nu0, &s0, &cs0);
+    s0 = m->sc_nu0[0];
+    cs0 = m->sc_nu0[1];
     lvec_to_turning(m->l0_O, cs0, s0, c0);
     rc = lvec_jac_prop(m->kappa0, m->kappa1, mode, 0u, c0,
                        (int32_t)((int64_t)an.rev - (int64_t)s->core.rev0), an.nu - s->core.nu0, b, &jp);

@@ -155,10 +155,19 @@ static LVEC_HOT lvec_status lvec_check_att(const lvec_state_impl *s)
 }
 #endif
 
-/* Every block in use (re-anchoring, checkpoint). */
+/* The blocks a prediction reads and the model block: what the derivatives
+ * (lvec_*_predict_jac) and the estimator's set-up (lvec_*_est_init) read,
+ * not the attitude's blocks. */
+static lvec_status lvec_check_model(const lvec_state_impl *s)
+{
+    const lvec_status rc = lvec_check_predict(s);
+    return (rc == LVEC_OK) ? lvec_block_check(&s->model, sizeof s->model, LVEC_MODEL_ID) : rc;
+}
+
+/* Every block in use (re-anchoring, checkpoint, telemetry). */
 static lvec_status lvec_check_all(const lvec_state_impl *s)
 {
-    lvec_status rc = lvec_check_predict(s);
+    lvec_status rc = lvec_check_model(s);
 #if LVEC_WITH_ATTITUDE
     if (rc == LVEC_OK) {
         rc = lvec_block_check(&s->illum, sizeof s->illum, LVEC_ILLUM_ID);
@@ -167,8 +176,5 @@ static lvec_status lvec_check_all(const lvec_state_impl *s)
         rc = lvec_block_check(&s->att, sizeof s->att, LVEC_ATT_ID);
     }
 #endif
-    if (rc == LVEC_OK) {
-        rc = lvec_block_check(&s->model, sizeof s->model, LVEC_MODEL_ID);
-    }
     return rc;
 }
