@@ -186,11 +186,11 @@ typedef struct lvec_f64_est_out { LVEC_EST_OUT_FIELDS(LVEC_DECLARE_FIELD, double
 #define LVEC_ATT_BYTES_F64_ 0u
 #endif
 #if LVEC_WITH_A1
-#define LVEC_F32_STATE_SIZE (520u + LVEC_ATT_BYTES_F32_)
-#define LVEC_F64_STATE_SIZE (1016u + LVEC_ATT_BYTES_F64_)
+#define LVEC_F32_STATE_SIZE (528u + LVEC_ATT_BYTES_F32_)
+#define LVEC_F64_STATE_SIZE (1032u + LVEC_ATT_BYTES_F64_)
 #else
-#define LVEC_F32_STATE_SIZE (336u + LVEC_ATT_BYTES_F32_)
-#define LVEC_F64_STATE_SIZE (576u + LVEC_ATT_BYTES_F64_)
+#define LVEC_F32_STATE_SIZE (344u + LVEC_ATT_BYTES_F32_)
+#define LVEC_F64_STATE_SIZE (592u + LVEC_ATT_BYTES_F64_)
 #endif
 typedef struct lvec_f32_state { uint64_t opaque[LVEC_F32_STATE_SIZE / 8u]; } lvec_f32_state;
 typedef struct lvec_f64_state { uint64_t opaque[LVEC_F64_STATE_SIZE / 8u]; } lvec_f64_state;
@@ -362,7 +362,7 @@ lvec_status lvec_f32_restore(lvec_f32_state *st, const uint8_t *buf, size_t len)
  * |nu(t) - nu0| <= 64 rad, with at most 64 substeps (LVEC_JAC_F_COARSE when
  * its accuracy rule wanted more).
  * @retval LVEC_OK
- * @retval LVEC_E_NULL, LVEC_E_STATE, LVEC_E_CORRUPT (any block), LVEC_E_TIME (as
+ * @retval LVEC_E_NULL, LVEC_E_STATE, LVEC_E_CORRUPT (the core, the a1 block in use, the model block), LVEC_E_TIME (as
  *         lvec_f32_predict), LVEC_E_RANGE (kappa1 != 0 and more than 64 rad of nu
  *         from the anchor)
  */

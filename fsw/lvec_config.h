@@ -28,10 +28,6 @@
  *                      and the on-board estimator lvec_f32/f64_est_* are built.
  *                      0: they are neither built nor declared (about 5.7 KiB
  *                      of .text at -Os on M4F with a1).
- *                      docs/footprint.md's smallest module is built with
- *                      LVEC_WITH_A1=0 and the three options below it 0, the
- *                      "with a1" size with the last three 0.
- *
  *   LVEC_WITH_ATTITUDE 1 (default): the body's attitude and the
  *                      illumination statistics are built in (lvec_*_predict_
  *                      attitude, lvec_*_illum, lvec_*_reanchor_attitude;
@@ -40,6 +36,9 @@
  *                      blocks and the anchor's attitude in the checkpoint.
  *                      0: neither their code nor their bytes are built; the
  *                      three calls return LVEC_E_UNSUPPORTED.
+ *
+ * docs/footprint.md's smallest module is built with every option above 0,
+ * its "with a1" size with LVEC_WITH_A1 1 and the other four 0.
  *
  * Precision is not an option: fsw/lvec_f32.c builds the float module
  * (lvec_f32_*), fsw/lvec_f64.c the double one (lvec_f64_*); compile either or

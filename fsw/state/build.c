@@ -73,6 +73,7 @@ typedef struct {
     lvec_kappa kap;
     int32_t rev0;    /* [rev] revolution of t0 */
     lvec_real nu0;   /* [rad] true anomaly at t0 */
+    lvec_real sc0[2]; /* [-] its sine and cosine (the anomaly's) */
     lvec_real c0[3]; /* [-] unit l at t0 in (tau, n, e_r) */
 } lvec_build_in;
 
@@ -212,6 +213,8 @@ static LVEC_COLD lvec_status lvec_build_orbit(const lvec_cfg *cfg, const lvec_to
     if (rc == LVEC_OK) {
         b->rev0 = an.rev;
         b->nu0 = an.nu;
+        b->sc0[0] = an.sin_nu;
+        b->sc0[1] = an.cos_nu;
         lvec_l_unit(pr, l);
         lvec_to_turning(l, an.cos_nu, an.sin_nu, b->c0);
     }
@@ -289,7 +292,8 @@ static LVEC_COLD lvec_status lvec_build_att_motion(const lvec_cfg *cfg, const lv
     lvec_torque_axis_B(cfg, k_B);
     lvec_l_unit(pr, l_O);
     lvec_quat_unrotate(q, l_O, l_B);
-    lvec_sincos(b->nu0, &sn0, &cn0);
+    sn0 = b->sc0[0];
+    cn0 = b->sc0[1];
     rc = lvec_att_setup(pf.I, pf.V, *Lm, *Dm, l_B, k_B, cfg->sep_tol, a, &x);
     if (rc == LVEC_OK && measured && a0 != LVEC_R(0.0)) {
         const lvec_real rr = cfg->r0 * (LVEC_R(1.0) + cfg->e * cn0) / cfg->p; /* r0 / R */
@@ -357,6 +361,8 @@ static LVEC_COLD void lvec_model_write(const lvec_cfg *cfg, const lvec_torque *t
     (void)att_LD;
 #endif
     lvec_l_unit(pr, m->l0_O);
+    m->sc_nu0[0] = b->sc0[0];
+    m->sc_nu0[1] = b->sc0[1];
     m->F = b->ph.F;
     m->G = b->ph.G;
     m->k2 = b->ph.k2;

@@ -159,6 +159,7 @@
 
 #define LVEC_MODEL_DERIVED_FIELDS(X, Real)                                                            \
     X(Real, l0_O, 3, "-", "unit l at the anchor in OXYZ")                                             \
+    X(Real, sc_nu0, 2, "-", "sin and cos of the true anomaly at the anchor, as the build formed them") \
     X(Real, F, 1, "-", "<l.k> over the polhode, signed")                                              \
     X(Real, G, 1, "-", "(3 <(l.k)^2> - 1) / 2")                                                       \
     X(Real, k2, 1, "-", "elliptic parameter of the polhode")                                          \
