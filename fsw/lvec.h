@@ -463,8 +463,11 @@ lvec_status lvec_f32_illum(const lvec_f32_state *st, lvec_time_t t, lvec_f32_ill
  * anchor's L direction is q (J omega_B), the polhode phase comes from the
  * direction of J omega_B and the precession phase from q_BO; |L| and D (of
  * L and of the attitude) are kept, so the phase rates are kept (a state
- * without an attitude takes the attitude's from its |L| and D). The error
- * this leaves grows with the horizon and the inertia's uncertainty
+ * without an attitude takes the attitude's from its |L| and D). The
+ * attitude predicted at t is q_BO turned by the least rotation that puts
+ * the kept polhode's L onto the measured direction: by the angle J omega_B
+ * is off that polhode (the tensor's error; O(eps) with the torque). The
+ * error this leaves grows with the horizon and the inertia's uncertainty
  * (docs/attitude.md, "Re-anchoring and the error budget").
  * @retval LVEC_OK
  * @retval LVEC_E_NULL, LVEC_E_STATE, LVEC_E_CORRUPT, LVEC_E_NONFINITE, LVEC_E_QUAT,

@@ -125,10 +125,7 @@ static LVEC_COLD lvec_status lvec_reanchor_att(const lvec_state_impl *s, lvec_ti
     if (rc == LVEC_OK && l_new != NULL) {
         const lvec_real n = LVEC_R(1.0) / lvec_sqrt(lvec_dot3(l_new, l_new));
         const lvec_real v[3] = {l_new[0] * n, l_new[1] * n, l_new[2] * n};
-        g[0] = LVEC_R(1.0) + lvec_dot3(u, v);
-        g[1] = u[1] * v[2] - u[2] * v[1];
-        g[2] = u[2] * v[0] - u[0] * v[2];
-        g[3] = u[0] * v[1] - u[1] * v[0];
+        lvec_quat_arc(u, v, g);
         if (g[0] < LVEC_R(5.0e-7)) {
             rc = LVEC_E_NO_ATTITUDE;
         } else {

@@ -60,6 +60,17 @@ static void lvec_quat_unit(lvec_real q[4])
     q[3] *= inv;
 }
 
+/* The least rotation taking unit u onto unit v, unnormalised: g = (1 + u . v,
+ * u x v), |g|^2 = 2 (1 + u . v), zero only for v = -u (the caller rules it
+ * out, or tests g[0] first). */
+static void lvec_quat_arc(const lvec_real u[3], const lvec_real v[3], lvec_real g[4])
+{
+    g[0] = LVEC_R(1.0) + lvec_dot3(u, v);
+    g[1] = u[1] * v[2] - u[2] * v[1];
+    g[2] = u[2] * v[0] - u[0] * v[2];
+    g[3] = u[0] * v[1] - u[1] * v[0];
+}
+
 /* The unit quaternion of a proper rotation matrix M (v' = M v), by
  * Shepperd's choice of the largest of the trace and the diagonal (no
  * cancellation in the square root, a divisor >= 1). */

@@ -431,6 +431,34 @@ static LVEC_COLD void lvec_att_anchor(lvec_attblk *a, const lvec_real lC[3], con
 }
 
 /*
+ * The anchor's frame q_OF0 turned by the least rotation that takes its z
+ * (the direction of L of the torque-free motion through the anchor's
+ * phases) onto l_O (unit): the direction of the L model's anchor. The
+ * anchor's x0 comes from the direction of l in the body only, so where the
+ * measured l is off the polhode of the attitude's D (with the torque, by
+ * the O(eps) offset of the mean actions from the measured ones; in a
+ * re-anchor, by the error of the tensor) the polhode's l at x0 is off it
+ * by as much. Without the turn the attitude's L would stay that far from
+ * lvec's l at every t, and each later re-anchor (which reads l in the body
+ * from lvec's l) would slip the polhode phase. With it, q_BO (J omega_B)
+ * is along lvec's l to rounding and the other re-anchors carry the
+ * attitude unchanged; at the anchor's epoch the prediction is the given
+ * attitude turned by that angle. The polhode's l at x0 and the measured
+ * one lie in the same quadrant of (a, b) with l_c >= 0, so 1 + u . l_O >= 1
+ * (no antipode).
+ */
+static LVEC_COLD void lvec_att_onto(lvec_attblk *a, const lvec_real l_O[3])
+{
+    const lvec_real e_z[3] = {LVEC_R(0.0), LVEC_R(0.0), LVEC_R(1.0)};
+    lvec_real u[3], g[4];
+    lvec_quat_rotate(a->q_OF0, e_z, u);
+    lvec_quat_arc(u, l_O, g);
+    lvec_quat_unit(g);
+    lvec_quat_mul(g, a->q_OF0, a->q_OF0);
+    lvec_quat_unit(a->q_OF0);
+}
+
+/*
  * The attitude at polhode phase xq and precession phase pq (Q0.64 turns),
  * in the frame turned by q_T (unnormalised, any non-zero norm) from the
  * anchor's: q_BO = q_T (x) q_OF0 (x) q_LC (x) q_CB, normalised once;

@@ -300,6 +300,7 @@ static LVEC_COLD lvec_status lvec_build_att_motion(const lvec_cfg *cfg, const lv
     }
     if (rc == LVEC_OK) {
         lvec_att_anchor(a, x.lC, q, pr->t0);
+        lvec_att_onto(a, l_O);
         rc = lvec_att_frame_init(a, &x, &b->kap, cA_e, cn0, sn0, a0 * kscale);
     }
     return rc;
