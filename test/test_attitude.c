@@ -240,6 +240,12 @@ static double tf_run(const body_t *b0, double n_per, long n_out, double *wmax, u
     return c.emax;
 }
 
+static void print_tf(const char *group, const char *name, uint32_t fl, double e, double w)
+{
+    printf("    tf %s | %-40s | flags 0x%02x | attitude %.2e rad | rate %.2e\n", group, name, (unsigned)fl, e,
+           w);
+}
+
 static const double Q0[4] = {0.72, -0.31, 0.45, 0.42};
 
 static body_t body(double Ix, double Iy, double Iz, double wx, double wy, double wz)
@@ -290,8 +296,9 @@ static void test_torque_free_orderings(void **unused)
             double rnd;
             const double e = tf_run(&b, 1000.0, 400, &wm, &fl, &rnd);
             worst_r = fmax(worst_r, e / (rnd + 1e-9));
-            printf("    I = (%.1f %.1f %.1f) about %s: flags 0x%02x  attitude %.2e rad  rate %.2e\n", I[0],
-                   I[1], I[2], r == 0 ? "Imax" : "Imin", (unsigned)fl, e, wm);
+            char name[64];
+            snprintf(name, sizeof name, "(%.1f %.1f %.1f) about %s", I[0], I[1], I[2], r == 0 ? "Imax" : "Imin");
+            print_tf("orderings", name, fl, e, wm);
             assert_int_equal((fl & LVEC_ATT_F_CMIN) != 0u, r == 1);
             worst = fmax(worst, e);
             worstw = fmax(worstw, wm);
@@ -373,11 +380,6 @@ static void rotate_body(body_t *b, const double qr[4], const double k_P[3])
     memcpy(b->q, q, sizeof q);
 }
 
-static void print_tf(const char *group, const char *name, uint32_t fl, double e, double w)
-{
-    printf("    tf %s | %-40s | flags 0x%02x | attitude %.2e rad | rate %.2e\n", group, name, (unsigned)fl, e,
-           w);
-}
 
 /* special bodies and motions, each over 1000 spin periods */
 static void test_torque_free_special(void **unused)
@@ -531,6 +533,35 @@ static void test_separatrix(void **unused)
         }
     }
     check_le("torque-free, D = I2 (1 + 1e-4), 100 periods [rad]", worst, TOL_TF_SEP);
+    {
+        /* where the theta series' tail passes 4 eps (LVEC_ATT_F_TRUNC): D = I2 (1 + 10^-j),
+         * |L| = 0.5, as init_lt gives it (T from D), the attitude by reanchor_attitude;
+         * once set, the flag stays set closer to the separatrix */
+        int set = 0, first = 0;
+        for (int j = 3; j <= 15; j++) {
+            const double D = 1.6 * (1.0 + pow(10.0, -(double)j));
+            const lvec_real L_O[3] = {LVEC_R(0.3), LVEC_R(-0.4), LVEC_R(0.0)};
+            const double l3s = (1.0 / D - 1.0) / (1.0 / 2.2 - 1.0);
+            const lvec_real w[3] = {(lvec_real)(0.5 * sqrt(1.0 - l3s)), LVEC_R(0.0), (lvec_real)(0.5 * sqrt(l3s) / 2.2)};
+            lvec_real q[4];
+            body_t b = body(1.0, 1.6, 2.2, 0.0, 0.0, 0.3);
+            lvec_cfg c = cfg_free(&b);
+            lvec_state st;
+            for (int i = 0; i < 4; i++) q[i] = (lvec_real)b.q[i];
+            assert_int_equal(lvec_init_lt(&st, &c, L_O, (lvec_real)(0.125 / D), LVEC_R(0.5), 0), LVEC_OK);
+            assert_int_equal(lvec_reanchor_attitude(&st, 0, q, w), LVEC_OK);
+            const lvec_diagnostics d = lvec_test_diag(&st);
+            const int tr = (d.att_flags & LVEC_ATT_F_TRUNC) != 0u;
+            printf("    sep scan | D = I2 (1 + 1e-%02d) | sep %.2e | att_flags 0x%02x\n", j, (double)d.sep,
+                   (unsigned)d.att_flags);
+            check_finite_unit(&st, 1000000);
+            if (tr && !set) first = j;
+            assert_true(tr || !set);
+            set |= tr;
+        }
+        printf("    measured theta tail beyond 4 eps (LVEC_ATT_F_TRUNC) from D = I2 (1 + 1e-%02d) on\n", first);
+        assert_true(set);
+    }
 }
 
 /* ---- with the SRP torque: scaled scenarios --------------------------------- */
@@ -554,7 +585,7 @@ typedef struct {
     double bare_err[NBIN];   /* ... of the bare torque-free motion in the anchor's frame */
     double lerr[NBIN];       /* largest angle between lvec's l and the true l [rad] */
     double est[NBIN];        /* the estimate of docs/attitude.md at the bin's end [rad] */
-    double curve[NCURVE], lcurve[NCURVE];
+    double curve[NCURVE], lcurve[NCURVE], ecurve[NCURVE]; /* attitude, l, the estimate */
     double eps_t, c0, c1;    /* the state's eps_torque and err_bound constants */
     lvec_diagnostics dg;     /* the state's telemetry */
     double I[3], lgap;       /* the moments; the largest angle of the attitude's L from lvec's l */
@@ -604,6 +635,7 @@ static int tq_out(double t, const double *y, void *ctx)
     c->lerr[b] = fmax(c->lerr[b], le);
     c->est[b] = fmax(c->est[b], att_estimate(c, y[7] - c->nu0, t - c->t0));
     c->curve[slot] = fmax(c->curve[slot], e);
+    c->ecurve[slot] = fmax(c->ecurve[slot], att_estimate(c, y[7] - c->nu0, t - c->t0));
     c->lcurve[slot] = fmax(c->lcurve[slot], le);
     return 0;
 }
@@ -666,6 +698,8 @@ static void print_torque(const char *name, double k, const tq_ctx *c, double orb
         for (int i = 0; i < NCURVE; i++) printf(" %.3e", c->curve[i]);
         printf("\n    lcurve %s %g %.4f", name, k, orbits);
         for (int i = 0; i < NCURVE; i++) printf(" %.3e", c->lcurve[i]);
+        printf("\n    ecurve %s %g %.4f", name, k, orbits);
+        for (int i = 0; i < NCURVE; i++) printf(" %.3e", c->ecurve[i]);
         printf("\n");
     }
 }
