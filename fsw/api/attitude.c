@@ -95,8 +95,9 @@ lvec_status LVEC_API(illum)(const lvec_state *st, lvec_time_t t, lvec_illum_stat
  * actions kept. A state without an attitude, or an l_new within 1e-3 rad of
  * the prediction's antipode (a measurement of another motion), gives an
  * anchor without one. At the anchor's own epoch the anchor's attitude and
- * l are taken as they are stored, so that re-anchoring there (or
- * lvec_*_est_state from a state it made) rebuilds the same bytes.
+ * l are taken as they are stored, so that lvec_*_est_state from a state
+ * it made rebuilds the same bytes (a re-anchor there keeps the attitude
+ * exactly; its l, propagated and renormalised, may move by an ulp).
  * LVEC_OK or LVEC_E_TIME.
  */
 static LVEC_COLD lvec_status lvec_reanchor_att(const lvec_state_impl *s, lvec_time_t t, const lvec_real *l_new,
