@@ -171,9 +171,11 @@ static void lvec_polhode_circ(const lvec_polhode_in *in, lvec_real L, lvec_real 
     lvec_ellip_agm(k2, m1, &agm, &s);
     *mean_c = sgn * lvec_sqrt((ac2 > LVEC_R(1.0)) ? LVEC_R(1.0) : ac2) * agm;
 #if LVEC_WITH_ATTITUDE
+    /* the amplitudes in [0, 1]: dc < 0 by rounding (D an ulp beyond Ic,
+     * which the polhode accepts) makes ao2 and a22 a rounding below 0 */
     r->amp[c] = lvec_sqrt((ac2 > LVEC_R(1.0)) ? LVEC_R(1.0) : ac2);
-    r->amp[o] = lvec_sqrt((ao2 > LVEC_R(1.0)) ? LVEC_R(1.0) : ao2);
-    r->amp[1] = lvec_sqrt((a22 > LVEC_R(1.0)) ? LVEC_R(1.0) : a22);
+    r->amp[o] = lvec_sqrt((ao2 > LVEC_R(1.0)) ? LVEC_R(1.0) : ((ao2 > LVEC_R(0.0)) ? ao2 : LVEC_R(0.0)));
+    r->amp[1] = lvec_sqrt((a22 > LVEC_R(1.0)) ? LVEC_R(1.0) : ((a22 > LVEC_R(0.0)) ? a22 : LVEC_R(0.0)));
 #endif
     mean2[c] = ((ac2 > LVEC_R(1.0)) ? LVEC_R(1.0) : ac2) * (LVEC_R(1.0) - k2 * s);
     mean2[o] = ((ao2 > LVEC_R(1.0)) ? LVEC_R(1.0) : ao2) * (LVEC_R(1.0) - s);
