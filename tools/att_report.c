@@ -505,7 +505,7 @@ static void sec_summary(FILE *o)
     }
     fprintf(o,
             "- **Torque-free**, 1000 spin periods against DOP853: every ordering and both regimes %.1e rad in "
-            "binary64 (the issue's bar: 1e-9) and %.1e rad in binary32; the special bodies (axisymmetric, pure "
+            "binary64 (the bar, test/test_attitude.c: 1e-9) and %.1e rad in binary32; the special bodies (axisymmetric, pure "
             "spins, sphere, a spin in the equal pair, flat, needle, tensors in rotated axes) %.1e and %.1e; "
             "m = 0.99 %.1e and %.1e.\n",
             mval(&T64, "torque-free, 6 orderings x 2 regimes, 1000 periods"),
