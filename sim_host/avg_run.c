@@ -11,14 +11,18 @@
 
 #if LVEC_DOUBLE
 #define AVG_RUN avg_run_f64
+#define AVG_RUN_OPT avg_run_opt_f64
 #define AVG_CFG avg_cfg_f64
 #define MODULE_CFG module_cfg_f64
 #define MODULE_INIT module_init_f64
+#define MODULE_INIT_LT module_init_lt_f64
 #else
 #define AVG_RUN avg_run_f32
+#define AVG_RUN_OPT avg_run_opt_f32
 #define AVG_CFG avg_cfg_f32
 #define MODULE_CFG module_cfg_f32
 #define MODULE_INIT module_init_f32
+#define MODULE_INIT_LT module_init_lt_f32
 #endif
 
 #if LVEC_DOUBLE
@@ -59,6 +63,57 @@ void AVG_CFG(const scenario_t *sc, lvec_cfg *cfg, lvec_real w[3], lvec_real q[4]
 int AVG_RUN(const scenario_t *sc, avg_row_fn fn, void *ctx, avg_info_t *info, char *err,
             size_t errlen)
 {
+    return AVG_RUN_OPT(sc, NULL, fn, ctx, info, err, errlen);
+}
+
+/* The attitude and illumination columns of row r at t (NaN where not asked for or refused);
+ * the first refusal and the count in info. */
+static void att_cols(const lvec_state *st, lvec_time_t t, const avg_opt_t *opt, avg_row_t *r,
+                     avg_info_t *info)
+{
+    int i;
+    for (i = 0; i < 4; i++) {
+        r->q_BO[i] = NAN;
+    }
+    for (i = 0; i < 3; i++) {
+        r->omega_B[i] = NAN;
+    }
+    r->cos_eps_mean = r->cos_eps_min = r->cos_eps_max = NAN;
+    if (opt == NULL) {
+        return;
+    }
+    if (opt->attitude) {
+        lvec_att att;
+        lvec_status s = lvec_predict_attitude(st, t, &att);
+        if (s == LVEC_OK) {
+            for (i = 0; i < 4; i++) {
+                r->q_BO[i] = (double)att.q_BO[i];
+            }
+            for (i = 0; i < 3; i++) {
+                r->omega_B[i] = (double)att.omega_B[i];
+            }
+        } else if (info != NULL) {
+            info->att_status = info->att_nan_rows == 0 ? s : info->att_status;
+            info->att_nan_rows++;
+        }
+    }
+    if (opt->illum) {
+        lvec_illum_stat ill;
+        lvec_status s = lvec_illum(st, t, &ill);
+        if (s == LVEC_OK) {
+            r->cos_eps_mean = (double)ill.cos_eps_mean;
+            r->cos_eps_min = (double)ill.cos_eps_min;
+            r->cos_eps_max = (double)ill.cos_eps_max;
+        } else if (info != NULL) {
+            info->ill_status = info->ill_nan_rows == 0 ? s : info->ill_status;
+            info->ill_nan_rows++;
+        }
+    }
+}
+
+int AVG_RUN_OPT(const scenario_t *sc, const avg_opt_t *opt, avg_row_fn fn, void *ctx,
+                avg_info_t *info, char *err, size_t errlen)
+{
     lvec_cfg cfg;
     lvec_state st;
     lvec_out out;
@@ -67,7 +122,7 @@ int AVG_RUN(const scenario_t *sc, avg_row_fn fn, void *ctx, avg_info_t *info, ch
     lvec_status rc;
     long n = scenario_rows(sc), k;
     int i;
-    rc = MODULE_INIT(sc, &cfg, &st);
+    rc = (opt != NULL && opt->init_lt) ? MODULE_INIT_LT(sc, &cfg, &st) : MODULE_INIT(sc, &cfg, &st);
     if (rc != LVEC_OK) {
         snprintf(err, errlen, "%s (%s)", avg_status_key(rc), lvec_status_name(rc));
         return 2;
@@ -103,6 +158,10 @@ int AVG_RUN(const scenario_t *sc, avg_row_fn fn, void *ctx, avg_info_t *info, ch
         info->sep_margin = (double)dg.sep_margin;
         info->W = (double)dg.W;
         info->S = (double)dg.S;
+        info->att_status = LVEC_OK;
+        info->ill_status = LVEC_OK;
+        info->att_nan_rows = 0;
+        info->ill_nan_rows = 0;
     }
     for (k = 0; k < n; k++) {
         avg_row_t r;
@@ -126,6 +185,7 @@ int AVG_RUN(const scenario_t *sc, avg_row_fn fn, void *ctx, avg_info_t *info, ch
         r.rev = (long)out.rev;
         r.validity = (int)dg.validity;
         r.err_bound = (double)out.err_bound;
+        att_cols(&st, module_time_ms(t), opt, &r, info);
         if (fn(&r, ctx) != 0) {
             snprintf(err, errlen, "output: write failed");
             return 2;

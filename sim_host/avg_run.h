@@ -27,7 +27,21 @@ typedef struct {
     long rev;        /* [rev] */
     int validity;    /* the module's lvec_validity_class of the anchor (-1: not the module's row) */
     double err_bound; /* [rad] the module's error bound (docs/validity.md); NaN: not the module's row */
+    /* The attitude and the illumination of the torque axis (lvec-sim --attitude, --illum);
+     * NaN where not asked for or not available. */
+    double q_BO[4];      /* [-] attitude, body -> OXYZ, scalar first */
+    double omega_B[3];   /* [rad/s] body rate in the body frame */
+    double cos_eps_mean; /* [-] cos eps = k_O . e_r over the tumbling cycle: mean */
+    double cos_eps_min;  /* [-] least */
+    double cos_eps_max;  /* [-] largest */
 } avg_row_t;
+
+/* What avg_run_opt adds to the plain run (lvec-sim --init, --attitude, --illum). */
+typedef struct {
+    int init_lt;   /* 1: the state from module_init_lt (L and T, no attitude); 0: module_init */
+    int attitude;  /* 1: q_BO, omega_B of each row from lvec_*_predict_attitude */
+    int illum;     /* 1: cos_eps_* of each row from lvec_*_illum */
+} avg_opt_t;
 
 typedef struct {
     double F, G, kappa0, k2, sep, t_nut; /* from the module's state */
@@ -35,6 +49,10 @@ typedef struct {
     /* the module's validity (lvec_*_diag, docs/validity.md) */
     unsigned validity, reasons;
     double c0, c1, kappa1, eps_torque, eps_orbit, eps_nut, eps_res, res, sep_margin, W, S;
+    /* avg_run_opt: the first status other than LVEC_OK of lvec_*_predict_attitude and of
+     * lvec_*_illum (LVEC_OK: none), and the rows whose columns are NaN for it */
+    lvec_status att_status, ill_status;
+    long att_nan_rows, ill_nan_rows;
 } avg_info_t;
 
 typedef int (*avg_row_fn)(const avg_row_t *row, void *ctx);
@@ -44,6 +62,14 @@ int avg_run_f32(const scenario_t *sc, avg_row_fn fn, void *ctx, avg_info_t *info
                 size_t errlen);
 int avg_run_f64(const scenario_t *sc, avg_row_fn fn, void *ctx, avg_info_t *info, char *err,
                 size_t errlen);
+
+/* avg_run with the options of opt (NULL: none, the same rows as avg_run). A status of the
+ * attitude or the illumination call other than LVEC_OK does not stop the run: the row's
+ * columns are NaN and info counts it. */
+int avg_run_opt_f32(const scenario_t *sc, const avg_opt_t *opt, avg_row_fn fn, void *ctx,
+                    avg_info_t *info, char *err, size_t errlen);
+int avg_run_opt_f64(const scenario_t *sc, const avg_opt_t *opt, avg_row_fn fn, void *ctx,
+                    avg_info_t *info, char *err, size_t errlen);
 
 /* The flight module's inputs of a scenario, as the runs above pass them:
  * the configuration (the period in ns computed in double, as ground would

@@ -103,6 +103,11 @@ static void omega_of(const full_model_t *m, const double *y, double w[3])
         w[i] = m->l_scale * (m->Jinv[i][0] * y[0] + m->Jinv[i][1] * y[1] + m->Jinv[i][2] * y[2]);
 }
 
+void full_model_omega_B(const full_model_t *m, const double *y, double omega_B[3])
+{
+    omega_of(m, y, omega_B);
+}
+
 void full_model_torque_B(const full_model_t *m, const double *y, double M_B[3])
 {
     torque_B(m, y, sin(y[7]), cos(y[7]), M_B);

@@ -54,6 +54,9 @@ void full_model_state(const full_model_t *m, const double omega_B[3], const doub
 /* L in OXYZ [kg m^2/s] from the state. */
 void full_model_L_O(const full_model_t *m, const double *y, double L_O[3]);
 
+/* The body rate omega_B = J^-1 L_B [rad/s] of the state. */
+void full_model_omega_B(const full_model_t *m, const double *y, double omega_B[3]);
+
 /* Rotational kinetic energy T = L_B . omega_B / 2 [J]. */
 double full_model_energy(const full_model_t *m, const double *y);
 

@@ -49,6 +49,45 @@ typedef int (*full_row_stop_fn)(double t, double nu, const double l_O[3], void *
 int full_run_stoppable(const scenario_t *sc, double rtol, full_row_stop_fn row, void *ctx,
                        char *err, size_t errlen);
 
+/*
+ * The illumination window of a row (lvec-sim --model full --illum): FULL_ILLUM_CYCLES
+ * tumbling cycles centred on the row's time, the cycle being the period of l_B on its
+ * polhode, 4 K(m) / beta, of the torque-free motion with the row's L_B (one turn about L,
+ * 2 pi / |omega|, where l is fixed in the body), sampled at least FULL_ILLUM_SAMPLES times
+ * per turn at the fastest rate |L|/I_min (2 n + 1 equally spaced samples, n per half),
+ * each half integrated from the row's state (the first half backwards in time).
+ * At most FULL_ILLUM_MAX samples per window (a body at the separatrix has none).
+ */
+#define FULL_ILLUM_CYCLES 20   /* [-] (an integer literal: lvec-sim --help prints it) */
+#define FULL_ILLUM_SAMPLES 128 /* [-] per turn at |L|/I_min */
+#define FULL_ILLUM_MAX 1e8     /* [-] samples */
+
+/* One row of full_run_ex. */
+typedef struct {
+    double t;            /* [s] */
+    double nu;           /* [rad] continuous */
+    double l_O[3];       /* [-] unit L in OXYZ */
+    double q_BO[4];      /* [-] attitude, body -> OXYZ, scalar first (the integrated, renormalised q) */
+    double omega_B[3];   /* [rad/s] J^-1 L_B */
+    /* with illum, over the row's window (NaN without): cos eps = k_O . e_r, k_O = q k_B q*,
+     * e_r = (sin nu, 0, cos nu) at each sample: the trapezoid mean, the least and the largest
+     * sample (refined by the parabola through it and its neighbours) */
+    double cos_eps_mean, cos_eps_min, cos_eps_max; /* [-] */
+    double illum_window; /* [s] the window's length; NaN without illum */
+} full_row_t;
+
+/* A row of full_run_ex; a non-zero return stops the run. */
+typedef int (*full_row_ex_fn)(const full_row_t *row, void *ctx);
+
+/* full_run_stoppable with the attitude, and with illum != 0 the illumination window of
+ * every row; returns as full_run_stoppable, and 3 (err set) when a window fails (the body
+ * at the separatrix, or its integration). The windows' steps count in the step bound. */
+int full_run_ex(const scenario_t *sc, double rtol, int illum, full_row_ex_fn row, void *ctx,
+                char *err, size_t errlen);
+
+/* full_run_span for full_run_ex (illum: with the windows' steps in the bound). */
+int full_run_span_ex(scenario_t *sc, double window, int illum, char *err, size_t len);
+
 /* Number of rows full_run gives for sc (0 if the grid is invalid). */
 long full_run_rows(const scenario_t *sc);
 

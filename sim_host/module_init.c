@@ -6,13 +6,16 @@
 
 #include <math.h>
 
+#include "full_model.h"
 #include "lvec_short.h"
 
 #if LVEC_DOUBLE
 #define MODULE_INIT module_init_f64
+#define MODULE_INIT_LT module_init_lt_f64
 #define MODULE_CFG module_cfg_f64
 #else
 #define MODULE_INIT module_init_f32
+#define MODULE_INIT_LT module_init_lt_f32
 #define MODULE_CFG module_cfg_f32
 #endif
 
@@ -55,4 +58,22 @@ lvec_status MODULE_INIT(const scenario_t *sc, lvec_cfg *cfg, lvec_state *st)
     lvec_real w[3], q[4];
     MODULE_CFG(sc, cfg, w, q);
     return lvec_init_omega(st, cfg, w, q, module_time_ms(sc->t_start));
+}
+
+lvec_status MODULE_INIT_LT(const scenario_t *sc, lvec_cfg *cfg, lvec_state *st)
+{
+    lvec_real w[3], q[4], L_O[3];
+    double L_B[3], L_O_d[3], k_B[3], T_J = 0.0, L_abs, cos_lk;
+    int i;
+    MODULE_CFG(sc, cfg, w, q);
+    scenario_L_B(sc, L_B);
+    scenario_k(sc, k_B);
+    full_quat_rotate(sc->q_BO, L_B, L_O_d);
+    L_abs = sqrt(L_B[0] * L_B[0] + L_B[1] * L_B[1] + L_B[2] * L_B[2]);
+    for (i = 0; i < 3; i++) {
+        T_J += 0.5 * sc->omega_B[i] * L_B[i];
+        L_O[i] = (lvec_real)L_O_d[i];
+    }
+    cos_lk = L_abs > 0.0 ? (L_B[0] * k_B[0] + L_B[1] * k_B[1] + L_B[2] * k_B[2]) / L_abs : 0.0;
+    return lvec_init_lt(st, cfg, L_O, (lvec_real)T_J, (lvec_real)cos_lk, module_time_ms(sc->t_start));
 }

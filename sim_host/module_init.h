@@ -27,4 +27,11 @@ void module_cfg_f64(const scenario_t *sc, lvec_f64_cfg *cfg, double w[3], double
 lvec_status module_init_f32(const scenario_t *sc, lvec_f32_cfg *cfg, lvec_f32_state *st);
 lvec_status module_init_f64(const scenario_t *sc, lvec_f64_cfg *cfg, lvec_f64_state *st);
 
+/* module_cfg, then st = lvec_init_lt at t_start from the scenario's L and energy, as ground
+ * would initialise the module without an attitude (lvec-sim --init lt): L_O = q_BO (J omega_B)
+ * [kg m^2/s], T = omega_B . J omega_B / 2 [J], cos_lk = l_B . k_B, all formed in double.
+ * The state knows no attitude (lvec_*_predict_attitude: LVEC_E_NO_ATTITUDE). Its status. */
+lvec_status module_init_lt_f32(const scenario_t *sc, lvec_f32_cfg *cfg, lvec_f32_state *st);
+lvec_status module_init_lt_f64(const scenario_t *sc, lvec_f64_cfg *cfg, lvec_f64_state *st);
+
 #endif
