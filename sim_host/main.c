@@ -1,15 +1,18 @@
 /*
  * main.c - lvec-sim, the host CLI (docs/cli.md).
  *   lvec-sim [--model averaged|full|compare|avgode] [--precision double|float]
- *            [--csv FILE] [--rtol R] [--window DAYS] SCENARIO
+ *            [--csv FILE] [--rtol R] [--window DAYS] [--attitude] [--illum]
+ *            [--init omega|lt] SCENARIO
  *   lvec-sim --fit TELEMETRY.csv [--fit-a1] [--sigma S] [--sigma-a0 S] [--sigma-a1 S]
  *            [--precision double|float] SCENARIO
- * Writes CSV (header first; first five columns t,nu,lx,ly,lz) to stdout or FILE;
+ * Writes CSV (header first; first five columns t,nu,lx,ly,lz; --attitude and --illum
+ * append the columns of xcols[]) to stdout or FILE;
  * --fit writes key = value lines (a0, sigma_a0, [a1, sigma_a1,] rms, n, rejected).
  * Exit codes: 0 success; 2 bad option or scenario, output failure or failed
  * integration (one line on stderr; a bad scenario writes no CSV).
  */
 #include <errno.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -23,10 +26,14 @@
 #include "module_domain.h"
 #include "scenario.h"
 
+#define STR_(x) #x
+#define STR(x) STR_(x)
+
 #define COMPARE_HEADER AVG_HEADER_BASE ",lx_full,ly_full,lz_full,angle,eps_torque,eps_orbit,validity,err_bound"
 
 #define USAGE "usage: lvec-sim [--model averaged|full|compare|avgode] [--precision double|float]\n" \
-              "                [--csv FILE] [--rtol R] [--window DAYS] SCENARIO\n"                \
+              "                [--csv FILE] [--rtol R] [--window DAYS] [--attitude] [--illum]\n" \
+              "                [--init omega|lt] SCENARIO\n"                                     \
               "       lvec-sim --fit TELEMETRY.csv [--fit-a1] [--sigma S] [--sigma-a0 S] [--sigma-a1 S]\n" \
               "                [--precision double|float] SCENARIO\n"
 
@@ -47,6 +54,14 @@ static const char help_text[] =
     "  --rtol R           DOP853 relative tolerance in [1e-14, 1e-3], default 1e-12 (full,\n"
     "                     compare; avgode uses max(R, 1e-13))\n"
     "  --window DAYS      full, compare: integrate only the first DAYS days of the scenario\n"
+    "  --attitude         averaged, full: append the attitude q_BO [-] and the body rate\n"
+    "                     omega_B [rad/s] to each row\n"
+    "  --illum            averaged, full: append the mean, least and largest cos eps of the\n"
+    "                     torque axis over the tumbling cycle (full: over a window of " STR(FULL_ILLUM_CYCLES) "\n"
+    "                     cycles centred on the row's time)\n"
+    "  --init omega|lt    averaged: the module's state from omega and q_BO (lvec_init_omega,\n"
+    "                     default) or from L and T alone (lvec_init_lt: it knows no attitude,\n"
+    "                     the --attitude columns are nan)\n"
     "  --fit FILE         run the flight module's estimator over the telemetry FILE (CSV t,lx,ly,lz\n"
     "                     and optionally sigma) from the scenario's state at t_start, with its a0\n"
     "                     and a1 as the a priori values; print a0, sigma_a0, rms, n, rejected\n"
@@ -57,9 +72,9 @@ static const char help_text[] =
     "  -h, --help         this text, on stdout\n"
     "\n"
     "Step limit (full, compare): the integration is bounded by 1e4 steps + 400 per spin period\n"
-    "at the fastest rate |L|/I_min and per orbit revolution + 2 per row; a span whose bound\n"
-    "exceeds 2e9 steps (about a minute of CPU) is refused at once, with the largest --window\n"
-    "that fits.\n"
+    "at the fastest rate |L|/I_min and per orbit revolution + 2 per row (with --illum, + the\n"
+    "windows' steps); a span whose bound exceeds 2e9 steps (about a minute of CPU) is refused\n"
+    "at once, with the largest --window that fits.\n"
     "\n"
     "Exit status: 0 success; 2 for a bad option or scenario, an output that cannot be written\n"
     "or a failed integration, with one line on stderr (a bad scenario writes no CSV at all);\n"
@@ -104,6 +119,62 @@ static const char *reasons_text(unsigned r, char *b, size_t n)
     return b;
 }
 
+/* The columns --attitude (XC_ATT) and --illum (XC_ILL) append to every row, in this order
+ * (attitude first): one table for the header and the rows; docs/cli.md lists them. */
+enum { XC_ATT = 1, XC_ILL = 2 };
+static const struct {
+    const char *name;
+    unsigned opt; /* XC_ATT or XC_ILL: the option that adds it */
+    size_t off;   /* of its double in avg_row_t */
+} xcols[] = {
+    {"qw", XC_ATT, offsetof(avg_row_t, q_BO[0])},        /* [-] */
+    {"qx", XC_ATT, offsetof(avg_row_t, q_BO[1])},
+    {"qy", XC_ATT, offsetof(avg_row_t, q_BO[2])},
+    {"qz", XC_ATT, offsetof(avg_row_t, q_BO[3])},
+    {"wx", XC_ATT, offsetof(avg_row_t, omega_B[0])},     /* [rad/s] */
+    {"wy", XC_ATT, offsetof(avg_row_t, omega_B[1])},
+    {"wz", XC_ATT, offsetof(avg_row_t, omega_B[2])},
+    {"cos_eps_mean", XC_ILL, offsetof(avg_row_t, cos_eps_mean)}, /* [-] */
+    {"cos_eps_min", XC_ILL, offsetof(avg_row_t, cos_eps_min)},
+    {"cos_eps_max", XC_ILL, offsetof(avg_row_t, cos_eps_max)},
+};
+#define NXCOLS (sizeof xcols / sizeof xcols[0])
+
+/* The header of a run: base, then the columns of the options in xc. */
+static void header_of(char *h, size_t n, const char *base, unsigned xc)
+{
+    size_t i, k = (size_t)snprintf(h, n, "%s", base);
+    for (i = 0; i < NXCOLS; i++) {
+        if ((xcols[i].opt & xc) != 0u && k < n) {
+            k += (size_t)snprintf(h + k, n - k, ",%s", xcols[i].name);
+        }
+    }
+}
+
+/* The first column of option o, "..", its last: "qw..wz" */
+static const char *xcol_range(unsigned o, char *b, size_t n)
+{
+    const char *first = NULL, *last = NULL;
+    size_t i;
+    for (i = 0; i < NXCOLS; i++) {
+        if (xcols[i].opt == o) {
+            first = first != NULL ? first : xcols[i].name;
+            last = xcols[i].name;
+        }
+    }
+    snprintf(b, n, "%s..%s", first != NULL ? first : "", last != NULL ? last : "");
+    return b;
+}
+
+/* The meaning of a status (lvec_fields.h), next to its lvec_status_name. */
+#define STATUS_DOC_ITEM(name, doc) doc,
+static const char *const status_doc[] = {LVEC_STATUS_LIST(STATUS_DOC_ITEM)};
+
+static const char *status_meaning(lvec_status s)
+{
+    return (unsigned)s < sizeof status_doc / sizeof status_doc[0] ? status_doc[(unsigned)s] : "unknown status";
+}
+
 /* The angles of a row from l_O and nu (full model rows; same definitions as fsw). */
 static void row_from_l(avg_row_t *r, double t, double nu, const double l[3], const scenario_t *sc)
 {
@@ -123,6 +194,9 @@ static void row_from_l(avg_row_t *r, double t, double nu, const double l[3], con
     r->rev = lround((nu - nf) / (2.0 * M_PI));
     r->validity = -1; /* a reference model's row: no class, no bound (nan in the CSV) */
     r->err_bound = NAN;
+    r->q_BO[0] = r->q_BO[1] = r->q_BO[2] = r->q_BO[3] = NAN;
+    r->omega_B[0] = r->omega_B[1] = r->omega_B[2] = NAN;
+    r->cos_eps_mean = r->cos_eps_min = r->cos_eps_max = NAN;
 }
 
 static double angle(const double a[3], const double b[3])
@@ -167,6 +241,8 @@ typedef struct {
     avg_row_t *avg;    /* compare: the averaged rows */
     long n_avg, k;     /* compare: rows kept, next row */
     double worst;      /* compare: largest angle */
+    unsigned xc;       /* XC_ATT, XC_ILL: the columns appended to each row */
+    char header[256];  /* averaged, full, avgode: AVG_HEADER and the appended columns */
     int failed;
     char why[320];     /* the output failure, one line */
 } out_ctx;
@@ -231,13 +307,23 @@ static int out_close(out_ctx *c)
 static int print_avg(const avg_row_t *r, void *vctx)
 {
     out_ctx *c = vctx;
-    if (out_open(c, AVG_HEADER) != 0) {
+    size_t i;
+    int bad;
+    if (out_open(c, c->header) != 0) {
         return 1;
     }
     errno = 0;
-    if (fprintf(c->f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%ld,", r->t, r->nu,
-                r->l_O[0], r->l_O[1], r->l_O[2], r->rho, r->sigma, r->chi, r->eps_L, r->R, r->rev) < 0 ||
-        (r->validity >= 0 ? fprintf(c->f, "%d,%.17g\n", r->validity, r->err_bound) : fprintf(c->f, "nan,nan\n")) < 0) {
+    bad = fprintf(c->f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%ld,", r->t, r->nu,
+                  r->l_O[0], r->l_O[1], r->l_O[2], r->rho, r->sigma, r->chi, r->eps_L, r->R, r->rev) < 0 ||
+          (r->validity >= 0 ? fprintf(c->f, "%d,%.17g", r->validity, r->err_bound) : fprintf(c->f, "nan,nan")) < 0;
+    for (i = 0; i < NXCOLS && !bad; i++) {
+        if ((xcols[i].opt & c->xc) != 0u) {
+            double v;
+            memcpy(&v, (const char *)r + xcols[i].off, sizeof v);
+            bad = (isnan(v) ? fputs(",nan", c->f) : fprintf(c->f, ",%.17g", v)) < 0; /* nan, never -nan */
+        }
+    }
+    if (bad || fputc('\n', c->f) == EOF) {
         return out_fail(c, "write failed", errno);
     }
     return 0;
@@ -257,6 +343,24 @@ static int full_row(double t, double nu, const double l_O[3], void *vctx)
 {
     avg_row_t r;
     row_from_l(&r, t, nu, l_O, ((out_ctx *)vctx)->sc);
+    return print_avg(&r, vctx);
+}
+
+/* A row of the full model with its attitude and illumination (full_run_ex). */
+static int full_row_ex(const full_row_t *f, void *vctx)
+{
+    avg_row_t r;
+    int i;
+    row_from_l(&r, f->t, f->nu, f->l_O, ((out_ctx *)vctx)->sc);
+    for (i = 0; i < 4; i++) {
+        r.q_BO[i] = f->q_BO[i];
+    }
+    for (i = 0; i < 3; i++) {
+        r.omega_B[i] = f->omega_B[i];
+    }
+    r.cos_eps_mean = f->cos_eps_mean;
+    r.cos_eps_min = f->cos_eps_min;
+    r.cos_eps_max = f->cos_eps_max;
     return print_avg(&r, vctx);
 }
 
@@ -351,10 +455,12 @@ static int fit_main(const scenario_t *sc, const char *telem, int fit_a1, double 
 
 int main(int argc, char **argv)
 {
-    const char *model = "averaged", *prec = "double", *csv = NULL, *path = NULL, *fit = NULL;
+    const char *model = "averaged", *prec = "double", *csv = NULL, *path = NULL, *fit = NULL, *init = "omega";
     double rtol = 1e-12, window = 0.0; /* window [d], 0: the whole scenario */
     double sigma = 1e-3, sig_a0 = NAN, sig_a1 = NAN; /* --fit */
     int fit_a1 = 0, track_opt = 0, fit_opt = 0;      /* options of the track, of --fit given */
+    unsigned xc = 0u;                                /* --attitude, --illum: XC_ATT | XC_ILL */
+    avg_opt_t aopt;
     scenario_t sc;
     char err[512];
     out_ctx ctx;
@@ -402,11 +508,18 @@ int main(int argc, char **argv)
         } else if (strcmp(argv[i], "--csv") == 0 && i + 1 < argc) {
             csv = argv[++i];
             track_opt = 1;
+        } else if (strcmp(argv[i], "--attitude") == 0 || strcmp(argv[i], "--illum") == 0) {
+            xc |= strcmp(argv[i], "--attitude") == 0 ? (unsigned)XC_ATT : (unsigned)XC_ILL;
+            track_opt = 1;
+        } else if (strcmp(argv[i], "--init") == 0 && i + 1 < argc) {
+            init = argv[++i];
+            track_opt = 1;
         } else if (strcmp(argv[i], "-h") == 0 || strcmp(argv[i], "--help") == 0) {
             return help();
         } else if (i + 1 == argc && (strcmp(argv[i], "--model") == 0 || strcmp(argv[i], "--precision") == 0 ||
                                      strcmp(argv[i], "--rtol") == 0 || strcmp(argv[i], "--window") == 0 ||
                                      strcmp(argv[i], "--csv") == 0 || strcmp(argv[i], "--fit") == 0 ||
+                                     strcmp(argv[i], "--init") == 0 ||
                                      strcmp(argv[i], "--sigma") == 0 || strcmp(argv[i], "--sigma-a0") == 0 ||
                                      strcmp(argv[i], "--sigma-a1") == 0)) {
             fprintf(stderr, "lvec-sim: %s needs a value (lvec-sim --help)\n", argv[i]);
@@ -434,8 +547,25 @@ int main(int argc, char **argv)
         fprintf(stderr, "lvec-sim: --model must be averaged, full, compare or avgode\n");
         return 2;
     }
+    if (strcmp(init, "omega") != 0 && strcmp(init, "lt") != 0) {
+        fprintf(stderr, "lvec-sim: --init must be omega or lt\n");
+        return 2;
+    }
     if (fit != NULL && track_opt) {
-        fprintf(stderr, "lvec-sim: --fit takes none of --model, --csv, --rtol, --window (it prints keys on stdout)\n");
+        fprintf(stderr, "lvec-sim: --fit takes none of --model, --csv, --rtol, --window, --attitude, --illum, --init "
+                        "(it prints keys on stdout)\n");
+        return 2;
+    }
+    if (xc != 0u && strcmp(model, "averaged") != 0 && strcmp(model, "full") != 0) {
+        fprintf(stderr, "lvec-sim: --attitude and --illum go with --model averaged and full only (%s)\n",
+                strcmp(model, "avgode") == 0 ? "avgode integrates l alone: it has no attitude"
+                                             : "compare: run --model averaged and --model full with them and set "
+                                               "the two CSVs side by side");
+        return 2;
+    }
+    if (strcmp(init, "lt") == 0 && strcmp(model, "averaged") != 0) {
+        fprintf(stderr, "lvec-sim: --init lt goes with --model averaged only (the other models start from omega "
+                        "and q_BO)\n");
         return 2;
     }
     if (fit == NULL && fit_opt) {
@@ -457,21 +587,28 @@ int main(int argc, char **argv)
         return fit_main(&sc, fit, fit_a1, sigma, sig_a0, sig_a1, strcmp(prec, "float") == 0);
     }
     if ((strcmp(model, "full") == 0 || strcmp(model, "compare") == 0) &&
-        full_run_span(&sc, window, err, sizeof err) != 0) {
+        full_run_span_ex(&sc, window, (xc & (unsigned)XC_ILL) != 0u, err, sizeof err) != 0) {
         fprintf(stderr, "lvec-sim: %s\n", err);
         return 2;
     }
     {
         int (*run)(const scenario_t *, avg_row_fn, void *, avg_info_t *, char *, size_t) =
             (strcmp(prec, "float") == 0) ? avg_run_f32 : avg_run_f64;
+        int (*run_opt)(const scenario_t *, const avg_opt_t *, avg_row_fn, void *, avg_info_t *, char *, size_t) =
+            (strcmp(prec, "float") == 0) ? avg_run_opt_f32 : avg_run_opt_f64;
         memset(&ctx, 0, sizeof ctx);
         ctx.path = csv;
         ctx.sc = &sc;
+        ctx.xc = xc;
+        header_of(ctx.header, sizeof ctx.header, AVG_HEADER, xc);
+        aopt.init_lt = strcmp(init, "lt") == 0;
+        aopt.attitude = (xc & (unsigned)XC_ATT) != 0u;
+        aopt.illum = (xc & (unsigned)XC_ILL) != 0u;
         if (strcmp(model, "averaged") == 0) {
-            rc = run(&sc, print_avg, &ctx, &info, err, sizeof err);
+            rc = run_opt(&sc, &aopt, print_avg, &ctx, &info, err, sizeof err);
         } else if (strcmp(model, "full") == 0) {
             memset(&info, 0, sizeof info);
-            rc = full_run_stoppable(&sc, rtol, full_row, &ctx, err, sizeof err);
+            rc = full_run_ex(&sc, rtol, aopt.illum, full_row_ex, &ctx, err, sizeof err);
         } else if (strcmp(model, "avgode") == 0) {
             double kap[4];
             memset(&info, 0, sizeof info);
@@ -509,6 +646,22 @@ int main(int argc, char **argv)
             fprintf(stderr, "lvec-sim: warning: q_BO: normalised, |q| = %.9g differs from 1 by %.3g (more "
                             "than %g, the module's quat_unit_tol: the flight module would refuse it)\n",
                     sc.q_norm, sc.q_norm - 1.0, DOM_QUAT_TOL);
+        }
+        /* the columns the module left nan, and why: once per option */
+        if (strcmp(model, "averaged") == 0) {
+            char b[64];
+            if (aopt.attitude && info.att_nan_rows > 0) {
+                fprintf(stderr, "lvec-sim: warning: --attitude: %s are nan in %ld of %ld rows: "
+                                "lvec_predict_attitude returned %s (%s)\n",
+                        xcol_range(XC_ATT, b, sizeof b), info.att_nan_rows, scenario_rows(&sc),
+                        lvec_status_name(info.att_status), status_meaning(info.att_status));
+            }
+            if (aopt.illum && info.ill_nan_rows > 0) {
+                fprintf(stderr, "lvec-sim: warning: --illum: %s are nan in %ld of %ld rows: "
+                                "lvec_illum returned %s (%s)\n",
+                        xcol_range(XC_ILL, b, sizeof b), info.ill_nan_rows, scenario_rows(&sc),
+                        lvec_status_name(info.ill_status), status_meaning(info.ill_status));
+            }
         }
         if (strcmp(model, "compare") == 0) {
             fprintf(stderr, "lvec-sim: compare: max angle averaged vs full %.3e rad over %ld rows; "

@@ -70,7 +70,7 @@ bad_file() { # name, expected text on stderr, scenario path[, options]: exit 2, 
   "$SIM" "$@" "$scn" >"$tmp/bad2.out" 2>/dev/null
   if [ $rc -ne 2 ]; then ko "$name: exit $rc, want 2"; return; fi
   if [ "$(wc -l <"$tmp/bad.err")" -ne 1 ]; then ko "$name: stderr not one line: $(cat "$tmp/bad.err")"; return; fi
-  if ! grep -q "$key" "$tmp/bad.err"; then ko "$name: message does not name $key: $(cat "$tmp/bad.err")"; return; fi
+  if ! grep -q -- "$key" "$tmp/bad.err"; then ko "$name: message does not name $key: $(cat "$tmp/bad.err")"; return; fi
   if [ -e "$tmp/bad.csv" ] || [ -s "$tmp/bad.out" ] || [ -s "$tmp/bad2.out" ]; then ko "$name: CSV output written"; return; fi
   ok
 }
@@ -345,7 +345,7 @@ bad_row header 'line 1: the header must be' 'NR == 1 { $1 = "time" } { print }'
 head -1 "$tmp/tel.csv" >"$tmp/empty.csv"; bad_tel no_rows 'no rows' "$tmp/empty.csv"
 bad_tel missing 'cannot open' "$tmp/nonexistent.csv"
 # and the options that do not go together
-for o in "--model full" "--csv $tmp/x.csv" "--window 1"; do
+for o in "--model full" "--csv $tmp/x.csv" "--window 1" "--attitude" "--illum" "--init omega"; do
   "$SIM" --fit "$tmp/tel.csv" $o "$tmp/prior.scn" >"$tmp/o.out" 2>"$tmp/o.err"; rc=$?
   [ $rc -eq 2 ] && [ ! -s "$tmp/o.out" ] && grep -q -- '--fit takes none' "$tmp/o.err" && ok || ko "--fit with $o: exit $rc: $(cat "$tmp/o.err")"
 done
@@ -372,6 +372,103 @@ for pr in double float; do
   echo "  measured: --fit, general body vs avgode, a year daily, a priori +30 % ($pr): $(tr '\n' ' ' <"$tmp/fitt.out")"
 done
 
+# --- --attitude and --illum: the body's attitude and the sun angle of the torque axis ------
+ATT=qw,qx,qy,qz,wx,wy,wz; ILL=cos_eps_mean,cos_eps_min,cos_eps_max
+base=$(head -1 "$tmp/d.csv")
+# the header has the columns of each option, attitude first; every row as many fields
+for m in "averaged double" "averaged float" "full double"; do
+  set -- $m
+  for o in "--attitude" "--illum" "--attitude --illum" "--illum --attitude"; do
+    want=$base; case "$o" in *attitude*) want=$want,$ATT;; esac; case "$o" in *illum*) want=$want,$ILL;; esac
+    "$SIM" --model $1 --precision $2 $o "$SHORT" >"$tmp/x.csv" 2>"$tmp/x.err" && ok || ko "$o ($m): exit $?: $(head -1 "$tmp/x.err")"
+    [ "$(head -1 "$tmp/x.csv")" = "$want" ] && ok || ko "$o ($m): header $(head -1 "$tmp/x.csv"), want $want"
+    awk -F, 'NR==1 { n = NF } NF != n { bad++ } END { exit !(NR == 22 && bad == 0) }' "$tmp/x.csv" && ok || ko "$o ($m): rows or fields"
+  done
+  # the rows' own columns are those of a run without the options (--illum's windows leave the run alone)
+  "$SIM" --model $1 --precision $2 "$SHORT" >"$tmp/x0.csv" 2>/dev/null
+  cut -d, -f1-13 "$tmp/x.csv" | cmp -s - "$tmp/x0.csv" && ok || ko "--attitude --illum ($m): the L columns differ from a plain run"
+done
+# qa CSV1 CSV2: per row the attitude angle 2 |q1 -+ q2| (either sign: q and -q are one attitude)
+# and |w1 - w2| / |w2|, over the attitude columns of both (by name); prints the largest of each
+qa() {
+  paste -d, "$1" "$2" | awk -F, -v n="$(head -1 "$1" | awk -F, '{ print NF }')" '
+    NR == 1 { for (i = 1; i <= n; i++) c[$i] = i; next }
+    { dp = 0; dm = 0; dw = 0; w = 0
+      for (i = 0; i < 4; i++) { a = $(c["qw"] + i); b = $(n + c["qw"] + i); dp += (a - b)^2; dm += (a + b)^2 }
+      for (i = 0; i < 3; i++) { a = $(c["wx"] + i); b = $(n + c["wx"] + i); dw += (a - b)^2; w += b * b }
+      d = 2 * sqrt(dp < dm ? dp : dm); if (d > ma) ma = d; r = sqrt(dw / w); if (r > mw) mw = r }
+    END { printf "%.3g %.3g", ma + 0, mw + 0 }'
+}
+# torque-free, a scaled body (test/cli/short.scn without a0: ~1200 spin periods in 2e4 s): the
+# module's Euler-Poinsot motion against the full integration at rtol 1e-14; also the same body
+# described in rotated axes (inertia_tensor, k_B)
+sed -e 's/^a0 .*/a0 = 0/; s/^t_end .*/t_end = 2e4/; s/^dt .*/dt = 1e3/' "$SHORT" >"$tmp/tf.scn"
+rotated "$tmp/tf.scn" '0.8 0.3 -0.4 0.2' >"$tmp/tfr.scn"
+for b in tf tfr; do
+  "$SIM" --model full --rtol 1e-14 --attitude "$tmp/$b.scn" >"$tmp/${b}_full.csv" 2>/dev/null && ok || ko "torque-free full --attitude ($b)"
+  for pr in double float; do
+    "$SIM" --precision $pr --attitude "$tmp/$b.scn" >"$tmp/${b}_$pr.csv" 2>/dev/null && ok || ko "torque-free averaged --attitude ($b, $pr)"
+    set -- $(qa "$tmp/${b}_$pr.csv" "$tmp/${b}_full.csv")
+    bar=1e-9; [ $pr = float ] && bar=5e-3
+    echo "  measured: torque-free attitude, averaged ($pr) vs full (rtol 1e-14), $b body, 21 rows over 2e4 s: max angle $1 rad, max |dw|/|w| $2 (bar $bar)"
+    awk -v a="$1" -v w="$2" -v b="$bar" 'BEGIN { exit !(a <= b && w <= b) }' && ok || ko "torque-free attitude ($b, $pr): angle $1, |dw|/|w| $2 > $bar"
+  done
+done
+# the check can see an error: the attitude turns by far more than the bar over the run, and the
+# full model's first row is the scenario's attitude and rate
+head -2 "$tmp/tf_full.csv" >"$tmp/q0.csv"; sed -n '1p;$p' "$tmp/tf_full.csv" >"$tmp/q1.csv"
+set -- $(qa "$tmp/q0.csv" "$tmp/q1.csv")
+awk -v a="$1" 'BEGIN { exit !(a > 0.1) }' && ok || ko "torque-free: the attitude does not move ($1 rad over the run)"
+awk -F, 'NR == 2 { q = sqrt(1 + 0.04 + 0.01 + 0.09); if (($14 - 1/q)^2 + ($15 - 0.2/q)^2 + ($16 + 0.1/q)^2 + ($17 - 0.3/q)^2 > 1e-28 ||
+  ($18 - 0.1)^2 + ($19 - 0.05)^2 + ($20 - 0.3)^2 > 1e-28) bad = 1 } END { exit bad }' "$tmp/tf_full.csv" && ok || ko "full --attitude: row 0 is not the scenario's q_BO and omega"
+# with the torque (short.scn, kappa0 ~ 0.4): the illumination, module vs the full model's windows
+"$SIM" --attitude --illum "$SHORT" >"$tmp/ia.csv" 2>"$tmp/ia.err" && ok || ko "averaged --illum"
+"$SIM" --model full --attitude --illum "$SHORT" >"$tmp/if.csv" 2>/dev/null && ok || ko "full --illum"
+for f in ia if; do
+  awk -F, 'NR > 1 { if (!($22 <= $21 && $21 <= $23 && $22 >= -1 && $23 <= 1 && $23 - $22 > 0.1)) bad++ } END { exit bad > 0 }' "$tmp/$f.csv" && ok || ko "$f: not -1 <= cos_eps_min <= cos_eps_mean <= cos_eps_max <= 1 with a range"
+done
+ill=$(paste -d, "$tmp/ia.csv" "$tmp/if.csv" | awk -F, 'NR > 1 { for (i = 21; i <= 23; i++) { d = $i - $(i + 23); d = d < 0 ? -d : d; if (d > m[i]) m[i] = d } }
+  END { printf "%.3g %.3g %.3g", m[21], m[22], m[23] }')
+set -- $ill
+echo "  measured: --illum on short.scn, averaged vs full (window of $(sed -n 's/^#define FULL_ILLUM_CYCLES \([0-9]*\).*/\1/p' sim_host/full_run.h) cycles): max |d| mean $1, min $2, max $3 (bar 5e-3)"
+awk -v a="$1" -v b="$2" -v c="$3" 'BEGIN { exit !(a <= 5e-3 && b <= 5e-3 && c <= 5e-3) }' && ok || ko "--illum: averaged vs full differ by more than 5e-3: $ill"
+# the module's mean is F (l . e_r) = F cos(eps_L), F from the summary line
+F=$(sed -n 's/.* F=\([-0-9.e+]*\) .*/\1/p' "$tmp/ia.err")
+awk -F, -v F="$F" 'NR > 1 { d = $21 - F * cos($9); if (d * d > 1e-16) bad++ } END { exit !(F > 0.5 && bad == 0) }' "$tmp/ia.csv" && ok || ko "averaged cos_eps_mean is not F cos(eps_L) (F = $F)"
+# nan, and one line on stderr that says why: no attitude (--init lt), a1 != 0
+nanrun() { # name, status wanted, scenario, options...
+  local name=$1 want=$2 scn=$3; shift 3
+  "$SIM" "$@" --attitude --illum "$scn" >"$tmp/n.csv" 2>"$tmp/n.err"; local rc=$?
+  [ $rc -eq 0 ] && ok || ko "$name: exit $rc: $(head -1 "$tmp/n.err")"
+  awk -F, 'NR > 1 { for (i = 14; i <= 20; i++) if ($i != "nan") bad++; for (i = 21; i <= 23; i++) if (!($i == $i + 0)) bad++ } END { exit !(NR == 22 && bad == 0) }' "$tmp/n.csv" && ok || ko "$name: attitude columns not nan, or illumination columns not numbers"
+  [ "$(grep -c 'nan' "$tmp/n.err")" -eq 1 ] && grep -q "^lvec-sim: warning: --attitude: qw\.\.wz are nan in 21 of 21 rows: lvec_predict_attitude returned $want (.*)$" "$tmp/n.err" && ok || ko "$name: stderr does not say once why ($want): $(cat "$tmp/n.err")"
+  grep -q -- '--illum' "$tmp/n.err" && ko "$name: a --illum line though its columns are numbers" || ok
+}
+for pr in double float; do
+  nanrun "--init lt ($pr)" LVEC_E_NO_ATTITUDE "$SHORT" --init lt --precision $pr
+  cut -d, -f1-13,21-23 "$tmp/n.csv" >"$tmp/nlt.csv"
+  tol=1e-12; [ $pr = float ] && tol=1e-5   # the state formed in double from L and T, or in the module from omega and q
+  "$SIM" --init omega --illum --precision $pr "$SHORT" 2>/dev/null | paste -d, - "$tmp/nlt.csv" | awk -F, -v tol=$tol 'NR > 1 { for (i = 3; i <= 5; i++) if (($i - $(i + 16))^2 > tol * tol) bad++
+    for (i = 14; i <= 16; i++) if (($i - $(i + 16))^2 > 100 * tol * tol) bad++ } END { exit bad > 0 }' && ok || ko "--init lt ($pr): l differs from --init omega's by more than $tol, or the illumination by more than 10 x that"
+  nanrun "a1 != 0 ($pr)" LVEC_E_ATT_A1 "$tmp/gb.scn" --precision $pr
+done
+# the options' errors: exit 2, one line, no CSV
+bad_file att_compare '--attitude and --illum go with --model averaged and full only' "$SHORT" --model compare --attitude
+bad_file ill_avgode '--attitude and --illum go with --model averaged and full only' "$SHORT" --model avgode --illum
+bad_file ill_compare '--attitude and --illum go with --model averaged and full only' "$SHORT" --model compare --illum
+for m in full compare avgode; do bad_file "init_lt_$m" '--init lt goes with --model averaged only' "$SHORT" --model $m --init lt; done
+bad_file init_bogus '--init must be omega or lt' "$SHORT" --init theta
+bad_file long_full_illum 't_end: .*and the --illum windows of every row.*--window DAYS' "$DEMO" --model full --illum
+for m in averaged full; do
+  out_fail "stdout /dev/full ($m --attitude --illum)" 'stdout' sh -c '"$1" --model "$2" --attitude --illum "$3" >/dev/full' sh "$SIM" $m "$SHORT"
+  out_fail "--csv /dev/full ($m --attitude --illum)" '/dev/full' "$SIM" --model $m --attitude --illum --csv /dev/full "$SHORT"
+done
+# docs/cli.md states the window of full_run.h
+for k in CYCLES SAMPLES; do
+  v=$(sed -n "s/^#define FULL_ILLUM_$k \([0-9]*\).*/\1/p" sim_host/full_run.h)
+  [ -n "$v" ] && case $k in CYCLES) grep -q "its length W is $v tumbling cycles" docs/cli.md;; SAMPLES) grep -q "at least $v per turn" docs/cli.md;; esac && ok || ko "docs/cli.md does not state FULL_ILLUM_$k = $v"
+done
+
 # --- --help and docs/cli.md ------------------------------------------------------------
 "$SIM" --help >"$tmp/help.txt" 2>"$tmp/help.err" && [ -s "$tmp/help.txt" ] && [ ! -s "$tmp/help.err" ] && ok || ko "--help: not exit 0 with the text on stdout"
 "$SIM" -h | cmp -s - "$tmp/help.txt" && ok || ko "-h differs from --help"
@@ -385,12 +482,12 @@ done
 for k in $(sed -n '/keys\[\] = {/,/^};/p' sim_host/scenario.c | grep -o '{"[a-zA-Z_0-9]*"' | tr -d '{"'); do
   grep -q "^| \`$k\` |" docs/cli.md && ok || ko "scenario key $k missing from docs/cli.md's table"
 done
-for c in $(head -1 "$tmp/cmp.csv" | tr , ' '); do
+for c in $(head -1 "$tmp/cmp.csv" | tr , ' ') $(echo "$ATT,$ILL" | tr , ' '); do
   grep -q "^| .*\`$c\`.* |" docs/cli.md && ok || ko "CSV column $c missing from docs/cli.md"
 done
 grep -q 'docs/cli.md' README.md && ok || ko "README does not link docs/cli.md"
 "$SIM" --help >/dev/full 2>"$tmp/help.err"; [ $? -eq 2 ] && [ "$(wc -l <"$tmp/help.err")" -eq 1 ] && ok || ko "--help >/dev/full: not exit 2 with one line"
-for o in --model --precision --rtol --window --csv --fit --sigma --sigma-a0 --sigma-a1; do
+for o in --model --precision --rtol --window --csv --fit --sigma --sigma-a0 --sigma-a1 --init; do
   "$SIM" "$SHORT" $o >/dev/null 2>"$tmp/o.err"; [ $? -eq 2 ] && [ "$(wc -l <"$tmp/o.err")" -eq 1 ] && grep -q -- "$o needs a value" "$tmp/o.err" && ok || ko "$o without a value: $(cat "$tmp/o.err")"
 done
 "$SIM" --bogus "$SHORT" >/dev/null 2>"$tmp/o.err"; [ $? -eq 2 ] && [ "$(wc -l <"$tmp/o.err")" -eq 1 ] && ok || ko "unknown option: not exit 2 with one line: $(cat "$tmp/o.err")"
