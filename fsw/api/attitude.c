@@ -107,6 +107,7 @@ static LVEC_COLD lvec_status lvec_reanchor_att(const lvec_state_impl *s, lvec_ti
     lvec_anomaly an;
     lvec_real g[4];
     int i;
+    const lvec_real *u = s->model.l0_O; /* the predicted l at t */
     lvec_status rc = (lvec_status)s->att.status;
     if (rc == LVEC_OK && t == s->model.prim.t0) {
         /* at the anchor itself: its attitude and l, exactly (a re-anchor at
@@ -114,17 +115,14 @@ static LVEC_COLD lvec_status lvec_reanchor_att(const lvec_state_impl *s, lvec_ti
         for (i = 0; i < 4; i++) { /* bound: 4 */
             att.q_BO[i] = s->model.prim.att_q[i];
         }
-        for (i = 0; i < 3; i++) { /* bound: 3 */
-            out.l_O[i] = s->model.l0_O[i];
-        }
     } else if (rc == LVEC_OK) {
         rc = lvec_anomaly_at(&s->core.orb, t, &an);
         if (rc == LVEC_OK) {
             rc = lvec_att_at(s, t, &an, &att, &out);
+            u = out.l_O;
         }
     }
     if (rc == LVEC_OK && l_new != NULL) {
-        const lvec_real *u = out.l_O;
         const lvec_real n = LVEC_R(1.0) / lvec_sqrt(lvec_dot3(l_new, l_new));
         const lvec_real v[3] = {l_new[0] * n, l_new[1] * n, l_new[2] * n};
         g[0] = LVEC_R(1.0) + lvec_dot3(u, v);
