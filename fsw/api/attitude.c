@@ -119,7 +119,9 @@ static LVEC_COLD lvec_status lvec_reanchor_att(const lvec_state_impl *s, lvec_ti
         rc = lvec_anomaly_at(&s->core.orb, t, &an);
         if (rc == LVEC_OK) {
             rc = lvec_att_at(s, t, &an, &att, &out);
-            u = out.l_O;
+            if (rc == LVEC_OK) { /* out is written only then */
+                u = out.l_O;
+            }
         }
     }
     if (rc == LVEC_OK && l_new != NULL) {
