@@ -144,6 +144,16 @@ def main(argv):
          gb("lvec_predict_jac_a1_1d"), 1500, "1500 instr"),
         ("estimator struct (`lvec_f32_est`)", "%s B" % fmt(gb("sizeof_lvec_est")),
          gb("sizeof_lvec_est"), 160, "160 B"),
+        ("the attitude (`lvec_predict_attitude`, a1 = 0), worst case over triaxial, near-separatrix, "
+         "axisymmetric and rigid bodies",
+         "%s instr (mean %s; triaxial %s, separatrix %s, axisymmetric %s, rigid %s)" % (
+             fmt(gb("lvec_predict_attitude:max")), fmt(gb("lvec_predict_attitude")),
+             fmt(gb("lvec_predict_attitude:max_triaxial")), fmt(gb("lvec_predict_attitude:max_separatrix")),
+             fmt(gb("lvec_predict_attitude:max_axisym")), fmt(gb("lvec_predict_attitude:max_rigid"))),
+         gb("lvec_predict_attitude:max"), 1500, "1500 instr"),
+        ("illumination statistics (`lvec_illum`), worst case over the same bodies",
+         "%s instr (mean %s)" % (fmt(gb("lvec_illum:max")), fmt(gb("lvec_illum"))),
+         gb("lvec_illum:max"), 300, "300 instr"),
     ]
     w("## The bars (Cortex-M4F, float: -O2 counts, -Os sizes)\n")
     w("| bar | limit | measured | verdict |\n|---|---|---|---|")
@@ -189,6 +199,12 @@ def main(argv):
               "core, Kepler %s, the phase %s (table above); `lvec_predict_sun` (mean %s) has no "
               "Kepler." % (chk, fmt(gb("size:core_bytes")), fmt(gb("lvec_kepler_nu")),
                            fmt(gb("lvec_phase_at+angle")), fmt(gb("lvec_predict_sun"))))
+        pa_, il_, pr_ = gb("lvec_predict_attitude"), gb("lvec_illum"), gb("lvec_predict")
+        if any("`lvec_predict_attitude`" in bar[0] or "`lvec_illum`" in bar[0] for bar in missed) and \
+                None not in (pa_, il_, pr_):
+            w("- Both attitude calls predict l first (fsw/api/attitude.c): of the means, "
+              "`lvec_predict_attitude` is `lvec_predict` (%d) + %d, `lvec_illum` `lvec_predict` + %d "
+              "(Kepler alone is %s)." % (pr_, pa_ - pr_, il_ - pr_, fmt(gb("lvec_kepler_nu"))))
         for bld in ("O2", "Os"):
             wp = pub[bld]
             if wp is not None and wp[0] > 512:
@@ -221,7 +237,12 @@ def main(argv):
       "with a1 estimated (the splitting, κ1 column); `lvec_est_get`, `lvec_est_state` (the build, "
       "with a1 in use: the elliptic plan), `lvec_est_init` on that estimator; `lvec_predict_jac` at "
       "the prediction times, `lvec_predict_jac_a1_1d` and `_30d` with a1 = 2 a0, one and 30 days "
-      "from the anchor (the splitting's substeps grow with the span).\n")
+      "from the anchor (the splitting's substeps grow with the span). `lvec_predict_attitude` and "
+      "`lvec_illum` (a1 = 0): the means at the nominal case's times, `:max` over e of the sweep, 32 "
+      "times per orbit and 13 bodies and rates, each kind's largest as `:max_triaxial` (both "
+      "circulation regimes, two orderings of the moments), `:max_separatrix` (D = I2 (1 +- 1e-3) "
+      "and (1 +- 1e-5)), `:max_axisym` (with nutation) and `:max_rigid` (a sphere, a pure spin, a "
+      "spin in the plane of two equal moments).\n")
 
     # ---- comparisons ----------------------------------------------------------
     w("## Comparisons\n")

@@ -20,7 +20,8 @@ PUBLIC = ["lvec_cfg_defaults", "lvec_init_omega", "lvec_init_lt", "lvec_predict"
           "lvec_predict_batch", "lvec_predict_angles", "lvec_predict_sun", "lvec_sun_check", "lvec_reanchor_epoch",
           "lvec_reanchor_l", "lvec_diag", "lvec_checkpoint", "lvec_restore", "lvec_predict_jac",
           "lvec_est_cfg_defaults", "lvec_est_init", "lvec_est_update", "lvec_est_get",
-          "lvec_est_state", "lvec_status_name", "lvec_crc32"]
+          "lvec_est_state", "lvec_predict_attitude", "lvec_illum", "lvec_reanchor_attitude",
+          "lvec_status_name", "lvec_crc32"]
 PREDICT_FAMILY = ["lvec_predict", "lvec_predict_angles", "lvec_predict_sun", "lvec_sun_check"]
 TARGETS = [("m4f", "f32"), ("m4f", "f64"), ("rv32", "f32"), ("rv32", "f64")]
 BUILDS = ["Os", "O2", "Os-noa1", "Os-a1"]

@@ -18,6 +18,13 @@
  * estimator's update over 32 daily measurements per e (each timed from the
  * same copy of the estimator, the copy's own cost removed), predict_jac over
  * the predict times.
+ * Attitude (a1 = 0): lvec_predict_attitude and lvec_illum, means over the
+ * nominal case's times; ":max" over e in the sweep's five values, 32 times
+ * per orbit and four kinds of body and rate, each kind's largest count as
+ * ":max_<kind>": triaxial (both circulation regimes, two orderings of the
+ * moments), near the separatrix (D = I2 (1 +- 1e-3), (1 +- 1e-5)),
+ * axisymmetric (prolate and oblate, with nutation) and rigid (a sphere, a
+ * pure spin about an axis, a spin in the plane of two equal moments).
  * Estimator (nominal case, a priori a0 +30 %, one measurement a day on the
  * prediction with a1 = 0 plus a deterministic tilt of about 1 mrad): means of
  * 64 consecutive daily lvec_est_update calls with a0 (and with a1
@@ -68,6 +75,8 @@ typedef struct {
     lvec_est est, est0;
     lvec_est_cfg ecfg;
     lvec_est_out eout;
+    lvec_att att;
+    lvec_illum_stat ill;
     lvec_real ym[3]; /* a measured l */
     uint32_t n;
 #if defined(__arm__)
@@ -198,6 +207,16 @@ static void f_est_state(void *p)
     bctx *c = p;
     sink = lvec_est_state(&c->est, &c->st, &st2);
 }
+static void f_predict_attitude(void *p)
+{
+    bctx *c = p;
+    sink = lvec_predict_attitude(&c->st, c->t, &c->att);
+}
+static void f_illum(void *p)
+{
+    bctx *c = p;
+    sink = lvec_illum(&c->st, c->t, &c->ill);
+}
 #if defined(__arm__)
 static void f_naive(void *p)
 {
@@ -266,6 +285,22 @@ static int nominal(lvec_real e, uint64_t period_ns)
 }
 
 static lvec_real period_ms(void) { return BENCH_NAME(kern_period_ms)(&C.st); }
+
+/* Time k of 32 over the orbit of period P [ms] from the anchor, jittered by half a step. */
+static lvec_time_t sweep_t(unsigned k, lvec_real P)
+{
+    return BENCH_T0 + (lvec_time_t)(((lvec_real)k + LVEC_R(0.5) * urand()) / LVEC_R(32.0) * P);
+}
+
+/* "bench: WHAT I\n" (a refused setup or call of a sweep). */
+static void refused(const char *what, uint64_t i)
+{
+    tgt_puts("bench: ");
+    tgt_puts(what);
+    tgt_puts(" ");
+    tgt_put_u64(i);
+    tgt_puts("\n");
+}
 
 #define DAY_MS INT64_C(86400000)
 
@@ -344,6 +379,10 @@ int main(void)
     } while (0)
         MEAN("lvec_predict", f_predict, C.t = ts[i]);
         MEAN("lvec_predict_angles", f_predict_angles, C.t = ts[i]);
+        MEAN("lvec_predict_attitude", f_predict_attitude, C.t = ts[i]);
+        bad |= sink != LVEC_OK;
+        MEAN("lvec_illum", f_illum, C.t = ts[i]);
+        bad |= sink != LVEC_OK;
         MEAN("state_check", f_state_check, (void)0);
         MEAN("lvec_predict_sun", f_predict_sun, (C.v[0] = sv[i][0], C.v[1] = sv[i][1], C.v[2] = sv[i][2]));
         MEAN("lvec_sun_check", f_sun_check,
@@ -465,7 +504,7 @@ int main(void)
             P = period_ms();
             for (unsigned k = 0; k < 32; k++) {
                 uint64_t n;
-                C.t = BENCH_T0 + (lvec_time_t)(((lvec_real)k + LVEC_R(0.5) * urand()) / LVEC_R(32.0) * P);
+                C.t = sweep_t(k, P);
                 n = one(f_predict);
                 mx[2] = n > mx[2] ? n : mx[2];
                 n = one(f_predict_angles);
@@ -554,6 +593,77 @@ int main(void)
             }
         }
     }
+    /* ---- the attitude and the illumination: worst case over kinds of body and rate ---- */
+    {
+        /* D = I2 (1 + d) on (2000, 1500, 1000) with L_B in the x-z plane, l_z = 300 */
+#define SEP_W(d)                                                                                   \
+    {BENCH_SQRT((LVEC_R(1.5) * (LVEC_R(1.0) + (d)) - LVEC_R(1.0)) /                                \
+                (LVEC_R(1.0) - LVEC_R(0.75) * (LVEC_R(1.0) + (d)))) * LVEC_R(0.15),                \
+     LVEC_R(0.0), LVEC_R(0.3)}
+        enum { K_TRI, K_SEP, K_AXI, K_RIGID, NKIND };
+        static const char *const kname[NKIND] = {"lvec_predict_attitude:max_triaxial",
+                                                 "lvec_predict_attitude:max_separatrix",
+                                                 "lvec_predict_attitude:max_axisym",
+                                                 "lvec_predict_attitude:max_rigid"};
+        const struct { /* automatic: SEP_W is not a constant expression */
+            unsigned kind;
+            lvec_real I[3]; /* [kg m^2] */
+            lvec_real w[3]; /* [rad/s] */
+        } ac[] = {
+            {K_TRI, {LVEC_R(2000.0), LVEC_R(1500.0), LVEC_R(1000.0)}, {LVEC_R(0.05), LVEC_R(0.02), LVEC_R(0.3)}},
+            {K_TRI, {LVEC_R(2000.0), LVEC_R(1500.0), LVEC_R(1000.0)}, {LVEC_R(0.3), LVEC_R(0.02), LVEC_R(0.05)}},
+            {K_TRI, {LVEC_R(2000.0), LVEC_R(1500.0), LVEC_R(1000.0)}, {LVEC_R(0.1), LVEC_R(0.1), LVEC_R(0.1)}},
+            {K_TRI, {LVEC_R(1500.0), LVEC_R(1000.0), LVEC_R(2000.0)}, {LVEC_R(0.02), LVEC_R(0.3), LVEC_R(0.05)}},
+            {K_SEP, {LVEC_R(2000.0), LVEC_R(1500.0), LVEC_R(1000.0)}, SEP_W(LVEC_R(1e-3))},
+            {K_SEP, {LVEC_R(2000.0), LVEC_R(1500.0), LVEC_R(1000.0)}, SEP_W(LVEC_R(-1e-3))},
+            {K_SEP, {LVEC_R(2000.0), LVEC_R(1500.0), LVEC_R(1000.0)}, SEP_W(LVEC_R(1e-5))},
+            {K_SEP, {LVEC_R(2000.0), LVEC_R(1500.0), LVEC_R(1000.0)}, SEP_W(LVEC_R(-1e-5))},
+            {K_AXI, {LVEC_R(1500.0), LVEC_R(1500.0), LVEC_R(1000.0)}, {LVEC_R(0.05), LVEC_R(0.02), LVEC_R(0.3)}},
+            {K_AXI, {LVEC_R(2000.0), LVEC_R(1000.0), LVEC_R(2000.0)}, {LVEC_R(0.05), LVEC_R(0.3), LVEC_R(0.02)}},
+            {K_RIGID, {LVEC_R(800.0), LVEC_R(800.0), LVEC_R(800.0)}, {LVEC_R(0.05), LVEC_R(0.02), LVEC_R(0.3)}},
+            {K_RIGID, {LVEC_R(2000.0), LVEC_R(1500.0), LVEC_R(1000.0)}, {LVEC_R(0.0), LVEC_R(0.0), LVEC_R(0.3)}},
+            {K_RIGID, {LVEC_R(1500.0), LVEC_R(1500.0), LVEC_R(1000.0)}, {LVEC_R(0.2), LVEC_R(0.1), LVEC_R(0.0)}},
+        };
+#undef SEP_W
+        uint64_t ka[NKIND] = {0u}, kall = 0u, kill = 0u;
+        for (unsigned ie = 0; ie < 5; ie++) {
+            for (unsigned a = 0; a < sizeof ac / sizeof ac[0]; a++) {
+                lvec_real P;
+                bench_cfg(&C.cfg, es[ie], 0u);
+                C.cfg.p = C.cfg.p * ((LVEC_R(1.0) - es[ie] * es[ie]) / (LVEC_R(1.0) - BENCH_E * BENCH_E));
+                for (unsigned i = 0; i < 3; i++) {
+                    C.cfg.inertia_B[i] = ac[a].I[i];
+                }
+                if (lvec_init_omega(&C.st, &C.cfg, ac[a].w, bench_q, BENCH_T0) != LVEC_OK) {
+                    refused("attitude sweep setup refused, case", a);
+                    bad = 1;
+                    continue;
+                }
+                P = period_ms();
+                for (unsigned k = 0; k < 32; k++) {
+                    uint64_t n;
+                    C.t = sweep_t(k, P);
+                    n = one(f_predict_attitude);
+                    if (sink != LVEC_OK) {
+                        refused("predict_attitude refused in the sweep, case", a);
+                        refused("... with status", (uint64_t)sink);
+                        bad = 1;
+                    }
+                    ka[ac[a].kind] = n > ka[ac[a].kind] ? n : ka[ac[a].kind];
+                    kall = n > kall ? n : kall;
+                    n = one(f_illum);
+                    bad |= sink != LVEC_OK;
+                    kill = n > kill ? n : kill;
+                }
+            }
+        }
+        put("lvec_predict_attitude:max", kall);
+        for (unsigned k = 0; k < NKIND; k++) {
+            put(kname[k], ka[k]);
+        }
+        put("lvec_illum:max", kill);
+    }
+
     put("lvec_init_omega:max", mx[0]);
     put("lvec_init_lt:max", mx[1]);
     put("lvec_predict:max", mx[2]);

@@ -23,6 +23,8 @@ typedef struct {
     lvec_est est;
     lvec_est_cfg ecfg;
     lvec_est_out eout;
+    lvec_att att;
+    lvec_illum_stat ill;
     lvec_state st2;
     uint8_t ck[LVEC_CKPT_SIZE];
     size_t used;
@@ -132,6 +134,21 @@ static void p_est_state(void *c)
     pctx *p = c;
     p->rc = lvec_est_state(&p->est, &p->st, &p->st2);
 }
+static void p_predict_attitude(void *c)
+{
+    pctx *p = c;
+    p->rc = lvec_predict_attitude(&p->st, p->t, &p->att);
+}
+static void p_illum(void *c)
+{
+    pctx *p = c;
+    p->rc = lvec_illum(&p->st, p->t, &p->ill);
+}
+static void p_reanchor_attitude(void *c)
+{
+    pctx *p = c;
+    p->rc = lvec_reanchor_attitude(&p->st, p->t, bench_q, bench_w);
+}
 static void p_status_name(void *c)
 {
     pctx *p = c;
@@ -161,6 +178,8 @@ static const struct {
     {"lvec_predict_jac", p_predict_jac},       {"lvec_est_cfg_defaults", p_est_cfg_defaults},
     {"lvec_est_init", p_est_init},             {"lvec_est_update", p_est_update},
     {"lvec_est_get", p_est_get},               {"lvec_est_state", p_est_state},
+    {"lvec_predict_attitude", p_predict_attitude}, {"lvec_illum", p_illum},
+    {"lvec_reanchor_attitude", p_reanchor_attitude},
 };
 #define NFN (sizeof fns / sizeof fns[0])
 #define NSET 5u
