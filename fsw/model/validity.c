@@ -56,13 +56,6 @@
 #define LVEC_VAL_MEANTOL LVEC_R(3.0e-8)
 #endif
 
-/** What a build stores of the validity (core: c0, c1; model block: the rest). */
-typedef struct {
-    lvec_real eps_torque, eps_orbit, eps_nut, eps_ax, eps_res, res, sep_margin, S, W;
-    lvec_real c0, c1;
-    uint32_t cls, reasons;
-} lvec_validity;
-
 /* x / y for x, y >= 0, LVEC_VAL_BIG where it would exceed it (and for 0 / 0: no limit). */
 static lvec_real lvec_val_div(lvec_real x, lvec_real y)
 {
@@ -256,8 +249,9 @@ static lvec_real lvec_val_sep(const lvec_val_circ *g, const lvec_val_work *w)
     return lvec_val_div(g->d2, dD);
 }
 
-/* A circulating polhode (I1 < D < I3, t_nut > 0): precession, nutation, lines, separatrix. */
-static void lvec_val_circulating(lvec_val_work *w, lvec_validity *v)
+/* A circulating polhode (I1 < D < I3, t_nut > 0): precession, nutation, lines, separatrix
+ * (eps_nut, res and sep_margin into the model block). */
+static void lvec_val_circulating(lvec_val_work *w, lvec_model *m)
 {
     const bool amax = w->D > w->I2;
     const uint32_t c = amax ? 2u : 0u;
@@ -278,62 +272,69 @@ static void lvec_val_circulating(lvec_val_work *w, lvec_validity *v)
     w->wp = w->L / g.Ic + w->L * (LVEC_R(1.0) / g.Io - LVEC_R(1.0) / g.Ic) * lvec_val_mean_inv(g.Q, g.m1);
     /* between |L|/Imax and |L|/Imin, also where the sum cancels in rounding (Imax/Imin ~ 1/eps) */
     w->wp = lvec_val_min(lvec_val_max(w->wp, w->L / w->I3), w->L / w->I1);
-    v->eps_nut = lvec_val_div(w->fl, w->wn);
+    m->eps_nut = lvec_val_div(w->fl, w->wn);
     if (w->zs == c) {
         w->form = 0;
     } else {
         w->form = (w->zs == 2u - c) ? 1 : 2;
     }
     dmin = (w->form == 0) ? lvec_val_dn(&g, w) : lvec_val_cnsn(&g, w);
-    v->res = dmin / w->wp;
-    v->sep_margin = lvec_val_sep(&g, w);
+    m->res = dmin / w->wp;
+    m->sep_margin = lvec_val_sep(&g, w);
 }
 
-/* The class from the indicators: INVALID where an assumption fails outright, DEGRADED where it
- * holds only marginally or the bound over LVEC_VAL_H_REF orbits exceeds the first-order scale. */
-static void lvec_val_class(lvec_real eps_tr, lvec_validity *v)
+/* The class from the indicators (the model block's, c0 and c1 in the core; eps_tr, eps_ax the
+ * transverse and axial wobble): INVALID where an assumption fails outright, DEGRADED where it
+ * holds only marginally or the bound over LVEC_VAL_H_REF orbits exceeds the first-order scale.
+ * Into m->reasons (added to the bits already there) and m->validity. */
+static void lvec_val_class(lvec_real eps_tr, lvec_real eps_ax, const lvec_core *core, lvec_model *m)
 {
-    const lvec_real h = LVEC_2PI * LVEC_VAL_H_REF, eps = lvec_val_max(v->eps_torque, v->eps_orbit);
+    const lvec_real h = LVEC_2PI * LVEC_VAL_H_REF, eps = lvec_val_max(m->eps_torque, m->eps_orbit);
     const lvec_real lim = lvec_val_min(LVEC_VAL_B_EPS * eps, LVEC_VAL_B_ABS);
-    const uint32_t wob = (v->eps_res > v->eps_ax && v->eps_res > eps_tr)
+    const uint32_t wob = (m->eps_res > eps_ax && m->eps_res > eps_tr)
                              ? LVEC_VAL_R_RESONANCE
-                             : ((v->eps_ax > eps_tr) ? LVEC_VAL_R_SLOWNUT : LVEC_VAL_R_TORQUE);
+                             : ((eps_ax > eps_tr) ? LVEC_VAL_R_SLOWNUT : LVEC_VAL_R_TORQUE);
     uint32_t inv = 0u, deg = 0u;
-    inv |= (v->eps_torque > LVEC_VAL_EPS_INV) ? LVEC_VAL_R_TORQUE : 0u;
-    deg |= (v->eps_torque > LVEC_VAL_EPS_DEG) ? LVEC_VAL_R_TORQUE : 0u;
-    inv |= (v->eps_orbit > LVEC_VAL_EPS_INV) ? LVEC_VAL_R_ORBIT : 0u;
-    deg |= (v->eps_orbit > LVEC_VAL_EPS_DEG) ? LVEC_VAL_R_ORBIT : 0u;
-    inv |= (v->eps_nut > LVEC_VAL_NUT_INV) ? LVEC_VAL_R_NUTATION : 0u;
-    deg |= (v->eps_nut > LVEC_VAL_NUT_DEG) ? LVEC_VAL_R_NUTATION : 0u;
-    inv |= (v->sep_margin < LVEC_VAL_SEP_INV) ? LVEC_VAL_R_SEPARATRIX : 0u;
-    deg |= (v->sep_margin < LVEC_VAL_SEP_DEG) ? LVEC_VAL_R_SEPARATRIX : 0u;
-    inv |= (v->W > LVEC_VAL_W_INV) ? wob : 0u;
-    if (v->c0 + v->c1 * h > lim) {
+    inv |= (m->eps_torque > LVEC_VAL_EPS_INV) ? LVEC_VAL_R_TORQUE : 0u;
+    deg |= (m->eps_torque > LVEC_VAL_EPS_DEG) ? LVEC_VAL_R_TORQUE : 0u;
+    inv |= (m->eps_orbit > LVEC_VAL_EPS_INV) ? LVEC_VAL_R_ORBIT : 0u;
+    deg |= (m->eps_orbit > LVEC_VAL_EPS_DEG) ? LVEC_VAL_R_ORBIT : 0u;
+    inv |= (m->eps_nut > LVEC_VAL_NUT_INV) ? LVEC_VAL_R_NUTATION : 0u;
+    deg |= (m->eps_nut > LVEC_VAL_NUT_DEG) ? LVEC_VAL_R_NUTATION : 0u;
+    inv |= (m->sep_margin < LVEC_VAL_SEP_INV) ? LVEC_VAL_R_SEPARATRIX : 0u;
+    deg |= (m->sep_margin < LVEC_VAL_SEP_DEG) ? LVEC_VAL_R_SEPARATRIX : 0u;
+    inv |= (m->W > LVEC_VAL_W_INV) ? wob : 0u;
+    if (core->c0 + core->c1 * h > lim) {
         /* the bound outgrows the first-order scale: blame the larger of its two parts, and
          * within the wobble the largest of its three lines */
-        deg |= (v->c1 * h > v->c0) ? LVEC_VAL_R_SECULAR : wob;
+        deg |= (core->c1 * h > core->c0) ? LVEC_VAL_R_SECULAR : wob;
     }
-    v->reasons |= inv | deg;
+    m->reasons |= inv | deg;
     if (inv != 0u) {
-        v->cls = (uint32_t)LVEC_INVALID;
-    } else if (v->reasons != 0u) {
-        v->cls = (uint32_t)LVEC_DEGRADED;
+        m->validity = (uint32_t)LVEC_INVALID;
+    } else if (m->reasons != 0u) {
+        m->validity = (uint32_t)LVEC_DEGRADED;
     } else {
-        v->cls = (uint32_t)LVEC_VALID;
+        m->validity = (uint32_t)LVEC_VALID;
     }
 }
 
-/* Indicators, class, reasons and the bound's constants of an anchor (inputs checked by the
- * build: moments in the domain, I_P and k_P of the principal frame, L, D, the polhode's t_nut
- * and F, kappa; cfg checked, its orbit used; a0, a1 the torque the build uses: cfg's, or
- * the estimator's in its place). */
+/*
+ * Indicators, class, reasons and the bound's constants of an anchor, written into the blocks
+ * of the state being built (the build calls this after its last check: nothing can fail
+ * after it): c0, c1 into the core, the indicators, class and reasons into the model block's
+ * telemetry. Inputs checked by the build: I_P and k_P the principal frame the polhode averages
+ * used (moments in the domain), L, D, the polhode's t_nut and F, kappa; cfg checked, its
+ * orbit used (cfg may be the model block's own copy: it is read before any write); a0, a1
+ * the torque the build uses: cfg's, or the estimator's in its place.
+ */
 static LVEC_COLD void lvec_validity_of(const lvec_real I_P[3], const lvec_real k_P[3], const lvec_cfg *cfg,
                                        lvec_real a0, lvec_real a1, lvec_real L, lvec_real D,
                                        lvec_real t_nut, lvec_real F, const lvec_kappa *kap,
-                                       lvec_validity *v)
+                                       lvec_core *core, lvec_model *m)
 {
     lvec_val_work w;
-    lvec_real Iz[3], g, eps_tr, kk;
+    lvec_real Iz[3], g, eps_tr, eps_ax, kk;
     const bool on_axis = lvec_val_axis(I_P, k_P, Iz);
     const lvec_real rp = cfg->p / (LVEC_R(1.0) + cfg->e);
     lvec_val_sort(Iz, &w);
@@ -342,11 +343,13 @@ static LVEC_COLD void lvec_validity_of(const lvec_real I_P[3], const lvec_real k
     /* orbit and torque at perihelion */
     g = cfg->r0 / rp;
     w.fl = (lvec_sqrt(cfg->mu / cfg->p) / cfg->p) * ((LVEC_R(1.0) + cfg->e) * (LVEC_R(1.0) + cfg->e));
+    /* the module's own rounding (docs/accuracy.md), before anything is written */
+    kk = lvec_abs(kap->k0) + lvec_abs(kap->k1);
     w.A0 = lvec_val_div(lvec_val_mul(lvec_val_mul(lvec_abs(a0), g), g), L);
     w.A1 = lvec_val_div(lvec_val_mul(lvec_val_mul(lvec_abs(a1), g), g), L);
     w.rate = lvec_val_min(w.A0 + w.A1, LVEC_VAL_BIG);
-    v->eps_torque = lvec_val_div(lvec_val_mul(w.rate, w.I3), L);
-    v->eps_orbit = lvec_val_div(w.fl * w.I3, L);
+    m->eps_torque = lvec_val_div(lvec_val_mul(w.rate, w.I3), L);
+    m->eps_orbit = lvec_val_div(w.fl * w.I3, L);
     w.wn = (t_nut > LVEC_R(0.0)) ? lvec_val_div(LVEC_2PI, t_nut) : LVEC_R(0.0);
     w.tr0 = LVEC_R(0.0);
     w.tr1 = LVEC_R(0.0);
@@ -355,48 +358,45 @@ static LVEC_COLD void lvec_validity_of(const lvec_real I_P[3], const lvec_real k
     w.rs0 = LVEC_R(0.0);
     w.rs1 = LVEC_R(0.0);
     w.form = -1;
-    v->eps_nut = LVEC_R(0.0);
-    v->res = LVEC_R(1.0);
-    v->sep_margin = LVEC_VAL_BIG;
-    v->reasons = on_axis ? 0u : LVEC_VAL_R_DOMAIN;
+    m->eps_nut = LVEC_R(0.0);
+    m->res = LVEC_R(1.0);
+    m->sep_margin = LVEC_VAL_BIG;
+    m->reasons = on_axis ? 0u : LVEC_VAL_R_DOMAIN;
     if (w.I1 < w.I2 && w.I2 < w.I3 && w.D == w.I2) {
         w.form = 3; /* on the separatrix (lvec_regime SEPARATRIX) */
     } else if (!(w.I3 > w.I1) || !(w.D > w.I1) || !(w.D < w.I3) || !(t_nut > LVEC_R(0.0))) {
         lvec_val_fixed(F, &w);
     } else {
-        lvec_val_circulating(&w, v);
+        lvec_val_circulating(&w, m);
     }
     if (w.form == 3) {
         /* on the separatrix: the averaged theory does not hold, no bound */
-        v->sep_margin = LVEC_R(0.0);
-        v->eps_ax = LVEC_R(0.0);
-        v->eps_res = LVEC_R(0.0);
-        v->W = LVEC_R(0.0);
-        v->S = LVEC_R(0.0);
-        v->c0 = LVEC_PI;
-        v->c1 = LVEC_R(0.0);
-        v->reasons |= LVEC_VAL_R_SEPARATRIX;
-        v->cls = (uint32_t)LVEC_INVALID;
+        m->sep_margin = LVEC_R(0.0);
+        m->eps_res = LVEC_R(0.0);
+        m->W = LVEC_R(0.0);
+        m->S = LVEC_R(0.0);
+        core->c0 = LVEC_PI;
+        core->c1 = LVEC_R(0.0);
+        m->reasons |= LVEC_VAL_R_SEPARATRIX;
+        m->validity = (uint32_t)LVEC_INVALID;
         return;
     }
     eps_tr = lvec_val_mul(w.A0, w.tr0) + lvec_val_mul(w.A1, w.tr1);
-    v->eps_ax = lvec_val_mul(w.A0, w.ax0) + lvec_val_mul(w.A1, w.ax1);
-    v->eps_res = lvec_val_mul(w.A0, w.rs0) + lvec_val_mul(w.A1, w.rs1);
-    v->W = eps_tr + v->eps_ax + v->eps_res;
+    eps_ax = lvec_val_mul(w.A0, w.ax0) + lvec_val_mul(w.A1, w.ax1);
+    m->eps_res = lvec_val_mul(w.A0, w.rs0) + lvec_val_mul(w.A1, w.rs1);
+    m->W = eps_tr + eps_ax + m->eps_res;
     /* secular strength: the lag of the body behind the moving L and the near-resonant lines
      * (every form); for F = 0 the nutation lines and the torque's tilt of l in the body */
-    v->S = lvec_val_mul(lvec_val_div(w.rate, w.fl),
-                        LVEC_VAL_LAG * lvec_val_div(w.rate, w.wp) + v->eps_res +
-                            ((w.form > 0) ? v->eps_ax + lvec_val_div(w.rate, w.wn) : LVEC_R(0.0)));
-    /* the module's own rounding (docs/accuracy.md) */
-    kk = lvec_abs(kap->k0) + lvec_abs(kap->k1);
-    v->c0 = lvec_val_min(LVEC_VAL_C0 * v->W + LVEC_VAL_NUM0 * (LVEC_R(0.5) * LVEC_EPS), LVEC_VAL_BIG);
-    v->c1 = lvec_val_min(LVEC_VAL_C1 * v->S + LVEC_VAL_NUM1 * (LVEC_R(0.5) * LVEC_EPS) * kk * kk, LVEC_VAL_BIG);
-    lvec_val_class(eps_tr, v);
+    m->S = lvec_val_mul(lvec_val_div(w.rate, w.fl),
+                        LVEC_VAL_LAG * lvec_val_div(w.rate, w.wp) + m->eps_res +
+                            ((w.form > 0) ? eps_ax + lvec_val_div(w.rate, w.wn) : LVEC_R(0.0)));
+    core->c0 = lvec_val_min(LVEC_VAL_C0 * m->W + LVEC_VAL_NUM0 * (LVEC_R(0.5) * LVEC_EPS), LVEC_VAL_BIG);
+    core->c1 = lvec_val_min(LVEC_VAL_C1 * m->S + LVEC_VAL_NUM1 * (LVEC_R(0.5) * LVEC_EPS) * kk * kk, LVEC_VAL_BIG);
+    lvec_val_class(eps_tr, eps_ax, core, m);
     if (!on_axis) {
         /* outside the calibrated domain: no bound is claimed */
-        v->c0 = LVEC_PI;
-        v->c1 = LVEC_R(0.0);
-        v->cls = (v->cls == (uint32_t)LVEC_INVALID) ? v->cls : (uint32_t)LVEC_DEGRADED;
+        core->c0 = LVEC_PI;
+        core->c1 = LVEC_R(0.0);
+        m->validity = (m->validity == (uint32_t)LVEC_INVALID) ? m->validity : (uint32_t)LVEC_DEGRADED;
     }
 }

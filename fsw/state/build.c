@@ -70,6 +70,8 @@ typedef struct {
     lvec_orbit orb;
     lvec_polhode ph;
     lvec_kappa kap;
+    lvec_real I_P[3]; /* [kg m^2] principal moments (model/principal.c), formed once per build */
+    lvec_real k_P[3]; /* [-] unit torque axis on those axes */
     int32_t rev0;    /* [rev] revolution of t0 */
     lvec_real nu0;   /* [rad] true anomaly at t0 */
     lvec_real c0[3]; /* [-] unit l at t0 in (tau, n, e_r) */
@@ -105,41 +107,22 @@ typedef struct {
 } lvec_torque;
 
 /* The principal frame of the configuration (LVEC_E_INERTIA,
- * LVEC_E_TRIANGLE for a tensor), then the polhode averages (LVEC_E_ENERGY). */
+ * LVEC_E_TRIANGLE for a tensor), kept in b for the validity step, then the
+ * polhode averages (LVEC_E_ENERGY). */
 static LVEC_COLD lvec_status lvec_build_polhode(const lvec_cfg *cfg, const lvec_prim *pr,
                                                 lvec_build_in *b)
 {
     lvec_principal pf;
-    const lvec_status rc = lvec_principal_of(cfg, &pf);
-    return (rc == LVEC_OK) ? lvec_polhode_avg(pf.I, pf.k, pr->L, pr->D, pr->cos_lk, cfg->sep_tol, &b->ph)
-                           : rc;
-}
-
-/* The first write of a build, after every check: the validity indicators, class and bound
- * (model/validity.c; cannot fail) into the core's c0, c1 and the model block's telemetry,
- * before the two blocks are completed and sealed. The principal frame is formed again here
- * (for principal body axes a copy), so that no check step's frame carries it. */
-static LVEC_COLD void lvec_validity_write(const lvec_cfg *cfg, const lvec_torque *tq, const lvec_prim *pr,
-                                          const lvec_build_in *b, lvec_core *core, lvec_model *m)
-{
-    lvec_principal pf;
-    lvec_validity v;
-    (void)lvec_principal_of(cfg, &pf); /* LVEC_OK: lvec_build_polhode has passed it */
-    /* the torque the build uses (the estimator's in place of cfg's: lvec_*_est_state) */
-    lvec_validity_of(pf.I, pf.k, cfg, (tq != NULL) ? tq->a0 : cfg->a0, (tq != NULL) ? tq->a1 : cfg->a1,
-                     pr->L, pr->D, b->ph.t_nut, b->ph.F, &b->kap, &v);
-    core->c0 = v.c0;
-    core->c1 = v.c1;
-    m->eps_torque = v.eps_torque;
-    m->eps_orbit = v.eps_orbit;
-    m->eps_nut = v.eps_nut;
-    m->eps_res = v.eps_res;
-    m->res = v.res;
-    m->sep_margin = v.sep_margin;
-    m->W = v.W;
-    m->S = v.S;
-    m->validity = v.cls;
-    m->reasons = v.reasons;
+    lvec_status rc = lvec_principal_of(cfg, &pf);
+    int i;
+    if (rc == LVEC_OK) {
+        for (i = 0; i < 3; i++) { /* bound: 3 */
+            b->I_P[i] = pf.I[i];
+            b->k_P[i] = pf.k[i];
+        }
+        rc = lvec_polhode_avg(b->I_P, b->k_P, pr->L, pr->D, pr->cos_lk, cfg->sep_tol, &b->ph);
+    }
+    return rc;
 }
 
 /* The checks of a build after the polhode averages: the orbit, kappa of the
@@ -283,7 +266,12 @@ static lvec_status lvec_build_torque(lvec_state_impl *s, const lvec_cfg *cfg, co
         return rc;
     }
 #endif
-    lvec_validity_write(cfg, tq, pr, &b, &s->core, &s->model);
+    /* the first write, after every check: the validity indicators, class and bound (model/
+     * validity.c; cannot fail) into the core's c0, c1 and the model block's telemetry, from
+     * the principal frame of the polhode step and the torque the build uses (the estimator's
+     * in place of cfg's: lvec_*_est_state); then the two blocks are completed and sealed */
+    lvec_validity_of(b.I_P, b.k_P, cfg, (tq != NULL) ? tq->a0 : cfg->a0, (tq != NULL) ? tq->a1 : cfg->a1,
+                     pr->L, pr->D, b.ph.t_nut, b.ph.F, &b.kap, &s->core, &s->model);
     lvec_core_write(cfg, &b, flags, &s->core);
     lvec_model_write(cfg, tq, pr, &b, period_nu, &s->model);
     return LVEC_OK;
