@@ -103,7 +103,9 @@ typedef struct {
     lvec_real I1, I2, I3;      /* [kg m^2] sorted moments */
     lvec_real L, D;            /* [kg m^2/s], [kg m^2] (D clamped to [I1, I3]) */
     lvec_real A0, A1, rate;    /* [rad/s] torque rates at perihelion: a0, a1 and their sum */
-    lvec_real fl;              /* [rad/s] orbit rate at perihelion: the detuning floor */
+    lvec_real fl;              /* [rad/s] orbit rate at perihelion: the detuning floor; over the
+                                * domain (mu >= 1e-6, p <= 1e15) >= 3.1e-26, so x / max(d, fl) for
+                                * x <= 1 stays below LVEC_VAL_BIG: a plain division */
     lvec_real wp, wn;          /* [rad/s] precession and nutation rates (wn 0: none) */
     lvec_real tr0, tr1, ax0, ax1, rs0, rs1; /* [s] lines per unit torque rate, a0 and a1 */
     uint32_t zs;               /* sorted position of k's axis (ties low) */
@@ -150,10 +152,12 @@ static void lvec_val_sort(const lvec_real Iz[3], lvec_val_work *w)
     }
 }
 
-/* l fixed in the body (sphere, pure spin, on an equal pair): rigid rotation about l, one line. */
+/* l fixed in the body (sphere, pure spin, on an equal pair): rigid rotation about l, one line.
+ * D clamped to [I1, I3] (the polhode snaps a D outside by rounding). */
 static void lvec_val_fixed(lvec_real F, lvec_val_work *w)
 {
     const lvec_real c = lvec_abs(F), sn = lvec_sqrt(lvec_val_max(LVEC_R(0.0), LVEC_R(1.0) - c * c));
+    w->D = lvec_val_min(lvec_val_max(w->D, w->I1), w->I3);
     w->wp = w->L / w->D;
     w->tr0 = sn / w->wp;
     w->tr1 = (c * sn + LVEC_R(0.5) * sn * sn) / w->wp;
@@ -167,7 +171,10 @@ typedef struct {
 /* The lines of the dn form (k circulates: l.k = a dn): the transverse lines wp + j wn, the
  * axial wobble, and the nearest resonant lines wp - j wn (j = 1..3) and, with a1, 2 wp - j wn
  * (j = 1..5): within each family the bound is the same, so the largest is at the integer j
- * nearest wp/wn (2 wp/wn), clipped to the family's range. Returns the smallest detuning. */
+ * nearest wp/wn (2 wp/wn), clipped to the family's range. The a1 lines only where the a1 rate
+ * is not zero (else they stay 0: they would be multiplied by 0). The resonant lines divide
+ * numerators <= 1 by at least the orbit rate: no saturation (lvec_val_work). Returns the
+ * smallest detuning. */
 static lvec_real lvec_val_dn(const lvec_val_circ *g, lvec_val_work *w)
 {
     const lvec_real a2 = lvec_val_min((g->Ic / w->D) * (g->dof / g->e31), LVEC_R(1.0));
@@ -178,51 +185,55 @@ static lvec_real lvec_val_dn(const lvec_val_circ *g, lvec_val_work *w)
                                            (g->Q / (LVEC_R(1.0) + g->Q)), w->wn);
     const lvec_real x1 = lvec_val_min(LVEC_R(1.0), LVEC_R(0.5) * (lvec_val_mul(smax, psi) + LVEC_R(0.5) * (smax - smin)));
     const lvec_real rr = lvec_val_div(w->wp, w->wn);
-    const lvec_real h1 = rr + LVEC_R(0.5), h2 = LVEC_R(2.0) * rr + LVEC_R(0.5); /* rounded below */
-    lvec_real d, e, jr1 = LVEC_R(3.0), jr2 = LVEC_R(5.0);
+    const lvec_real h1 = rr + LVEC_R(0.5); /* rounded below */
+    lvec_real d, dfl, jr1 = LVEC_R(3.0);
     if (rr < LVEC_R(3.5)) {
         jr1 = lvec_val_max(LVEC_R(1.0), (lvec_real)(int32_t)h1);
     }
-    if (rr < LVEC_R(2.75)) {
-        jr2 = lvec_val_max(LVEC_R(1.0), (lvec_real)(int32_t)h2);
-    }
     d = lvec_abs(w->wp - jr1 * w->wn);
-    e = lvec_abs(LVEC_R(2.0) * w->wp - jr2 * w->wn);
+    dfl = lvec_val_max(d, w->fl);
     w->tr0 = smax / w->wp;
-    w->tr1 = (a * smax + LVEC_R(0.5) * smax * smax) / w->wp;
     w->ax0 = lvec_val_div(LVEC_VAL_DN_AX * a * (LVEC_R(1.0) - sm1), w->wn);
-    w->ax1 = lvec_val_div(LVEC_VAL_DN_AX * LVEC_R(0.5) * a2 * (LVEC_R(1.0) - g->m1), w->wn);
-    w->rs0 = lvec_val_div(x1, lvec_val_max(d, w->fl));
-    w->rs1 = lvec_val_max(lvec_val_div(a * x1, lvec_val_max(d, w->fl)),
-                          lvec_val_div(lvec_val_min(LVEC_R(1.0), LVEC_R(2.0) * x1), lvec_val_max(e, w->fl)));
-    return (w->A1 > LVEC_R(0.0)) ? lvec_val_min(d, LVEC_R(0.5) * e) : d;
+    w->rs0 = x1 / dfl;
+    if (w->A1 > LVEC_R(0.0)) {
+        const lvec_real h2 = LVEC_R(2.0) * rr + LVEC_R(0.5); /* rounded below */
+        lvec_real e, jr2 = LVEC_R(5.0);
+        if (rr < LVEC_R(2.75)) {
+            jr2 = lvec_val_max(LVEC_R(1.0), (lvec_real)(int32_t)h2);
+        }
+        e = lvec_abs(LVEC_R(2.0) * w->wp - jr2 * w->wn);
+        w->tr1 = (a * smax + LVEC_R(0.5) * smax * smax) / w->wp;
+        w->ax1 = lvec_val_div(LVEC_VAL_DN_AX * LVEC_R(0.5) * a2 * (LVEC_R(1.0) - g->m1), w->wn);
+        w->rs1 = lvec_val_max((a * x1) / dfl, lvec_val_min(LVEC_R(1.0), LVEC_R(2.0) * x1) / lvec_val_max(e, w->fl));
+        d = lvec_val_min(d, LVEC_R(0.5) * e);
+    }
+    return d;
 }
 
 /* The lines of the F = 0 forms (l.k = a cn or a sn: odd lines of wn): k's transverse lines
- * wp + j wn, j odd; k k^T's lines: l.k g at wp + even j wn, g^2 at 2 wp + even j wn.
+ * wp + j wn, j odd; k k^T's lines: l.k g at wp + even j wn, g^2 at 2 wp + even j wn (the a1
+ * lines, only where the a1 rate is not zero; the resonant lines as in lvec_val_dn).
  * Returns the smallest detuning. */
 static lvec_real lvec_val_cnsn(const lvec_val_circ *g, lvec_val_work *w)
 {
     const lvec_real wp = w->wp, wn = w->wn, fl = w->fl;
     const lvec_real d1 = lvec_abs(wp - wn), d3 = lvec_abs(wp - LVEC_R(3.0) * wn);
-    const lvec_real d2l = lvec_abs(wp - LVEC_R(2.0) * wn);
-    const lvec_real e2 = lvec_abs(LVEC_R(2.0) * wp - LVEC_R(2.0) * wn), e4 = lvec_abs(LVEC_R(2.0) * wp - LVEC_R(4.0) * wn);
     const lvec_real a2 = lvec_val_min((w->form == 1) ? (g->Io / w->D) * (g->dc / g->e31)
                                                      : (w->I2 / w->D) * (g->dc / g->ecm),
                                       LVEC_R(1.0));
     const lvec_real a = lvec_sqrt(a2);
     lvec_real dmin = lvec_val_min(d1, d3);
     w->tr0 = LVEC_R(1.0) / (wp + wn);
-    w->tr1 = LVEC_R(0.5) * a * (LVEC_R(1.0) / wp + LVEC_R(1.0) / (wp + LVEC_R(2.0) * wn)) + LVEC_R(0.25) / wp +
-             LVEC_R(1.0) / (LVEC_R(2.0) * wp + LVEC_R(2.0) * wn);
     w->ax0 = lvec_val_div(LVEC_VAL_CN_AX * a, wn);
-    w->ax1 = lvec_val_div(LVEC_VAL_CN_AX * LVEC_R(0.25) * a2, wn);
-    w->rs0 = lvec_val_max(lvec_val_div(LVEC_R(1.0), lvec_val_max(d1, fl)),
-                          lvec_val_div(LVEC_R(0.2), lvec_val_max(d3, fl)));
-    w->rs1 = lvec_val_max(lvec_val_div(LVEC_R(0.5) * a, lvec_val_max(d2l, fl)),
-                          lvec_val_max(lvec_val_div(LVEC_R(1.0), lvec_val_max(e2, fl)),
-                                       lvec_val_div(LVEC_R(0.4), lvec_val_max(e4, fl))));
+    w->rs0 = lvec_val_max(LVEC_R(1.0) / lvec_val_max(d1, fl), LVEC_R(0.2) / lvec_val_max(d3, fl));
     if (w->A1 > LVEC_R(0.0)) {
+        const lvec_real d2l = lvec_abs(wp - LVEC_R(2.0) * wn);
+        const lvec_real e2 = lvec_abs(LVEC_R(2.0) * wp - LVEC_R(2.0) * wn), e4 = lvec_abs(LVEC_R(2.0) * wp - LVEC_R(4.0) * wn);
+        w->tr1 = LVEC_R(0.5) * a * (LVEC_R(1.0) / wp + LVEC_R(1.0) / (wp + LVEC_R(2.0) * wn)) + LVEC_R(0.25) / wp +
+                 LVEC_R(1.0) / (LVEC_R(2.0) * wp + LVEC_R(2.0) * wn);
+        w->ax1 = lvec_val_div(LVEC_VAL_CN_AX * LVEC_R(0.25) * a2, wn);
+        w->rs1 = lvec_val_max((LVEC_R(0.5) * a) / lvec_val_max(d2l, fl),
+                              lvec_val_max(LVEC_R(1.0) / lvec_val_max(e2, fl), LVEC_R(0.4) / lvec_val_max(e4, fl)));
         dmin = lvec_val_min(dmin, lvec_val_min(d2l, LVEC_R(0.5) * lvec_val_min(e2, e4)));
     }
     return dmin;
@@ -251,7 +262,7 @@ static lvec_real lvec_val_sep(const lvec_val_circ *g, const lvec_val_work *w)
 
 /* A circulating polhode (I1 < D < I3, t_nut > 0): precession, nutation, lines, separatrix
  * (eps_nut, res and sep_margin into the model block). */
-static void lvec_val_circulating(lvec_val_work *w, lvec_model *m)
+static void lvec_val_circulating(lvec_real t_nut, lvec_val_work *w, lvec_model *m)
 {
     const bool amax = w->D > w->I2;
     const uint32_t c = amax ? 2u : 0u;
@@ -269,6 +280,7 @@ static void lvec_val_circulating(lvec_val_work *w, lvec_model *m)
      * pair at the circulation end would put D at the end point, l fixed in the body) */
     g.m1 = lvec_val_min(LVEC_R(1.0), (g.d2 / g.dof) * (g.e31 / g.ecm));
     g.Q = (g.Ic / g.Io) * (g.eom / g.ecm);
+    w->wn = lvec_val_div(LVEC_2PI, t_nut);
     w->wp = w->L / g.Ic + w->L * (LVEC_R(1.0) / g.Io - LVEC_R(1.0) / g.Ic) * lvec_val_mean_inv(g.Q, g.m1);
     /* between |L|/Imax and |L|/Imin, also where the sum cancels in rounding (Imax/Imin ~ 1/eps) */
     w->wp = lvec_val_min(lvec_val_max(w->wp, w->L / w->I3), w->L / w->I1);
@@ -283,31 +295,48 @@ static void lvec_val_circulating(lvec_val_work *w, lvec_model *m)
     m->sep_margin = lvec_val_sep(&g, w);
 }
 
+/* The largest of the three wobble terms names the wobble's reason. */
+static uint32_t lvec_val_wobble(lvec_real eps_tr, lvec_real eps_ax, lvec_real eps_res)
+{
+    return (eps_res > eps_ax && eps_res > eps_tr) ? LVEC_VAL_R_RESONANCE
+                                                  : ((eps_ax > eps_tr) ? LVEC_VAL_R_SLOWNUT : LVEC_VAL_R_TORQUE);
+}
+
 /* The class from the indicators (the model block's, c0 and c1 in the core; eps_tr, eps_ax the
  * transverse and axial wobble): INVALID where an assumption fails outright, DEGRADED where it
  * holds only marginally or the bound over LVEC_VAL_H_REF orbits exceeds the first-order scale.
- * Into m->reasons (added to the bits already there) and m->validity. */
+ * Into m->reasons (added to the bits already there) and m->validity. Each INVALID threshold
+ * lies beyond its DEGRADED one, so it is tested only where that one holds. */
 static void lvec_val_class(lvec_real eps_tr, lvec_real eps_ax, const lvec_core *core, lvec_model *m)
 {
     const lvec_real h = LVEC_2PI * LVEC_VAL_H_REF, eps = lvec_val_max(m->eps_torque, m->eps_orbit);
     const lvec_real lim = lvec_val_min(LVEC_VAL_B_EPS * eps, LVEC_VAL_B_ABS);
-    const uint32_t wob = (m->eps_res > eps_ax && m->eps_res > eps_tr)
-                             ? LVEC_VAL_R_RESONANCE
-                             : ((eps_ax > eps_tr) ? LVEC_VAL_R_SLOWNUT : LVEC_VAL_R_TORQUE);
+    const bool wide = m->W > LVEC_VAL_W_INV, over = core->c0 + core->c1 * h > lim;
     uint32_t inv = 0u, deg = 0u;
-    inv |= (m->eps_torque > LVEC_VAL_EPS_INV) ? LVEC_VAL_R_TORQUE : 0u;
-    deg |= (m->eps_torque > LVEC_VAL_EPS_DEG) ? LVEC_VAL_R_TORQUE : 0u;
-    inv |= (m->eps_orbit > LVEC_VAL_EPS_INV) ? LVEC_VAL_R_ORBIT : 0u;
-    deg |= (m->eps_orbit > LVEC_VAL_EPS_DEG) ? LVEC_VAL_R_ORBIT : 0u;
-    inv |= (m->eps_nut > LVEC_VAL_NUT_INV) ? LVEC_VAL_R_NUTATION : 0u;
-    deg |= (m->eps_nut > LVEC_VAL_NUT_DEG) ? LVEC_VAL_R_NUTATION : 0u;
-    inv |= (m->sep_margin < LVEC_VAL_SEP_INV) ? LVEC_VAL_R_SEPARATRIX : 0u;
-    deg |= (m->sep_margin < LVEC_VAL_SEP_DEG) ? LVEC_VAL_R_SEPARATRIX : 0u;
-    inv |= (m->W > LVEC_VAL_W_INV) ? wob : 0u;
-    if (core->c0 + core->c1 * h > lim) {
-        /* the bound outgrows the first-order scale: blame the larger of its two parts, and
-         * within the wobble the largest of its three lines */
-        deg |= (core->c1 * h > core->c0) ? LVEC_VAL_R_SECULAR : wob;
+    if (m->eps_torque > LVEC_VAL_EPS_DEG) {
+        deg |= LVEC_VAL_R_TORQUE;
+        inv |= (m->eps_torque > LVEC_VAL_EPS_INV) ? LVEC_VAL_R_TORQUE : 0u;
+    }
+    if (m->eps_orbit > LVEC_VAL_EPS_DEG) {
+        deg |= LVEC_VAL_R_ORBIT;
+        inv |= (m->eps_orbit > LVEC_VAL_EPS_INV) ? LVEC_VAL_R_ORBIT : 0u;
+    }
+    if (m->eps_nut > LVEC_VAL_NUT_DEG) {
+        deg |= LVEC_VAL_R_NUTATION;
+        inv |= (m->eps_nut > LVEC_VAL_NUT_INV) ? LVEC_VAL_R_NUTATION : 0u;
+    }
+    if (m->sep_margin < LVEC_VAL_SEP_DEG) {
+        deg |= LVEC_VAL_R_SEPARATRIX;
+        inv |= (m->sep_margin < LVEC_VAL_SEP_INV) ? LVEC_VAL_R_SEPARATRIX : 0u;
+    }
+    if (wide || over) {
+        const uint32_t wob = lvec_val_wobble(eps_tr, eps_ax, m->eps_res);
+        inv |= wide ? wob : 0u;
+        if (over) {
+            /* the bound outgrows the first-order scale: blame the larger of its two parts, and
+             * within the wobble the largest of its three lines */
+            deg |= (core->c1 * h > core->c0) ? LVEC_VAL_R_SECULAR : wob;
+        }
     }
     m->reasons |= inv | deg;
     if (inv != 0u) {
@@ -334,23 +363,23 @@ static LVEC_COLD void lvec_validity_of(const lvec_real I_P[3], const lvec_real k
                                        lvec_core *core, lvec_model *m)
 {
     lvec_val_work w;
-    lvec_real Iz[3], g, eps_tr, eps_ax, kk;
+    lvec_real Iz[3], g, eps_tr, eps_ax, eps_res, kk;
     const bool on_axis = lvec_val_axis(I_P, k_P, Iz);
     const lvec_real rp = cfg->p / (LVEC_R(1.0) + cfg->e);
     lvec_val_sort(Iz, &w);
     w.L = L;
-    w.D = lvec_val_min(lvec_val_max(D, w.I1), w.I3);
+    w.D = D;
     /* orbit and torque at perihelion */
     g = cfg->r0 / rp;
     w.fl = (lvec_sqrt(cfg->mu / cfg->p) / cfg->p) * ((LVEC_R(1.0) + cfg->e) * (LVEC_R(1.0) + cfg->e));
     /* the module's own rounding (docs/accuracy.md), before anything is written */
     kk = lvec_abs(kap->k0) + lvec_abs(kap->k1);
     w.A0 = lvec_val_div(lvec_val_mul(lvec_val_mul(lvec_abs(a0), g), g), L);
-    w.A1 = lvec_val_div(lvec_val_mul(lvec_val_mul(lvec_abs(a1), g), g), L);
+    w.A1 = (a1 != LVEC_R(0.0)) ? lvec_val_div(lvec_val_mul(lvec_val_mul(lvec_abs(a1), g), g), L) : LVEC_R(0.0);
     w.rate = lvec_val_min(w.A0 + w.A1, LVEC_VAL_BIG);
     m->eps_torque = lvec_val_div(lvec_val_mul(w.rate, w.I3), L);
     m->eps_orbit = lvec_val_div(w.fl * w.I3, L);
-    w.wn = (t_nut > LVEC_R(0.0)) ? lvec_val_div(LVEC_2PI, t_nut) : LVEC_R(0.0);
+    w.wn = LVEC_R(0.0);
     w.tr0 = LVEC_R(0.0);
     w.tr1 = LVEC_R(0.0);
     w.ax0 = LVEC_R(0.0);
@@ -362,12 +391,14 @@ static LVEC_COLD void lvec_validity_of(const lvec_real I_P[3], const lvec_real k
     m->res = LVEC_R(1.0);
     m->sep_margin = LVEC_VAL_BIG;
     m->reasons = on_axis ? 0u : LVEC_VAL_R_DOMAIN;
-    if (w.I1 < w.I2 && w.I2 < w.I3 && w.D == w.I2) {
+    /* the polhode sets t_nut > 0 only where l circulates with D strictly inside (I1, I3), not
+     * snapped and not on the separatrix (model/polhode.c): there D is the caller's D */
+    if (t_nut > LVEC_R(0.0)) {
+        lvec_val_circulating(t_nut, &w, m);
+    } else if (w.I1 < w.I2 && w.I2 < w.I3 && w.D == w.I2) {
         w.form = 3; /* on the separatrix (lvec_regime SEPARATRIX) */
-    } else if (!(w.I3 > w.I1) || !(w.D > w.I1) || !(w.D < w.I3) || !(t_nut > LVEC_R(0.0))) {
-        lvec_val_fixed(F, &w);
     } else {
-        lvec_val_circulating(&w, m);
+        lvec_val_fixed(F, &w);
     }
     if (w.form == 3) {
         /* on the separatrix: the averaged theory does not hold, no bound */
@@ -381,14 +412,20 @@ static LVEC_COLD void lvec_validity_of(const lvec_real I_P[3], const lvec_real k
         m->validity = (uint32_t)LVEC_INVALID;
         return;
     }
-    eps_tr = lvec_val_mul(w.A0, w.tr0) + lvec_val_mul(w.A1, w.tr1);
-    eps_ax = lvec_val_mul(w.A0, w.ax0) + lvec_val_mul(w.A1, w.ax1);
-    m->eps_res = lvec_val_mul(w.A0, w.rs0) + lvec_val_mul(w.A1, w.rs1);
-    m->W = eps_tr + eps_ax + m->eps_res;
+    eps_tr = lvec_val_mul(w.A0, w.tr0);
+    eps_ax = lvec_val_mul(w.A0, w.ax0);
+    eps_res = lvec_val_mul(w.A0, w.rs0);
+    if (w.A1 > LVEC_R(0.0)) { /* else the a1 terms are 0 */
+        eps_tr += lvec_val_mul(w.A1, w.tr1);
+        eps_ax += lvec_val_mul(w.A1, w.ax1);
+        eps_res += lvec_val_mul(w.A1, w.rs1);
+    }
+    m->eps_res = eps_res;
+    m->W = eps_tr + eps_ax + eps_res;
     /* secular strength: the lag of the body behind the moving L and the near-resonant lines
      * (every form); for F = 0 the nutation lines and the torque's tilt of l in the body */
     m->S = lvec_val_mul(lvec_val_div(w.rate, w.fl),
-                        LVEC_VAL_LAG * lvec_val_div(w.rate, w.wp) + m->eps_res +
+                        LVEC_VAL_LAG * lvec_val_div(w.rate, w.wp) + eps_res +
                             ((w.form > 0) ? eps_ax + lvec_val_div(w.rate, w.wn) : LVEC_R(0.0)));
     core->c0 = lvec_val_min(LVEC_VAL_C0 * m->W + LVEC_VAL_NUM0 * (LVEC_R(0.5) * LVEC_EPS), LVEC_VAL_BIG);
     core->c1 = lvec_val_min(LVEC_VAL_C1 * m->S + LVEC_VAL_NUM1 * (LVEC_R(0.5) * LVEC_EPS) * kk * kk, LVEC_VAL_BIG);
