@@ -8,8 +8,9 @@
  * reference of the study these values are checked against).
  *
  * Computed once per build (init, re-anchor, restore) from what the module
- * knows: the principal moments and the torque axis on them, |L|, D, the
- * polhode's t_nut and F, the torque coefficients, the orbit and kappa.
+ * knows: the principal moments and the torque axis on them (the build's
+ * principal frame, formed once), |L|, D, the polhode's t_nut, F and 1 - k^2,
+ * the torque coefficients, the orbit and kappa.
  *
  * Domain of the calibration: the study's bodies have the torque axis k on a
  * principal axis (k = body z of principal body axes, any ordering of the
@@ -112,44 +113,37 @@ typedef struct {
     int form;                  /* -1 l fixed in the body, 0 dn (k circulates), 1 cn, 2 sn */
 } lvec_val_work;
 
-/* The principal axis nearest k (largest |k_i|, the first of equals) and whether k lies on it;
- * the moments with that axis last. */
-static bool lvec_val_axis(const lvec_real I_P[3], const lvec_real k_P[3], lvec_real Iz[3])
+/* The principal axis nearest k (largest |k_i|, the first of equals): the sorted moments (three
+ * compare-exchanges) and that axis's sorted position (ties low) into w; true if k lies on it. */
+static bool lvec_val_axis(const lvec_real I_P[3], const lvec_real k_P[3], lvec_val_work *w)
 {
     const lvec_real a0 = lvec_abs(k_P[0]), a1 = lvec_abs(k_P[1]), a2 = lvec_abs(k_P[2]);
-    uint32_t z = 2u;
-    lvec_real off;
+    lvec_real a, b, c, t, off;
     if (a0 > a1 && a0 > a2) {
-        z = 0u;
+        a = I_P[1];
+        b = I_P[2];
+        c = I_P[0];
+        off = lvec_val_max(a1, a2);
     } else if (a1 > a2) {
-        z = 1u;
+        a = I_P[2];
+        b = I_P[0];
+        c = I_P[1];
+        off = lvec_val_max(a2, a0);
     } else {
-        /* k nearest principal axis 3 */
+        a = I_P[0];
+        b = I_P[1];
+        c = I_P[2];
+        off = lvec_val_max(a0, a1);
     }
-    Iz[0] = I_P[(z + 1u) % 3u];
-    Iz[1] = I_P[(z + 2u) % 3u];
-    Iz[2] = I_P[z];
-    off = lvec_val_max(lvec_abs(k_P[(z + 1u) % 3u]), lvec_abs(k_P[(z + 2u) % 3u]));
-    return off <= LVEC_VAL_AXIS_TOL;
-}
-
-/* Sort the moments (three compare-exchanges) and find k's sorted position, ties low. */
-static void lvec_val_sort(const lvec_real Iz[3], lvec_val_work *w)
-{
-    lvec_real a = Iz[0], b = Iz[1], c = Iz[2], t;
+    /* c: the moment of k's axis */
+    w->zs = ((a < c) ? 1u : 0u) + ((b < c) ? 1u : 0u);
     if (a > b) { t = a; a = b; b = t; }
     if (b > c) { t = b; b = c; c = t; }
     if (a > b) { t = a; a = b; b = t; }
     w->I1 = a;
     w->I2 = b;
     w->I3 = c;
-    w->zs = 0u;
-    if (Iz[0] < Iz[2]) {
-        w->zs++;
-    }
-    if (Iz[1] < Iz[2]) {
-        w->zs++;
-    }
+    return off <= LVEC_VAL_AXIS_TOL;
 }
 
 /* l fixed in the body (sphere, pure spin, on an equal pair): rigid rotation about l, one line.
@@ -261,8 +255,9 @@ static lvec_real lvec_val_sep(const lvec_val_circ *g, const lvec_val_work *w)
 }
 
 /* A circulating polhode (I1 < D < I3, t_nut > 0): precession, nutation, lines, separatrix
- * (eps_nut, res and sep_margin into the model block). */
-static void lvec_val_circulating(lvec_real t_nut, lvec_val_work *w, lvec_model *m)
+ * (eps_nut, res and sep_margin into the model block). The polhode's own 1 - k^2 (ph->m1: the
+ * same moments and D, the same formula). */
+static void lvec_val_circulating(const lvec_polhode *ph, lvec_val_work *w, lvec_model *m)
 {
     const bool amax = w->D > w->I2;
     const uint32_t c = amax ? 2u : 0u;
@@ -277,10 +272,11 @@ static void lvec_val_circulating(lvec_real t_nut, lvec_val_work *w, lvec_model *
     g.d2 = lvec_abs(w->D - w->I2);
     g.e31 = w->I3 - w->I1;
     /* d2 > 0 (D = I2 is the separatrix, handled by the caller), dof > 0 and ecm > 0 (an equal
-     * pair at the circulation end would put D at the end point, l fixed in the body) */
-    g.m1 = lvec_val_min(LVEC_R(1.0), (g.d2 / g.dof) * (g.e31 / g.ecm));
+     * pair at the circulation end would put D at the end point, l fixed in the body): the
+     * polhode's m1 = (d2 / dof) (e31 / ecm), at most 1 */
+    g.m1 = ph->m1;
     g.Q = (g.Ic / g.Io) * (g.eom / g.ecm);
-    w->wn = lvec_val_div(LVEC_2PI, t_nut);
+    w->wn = lvec_val_div(LVEC_2PI, ph->t_nut);
     w->wp = w->L / g.Ic + w->L * (LVEC_R(1.0) / g.Io - LVEC_R(1.0) / g.Ic) * lvec_val_mean_inv(g.Q, g.m1);
     /* between |L|/Imax and |L|/Imin, also where the sum cancels in rounding (Imax/Imin ~ 1/eps) */
     w->wp = lvec_val_min(lvec_val_max(w->wp, w->L / w->I3), w->L / w->I1);
@@ -353,29 +349,30 @@ static void lvec_val_class(lvec_real eps_tr, lvec_real eps_ax, const lvec_core *
  * of the state being built (the build calls this after its last check: nothing can fail
  * after it): c0, c1 into the core, the indicators, class and reasons into the model block's
  * telemetry. Inputs checked by the build: I_P and k_P the principal frame the polhode averages
- * used (moments in the domain), L, D, the polhode's t_nut and F, kappa; cfg checked, its
+ * ph used (moments in the domain), the anchor's |L| and D in pr, kappa; cfg checked, its
  * orbit used (cfg may be the model block's own copy: it is read before any write); a0, a1
  * the torque the build uses: cfg's, or the estimator's in its place.
  */
 static LVEC_COLD void lvec_validity_of(const lvec_real I_P[3], const lvec_real k_P[3], const lvec_cfg *cfg,
-                                       lvec_real a0, lvec_real a1, lvec_real L, lvec_real D,
-                                       lvec_real t_nut, lvec_real F, const lvec_kappa *kap,
-                                       lvec_core *core, lvec_model *m)
+                                       lvec_real a0, lvec_real a1, const lvec_prim *pr,
+                                       const lvec_polhode *ph, const lvec_kappa *kap, lvec_core *core,
+                                       lvec_model *m)
 {
+    const lvec_real L = pr->L;
     lvec_val_work w;
-    lvec_real Iz[3], g, eps_tr, eps_ax, eps_res, kk;
-    const bool on_axis = lvec_val_axis(I_P, k_P, Iz);
+    lvec_real g, eps_tr, eps_ax, eps_res, kk;
+    const bool on_axis = lvec_val_axis(I_P, k_P, &w);
     const lvec_real rp = cfg->p / (LVEC_R(1.0) + cfg->e);
-    lvec_val_sort(Iz, &w);
     w.L = L;
-    w.D = D;
+    w.D = pr->D;
     /* orbit and torque at perihelion */
     g = cfg->r0 / rp;
     w.fl = (lvec_sqrt(cfg->mu / cfg->p) / cfg->p) * ((LVEC_R(1.0) + cfg->e) * (LVEC_R(1.0) + cfg->e));
     /* the module's own rounding (docs/accuracy.md), before anything is written */
     kk = lvec_abs(kap->k0) + lvec_abs(kap->k1);
-    w.A0 = lvec_val_div(lvec_val_mul(lvec_val_mul(lvec_abs(a0), g), g), L);
-    w.A1 = (a1 != LVEC_R(0.0)) ? lvec_val_div(lvec_val_mul(lvec_val_mul(lvec_abs(a1), g), g), L) : LVEC_R(0.0);
+    /* |a| <= 1e3 and g <= 2e15 over the domain: |a| g < 2e18 needs no saturation */
+    w.A0 = lvec_val_div(lvec_val_mul(lvec_abs(a0) * g, g), L);
+    w.A1 = (a1 != LVEC_R(0.0)) ? lvec_val_div(lvec_val_mul(lvec_abs(a1) * g, g), L) : LVEC_R(0.0);
     w.rate = lvec_val_min(w.A0 + w.A1, LVEC_VAL_BIG);
     m->eps_torque = lvec_val_div(lvec_val_mul(w.rate, w.I3), L);
     m->eps_orbit = lvec_val_div(w.fl * w.I3, L);
@@ -393,12 +390,12 @@ static LVEC_COLD void lvec_validity_of(const lvec_real I_P[3], const lvec_real k
     m->reasons = on_axis ? 0u : LVEC_VAL_R_DOMAIN;
     /* the polhode sets t_nut > 0 only where l circulates with D strictly inside (I1, I3), not
      * snapped and not on the separatrix (model/polhode.c): there D is the caller's D */
-    if (t_nut > LVEC_R(0.0)) {
-        lvec_val_circulating(t_nut, &w, m);
+    if (ph->t_nut > LVEC_R(0.0)) {
+        lvec_val_circulating(ph, &w, m);
     } else if (w.I1 < w.I2 && w.I2 < w.I3 && w.D == w.I2) {
         w.form = 3; /* on the separatrix (lvec_regime SEPARATRIX) */
     } else {
-        lvec_val_fixed(F, &w);
+        lvec_val_fixed(ph->F, &w);
     }
     if (w.form == 3) {
         /* on the separatrix: the averaged theory does not hold, no bound */

@@ -270,8 +270,8 @@ static lvec_status lvec_build_torque(lvec_state_impl *s, const lvec_cfg *cfg, co
      * validity.c; cannot fail) into the core's c0, c1 and the model block's telemetry, from
      * the principal frame of the polhode step and the torque the build uses (the estimator's
      * in place of cfg's: lvec_*_est_state); then the two blocks are completed and sealed */
-    lvec_validity_of(b.I_P, b.k_P, cfg, (tq != NULL) ? tq->a0 : cfg->a0, (tq != NULL) ? tq->a1 : cfg->a1,
-                     pr->L, pr->D, b.ph.t_nut, b.ph.F, &b.kap, &s->core, &s->model);
+    lvec_validity_of(b.I_P, b.k_P, cfg, (tq != NULL) ? tq->a0 : cfg->a0, (tq != NULL) ? tq->a1 : cfg->a1, pr,
+                     &b.ph, &b.kap, &s->core, &s->model);
     lvec_core_write(cfg, &b, flags, &s->core);
     lvec_model_write(cfg, tq, pr, &b, period_nu, &s->model);
     return LVEC_OK;
