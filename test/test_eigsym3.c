@@ -206,7 +206,7 @@ static void test_principal_frame(void **unused)
         rand_rot(R);
         tensor_of(I, R, J);
         lvec_cfg c = cfg_of(J, kb);
-        assert_int_equal(lvec_principal_of(&c, &pf), LVEC_OK);
+        assert_int_equal(lvec_principal_of(&c, pf.I, pf.k, pf.V), LVEC_OK);
         /* each principal axis i is +-R's column j with I[j] = pf.I[i]; k_P[i] = +-(R^T k)_j */
         for (int i = 0; i < 3; i++) {
             int j = 0;
@@ -231,7 +231,7 @@ static void test_principal_frame(void **unused)
         rand_rot(R);
         tensor_of(I, R, J);
         lvec_cfg c = cfg_of(J, kz);
-        assert_int_equal(lvec_principal_of(&c, &pf), LVEC_OK);
+        assert_int_equal(lvec_principal_of(&c, pf.I, pf.k, pf.V), LVEC_OK);
         const int eq = (pf.I[0] == pf.I[1]) + (pf.I[0] == pf.I[2]) + (pf.I[1] == pf.I[2]);
         assert_int_equal(eq, 1);
     }
@@ -246,14 +246,14 @@ static void test_principal_frame(void **unused)
         rand_rot(R);
         tensor_of(I, R, J);
         lvec_cfg c = cfg_of(J, kz);
-        assert_int_equal(lvec_principal_of(&c, &pf), LVEC_E_INERTIA);
+        assert_int_equal(lvec_principal_of(&c, pf.I, pf.k, pf.V), LVEC_E_INERTIA);
         assert_memory_equal(&pf, &before, sizeof pf);
         /* principal moments that break the triangle inequality (diagonal ones may not) */
         const double It[3] = {1.0, 1.0, 2.5};
         tensor_of(It, R, J);
         c = cfg_of(J, kz);
         if (lvec_cfg_check(&c) == LVEC_OK) {
-            assert_int_equal(lvec_principal_of(&c, &pf), LVEC_E_TRIANGLE);
+            assert_int_equal(lvec_principal_of(&c, pf.I, pf.k, pf.V), LVEC_E_TRIANGLE);
         } else {
             assert_int_equal(lvec_cfg_check(&c), LVEC_E_TRIANGLE);
         }
@@ -264,7 +264,7 @@ static void test_principal_frame(void **unused)
         lvec_real kz[3] = {0, 0, 0};
         lvec_principal pf;
         lvec_cfg c = cfg_of(J, kz);
-        assert_int_equal(lvec_principal_of(&c, &pf), LVEC_OK);
+        assert_int_equal(lvec_principal_of(&c, pf.I, pf.k, pf.V), LVEC_OK);
         assert_true(pf.I[0] == LVEC_R(3.0) && pf.I[1] == LVEC_R(2.0) && pf.I[2] == LVEC_R(1.5));
         assert_true(pf.k[0] == LVEC_R(0.0) && pf.k[1] == LVEC_R(0.0) && pf.k[2] == LVEC_R(1.0));
     }

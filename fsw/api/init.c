@@ -103,7 +103,7 @@ static LVEC_COLD lvec_status lvec_init_cos_lk(const lvec_cfg *cfg, const lvec_re
         return LVEC_OK;
     }
 #if LVEC_WITH_TENSOR /* else the configuration check refused any other form */
-    rc = lvec_principal_of(cfg, &pf);
+    rc = lvec_principal_of(cfg, pf.I, pf.k, pf.V);
     if (rc != LVEC_OK) {
         return rc;
     }

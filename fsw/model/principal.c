@@ -101,9 +101,11 @@ static void lvec_eig_ties(lvec_real w[3])
 
 #endif
 
-/* The principal frame of a checked configuration: LVEC_OK, LVEC_E_INERTIA
- * or LVEC_E_TRIANGLE (p written only on LVEC_OK). */
-static LVEC_COLD lvec_status lvec_principal_of(const lvec_cfg *cfg, lvec_principal *p)
+/* The principal frame of a checked configuration into I, k and, unless V is
+ * NULL (a build needs the moments and the axis only), V: LVEC_OK,
+ * LVEC_E_INERTIA or LVEC_E_TRIANGLE (nothing written unless LVEC_OK). */
+static LVEC_COLD lvec_status lvec_principal_of(const lvec_cfg *cfg, lvec_real I[3], lvec_real k[3],
+                                               lvec_real (*V)[3])
 {
     lvec_real kb[3];
     int i, j;
@@ -116,10 +118,10 @@ static LVEC_COLD lvec_status lvec_principal_of(const lvec_cfg *cfg, lvec_princip
 #endif
     {
         for (i = 0; i < 3; i++) {     /* bound: 3 */
-            p->I[i] = cfg->inertia_B[i];
-            p->k[i] = kb[i];
-            for (j = 0; j < 3; j++) { /* bound: 3 */
-                p->V[i][j] = (i == j) ? LVEC_R(1.0) : LVEC_R(0.0);
+            I[i] = cfg->inertia_B[i];
+            k[i] = kb[i];
+            for (j = 0; j < 3 && V != NULL; j++) { /* bound: 3 */
+                V[i][j] = (i == j) ? LVEC_R(1.0) : LVEC_R(0.0);
             }
         }
         return LVEC_OK;
@@ -145,10 +147,10 @@ static LVEC_COLD lvec_status lvec_principal_of(const lvec_cfg *cfg, lvec_princip
         return LVEC_E_TRIANGLE;
     }
     for (i = 0; i < 3; i++) { /* bound: 3 */
-        p->I[i] = w[i];
-        p->k[i] = v[0][i] * kb[0] + v[1][i] * kb[1] + v[2][i] * kb[2];
-        for (j = 0; j < 3; j++) { /* bound: 3 */
-            p->V[i][j] = v[i][j];
+        I[i] = w[i];
+        k[i] = v[0][i] * kb[0] + v[1][i] * kb[1] + v[2][i] * kb[2];
+        for (j = 0; j < 3 && V != NULL; j++) { /* bound: 3 */
+            V[i][j] = v[i][j];
         }
     }
     return LVEC_OK;

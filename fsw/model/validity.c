@@ -255,9 +255,9 @@ static lvec_real lvec_val_sep(const lvec_val_circ *g, const lvec_val_work *w)
 }
 
 /* A circulating polhode (I1 < D < I3, t_nut > 0): precession, nutation, lines, separatrix
- * (eps_nut, res and sep_margin into the model block). The polhode's own 1 - k^2 (ph->m1: the
- * same moments and D, the same formula). */
-static void lvec_val_circulating(const lvec_polhode *ph, lvec_val_work *w, lvec_model *m)
+ * (eps_nut, res and sep_margin into the model block). m1 = 1 - k^2 is the polhode's own (the
+ * same moments, D and formula). */
+static void lvec_val_circulating(lvec_real t_nut, lvec_real m1, lvec_val_work *w, lvec_model *m)
 {
     const bool amax = w->D > w->I2;
     const uint32_t c = amax ? 2u : 0u;
@@ -274,9 +274,9 @@ static void lvec_val_circulating(const lvec_polhode *ph, lvec_val_work *w, lvec_
     /* d2 > 0 (D = I2 is the separatrix, handled by the caller), dof > 0 and ecm > 0 (an equal
      * pair at the circulation end would put D at the end point, l fixed in the body): the
      * polhode's m1 = (d2 / dof) (e31 / ecm), at most 1 */
-    g.m1 = ph->m1;
+    g.m1 = m1;
     g.Q = (g.Ic / g.Io) * (g.eom / g.ecm);
-    w->wn = lvec_val_div(LVEC_2PI, ph->t_nut);
+    w->wn = lvec_val_div(LVEC_2PI, t_nut);
     w->wp = w->L / g.Ic + w->L * (LVEC_R(1.0) / g.Io - LVEC_R(1.0) / g.Ic) * lvec_val_mean_inv(g.Q, g.m1);
     /* between |L|/Imax and |L|/Imin, also where the sum cancels in rounding (Imax/Imin ~ 1/eps) */
     w->wp = lvec_val_min(lvec_val_max(w->wp, w->L / w->I3), w->L / w->I1);
@@ -346,30 +346,29 @@ static void lvec_val_class(lvec_real eps_tr, lvec_real eps_ax, const lvec_core *
 
 /*
  * Indicators, class, reasons and the bound's constants of an anchor, written into the blocks
- * of the state being built (the build calls this after its last check: nothing can fail
+ * of the state s being built (the build calls this after its last check: nothing can fail
  * after it): c0, c1 into the core, the indicators, class and reasons into the model block's
  * telemetry. Inputs checked by the build: I_P and k_P the principal frame the polhode averages
- * ph used (moments in the domain), the anchor's |L| and D in pr, kappa; cfg checked, its
- * orbit used (cfg may be the model block's own copy: it is read before any write); a0, a1
- * the torque the build uses: cfg's, or the estimator's in its place.
+ * used (moments in the domain), the anchor's L and D, the polhode's t_nut, F and m1 = 1 - k^2,
+ * kk = |kappa0| + |kappa1|; cfg checked, its orbit used (cfg may be the model block's own
+ * copy: it is read before any write); a0, a1 the torque the build uses: cfg's, or the
+ * estimator's in its place. (Four pointers and the rest as reals: no argument on the stack.)
  */
 static LVEC_COLD void lvec_validity_of(const lvec_real I_P[3], const lvec_real k_P[3], const lvec_cfg *cfg,
-                                       lvec_real a0, lvec_real a1, const lvec_prim *pr,
-                                       const lvec_polhode *ph, const lvec_kappa *kap, lvec_core *core,
-                                       lvec_model *m)
+                                       lvec_state_impl *s, lvec_real a0, lvec_real a1, lvec_real L,
+                                       lvec_real D, lvec_real t_nut, lvec_real F, lvec_real m1, lvec_real kk)
 {
-    const lvec_real L = pr->L;
+    lvec_core *core = &s->core;
+    lvec_model *m = &s->model;
     lvec_val_work w;
-    lvec_real g, eps_tr, eps_ax, eps_res, kk;
+    lvec_real g, eps_tr, eps_ax, eps_res;
     const bool on_axis = lvec_val_axis(I_P, k_P, &w);
     const lvec_real rp = cfg->p / (LVEC_R(1.0) + cfg->e);
     w.L = L;
-    w.D = pr->D;
+    w.D = D;
     /* orbit and torque at perihelion */
     g = cfg->r0 / rp;
     w.fl = (lvec_sqrt(cfg->mu / cfg->p) / cfg->p) * ((LVEC_R(1.0) + cfg->e) * (LVEC_R(1.0) + cfg->e));
-    /* the module's own rounding (docs/accuracy.md), before anything is written */
-    kk = lvec_abs(kap->k0) + lvec_abs(kap->k1);
     /* |a| <= 1e3 and g <= 2e15 over the domain: |a| g < 2e18 needs no saturation */
     w.A0 = lvec_val_div(lvec_val_mul(lvec_abs(a0) * g, g), L);
     w.A1 = (a1 != LVEC_R(0.0)) ? lvec_val_div(lvec_val_mul(lvec_abs(a1) * g, g), L) : LVEC_R(0.0);
@@ -390,12 +389,12 @@ static LVEC_COLD void lvec_validity_of(const lvec_real I_P[3], const lvec_real k
     m->reasons = on_axis ? 0u : LVEC_VAL_R_DOMAIN;
     /* the polhode sets t_nut > 0 only where l circulates with D strictly inside (I1, I3), not
      * snapped and not on the separatrix (model/polhode.c): there D is the caller's D */
-    if (ph->t_nut > LVEC_R(0.0)) {
-        lvec_val_circulating(ph, &w, m);
+    if (t_nut > LVEC_R(0.0)) {
+        lvec_val_circulating(t_nut, m1, &w, m);
     } else if (w.I1 < w.I2 && w.I2 < w.I3 && w.D == w.I2) {
         w.form = 3; /* on the separatrix (lvec_regime SEPARATRIX) */
     } else {
-        lvec_val_fixed(ph->F, &w);
+        lvec_val_fixed(F, &w);
     }
     if (w.form == 3) {
         /* on the separatrix: the averaged theory does not hold, no bound */
@@ -424,6 +423,7 @@ static LVEC_COLD void lvec_validity_of(const lvec_real I_P[3], const lvec_real k
     m->S = lvec_val_mul(lvec_val_div(w.rate, w.fl),
                         LVEC_VAL_LAG * lvec_val_div(w.rate, w.wp) + eps_res +
                             ((w.form > 0) ? eps_ax + lvec_val_div(w.rate, w.wn) : LVEC_R(0.0)));
+    /* with the module's own rounding (docs/accuracy.md) */
     core->c0 = lvec_val_min(LVEC_VAL_C0 * m->W + LVEC_VAL_NUM0 * (LVEC_R(0.5) * LVEC_EPS), LVEC_VAL_BIG);
     core->c1 = lvec_val_min(LVEC_VAL_C1 * m->S + LVEC_VAL_NUM1 * (LVEC_R(0.5) * LVEC_EPS) * kk * kk, LVEC_VAL_BIG);
     lvec_val_class(eps_tr, eps_ax, core, m);

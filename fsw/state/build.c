@@ -106,23 +106,15 @@ typedef struct {
     lvec_real a0, a1;
 } lvec_torque;
 
-/* The principal frame of the configuration (LVEC_E_INERTIA,
+/* The principal moments and torque axis of the configuration (LVEC_E_INERTIA,
  * LVEC_E_TRIANGLE for a tensor), kept in b for the validity step, then the
  * polhode averages (LVEC_E_ENERGY). */
 static LVEC_COLD lvec_status lvec_build_polhode(const lvec_cfg *cfg, const lvec_prim *pr,
                                                 lvec_build_in *b)
 {
-    lvec_principal pf;
-    lvec_status rc = lvec_principal_of(cfg, &pf);
-    int i;
-    if (rc == LVEC_OK) {
-        for (i = 0; i < 3; i++) { /* bound: 3 */
-            b->I_P[i] = pf.I[i];
-            b->k_P[i] = pf.k[i];
-        }
-        rc = lvec_polhode_avg(b->I_P, b->k_P, pr->L, pr->D, pr->cos_lk, cfg->sep_tol, &b->ph);
-    }
-    return rc;
+    const lvec_status rc = lvec_principal_of(cfg, b->I_P, b->k_P, NULL);
+    return (rc == LVEC_OK) ? lvec_polhode_avg(b->I_P, b->k_P, pr->L, pr->D, pr->cos_lk, cfg->sep_tol, &b->ph)
+                           : rc;
 }
 
 /* The checks of a build after the polhode averages: the orbit, kappa of the
@@ -270,8 +262,8 @@ static lvec_status lvec_build_torque(lvec_state_impl *s, const lvec_cfg *cfg, co
      * validity.c; cannot fail) into the core's c0, c1 and the model block's telemetry, from
      * the principal frame of the polhode step and the torque the build uses (the estimator's
      * in place of cfg's: lvec_*_est_state); then the two blocks are completed and sealed */
-    lvec_validity_of(b.I_P, b.k_P, cfg, (tq != NULL) ? tq->a0 : cfg->a0, (tq != NULL) ? tq->a1 : cfg->a1, pr,
-                     &b.ph, &b.kap, &s->core, &s->model);
+    lvec_validity_of(b.I_P, b.k_P, cfg, s, (tq != NULL) ? tq->a0 : cfg->a0, (tq != NULL) ? tq->a1 : cfg->a1,
+                     pr->L, pr->D, b.ph.t_nut, b.ph.F, b.ph.m1, lvec_abs(b.kap.k0) + lvec_abs(b.kap.k1));
     lvec_core_write(cfg, &b, flags, &s->core);
     lvec_model_write(cfg, tq, pr, &b, period_nu, &s->model);
     return LVEC_OK;
