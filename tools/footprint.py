@@ -109,6 +109,9 @@ def main(argv):
         ("init (`lvec_init_omega`, `lvec_init_lt`; a1 = 0), worst case",
          "%s instr (`%s`; omega %s, lt %s)" % (fmt(init), init_fn, fmt(init_o), fmt(init_l)),
          init, 3000, "3000 instr"),
+        ("validity step of init (`lvec_validity_of`: indicators, class, bound; a1 = 0), worst case",
+         "%s instr (mean %s)" % (fmt(gb("lvec_validity_of:max")), fmt(gb("lvec_validity_of"))),
+         gb("lvec_validity_of:max"), 500, "500 instr"),
         ("integrity check a prediction runs (`state_check`, mean)",
          "%s instr" % fmt(gb("state_check")), gb("state_check"), 64, "64 instr"),
         ("prediction core (the state's core block, float, without a1)",
@@ -184,11 +187,14 @@ def main(argv):
         for what, cell, v, bar, lim in missed:
             w("- %s: %s over %s (measured = %s of the bar)." % (what, v - bar, lim, pct(v, bar)))
         chk = gb("state_check")
-        if any(bar[3] in (500, 650, 300, 64) for bar in missed) and chk is not None:
+        if any(bar[3] in (500, 650, 300, 64) and "validity" not in bar[0] for bar in missed) and chk is not None:
             w("- Of a prediction's mean, the integrity check is %s instructions over a %s-byte "
               "core, Kepler %s, the phase %s (table above); `lvec_predict_sun` (mean %s) has no "
               "Kepler." % (chk, fmt(gb("size:core_bytes")), fmt(gb("lvec_kepler_nu")),
                            fmt(gb("lvec_phase_at+angle")), fmt(gb("lvec_predict_sun"))))
+        if any("validity" in bar[0] for bar in missed):
+            w("- The validity step: where its instructions go, and what was cut, is in docs/validity.md "
+              "(section 4, \"In the flight module\").")
         for bld in ("O2", "Os"):
             wp = pub[bld]
             if wp is not None and wp[0] > 512:
@@ -214,7 +220,12 @@ def main(argv):
     w("\n`state_check` is the integrity check of the blocks a prediction reads (the core; with "
       "the a1 solution in use also the a1 block: `state_check_a1`); `lvec_phase_rate_period` the "
       "exact long division of the integer period (init only, when `period_ns` is set); "
-      "`lvec_init_omega_a1`, `lvec_predict_a1` the same calls with a1 = 2 a0. The estimator "
+      "`lvec_init_omega_a1`, `lvec_predict_a1` the same calls with a1 = 2 a0; `lvec_validity_of` "
+      "the validity step of a build alone (model/validity.c, the call init, re-anchor and restore "
+      "make last; test/bench/bench_kern.c forms its inputs from the anchor init wrote, and the bench "
+      "checks its class and bound against that anchor's), mean over the init_omega inputs, `:max` "
+      "over the init sweep (both init calls); the build's own part of it, passing the arguments and "
+      "keeping the principal frame for it, is outside this figure. The estimator "
       "(test/bench/bench.c): `lvec_est_update` the mean of 64 consecutive daily updates with the "
       "a priori a0 +30 %%, its `:max` the largest of 32 daily updates for each e of the sweep, each "
       "timed from the same copy of the estimator (the copy's cost removed); `lvec_est_update_a1` "

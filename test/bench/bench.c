@@ -27,7 +27,10 @@
  * (lvec_predict_jac_a1_30d: more substeps of the splitting).
  * Also: the kernels (lvec_sincos, lvec_atan2, lvec_kepler_nu, the polhode
  * averages, the AGM, the exact integer period division, the phase, the
- * integrity check a prediction runs) for the profile, from bench_kern.c
+ * integrity check a prediction runs, the validity step of a build:
+ * lvec_validity_of, mean over the init_omega inputs of the nominal case and
+ * max over the init sweep, each on the anchor that init wrote and checked
+ * against it) for the profile, from bench_kern.c
  * (the module's static kernels compiled as in the library; the public calls
  * timed here are the library's), RK4 of the averaged equation (cost a + b n from n = 16 and
  * n = 80; the step counts that match the closed form come from the host,
@@ -112,6 +115,13 @@ static void f_sun_check(void *p)
     sink = lvec_sun_check(&c->st, c->v, c->t, &c->chk);
 }
 static lvec_state st2; /* scratch state of the re-anchor bench (a copy of C.st) */
+static lvec_state sva; /* the anchor whose validity step is timed */
+static lvec_state st3; /* scratch state the timed validity step writes */
+static void f_validity(void *p)
+{
+    (void)p;
+    BENCH_NAME(kern_validity)(&st3);
+}
 static void f_reanchor_epoch(void *p)
 {
     bctx *c = p;
@@ -267,6 +277,14 @@ static int nominal(lvec_real e, uint64_t period_ns)
 
 static lvec_real period_ms(void) { return BENCH_NAME(kern_period_ms)(&C.st); }
 
+/* The anchor of init_omega (lt: init_lt) at C's inputs into sva, and its validity step's inputs. */
+static int validity_setup(int lt)
+{
+    const lvec_status rc = lt ? lvec_init_lt(&sva, &C.cfg, C.L_O, C.T, C.cz, C.t)
+                              : lvec_init_omega(&sva, &C.cfg, &C.v[0], &C.v[3], C.t);
+    return rc != LVEC_OK || BENCH_NAME(kern_validity_prep)(&sva) != 0;
+}
+
 #define DAY_MS INT64_C(86400000)
 
 /* The measurement k days after the anchor of C.st: its prediction tilted by
@@ -314,7 +332,7 @@ int main(void)
 {
     static const lvec_real es[5] = {LVEC_R(0.0), LVEC_R(0.0167), LVEC_R(0.5), LVEC_R(0.9),
                                     LVEC_R(0.99)};
-    uint64_t mx[10] = {0}, tot, h64 = 0u;
+    uint64_t mx[11] = {0}, tot, h64 = 0u;
     int bad = 0;
 
     harness8 = run(f_empty, KREP);
@@ -382,6 +400,10 @@ int main(void)
             put("sizeof_lvec_est", sizeof(lvec_est));
         }
         MEAN("lvec_init_omega", f_init_omega, C.v[0] = bench_w[0] + LVEC_R(0.01) * urand());
+        /* the same rates as init_omega's mean, evenly spaced (the random sequence left as it was) */
+        MEAN("lvec_validity_of", f_validity,
+             (C.v[0] = bench_w[0] + LVEC_R(0.01) * ((lvec_real)i / (lvec_real)NMEAN), bad |= validity_setup(0)));
+        bad |= BENCH_NAME(kern_validity_differs)(&st3, &sva);
         {
             lvec_real L = LVEC_R(600.0);
             C.L_O[0] = LVEC_R(0.36) * L;
@@ -520,6 +542,10 @@ int main(void)
                 C.t = BENCH_T0 + (lvec_time_t)(urand() * P);
                 uint64_t n = one(f_init_omega);
                 mx[0] = n > mx[0] ? n : mx[0];
+                bad |= validity_setup(0);
+                n = one(f_validity);
+                mx[10] = n > mx[10] ? n : mx[10];
+                bad |= BENCH_NAME(kern_validity_differs)(&st3, &sva);
             }
             { /* init_lt: m over [0, 1 - 1e-6], both regimes, and other bodies */
                 static const lvec_real ms[4] = {LVEC_R(0.0), LVEC_R(0.5), LVEC_R(0.99), LVEC_R(0.999999)};
@@ -544,6 +570,10 @@ int main(void)
                         C.t = BENCH_T0 + (lvec_time_t)(urand() * P);
                         n = one(f_init_lt);
                         mx[1] = n > mx[1] ? n : mx[1];
+                        bad |= validity_setup(1);
+                        n = one(f_validity);
+                        mx[10] = n > mx[10] ? n : mx[10];
+                        bad |= BENCH_NAME(kern_validity_differs)(&st3, &sva);
                         if (sink != LVEC_OK) {
                             tgt_puts("bench: init_lt sweep point refused, status ");
                             tgt_put_u64((uint64_t)sink);
@@ -556,6 +586,7 @@ int main(void)
     }
     put("lvec_init_omega:max", mx[0]);
     put("lvec_init_lt:max", mx[1]);
+    put("lvec_validity_of:max", mx[10]);
     put("lvec_predict:max", mx[2]);
     put("lvec_predict_sun:max", mx[3]);
     put("lvec_sun_check:max", mx[4]);

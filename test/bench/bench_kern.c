@@ -77,6 +77,43 @@ int BENCH_NAME(kern_period)(uint64_t period_ns)
     uint64_t hi, lo;
     return lvec_phase_rate_period(period_ns, &hi, &lo) ? 1 : 0;
 }
+/* The validity step of a build alone (lvec_validity_of, model/validity.c): its inputs formed
+ * from a state as the build forms them (the principal frame, the polhode, kappa),
+ * kern_validity_prep, then kern_validity writes the indicators, class and bound into the
+ * blocks of a scratch state (not sealed) - the call the build makes, with the same arguments. */
+static struct {
+    lvec_cfg cfg;
+    lvec_real I_P[3], k_P[3], L, D, t_nut, F, m1, kk;
+} vk;
+int BENCH_NAME(kern_validity_prep)(const lvec_state *st)
+{
+    const lvec_model *m = &lvec_cimpl(st)->model;
+    lvec_polhode ph;
+    vk.cfg = m->cfg;
+    if (lvec_principal_of(&vk.cfg, vk.I_P, vk.k_P, NULL) != LVEC_OK ||
+        lvec_polhode_avg(vk.I_P, vk.k_P, m->prim.L, m->prim.D, m->prim.cos_lk, vk.cfg.sep_tol, &ph) != LVEC_OK) {
+        return 1;
+    }
+    vk.L = m->prim.L;
+    vk.D = m->prim.D;
+    vk.t_nut = ph.t_nut;
+    vk.F = ph.F;
+    vk.m1 = ph.m1;
+    vk.kk = lvec_abs(m->kappa0) + lvec_abs(m->kappa1);
+    return 0;
+}
+void BENCH_NAME(kern_validity)(lvec_state *scratch)
+{
+    lvec_validity_of(vk.I_P, vk.k_P, &vk.cfg, lvec_impl(scratch), vk.cfg.a0, vk.cfg.a1, vk.L, vk.D, vk.t_nut, vk.F,
+                     vk.m1, vk.kk);
+}
+/* 1 if the scratch state's validity (c0, c1, class, reasons) differs from st's. */
+int BENCH_NAME(kern_validity_differs)(const lvec_state *scratch, const lvec_state *st)
+{
+    const lvec_state_impl *a = lvec_cimpl(scratch), *b = lvec_cimpl(st);
+    return a->core.c0 != b->core.c0 || a->core.c1 != b->core.c1 || a->model.validity != b->model.validity ||
+           a->model.reasons != b->model.reasons;
+}
 /* The orbit phase of a state at t: fixed-point product and the angle. */
 lvec_real BENCH_NAME(kern_phase)(const lvec_state *st, lvec_time_t t)
 {
