@@ -9,6 +9,8 @@
  *            3x3 eigen-decomposition, Jacobi sn/cn/dn
  *   orbit/   fixed-point orbital phase and turns, Kepler, the anomaly at a time
  *   state/   the layout of a state, its blocks' integrity, the one build path
+ *            (what its checks give its writes, state/build_in.h, comes before
+ *            the validity step, which reads it)
  *   model/   the polhode averages, the principal frame, the a0 rotation, the
  *            validity indicators and error bound, the a1 solution, the
  *            solution's derivatives
@@ -41,6 +43,7 @@
 #include "model/polhode.c"
 #include "model/principal.c"
 #include "model/rotation.c"
+#include "state/build_in.h"
 #include "model/validity.c"
 #if LVEC_WITH_A1
 #include "model/a1.c"

@@ -348,16 +348,18 @@ static void lvec_val_class(lvec_real eps_tr, lvec_real eps_ax, const lvec_core *
  * Indicators, class, reasons and the bound's constants of an anchor, written into the blocks
  * of the state s being built (the build calls this after its last check: nothing can fail
  * after it): c0, c1 into the core, the indicators, class and reasons into the model block's
- * telemetry. Inputs checked by the build: I_P and k_P the principal frame the polhode averages
- * used (moments in the domain), the anchor's L and D, the polhode's t_nut, F and m1 = 1 - k^2,
- * kk = |kappa0| + |kappa1|; cfg checked, its orbit used (cfg may be the model block's own
+ * telemetry. Inputs checked by the build: the anchor's |L| and D (pr), and of its checks (b)
+ * the principal frame I_P, k_P (moments in the domain), the polhode averages on it (t_nut, F,
+ * m1 = 1 - k^2) and kappa; cfg checked, its orbit used (cfg may be the model block's own
  * copy: it is read before any write); a0, a1 the torque the build uses: cfg's, or the
- * estimator's in its place. (Four pointers and the rest as reals: no argument on the stack.)
+ * estimator's in its place. pr and b do not point into s.
  */
-static LVEC_COLD void lvec_validity_of(const lvec_real I_P[3], const lvec_real k_P[3], const lvec_cfg *cfg,
-                                       lvec_state_impl *s, lvec_real a0, lvec_real a1, lvec_real L,
-                                       lvec_real D, lvec_real t_nut, lvec_real F, lvec_real m1, lvec_real kk)
+static LVEC_COLD void lvec_validity_of(const lvec_cfg *cfg, lvec_real a0, lvec_real a1, const lvec_prim *pr,
+                                       const lvec_build_in *b, lvec_state_impl *s)
 {
+    const lvec_real *I_P = b->I_P, *k_P = b->k_P;
+    const lvec_real L = pr->L, D = pr->D, t_nut = b->ph.t_nut;
+    const lvec_real kk = lvec_abs(b->kap.k0) + lvec_abs(b->kap.k1);
     lvec_core *core = &s->core;
     lvec_model *m = &s->model;
     lvec_val_work w;
@@ -390,11 +392,11 @@ static LVEC_COLD void lvec_validity_of(const lvec_real I_P[3], const lvec_real k
     /* the polhode sets t_nut > 0 only where l circulates with D strictly inside (I1, I3), not
      * snapped and not on the separatrix (model/polhode.c): there D is the caller's D */
     if (t_nut > LVEC_R(0.0)) {
-        lvec_val_circulating(t_nut, m1, &w, m);
+        lvec_val_circulating(t_nut, b->ph.m1, &w, m);
     } else if (w.I1 < w.I2 && w.I2 < w.I3 && w.D == w.I2) {
         w.form = 3; /* on the separatrix (lvec_regime SEPARATRIX) */
     } else {
-        lvec_val_fixed(F, &w);
+        lvec_val_fixed(b->ph.F, &w);
     }
     if (w.form == 3) {
         /* on the separatrix: the averaged theory does not hold, no bound */

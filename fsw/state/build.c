@@ -65,17 +65,7 @@ static lvec_status lvec_orbit_of(const lvec_cfg *cfg, lvec_orbit *o)
     return LVEC_OK;
 }
 
-/* What the checks of a build produce, for the writes. */
-typedef struct {
-    lvec_orbit orb;
-    lvec_polhode ph;
-    lvec_kappa kap;
-    lvec_real I_P[3]; /* [kg m^2] principal moments (model/principal.c), formed once per build */
-    lvec_real k_P[3]; /* [-] unit torque axis on those axes */
-    int32_t rev0;    /* [rev] revolution of t0 */
-    lvec_real nu0;   /* [rad] true anomaly at t0 */
-    lvec_real c0[3]; /* [-] unit l at t0 in (tau, n, e_r) */
-} lvec_build_in;
+/* What the checks of a build produce for the writes: lvec_build_in (state/build_in.h). */
 
 /* l = l_in / |l_in| in OXYZ, for |l_in| >= LVEC_L_MIN (lvec_build_prim):
  * formed where it is needed (the turning frame, the model block), the same
@@ -262,8 +252,7 @@ static lvec_status lvec_build_torque(lvec_state_impl *s, const lvec_cfg *cfg, co
      * validity.c; cannot fail) into the core's c0, c1 and the model block's telemetry, from
      * the principal frame of the polhode step and the torque the build uses (the estimator's
      * in place of cfg's: lvec_*_est_state); then the two blocks are completed and sealed */
-    lvec_validity_of(b.I_P, b.k_P, cfg, s, (tq != NULL) ? tq->a0 : cfg->a0, (tq != NULL) ? tq->a1 : cfg->a1,
-                     pr->L, pr->D, b.ph.t_nut, b.ph.F, b.ph.m1, lvec_abs(b.kap.k0) + lvec_abs(b.kap.k1));
+    lvec_validity_of(cfg, (tq != NULL) ? tq->a0 : cfg->a0, (tq != NULL) ? tq->a1 : cfg->a1, pr, &b, s);
     lvec_core_write(cfg, &b, flags, &s->core);
     lvec_model_write(cfg, tq, pr, &b, period_nu, &s->model);
     return LVEC_OK;

@@ -83,29 +83,25 @@ int BENCH_NAME(kern_period)(uint64_t period_ns)
  * blocks of a scratch state (not sealed) - the call the build makes, with the same arguments. */
 static struct {
     lvec_cfg cfg;
-    lvec_real I_P[3], k_P[3], L, D, t_nut, F, m1, kk;
+    lvec_prim pr;
+    lvec_build_in b;
 } vk;
 int BENCH_NAME(kern_validity_prep)(const lvec_state *st)
 {
     const lvec_model *m = &lvec_cimpl(st)->model;
-    lvec_polhode ph;
     vk.cfg = m->cfg;
-    if (lvec_principal_of(&vk.cfg, vk.I_P, vk.k_P, NULL) != LVEC_OK ||
-        lvec_polhode_avg(vk.I_P, vk.k_P, m->prim.L, m->prim.D, m->prim.cos_lk, vk.cfg.sep_tol, &ph) != LVEC_OK) {
+    vk.pr = m->prim;
+    if (lvec_principal_of(&vk.cfg, vk.b.I_P, vk.b.k_P, NULL) != LVEC_OK ||
+        lvec_polhode_avg(vk.b.I_P, vk.b.k_P, vk.pr.L, vk.pr.D, vk.pr.cos_lk, vk.cfg.sep_tol, &vk.b.ph) != LVEC_OK) {
         return 1;
     }
-    vk.L = m->prim.L;
-    vk.D = m->prim.D;
-    vk.t_nut = ph.t_nut;
-    vk.F = ph.F;
-    vk.m1 = ph.m1;
-    vk.kk = lvec_abs(m->kappa0) + lvec_abs(m->kappa1);
+    vk.b.kap.k0 = m->kappa0;
+    vk.b.kap.k1 = m->kappa1;
     return 0;
 }
 void BENCH_NAME(kern_validity)(lvec_state *scratch)
 {
-    lvec_validity_of(vk.I_P, vk.k_P, &vk.cfg, lvec_impl(scratch), vk.cfg.a0, vk.cfg.a1, vk.L, vk.D, vk.t_nut, vk.F,
-                     vk.m1, vk.kk);
+    lvec_validity_of(&vk.cfg, vk.cfg.a0, vk.cfg.a1, &vk.pr, &vk.b, lvec_impl(scratch));
 }
 /* 1 if the scratch state's validity (c0, c1, class, reasons) differs from st's. */
 int BENCH_NAME(kern_validity_differs)(const lvec_state *scratch, const lvec_state *st)
