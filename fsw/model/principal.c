@@ -117,11 +117,13 @@ static LVEC_COLD lvec_status lvec_principal_of(const lvec_cfg *cfg, lvec_real I[
     if (lvec_body_principal(cfg))
 #endif
     {
-        for (i = 0; i < 3; i++) {     /* bound: 3 */
+        for (i = 0; i < 3; i++) { /* bound: 3 */
             I[i] = cfg->inertia_B[i];
             k[i] = kb[i];
-            for (j = 0; j < 3 && V != NULL; j++) { /* bound: 3 */
-                V[i][j] = (i == j) ? LVEC_R(1.0) : LVEC_R(0.0);
+            if (V != NULL) {
+                for (j = 0; j < 3; j++) { /* bound: 3 */
+                    V[i][j] = (i == j) ? LVEC_R(1.0) : LVEC_R(0.0);
+                }
             }
         }
         return LVEC_OK;
@@ -149,8 +151,10 @@ static LVEC_COLD lvec_status lvec_principal_of(const lvec_cfg *cfg, lvec_real I[
     for (i = 0; i < 3; i++) { /* bound: 3 */
         I[i] = w[i];
         k[i] = v[0][i] * kb[0] + v[1][i] * kb[1] + v[2][i] * kb[2];
-        for (j = 0; j < 3 && V != NULL; j++) { /* bound: 3 */
-            V[i][j] = v[i][j];
+        if (V != NULL) {
+            for (j = 0; j < 3; j++) { /* bound: 3 */
+                V[i][j] = v[i][j];
+            }
         }
     }
     return LVEC_OK;
