@@ -9,7 +9,8 @@
  * (the harness). Mean: over 64 different inputs of the nominal case
  * (bench_case.h), one call each. Max (":max"): the largest per-call count
  * over the sweep below, each point timed over 8 repeated calls (m4f counts
- * in steps of 40 instructions: +-5 per call there; rv32 is exact).
+ * in steps of 40 instructions: +-5 per call there; rv32 is exact; the means
+ * are dithered against those steps, DITHER below).
  * Sweep: e in {0, 0.0167, 0.5, 0.9, 0.99}, with and without the integer
  * period; init_lt over m in {0, 0.5, 0.99, 1 - 1e-6} in both regimes,
  * axisymmetric body and sphere; init_omega over 16 rates and attitudes;
@@ -53,6 +54,11 @@
 
 #define NMEAN 64u
 #define KREP 8u
+/* Before each single-call reading of a mean (and of its harness), outside the timed part, a
+ * spin of 2 to 40 instructions: the m4f counter's 40-instruction steps then fall at every
+ * phase of the call, and the mean carries no bias from them (without it a call of constant
+ * length, read at a constant phase, can be off by up to 40 on every input alike). */
+#define DITHER(i) tgt_spin(1u + (uint32_t)(i) % 20u)
 
 typedef void (*bfn)(void *ctx);
 
@@ -337,6 +343,7 @@ int main(void)
 
     harness8 = run(f_empty, KREP);
     for (unsigned i = 0; i < NMEAN; i++) {
+        DITHER(i);
         h64 += run(f_empty, 1u); /* the harness of NMEAN single calls */
     }
     tgt_puts("bench target " TGT_NAME "\n");
@@ -356,6 +363,7 @@ int main(void)
         tot = 0u;                                                                                  \
         for (unsigned i = 0; i < NMEAN; i++) {                                                     \
             setup;                                                                                 \
+            DITHER(i);                                                                             \
             tot += run(fn, 1u);                                                                    \
         }                                                                                          \
         put(name, (tot - h64 + NMEAN / 2u) / NMEAN);                                               \
