@@ -835,8 +835,38 @@ static void write_doc(FILE *o, study_t *st, const char *fig)
                "c1 = 0`. The exact separatrix D = I2 is INVALID with `c0 = pi`. The module and this reference agree to "
                "1e-15 relative in double with the same class and reasons on 400 random bodies (test/test_validity.c), and the "
                "Monte Carlo below checks the module's own class and each prediction's own err_bound (double build); the "
-               "reference's class is counted beside it. Its cost on Cortex-M4F (init and predict, before and after) is in "
-               "docs/footprint.md (`make footprint`).\n\n");
+               "reference's class is counted beside it.\n\n");
+    /* the measured cost (issue 10): figures of `make bench` on the commits named, not re-measured by this run */
+    fprintf(o, "**Its cost** (Cortex-M4F float, -O2, QEMU `-icount`, `make bench`; docs/footprint.md has the current "
+               "figures and the bar). The validity step of a build alone, `lvec_validity_of` (the bench's row of that "
+               "name, a1 = 0): 740 instructions in the worst case of the init sweep, 667 on the mean (RV32IMF, whose "
+               "counter is exact: 681 and 620) against a bar of 500: **missed**. Init with it and with the call "
+               "removed (a scratch build, the same harness; mean / worst case): `lvec_init_omega` 3577 / 3615 against "
+               "2914 / 2900, `lvec_init_lt` 3284 / 3375 against 2636 / 2630, so the validity adds 648-745 (RV32IMF "
+               "598-672); on the port as merged (298c1b5) it added 986-1040 (RV32IMF 889-942). A prediction's "
+               "`err_bound` costs 12 (mean) to 15 (worst case) instructions of `lvec_predict` and 4 of its integrity "
+               "check (the core's 8 more bytes): within the bar of 20.\n\n");
+    fprintf(o, "Where the step goes (an instruction trace of the nominal init_omega, dn form, a1 = 0: 656 "
+               "instructions): the mean precession rate's series (`lvec_val_mean_inv`, the AGM-like sum of section 1) "
+               "131, the dn form's lines 96, the separatrix margin 79, the rest of the circulating case (geometry, "
+               "omega_p, the nutation rate) 72, the class 50, the principal axis of k and the sorted moments 46, the "
+               "torque and orbit rates, eps, the sums, S, c0 and c1 about 180. 69 of the instructions are "
+               "comparisons, each with its flag transfer and branch or select: every ratio and product that can "
+               "leave the float range over the module's input domain saturates at 1e30. Cut from the port, with the "
+               "same bits in float and double (every indicator, c0, c1, class, reasons and err_bound of 52,000 "
+               "init_omega and init_lt anchors over the input domain, with and without FP traps): the principal "
+               "frame is formed once per build and carried to the step (it was formed again there), the step "
+               "writes into the state's blocks directly, the a1 lines are formed only where the a1 rate is not "
+               "zero, an INVALID threshold is tested only where its DEGRADED one holds, the polhode's own 1 - k^2 "
+               "is used, and a saturation is dropped where the domain bounds the quantity (the resonant lines: a "
+               "numerator <= 1 over at least the orbit rate, >= 3.1e-26; the first product of a torque's rate, < "
+               "2e18). Not done: folding the series into the polhode's AGM loop (it runs the same AGM steps; about "
+               "20 instructions net, with the loop's fixed count and the series' own stop to reconcile), dropping "
+               "the other saturations (the domain does not bound those quantities: rates over a nutation rate "
+               "that can be 0), and an early exit once the class is INVALID (the reasons, W, S, c0 and c1 of such "
+               "anchors would then differ from this reference's; the sweep's near-separatrix anchors are INVALID only "
+               "after the separatrix margin, most of the work). Reaching 500 would take a formulation with fewer "
+               "saturation points, which changes the bits and so the calibration.\n\n");
 
     fprintf(o, "## 5. Calibration and held-out Monte Carlo\n\n");
     fprintf(o, "**Distributions** (`sim_host/montecarlo.c`, `draw_user`; each sample from its own generator seeded by "
