@@ -73,7 +73,9 @@ def main(argv):
       "(test/bench/bench.c explains the harness): the mean over %s inputs of the nominal case "
       "(1 au, e = 0.0167, integer period), and `:max` the largest per-call count over the sweep "
       "(e up to 0.99, m up to 1 - 1e-6, angles and mean anomaly over the full circle), each point "
-      "timed over %s calls. One counter reading resolves %s instructions on m4f and %s on rv32. "
+      "timed over %s calls. One counter reading resolves %s instructions on m4f and %s on rv32 "
+      "(the means' single calls are dithered against the m4f steps, so they carry no bias from "
+      "them; a :max is within about 5 there). "
       "Double on both targets is soft-float (libgcc) plus the port's integer sqrt. Counts are "
       "of the -O2 library (build/<t>/<p>/liblvec.a); sizes are of the module's objects "
       "(fsw/lvec_<p>.o, the precision's one translation unit, and fsw/lvec_common.o) at -Os "
@@ -109,6 +111,9 @@ def main(argv):
         ("init (`lvec_init_omega`, `lvec_init_lt`; a1 = 0), worst case",
          "%s instr (`%s`; omega %s, lt %s)" % (fmt(init), init_fn, fmt(init_o), fmt(init_l)),
          init, 3000, "3000 instr"),
+        ("validity step of init (`lvec_validity_of`: indicators, class, bound; a1 = 0), worst case",
+         "%s instr (mean %s)" % (fmt(gb("lvec_validity_of:max")), fmt(gb("lvec_validity_of"))),
+         gb("lvec_validity_of:max"), 500, "500 instr"),
         ("integrity check a prediction runs (`state_check`, mean)",
          "%s instr" % fmt(gb("state_check")), gb("state_check"), 64, "64 instr"),
         ("prediction core (the state's core block, float, without a1)",
@@ -194,7 +199,7 @@ def main(argv):
         for what, cell, v, bar, lim in missed:
             w("- %s: %s over %s (measured = %s of the bar)." % (what, v - bar, lim, pct(v, bar)))
         chk = gb("state_check")
-        if any(bar[3] in (500, 650, 300, 64) for bar in missed) and chk is not None:
+        if any(bar[3] in (500, 650, 300, 64) and "validity" not in bar[0] for bar in missed) and chk is not None:
             w("- Of a prediction's mean, the integrity check is %s instructions over a %s-byte "
               "core, Kepler %s, the phase %s (table above); `lvec_predict_sun` (mean %s) has no "
               "Kepler." % (chk, fmt(gb("size:core_bytes")), fmt(gb("lvec_kepler_nu")),
@@ -205,6 +210,9 @@ def main(argv):
             w("- Both attitude calls predict l first (fsw/api/attitude.c): of the means, "
               "`lvec_predict_attitude` is `lvec_predict` (%d) + %d, `lvec_illum` `lvec_predict` + %d "
               "(Kepler alone is %s)." % (pr_, pa_ - pr_, il_ - pr_, fmt(gb("lvec_kepler_nu"))))
+        if any("validity" in bar[0] for bar in missed):
+            w("- The validity step: where its instructions go, and what was cut, is in docs/validity.md "
+              "(section 4, \"In the flight module\").")
         for bld in ("O2", "Os"):
             wp = pub[bld]
             if wp is not None and wp[0] > 512:
@@ -230,7 +238,12 @@ def main(argv):
     w("\n`state_check` is the integrity check of the blocks a prediction reads (the core; with "
       "the a1 solution in use also the a1 block: `state_check_a1`); `lvec_phase_rate_period` the "
       "exact long division of the integer period (init only, when `period_ns` is set); "
-      "`lvec_init_omega_a1`, `lvec_predict_a1` the same calls with a1 = 2 a0. The estimator "
+      "`lvec_init_omega_a1`, `lvec_predict_a1` the same calls with a1 = 2 a0; `lvec_validity_of` "
+      "the validity step of a build alone (model/validity.c, the call init, re-anchor and restore "
+      "make last; test/bench/bench_kern.c forms its inputs from the anchor init wrote, and the bench "
+      "checks its class and bound against that anchor's), mean over the init_omega inputs, `:max` "
+      "over the init sweep (both init calls); the build's own part of it, passing the arguments and "
+      "keeping the principal frame for it, is outside this figure. The estimator "
       "(test/bench/bench.c): `lvec_est_update` the mean of 64 consecutive daily updates with the "
       "a priori a0 +30 %%, its `:max` the largest of 32 daily updates for each e of the sweep, each "
       "timed from the same copy of the estimator (the copy's cost removed); `lvec_est_update_a1` "

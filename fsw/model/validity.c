@@ -8,8 +8,9 @@
  * reference of the study these values are checked against).
  *
  * Computed once per build (init, re-anchor, restore) from what the module
- * knows: the principal moments and the torque axis on them, |L|, D, the
- * polhode's t_nut and F, the torque coefficients, the orbit and kappa.
+ * knows: the principal moments and the torque axis on them (the build's
+ * principal frame, formed once), |L|, D, the polhode's t_nut, F and 1 - k^2,
+ * the torque coefficients, the orbit and kappa.
  *
  * Domain of the calibration: the study's bodies have the torque axis k on a
  * principal axis (k = body z of principal body axes, any ordering of the
@@ -55,13 +56,6 @@
 #else
 #define LVEC_VAL_MEANTOL LVEC_R(3.0e-8)
 #endif
-
-/** What a build stores of the validity (core: c0, c1; model block: the rest). */
-typedef struct {
-    lvec_real eps_torque, eps_orbit, eps_nut, eps_ax, eps_res, res, sep_margin, S, W;
-    lvec_real c0, c1;
-    uint32_t cls, reasons;
-} lvec_validity;
 
 /* x / y for x, y >= 0, LVEC_VAL_BIG where it would exceed it (and for 0 / 0: no limit). */
 static lvec_real lvec_val_div(lvec_real x, lvec_real y)
@@ -110,57 +104,54 @@ typedef struct {
     lvec_real I1, I2, I3;      /* [kg m^2] sorted moments */
     lvec_real L, D;            /* [kg m^2/s], [kg m^2] (D clamped to [I1, I3]) */
     lvec_real A0, A1, rate;    /* [rad/s] torque rates at perihelion: a0, a1 and their sum */
-    lvec_real fl;              /* [rad/s] orbit rate at perihelion: the detuning floor */
+    lvec_real fl;              /* [rad/s] orbit rate at perihelion: the detuning floor; over the
+                                * domain (mu >= 1e-6, p <= 1e15) >= 3.1e-26, so x / max(d, fl) for
+                                * x <= 1 stays below LVEC_VAL_BIG: a plain division */
     lvec_real wp, wn;          /* [rad/s] precession and nutation rates (wn 0: none) */
     lvec_real tr0, tr1, ax0, ax1, rs0, rs1; /* [s] lines per unit torque rate, a0 and a1 */
     uint32_t zs;               /* sorted position of k's axis (ties low) */
     int form;                  /* -1 l fixed in the body, 0 dn (k circulates), 1 cn, 2 sn */
 } lvec_val_work;
 
-/* The principal axis nearest k (largest |k_i|, the first of equals) and whether k lies on it;
- * the moments with that axis last. */
-static bool lvec_val_axis(const lvec_real I_P[3], const lvec_real k_P[3], lvec_real Iz[3])
+/* The principal axis nearest k (largest |k_i|, the first of equals): the sorted moments (three
+ * compare-exchanges) and that axis's sorted position (ties low) into w; true if k lies on it. */
+static bool lvec_val_axis(const lvec_real I_P[3], const lvec_real k_P[3], lvec_val_work *w)
 {
     const lvec_real a0 = lvec_abs(k_P[0]), a1 = lvec_abs(k_P[1]), a2 = lvec_abs(k_P[2]);
-    uint32_t z = 2u;
-    lvec_real off;
+    lvec_real a, b, c, t, off;
     if (a0 > a1 && a0 > a2) {
-        z = 0u;
+        a = I_P[1];
+        b = I_P[2];
+        c = I_P[0];
+        off = lvec_val_max(a1, a2);
     } else if (a1 > a2) {
-        z = 1u;
+        a = I_P[2];
+        b = I_P[0];
+        c = I_P[1];
+        off = lvec_val_max(a2, a0);
     } else {
-        /* k nearest principal axis 3 */
+        a = I_P[0];
+        b = I_P[1];
+        c = I_P[2];
+        off = lvec_val_max(a0, a1);
     }
-    Iz[0] = I_P[(z + 1u) % 3u];
-    Iz[1] = I_P[(z + 2u) % 3u];
-    Iz[2] = I_P[z];
-    off = lvec_val_max(lvec_abs(k_P[(z + 1u) % 3u]), lvec_abs(k_P[(z + 2u) % 3u]));
-    return off <= LVEC_VAL_AXIS_TOL;
-}
-
-/* Sort the moments (three compare-exchanges) and find k's sorted position, ties low. */
-static void lvec_val_sort(const lvec_real Iz[3], lvec_val_work *w)
-{
-    lvec_real a = Iz[0], b = Iz[1], c = Iz[2], t;
+    /* c: the moment of k's axis */
+    w->zs = ((a < c) ? 1u : 0u) + ((b < c) ? 1u : 0u);
     if (a > b) { t = a; a = b; b = t; }
     if (b > c) { t = b; b = c; c = t; }
     if (a > b) { t = a; a = b; b = t; }
     w->I1 = a;
     w->I2 = b;
     w->I3 = c;
-    w->zs = 0u;
-    if (Iz[0] < Iz[2]) {
-        w->zs++;
-    }
-    if (Iz[1] < Iz[2]) {
-        w->zs++;
-    }
+    return off <= LVEC_VAL_AXIS_TOL;
 }
 
-/* l fixed in the body (sphere, pure spin, on an equal pair): rigid rotation about l, one line. */
+/* l fixed in the body (sphere, pure spin, on an equal pair): rigid rotation about l, one line.
+ * D clamped to [I1, I3] (the polhode snaps a D outside by rounding). */
 static void lvec_val_fixed(lvec_real F, lvec_val_work *w)
 {
     const lvec_real c = lvec_abs(F), sn = lvec_sqrt(lvec_val_max(LVEC_R(0.0), LVEC_R(1.0) - c * c));
+    w->D = lvec_val_min(lvec_val_max(w->D, w->I1), w->I3);
     w->wp = w->L / w->D;
     w->tr0 = sn / w->wp;
     w->tr1 = (c * sn + LVEC_R(0.5) * sn * sn) / w->wp;
@@ -174,7 +165,10 @@ typedef struct {
 /* The lines of the dn form (k circulates: l.k = a dn): the transverse lines wp + j wn, the
  * axial wobble, and the nearest resonant lines wp - j wn (j = 1..3) and, with a1, 2 wp - j wn
  * (j = 1..5): within each family the bound is the same, so the largest is at the integer j
- * nearest wp/wn (2 wp/wn), clipped to the family's range. Returns the smallest detuning. */
+ * nearest wp/wn (2 wp/wn), clipped to the family's range. The a1 lines only where the a1 rate
+ * is not zero (else they stay 0: they would be multiplied by 0). The resonant lines divide
+ * numerators <= 1 by at least the orbit rate: no saturation (lvec_val_work). Returns the
+ * smallest detuning. */
 static lvec_real lvec_val_dn(const lvec_val_circ *g, lvec_val_work *w)
 {
     const lvec_real a2 = lvec_val_min((g->Ic / w->D) * (g->dof / g->e31), LVEC_R(1.0));
@@ -185,51 +179,55 @@ static lvec_real lvec_val_dn(const lvec_val_circ *g, lvec_val_work *w)
                                            (g->Q / (LVEC_R(1.0) + g->Q)), w->wn);
     const lvec_real x1 = lvec_val_min(LVEC_R(1.0), LVEC_R(0.5) * (lvec_val_mul(smax, psi) + LVEC_R(0.5) * (smax - smin)));
     const lvec_real rr = lvec_val_div(w->wp, w->wn);
-    const lvec_real h1 = rr + LVEC_R(0.5), h2 = LVEC_R(2.0) * rr + LVEC_R(0.5); /* rounded below */
-    lvec_real d, e, jr1 = LVEC_R(3.0), jr2 = LVEC_R(5.0);
+    const lvec_real h1 = rr + LVEC_R(0.5); /* rounded below */
+    lvec_real d, dfl, jr1 = LVEC_R(3.0);
     if (rr < LVEC_R(3.5)) {
         jr1 = lvec_val_max(LVEC_R(1.0), (lvec_real)(int32_t)h1);
     }
-    if (rr < LVEC_R(2.75)) {
-        jr2 = lvec_val_max(LVEC_R(1.0), (lvec_real)(int32_t)h2);
-    }
     d = lvec_abs(w->wp - jr1 * w->wn);
-    e = lvec_abs(LVEC_R(2.0) * w->wp - jr2 * w->wn);
+    dfl = lvec_val_max(d, w->fl);
     w->tr0 = smax / w->wp;
-    w->tr1 = (a * smax + LVEC_R(0.5) * smax * smax) / w->wp;
     w->ax0 = lvec_val_div(LVEC_VAL_DN_AX * a * (LVEC_R(1.0) - sm1), w->wn);
-    w->ax1 = lvec_val_div(LVEC_VAL_DN_AX * LVEC_R(0.5) * a2 * (LVEC_R(1.0) - g->m1), w->wn);
-    w->rs0 = lvec_val_div(x1, lvec_val_max(d, w->fl));
-    w->rs1 = lvec_val_max(lvec_val_div(a * x1, lvec_val_max(d, w->fl)),
-                          lvec_val_div(lvec_val_min(LVEC_R(1.0), LVEC_R(2.0) * x1), lvec_val_max(e, w->fl)));
-    return (w->A1 > LVEC_R(0.0)) ? lvec_val_min(d, LVEC_R(0.5) * e) : d;
+    w->rs0 = x1 / dfl;
+    if (w->A1 > LVEC_R(0.0)) {
+        const lvec_real h2 = LVEC_R(2.0) * rr + LVEC_R(0.5); /* rounded below */
+        lvec_real e, jr2 = LVEC_R(5.0);
+        if (rr < LVEC_R(2.75)) {
+            jr2 = lvec_val_max(LVEC_R(1.0), (lvec_real)(int32_t)h2);
+        }
+        e = lvec_abs(LVEC_R(2.0) * w->wp - jr2 * w->wn);
+        w->tr1 = (a * smax + LVEC_R(0.5) * smax * smax) / w->wp;
+        w->ax1 = lvec_val_div(LVEC_VAL_DN_AX * LVEC_R(0.5) * a2 * (LVEC_R(1.0) - g->m1), w->wn);
+        w->rs1 = lvec_val_max((a * x1) / dfl, lvec_val_min(LVEC_R(1.0), LVEC_R(2.0) * x1) / lvec_val_max(e, w->fl));
+        d = lvec_val_min(d, LVEC_R(0.5) * e);
+    }
+    return d;
 }
 
 /* The lines of the F = 0 forms (l.k = a cn or a sn: odd lines of wn): k's transverse lines
- * wp + j wn, j odd; k k^T's lines: l.k g at wp + even j wn, g^2 at 2 wp + even j wn.
+ * wp + j wn, j odd; k k^T's lines: l.k g at wp + even j wn, g^2 at 2 wp + even j wn (the a1
+ * lines, only where the a1 rate is not zero; the resonant lines as in lvec_val_dn).
  * Returns the smallest detuning. */
 static lvec_real lvec_val_cnsn(const lvec_val_circ *g, lvec_val_work *w)
 {
     const lvec_real wp = w->wp, wn = w->wn, fl = w->fl;
     const lvec_real d1 = lvec_abs(wp - wn), d3 = lvec_abs(wp - LVEC_R(3.0) * wn);
-    const lvec_real d2l = lvec_abs(wp - LVEC_R(2.0) * wn);
-    const lvec_real e2 = lvec_abs(LVEC_R(2.0) * wp - LVEC_R(2.0) * wn), e4 = lvec_abs(LVEC_R(2.0) * wp - LVEC_R(4.0) * wn);
     const lvec_real a2 = lvec_val_min((w->form == 1) ? (g->Io / w->D) * (g->dc / g->e31)
                                                      : (w->I2 / w->D) * (g->dc / g->ecm),
                                       LVEC_R(1.0));
     const lvec_real a = lvec_sqrt(a2);
     lvec_real dmin = lvec_val_min(d1, d3);
     w->tr0 = LVEC_R(1.0) / (wp + wn);
-    w->tr1 = LVEC_R(0.5) * a * (LVEC_R(1.0) / wp + LVEC_R(1.0) / (wp + LVEC_R(2.0) * wn)) + LVEC_R(0.25) / wp +
-             LVEC_R(1.0) / (LVEC_R(2.0) * wp + LVEC_R(2.0) * wn);
     w->ax0 = lvec_val_div(LVEC_VAL_CN_AX * a, wn);
-    w->ax1 = lvec_val_div(LVEC_VAL_CN_AX * LVEC_R(0.25) * a2, wn);
-    w->rs0 = lvec_val_max(lvec_val_div(LVEC_R(1.0), lvec_val_max(d1, fl)),
-                          lvec_val_div(LVEC_R(0.2), lvec_val_max(d3, fl)));
-    w->rs1 = lvec_val_max(lvec_val_div(LVEC_R(0.5) * a, lvec_val_max(d2l, fl)),
-                          lvec_val_max(lvec_val_div(LVEC_R(1.0), lvec_val_max(e2, fl)),
-                                       lvec_val_div(LVEC_R(0.4), lvec_val_max(e4, fl))));
+    w->rs0 = lvec_val_max(LVEC_R(1.0) / lvec_val_max(d1, fl), LVEC_R(0.2) / lvec_val_max(d3, fl));
     if (w->A1 > LVEC_R(0.0)) {
+        const lvec_real d2l = lvec_abs(wp - LVEC_R(2.0) * wn);
+        const lvec_real e2 = lvec_abs(LVEC_R(2.0) * wp - LVEC_R(2.0) * wn), e4 = lvec_abs(LVEC_R(2.0) * wp - LVEC_R(4.0) * wn);
+        w->tr1 = LVEC_R(0.5) * a * (LVEC_R(1.0) / wp + LVEC_R(1.0) / (wp + LVEC_R(2.0) * wn)) + LVEC_R(0.25) / wp +
+                 LVEC_R(1.0) / (LVEC_R(2.0) * wp + LVEC_R(2.0) * wn);
+        w->ax1 = lvec_val_div(LVEC_VAL_CN_AX * LVEC_R(0.25) * a2, wn);
+        w->rs1 = lvec_val_max((LVEC_R(0.5) * a) / lvec_val_max(d2l, fl),
+                              lvec_val_max(LVEC_R(1.0) / lvec_val_max(e2, fl), LVEC_R(0.4) / lvec_val_max(e4, fl)));
         dmin = lvec_val_min(dmin, lvec_val_min(d2l, LVEC_R(0.5) * lvec_val_min(e2, e4)));
     }
     return dmin;
@@ -256,8 +254,10 @@ static lvec_real lvec_val_sep(const lvec_val_circ *g, const lvec_val_work *w)
     return lvec_val_div(g->d2, dD);
 }
 
-/* A circulating polhode (I1 < D < I3, t_nut > 0): precession, nutation, lines, separatrix. */
-static void lvec_val_circulating(lvec_val_work *w, lvec_validity *v)
+/* A circulating polhode (I1 < D < I3, t_nut > 0): precession, nutation, lines, separatrix
+ * (eps_nut, res and sep_margin into the model block). m1 = 1 - k^2 is the polhode's own (the
+ * same moments, D and formula). */
+static void lvec_val_circulating(lvec_real t_nut, lvec_real m1, lvec_val_work *w, lvec_model *m)
 {
     const bool amax = w->D > w->I2;
     const uint32_t c = amax ? 2u : 0u;
@@ -272,82 +272,112 @@ static void lvec_val_circulating(lvec_val_work *w, lvec_validity *v)
     g.d2 = lvec_abs(w->D - w->I2);
     g.e31 = w->I3 - w->I1;
     /* d2 > 0 (D = I2 is the separatrix, handled by the caller), dof > 0 and ecm > 0 (an equal
-     * pair at the circulation end would put D at the end point, l fixed in the body) */
-    g.m1 = lvec_val_min(LVEC_R(1.0), (g.d2 / g.dof) * (g.e31 / g.ecm));
+     * pair at the circulation end would put D at the end point, l fixed in the body): the
+     * polhode's m1 = (d2 / dof) (e31 / ecm), at most 1 */
+    g.m1 = m1;
     g.Q = (g.Ic / g.Io) * (g.eom / g.ecm);
+    w->wn = lvec_val_div(LVEC_2PI, t_nut);
     w->wp = w->L / g.Ic + w->L * (LVEC_R(1.0) / g.Io - LVEC_R(1.0) / g.Ic) * lvec_val_mean_inv(g.Q, g.m1);
     /* between |L|/Imax and |L|/Imin, also where the sum cancels in rounding (Imax/Imin ~ 1/eps) */
     w->wp = lvec_val_min(lvec_val_max(w->wp, w->L / w->I3), w->L / w->I1);
-    v->eps_nut = lvec_val_div(w->fl, w->wn);
+    m->eps_nut = lvec_val_div(w->fl, w->wn);
     if (w->zs == c) {
         w->form = 0;
     } else {
         w->form = (w->zs == 2u - c) ? 1 : 2;
     }
     dmin = (w->form == 0) ? lvec_val_dn(&g, w) : lvec_val_cnsn(&g, w);
-    v->res = dmin / w->wp;
-    v->sep_margin = lvec_val_sep(&g, w);
+    m->res = dmin / w->wp;
+    m->sep_margin = lvec_val_sep(&g, w);
 }
 
-/* The class from the indicators: INVALID where an assumption fails outright, DEGRADED where it
- * holds only marginally or the bound over LVEC_VAL_H_REF orbits exceeds the first-order scale. */
-static void lvec_val_class(lvec_real eps_tr, lvec_validity *v)
+/* The largest of the three wobble terms names the wobble's reason. */
+static uint32_t lvec_val_wobble(lvec_real eps_tr, lvec_real eps_ax, lvec_real eps_res)
 {
-    const lvec_real h = LVEC_2PI * LVEC_VAL_H_REF, eps = lvec_val_max(v->eps_torque, v->eps_orbit);
+    return (eps_res > eps_ax && eps_res > eps_tr) ? LVEC_VAL_R_RESONANCE
+                                                  : ((eps_ax > eps_tr) ? LVEC_VAL_R_SLOWNUT : LVEC_VAL_R_TORQUE);
+}
+
+/* The class from the indicators (the model block's, c0 and c1 in the core; eps_tr, eps_ax the
+ * transverse and axial wobble): INVALID where an assumption fails outright, DEGRADED where it
+ * holds only marginally or the bound over LVEC_VAL_H_REF orbits exceeds the first-order scale.
+ * Into m->reasons (added to the bits already there) and m->validity. Each INVALID threshold
+ * lies beyond its DEGRADED one, so it is tested only where that one holds. */
+static void lvec_val_class(lvec_real eps_tr, lvec_real eps_ax, const lvec_core *core, lvec_model *m)
+{
+    const lvec_real h = LVEC_2PI * LVEC_VAL_H_REF, eps = lvec_val_max(m->eps_torque, m->eps_orbit);
     const lvec_real lim = lvec_val_min(LVEC_VAL_B_EPS * eps, LVEC_VAL_B_ABS);
-    const uint32_t wob = (v->eps_res > v->eps_ax && v->eps_res > eps_tr)
-                             ? LVEC_VAL_R_RESONANCE
-                             : ((v->eps_ax > eps_tr) ? LVEC_VAL_R_SLOWNUT : LVEC_VAL_R_TORQUE);
+    const bool wide = m->W > LVEC_VAL_W_INV, over = core->c0 + core->c1 * h > lim;
     uint32_t inv = 0u, deg = 0u;
-    inv |= (v->eps_torque > LVEC_VAL_EPS_INV) ? LVEC_VAL_R_TORQUE : 0u;
-    deg |= (v->eps_torque > LVEC_VAL_EPS_DEG) ? LVEC_VAL_R_TORQUE : 0u;
-    inv |= (v->eps_orbit > LVEC_VAL_EPS_INV) ? LVEC_VAL_R_ORBIT : 0u;
-    deg |= (v->eps_orbit > LVEC_VAL_EPS_DEG) ? LVEC_VAL_R_ORBIT : 0u;
-    inv |= (v->eps_nut > LVEC_VAL_NUT_INV) ? LVEC_VAL_R_NUTATION : 0u;
-    deg |= (v->eps_nut > LVEC_VAL_NUT_DEG) ? LVEC_VAL_R_NUTATION : 0u;
-    inv |= (v->sep_margin < LVEC_VAL_SEP_INV) ? LVEC_VAL_R_SEPARATRIX : 0u;
-    deg |= (v->sep_margin < LVEC_VAL_SEP_DEG) ? LVEC_VAL_R_SEPARATRIX : 0u;
-    inv |= (v->W > LVEC_VAL_W_INV) ? wob : 0u;
-    if (v->c0 + v->c1 * h > lim) {
-        /* the bound outgrows the first-order scale: blame the larger of its two parts, and
-         * within the wobble the largest of its three lines */
-        deg |= (v->c1 * h > v->c0) ? LVEC_VAL_R_SECULAR : wob;
+    if (m->eps_torque > LVEC_VAL_EPS_DEG) {
+        deg |= LVEC_VAL_R_TORQUE;
+        inv |= (m->eps_torque > LVEC_VAL_EPS_INV) ? LVEC_VAL_R_TORQUE : 0u;
     }
-    v->reasons |= inv | deg;
+    if (m->eps_orbit > LVEC_VAL_EPS_DEG) {
+        deg |= LVEC_VAL_R_ORBIT;
+        inv |= (m->eps_orbit > LVEC_VAL_EPS_INV) ? LVEC_VAL_R_ORBIT : 0u;
+    }
+    if (m->eps_nut > LVEC_VAL_NUT_DEG) {
+        deg |= LVEC_VAL_R_NUTATION;
+        inv |= (m->eps_nut > LVEC_VAL_NUT_INV) ? LVEC_VAL_R_NUTATION : 0u;
+    }
+    if (m->sep_margin < LVEC_VAL_SEP_DEG) {
+        deg |= LVEC_VAL_R_SEPARATRIX;
+        inv |= (m->sep_margin < LVEC_VAL_SEP_INV) ? LVEC_VAL_R_SEPARATRIX : 0u;
+    }
+    if (wide || over) {
+        const uint32_t wob = lvec_val_wobble(eps_tr, eps_ax, m->eps_res);
+        inv |= wide ? wob : 0u;
+        if (over) {
+            /* the bound outgrows the first-order scale: blame the larger of its two parts, and
+             * within the wobble the largest of its three lines */
+            deg |= (core->c1 * h > core->c0) ? LVEC_VAL_R_SECULAR : wob;
+        }
+    }
+    m->reasons |= inv | deg;
     if (inv != 0u) {
-        v->cls = (uint32_t)LVEC_INVALID;
-    } else if (v->reasons != 0u) {
-        v->cls = (uint32_t)LVEC_DEGRADED;
+        m->validity = (uint32_t)LVEC_INVALID;
+    } else if (m->reasons != 0u) {
+        m->validity = (uint32_t)LVEC_DEGRADED;
     } else {
-        v->cls = (uint32_t)LVEC_VALID;
+        m->validity = (uint32_t)LVEC_VALID;
     }
 }
 
-/* Indicators, class, reasons and the bound's constants of an anchor (inputs checked by the
- * build: moments in the domain, I_P and k_P of the principal frame, L, D, the polhode's t_nut
- * and F, kappa; cfg checked, its orbit used; a0, a1 the torque the build uses: cfg's, or
- * the estimator's in its place). */
-static LVEC_COLD void lvec_validity_of(const lvec_real I_P[3], const lvec_real k_P[3], const lvec_cfg *cfg,
-                                       lvec_real a0, lvec_real a1, lvec_real L, lvec_real D,
-                                       lvec_real t_nut, lvec_real F, const lvec_kappa *kap,
-                                       lvec_validity *v)
+/*
+ * Indicators, class, reasons and the bound's constants of an anchor, written into the blocks
+ * of the state s being built (the build calls this after its last check: nothing can fail
+ * after it): c0, c1 into the core, the indicators, class and reasons into the model block's
+ * telemetry. Inputs checked by the build: the anchor's |L| and D (pr), and of its checks (b)
+ * the principal frame I_P, k_P (moments in the domain), the polhode averages on it (t_nut, F,
+ * m1 = 1 - k^2) and kappa; cfg checked, its orbit used (cfg may be the model block's own
+ * copy: it is read before any write); a0, a1 the torque the build uses: cfg's, or the
+ * estimator's in its place. pr and b do not point into s.
+ */
+static LVEC_COLD void lvec_validity_of(const lvec_cfg *cfg, lvec_real a0, lvec_real a1, const lvec_prim *pr,
+                                       const lvec_build_in *b, lvec_state_impl *s)
 {
+    const lvec_real *I_P = b->I_P, *k_P = b->k_P;
+    const lvec_real L = pr->L, D = pr->D, t_nut = b->ph.t_nut;
+    const lvec_real kk = lvec_abs(b->kap.k0) + lvec_abs(b->kap.k1);
+    lvec_core *core = &s->core;
+    lvec_model *m = &s->model;
     lvec_val_work w;
-    lvec_real Iz[3], g, eps_tr, kk;
-    const bool on_axis = lvec_val_axis(I_P, k_P, Iz);
+    lvec_real g, eps_tr, eps_ax, eps_res;
+    const bool on_axis = lvec_val_axis(I_P, k_P, &w);
     const lvec_real rp = cfg->p / (LVEC_R(1.0) + cfg->e);
-    lvec_val_sort(Iz, &w);
     w.L = L;
-    w.D = lvec_val_min(lvec_val_max(D, w.I1), w.I3);
+    w.D = D;
     /* orbit and torque at perihelion */
     g = cfg->r0 / rp;
     w.fl = (lvec_sqrt(cfg->mu / cfg->p) / cfg->p) * ((LVEC_R(1.0) + cfg->e) * (LVEC_R(1.0) + cfg->e));
-    w.A0 = lvec_val_div(lvec_val_mul(lvec_val_mul(lvec_abs(a0), g), g), L);
-    w.A1 = lvec_val_div(lvec_val_mul(lvec_val_mul(lvec_abs(a1), g), g), L);
+    /* |a| <= 1e3 and g <= 2e15 over the domain: |a| g < 2e18 needs no saturation */
+    w.A0 = lvec_val_div(lvec_val_mul(lvec_abs(a0) * g, g), L);
+    w.A1 = (a1 != LVEC_R(0.0)) ? lvec_val_div(lvec_val_mul(lvec_abs(a1) * g, g), L) : LVEC_R(0.0);
     w.rate = lvec_val_min(w.A0 + w.A1, LVEC_VAL_BIG);
-    v->eps_torque = lvec_val_div(lvec_val_mul(w.rate, w.I3), L);
-    v->eps_orbit = lvec_val_div(w.fl * w.I3, L);
-    w.wn = (t_nut > LVEC_R(0.0)) ? lvec_val_div(LVEC_2PI, t_nut) : LVEC_R(0.0);
+    m->eps_torque = lvec_val_div(lvec_val_mul(w.rate, w.I3), L);
+    m->eps_orbit = lvec_val_div(w.fl * w.I3, L);
+    w.wn = LVEC_R(0.0);
     w.tr0 = LVEC_R(0.0);
     w.tr1 = LVEC_R(0.0);
     w.ax0 = LVEC_R(0.0);
@@ -355,48 +385,54 @@ static LVEC_COLD void lvec_validity_of(const lvec_real I_P[3], const lvec_real k
     w.rs0 = LVEC_R(0.0);
     w.rs1 = LVEC_R(0.0);
     w.form = -1;
-    v->eps_nut = LVEC_R(0.0);
-    v->res = LVEC_R(1.0);
-    v->sep_margin = LVEC_VAL_BIG;
-    v->reasons = on_axis ? 0u : LVEC_VAL_R_DOMAIN;
-    if (w.I1 < w.I2 && w.I2 < w.I3 && w.D == w.I2) {
+    m->eps_nut = LVEC_R(0.0);
+    m->res = LVEC_R(1.0);
+    m->sep_margin = LVEC_VAL_BIG;
+    m->reasons = on_axis ? 0u : LVEC_VAL_R_DOMAIN;
+    /* the polhode sets t_nut > 0 only where l circulates with D strictly inside (I1, I3), not
+     * snapped and not on the separatrix (model/polhode.c): there D is the caller's D */
+    if (t_nut > LVEC_R(0.0)) {
+        lvec_val_circulating(t_nut, b->ph.m1, &w, m);
+    } else if (w.I1 < w.I2 && w.I2 < w.I3 && w.D == w.I2) {
         w.form = 3; /* on the separatrix (lvec_regime SEPARATRIX) */
-    } else if (!(w.I3 > w.I1) || !(w.D > w.I1) || !(w.D < w.I3) || !(t_nut > LVEC_R(0.0))) {
-        lvec_val_fixed(F, &w);
     } else {
-        lvec_val_circulating(&w, v);
+        lvec_val_fixed(b->ph.F, &w);
     }
     if (w.form == 3) {
         /* on the separatrix: the averaged theory does not hold, no bound */
-        v->sep_margin = LVEC_R(0.0);
-        v->eps_ax = LVEC_R(0.0);
-        v->eps_res = LVEC_R(0.0);
-        v->W = LVEC_R(0.0);
-        v->S = LVEC_R(0.0);
-        v->c0 = LVEC_PI;
-        v->c1 = LVEC_R(0.0);
-        v->reasons |= LVEC_VAL_R_SEPARATRIX;
-        v->cls = (uint32_t)LVEC_INVALID;
+        m->sep_margin = LVEC_R(0.0);
+        m->eps_res = LVEC_R(0.0);
+        m->W = LVEC_R(0.0);
+        m->S = LVEC_R(0.0);
+        core->c0 = LVEC_PI;
+        core->c1 = LVEC_R(0.0);
+        m->reasons |= LVEC_VAL_R_SEPARATRIX;
+        m->validity = (uint32_t)LVEC_INVALID;
         return;
     }
-    eps_tr = lvec_val_mul(w.A0, w.tr0) + lvec_val_mul(w.A1, w.tr1);
-    v->eps_ax = lvec_val_mul(w.A0, w.ax0) + lvec_val_mul(w.A1, w.ax1);
-    v->eps_res = lvec_val_mul(w.A0, w.rs0) + lvec_val_mul(w.A1, w.rs1);
-    v->W = eps_tr + v->eps_ax + v->eps_res;
+    eps_tr = lvec_val_mul(w.A0, w.tr0);
+    eps_ax = lvec_val_mul(w.A0, w.ax0);
+    eps_res = lvec_val_mul(w.A0, w.rs0);
+    if (w.A1 > LVEC_R(0.0)) { /* else the a1 terms are 0 */
+        eps_tr += lvec_val_mul(w.A1, w.tr1);
+        eps_ax += lvec_val_mul(w.A1, w.ax1);
+        eps_res += lvec_val_mul(w.A1, w.rs1);
+    }
+    m->eps_res = eps_res;
+    m->W = eps_tr + eps_ax + eps_res;
     /* secular strength: the lag of the body behind the moving L and the near-resonant lines
      * (every form); for F = 0 the nutation lines and the torque's tilt of l in the body */
-    v->S = lvec_val_mul(lvec_val_div(w.rate, w.fl),
-                        LVEC_VAL_LAG * lvec_val_div(w.rate, w.wp) + v->eps_res +
-                            ((w.form > 0) ? v->eps_ax + lvec_val_div(w.rate, w.wn) : LVEC_R(0.0)));
-    /* the module's own rounding (docs/accuracy.md) */
-    kk = lvec_abs(kap->k0) + lvec_abs(kap->k1);
-    v->c0 = lvec_val_min(LVEC_VAL_C0 * v->W + LVEC_VAL_NUM0 * (LVEC_R(0.5) * LVEC_EPS), LVEC_VAL_BIG);
-    v->c1 = lvec_val_min(LVEC_VAL_C1 * v->S + LVEC_VAL_NUM1 * (LVEC_R(0.5) * LVEC_EPS) * kk * kk, LVEC_VAL_BIG);
-    lvec_val_class(eps_tr, v);
+    m->S = lvec_val_mul(lvec_val_div(w.rate, w.fl),
+                        LVEC_VAL_LAG * lvec_val_div(w.rate, w.wp) + eps_res +
+                            ((w.form > 0) ? eps_ax + lvec_val_div(w.rate, w.wn) : LVEC_R(0.0)));
+    /* with the module's own rounding (docs/accuracy.md) */
+    core->c0 = lvec_val_min(LVEC_VAL_C0 * m->W + LVEC_VAL_NUM0 * (LVEC_R(0.5) * LVEC_EPS), LVEC_VAL_BIG);
+    core->c1 = lvec_val_min(LVEC_VAL_C1 * m->S + LVEC_VAL_NUM1 * (LVEC_R(0.5) * LVEC_EPS) * kk * kk, LVEC_VAL_BIG);
+    lvec_val_class(eps_tr, eps_ax, core, m);
     if (!on_axis) {
         /* outside the calibrated domain: no bound is claimed */
-        v->c0 = LVEC_PI;
-        v->c1 = LVEC_R(0.0);
-        v->cls = (v->cls == (uint32_t)LVEC_INVALID) ? v->cls : (uint32_t)LVEC_DEGRADED;
+        core->c0 = LVEC_PI;
+        core->c1 = LVEC_R(0.0);
+        m->validity = (m->validity == (uint32_t)LVEC_INVALID) ? m->validity : (uint32_t)LVEC_DEGRADED;
     }
 }

@@ -66,16 +66,7 @@ static lvec_status lvec_orbit_of(const lvec_cfg *cfg, lvec_orbit *o)
     return LVEC_OK;
 }
 
-/* What the checks of a build produce, for the writes. */
-typedef struct {
-    lvec_orbit orb;
-    lvec_polhode ph;
-    lvec_kappa kap;
-    int32_t rev0;    /* [rev] revolution of t0 */
-    lvec_real nu0;   /* [rad] true anomaly at t0 */
-    lvec_real sc0[2]; /* [-] its sine and cosine (the anomaly's) */
-    lvec_real c0[3]; /* [-] unit l at t0 in (tau, n, e_r) */
-} lvec_build_in;
+/* What the checks of a build produce for the writes: lvec_build_in (state/build_in.h). */
 
 /* l = l_in / |l_in| in OXYZ, for |l_in| >= LVEC_L_MIN (lvec_build_prim):
  * formed where it is needed (the turning frame, the model block), the same
@@ -138,25 +129,25 @@ typedef struct {
     lvec_real a0, a1;
 } lvec_torque;
 
-/* The principal frame of the configuration (LVEC_E_INERTIA,
- * LVEC_E_TRIANGLE for a tensor), then the polhode averages (LVEC_E_ENERGY). */
+/* The principal moments and torque axis of the configuration (LVEC_E_INERTIA,
+ * LVEC_E_TRIANGLE for a tensor), kept in b for the validity step, then the
+ * polhode averages (LVEC_E_ENERGY). */
 static LVEC_COLD lvec_status lvec_build_polhode(const lvec_cfg *cfg, const lvec_prim *pr,
                                                 lvec_build_in *b)
 {
-    lvec_principal pf;
-    lvec_status rc = lvec_principal_of(cfg, &pf);
+    lvec_status rc = lvec_principal_of(cfg, b->I_P, b->k_P, NULL);
     if (rc == LVEC_OK) {
-        rc = lvec_polhode_avg(pf.I, pf.k, pr->L, pr->D, pr->cos_lk, cfg->sep_tol, &b->ph);
+        rc = lvec_polhode_avg(b->I_P, b->k_P, pr->L, pr->D, pr->cos_lk, cfg->sep_tol, &b->ph);
     }
 #if LVEC_WITH_ATTITUDE
     /* the attitude's D: within the moments but for rounding, as D */
     if (rc == LVEC_OK && lvec_prim_has_att(pr)) {
         const lvec_real tol = LVEC_R(8.0) * LVEC_EPS;
-        lvec_real lo = pf.I[0], hi = pf.I[0];
+        lvec_real lo = b->I_P[0], hi = b->I_P[0];
         int i;
         for (i = 1; i < 3; i++) { /* bound: 3 */
-            lo = (pf.I[i] < lo) ? pf.I[i] : lo;
-            hi = (pf.I[i] > hi) ? pf.I[i] : hi;
+            lo = (b->I_P[i] < lo) ? b->I_P[i] : lo;
+            hi = (b->I_P[i] > hi) ? b->I_P[i] : hi;
         }
         if (!(pr->att_D >= lo * (LVEC_R(1.0) - tol)) || !(pr->att_D <= hi * (LVEC_R(1.0) + tol))) {
             rc = LVEC_E_ENERGY;
@@ -164,33 +155,6 @@ static LVEC_COLD lvec_status lvec_build_polhode(const lvec_cfg *cfg, const lvec_
     }
 #endif
     return rc;
-}
-
-/* The first write of a build, after every check: the validity indicators, class and bound
- * (model/validity.c; cannot fail) into the core's c0, c1 and the model block's telemetry,
- * before the two blocks are completed and sealed. The principal frame is formed again here
- * (for principal body axes a copy), so that no check step's frame carries it. */
-static LVEC_COLD void lvec_validity_write(const lvec_cfg *cfg, const lvec_torque *tq, const lvec_prim *pr,
-                                          const lvec_build_in *b, lvec_core *core, lvec_model *m)
-{
-    lvec_principal pf;
-    lvec_validity v;
-    (void)lvec_principal_of(cfg, &pf); /* LVEC_OK: lvec_build_polhode has passed it */
-    /* the torque the build uses (the estimator's in place of cfg's: lvec_*_est_state) */
-    lvec_validity_of(pf.I, pf.k, cfg, (tq != NULL) ? tq->a0 : cfg->a0, (tq != NULL) ? tq->a1 : cfg->a1,
-                     pr->L, pr->D, b->ph.t_nut, b->ph.F, &b->kap, &v);
-    core->c0 = v.c0;
-    core->c1 = v.c1;
-    m->eps_torque = v.eps_torque;
-    m->eps_orbit = v.eps_orbit;
-    m->eps_nut = v.eps_nut;
-    m->eps_res = v.eps_res;
-    m->res = v.res;
-    m->sep_margin = v.sep_margin;
-    m->W = v.W;
-    m->S = v.S;
-    m->validity = v.cls;
-    m->reasons = v.reasons;
 }
 
 /* The checks of a build after the polhode averages: the orbit, kappa of the
@@ -288,7 +252,7 @@ static LVEC_COLD lvec_status lvec_build_att_motion(const lvec_cfg *cfg, const lv
     for (i = 0; i < 4; i++) { /* bound: 4 */
         q[i] = pr->att_q[i] / qn;
     }
-    (void)lvec_principal_of(cfg, &pf); /* checked by the build's polhode step */
+    (void)lvec_principal_of(cfg, pf.I, pf.k, pf.V); /* checked by the build's polhode step; the axes */
     lvec_torque_axis_B(cfg, k_B);
     lvec_l_unit(pr, l_O);
     lvec_quat_unrotate(q, l_O, l_B);
@@ -427,7 +391,11 @@ static lvec_status lvec_build_torque(lvec_state_impl *s, const lvec_cfg *cfg, co
         return rc;
     }
 #endif
-    lvec_validity_write(cfg, tq, pr, &b, &s->core, &s->model);
+    /* the first write, after every check: the validity indicators, class and bound (model/
+     * validity.c; cannot fail) into the core's c0, c1 and the model block's telemetry, from
+     * the principal frame of the polhode step and the torque the build uses (the estimator's
+     * in place of cfg's: lvec_*_est_state); then the two blocks are completed and sealed */
+    lvec_validity_of(cfg, (tq != NULL) ? tq->a0 : cfg->a0, (tq != NULL) ? tq->a1 : cfg->a1, pr, &b, s);
     lvec_core_write(cfg, &b, flags, &s->core);
 #if LVEC_WITH_ATTITUDE
     lvec_build_att(cfg, tq, pr, &b, measured, s, &att_LD[0], &att_LD[1]);

@@ -77,6 +77,39 @@ int BENCH_NAME(kern_period)(uint64_t period_ns)
     uint64_t hi, lo;
     return lvec_phase_rate_period(period_ns, &hi, &lo) ? 1 : 0;
 }
+/* The validity step of a build alone (lvec_validity_of, model/validity.c): its inputs formed
+ * from a state as the build forms them (the principal frame, the polhode, kappa),
+ * kern_validity_prep, then kern_validity writes the indicators, class and bound into the
+ * blocks of a scratch state (not sealed) - the call the build makes, with the same arguments. */
+static struct {
+    lvec_cfg cfg;
+    lvec_prim pr;
+    lvec_build_in b;
+} vk;
+int BENCH_NAME(kern_validity_prep)(const lvec_state *st)
+{
+    const lvec_model *m = &lvec_cimpl(st)->model;
+    vk.cfg = m->cfg;
+    vk.pr = m->prim;
+    if (lvec_principal_of(&vk.cfg, vk.b.I_P, vk.b.k_P, NULL) != LVEC_OK ||
+        lvec_polhode_avg(vk.b.I_P, vk.b.k_P, vk.pr.L, vk.pr.D, vk.pr.cos_lk, vk.cfg.sep_tol, &vk.b.ph) != LVEC_OK) {
+        return 1;
+    }
+    vk.b.kap.k0 = m->kappa0;
+    vk.b.kap.k1 = m->kappa1;
+    return 0;
+}
+void BENCH_NAME(kern_validity)(lvec_state *scratch)
+{
+    lvec_validity_of(&vk.cfg, vk.cfg.a0, vk.cfg.a1, &vk.pr, &vk.b, lvec_impl(scratch));
+}
+/* 1 if the scratch state's validity (c0, c1, class, reasons) differs from st's. */
+int BENCH_NAME(kern_validity_differs)(const lvec_state *scratch, const lvec_state *st)
+{
+    const lvec_state_impl *a = lvec_cimpl(scratch), *b = lvec_cimpl(st);
+    return a->core.c0 != b->core.c0 || a->core.c1 != b->core.c1 || a->model.validity != b->model.validity ||
+           a->model.reasons != b->model.reasons;
+}
 /* The orbit phase of a state at t: fixed-point product and the angle. */
 lvec_real BENCH_NAME(kern_phase)(const lvec_state *st, lvec_time_t t)
 {
