@@ -123,7 +123,7 @@ def main(argv):
          gb("size:text_os_noa1"), 8 * KIB, "8 KiB"),
         ("module .text at -Os, with a1 (`LVEC_WITH_BATCH=0` `LVEC_WITH_TENSOR=0` `LVEC_WITH_EST=0` `LVEC_WITH_ATTITUDE=0`)",
          "%s B" % fmt(gb("size:text_os_a1")), gb("size:text_os_a1"), 12 * KIB, "12 KiB"),
-        ("module .text at -Os, the default build (a1, batch, tensor, estimator in)",
+        ("module .text at -Os, the default build (every option 1: a1, batch, tensor, estimator, attitude)",
          "%s B" % fmt(gb("size:text_os")), gb("size:text_os"), 12 * KIB, "12 KiB"),
         ("worst stack, every public function (restore included), -O2 static",
          stack_cell(pub["O2"], pub_p), gb("stack:max_public"), 512, "512 B"),
