@@ -1,5 +1,5 @@
 /*
- * model/attitude.c - the body's attitude from its torque-free (Euler-Poinsot)
+ * model/attitude.c - the body's attitude from its torque-free Euler-Poinsot
  * motion: the constants of the motion, the anchor's phases, and the attitude
  * at given phases. The frame of the averaged L that it rides in is
  * model/att_frame.c; the derivation is docs/attitude.md.
