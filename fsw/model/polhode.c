@@ -118,7 +118,9 @@ static lvec_status lvec_polhode_snap(lvec_polhode_in *in, lvec_real D)
 {
     const lvec_real *I = in->I;
     const lvec_real tol1 = LVEC_POLHODE_ROUND * I[0], tol3 = LVEC_POLHODE_ROUND * I[2];
-    if (!(D >= I[0] - tol1) || !(D <= I[2] + tol3)) {
+    /* the differences, as the snap below forms them (I3 + tol3 rounds up past a D
+     * that is more than tol3 above I3: such a D passed and was not snapped) */
+    if (!(D - I[0] >= -tol1) || !(D - I[2] <= tol3)) {
         return LVEC_E_ENERGY;
     }
     if (lvec_abs(D - I[0]) <= tol1) {
