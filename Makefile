@@ -30,6 +30,14 @@ def_f64 := -DLVEC_DOUBLE=1
 # The flight module: one translation unit per precision (it includes every
 # file under fsw/), and the precision-free calls.
 FSW_TU := fsw/lvec_f32.c fsw/lvec_f64.c fsw/lvec_common.c
+# The module's build options (LVEC_WITH_*), read from their one definition,
+# fsw/lvec_config.h; lvec_opts sets every one of them to $(1), and the size
+# report's two small builds are every option 0 (the smallest module) and
+# every option 0 but LVEC_WITH_A1.
+LVEC_OPTIONS := $(shell sed -n 's/^\#ifndef \(LVEC_WITH_[A-Z0-9_]*\)$$/\1/p' fsw/lvec_config.h)
+lvec_opts = $(foreach o,$(LVEC_OPTIONS),-D$(o)=$(1))
+LVEC_OPTS_SMALLEST := $(call lvec_opts,0)
+LVEC_OPTS_A1_ONLY := $(foreach o,$(filter-out LVEC_WITH_A1,$(LVEC_OPTIONS)),-D$(o)=0)
 FSW_ALL := $(shell find fsw -name '*.c' -o -name '*.h')
 PORT_SRC := $(sort $(wildcard port/host/*.c hal/*.c))
 SIM_MAINS := sim_host/main.c sim_host/avg_run.c sim_host/accuracy.c sim_host/validate.c sim_host/montecarlo.c sim_host/plot.c \

@@ -38,7 +38,8 @@
  *                      three calls return LVEC_E_UNSUPPORTED.
  *
  * docs/footprint.md's smallest module is built with every option above 0,
- * its "with a1" size with LVEC_WITH_A1 1 and the other four 0.
+ * its "with a1" size with LVEC_WITH_A1 1 and the others 0 (mk/cross.mk
+ * reads the list of options from this file).
  *
  * Precision is not an option: fsw/lvec_f32.c builds the float module
  * (lvec_f32_*), fsw/lvec_f64.c the double one (lvec_f64_*); compile either or

@@ -4,10 +4,10 @@
 #
 #   make cross          build/<t>/<p>/liblvec.a for t in m4f rv32, p in f32 f64
 #                       (the precision's unity TU and lvec_common.c at -O2; also
-#                       -Os objects in fsw-Os/, -Os with LVEC_WITH_A1=0,
-#                       LVEC_WITH_BATCH=0, LVEC_WITH_TENSOR=0, LVEC_WITH_EST=0 and LVEC_WITH_ATTITUDE=0,
-#                       the smallest module, in fsw-Os-noa1/, and -Os with a1 but
-#                       the other three 0 in fsw-Os-a1/, for size),
+#                       -Os objects in fsw-Os/, -Os with every option of
+#                       fsw/lvec_config.h 0 (LVEC_OPTS_SMALLEST: the smallest
+#                       module) in fsw-Os-noa1/, and -Os with a1 but the other
+#                       options 0 (LVEC_OPTS_A1_ONLY) in fsw-Os-a1/, for size),
 #                       then tools/cross-check-lib.sh on each library
 #   make target-smoke   infrastructure self-test on both targets, both precisions
 #   make size           tools/size-report.sh: section sizes, worst-case stack
@@ -80,10 +80,10 @@ $(BUILD)/$(1)/$(2)/fsw-Os/%.o: fsw/%.c $(X_HDRS) | $(X_DEPS)
 	$(Q)$(XCC_$(1)) $(XARCH_$(1)) $(XFSW_FLAGS) -Os -c $$< -o $$@
 $(BUILD)/$(1)/$(2)/fsw-Os-noa1/%.o: fsw/%.c $(X_HDRS) | $(X_DEPS)
 	@mkdir -p $$(@D)
-	$(Q)$(XCC_$(1)) $(XARCH_$(1)) $(XFSW_FLAGS) -Os -DLVEC_WITH_A1=0 -DLVEC_WITH_BATCH=0 -DLVEC_WITH_TENSOR=0 -DLVEC_WITH_EST=0 -DLVEC_WITH_ATTITUDE=0 -c $$< -o $$@
+	$(Q)$(XCC_$(1)) $(XARCH_$(1)) $(XFSW_FLAGS) -Os $(LVEC_OPTS_SMALLEST) -c $$< -o $$@
 $(BUILD)/$(1)/$(2)/fsw-Os-a1/%.o: fsw/%.c $(X_HDRS) | $(X_DEPS)
 	@mkdir -p $$(@D)
-	$(Q)$(XCC_$(1)) $(XARCH_$(1)) $(XFSW_FLAGS) -Os -DLVEC_WITH_BATCH=0 -DLVEC_WITH_TENSOR=0 -DLVEC_WITH_EST=0 -DLVEC_WITH_ATTITUDE=0 -c $$< -o $$@
+	$(Q)$(XCC_$(1)) $(XARCH_$(1)) $(XFSW_FLAGS) -Os $(LVEC_OPTS_A1_ONLY) -c $$< -o $$@
 $(BUILD)/$(1)/$(2)/liblvec.a: $(patsubst fsw/%.c,$(BUILD)/$(1)/$(2)/fsw/%.o,$(FSW_TU_$(2))) | $(X_DEPS)
 	@mkdir -p $$(@D) && rm -f $$@ && $(XAR_$(1)) rcs $$@ $$^
 $(BUILD)/$(1)/$(2)/fsw-Os.stamp: $(patsubst fsw/%.c,$(BUILD)/$(1)/$(2)/fsw-Os/%.o,$(FSW_TU_$(2)))

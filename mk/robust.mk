@@ -70,15 +70,15 @@ lint: | $(LINT_DEPS)
 	@mkdir -p $(BUILD)/lint; rc=0; for a in 1 0; do \
 	  cppcheck --quiet --std=c99 --enable=warning,style,performance,portability --addon=misra \
 	    --error-exitcode=1 --inline-suppr --suppressions-list=tools/misra.supp \
-	    --cppcheck-build-dir=$(BUILD)/lint -DLVEC_WITH_A1=$$a -DLVEC_WITH_BATCH=$$a -DLVEC_WITH_TENSOR=$$a -DLVEC_WITH_EST=$$a -DLVEC_WITH_ATTITUDE=$$a -Ifsw -Ihal $(LINT_SRC) \
+	    --cppcheck-build-dir=$(BUILD)/lint $(call lvec_opts,$$a) -Ifsw -Ihal $(LINT_SRC) \
 	    > $(BUILD)/lint/cppcheck.out 2>&1 || rc=1; \
 	  if [ -s $(BUILD)/lint/cppcheck.out ]; then cat $(BUILD)/lint/cppcheck.out; rc=1; fi; \
 	  clang-tidy --quiet --warnings-as-errors='*' -checks='$(TIDY_CHECKS)' $(LINT_SRC) -- \
-	    -std=c99 -ffreestanding -fno-math-errno -Ifsw -Ihal -DLVEC_WITH_A1=$$a -DLVEC_WITH_BATCH=$$a -DLVEC_WITH_TENSOR=$$a -DLVEC_WITH_EST=$$a -DLVEC_WITH_ATTITUDE=$$a 2>/dev/null | \
+	    -std=c99 -ffreestanding -fno-math-errno -Ifsw -Ihal $(call lvec_opts,$$a) 2>/dev/null | \
 	    grep -E "warning|error" && rc=1; \
 	  for f in $(LINT_SRC); do $(CC) -std=c99 -O0 -fanalyzer -Werror -ffreestanding -fno-math-errno \
-	    -Ifsw -Ihal -DLVEC_WITH_A1=$$a -DLVEC_WITH_BATCH=$$a -DLVEC_WITH_TENSOR=$$a -DLVEC_WITH_EST=$$a -DLVEC_WITH_ATTITUDE=$$a -c $$f -o /dev/null || rc=1; done; \
-	done; [ $$rc -eq 0 ] && echo "lint: cppcheck+MISRA, clang-tidy, gcc -fanalyzer: 0 findings (f32, f64; LVEC_WITH_A1, _BATCH, _TENSOR, _EST all 1 and all 0)"; exit $$rc
+	    -Ifsw -Ihal $(call lvec_opts,$$a) -c $$f -o /dev/null || rc=1; done; \
+	done; [ $$rc -eq 0 ] && echo "lint: cppcheck+MISRA, clang-tidy, gcc -fanalyzer: 0 findings (f32, f64; $(LVEC_OPTIONS) all 1 and all 0)"; exit $$rc
 
 # ---- coverage (gcov/lcov) ----------------------------------------------------
 COV_BRANCH_MIN ?= 95

@@ -10,8 +10,8 @@ Rows TARGET,PRECISION,NAME,VALUE (header line first), integers:
   - the host rows (build/bench/host.csv: throughput, RK4 step counts);
   - from the `make size` report (SIZE_TXT), per target and precision:
       size:text_os        .text of fsw/lvec_<p>.o + fsw/lvec_common.o, -Os
-      size:text_os_noa1   the same built with LVEC_WITH_A1=0 LVEC_WITH_BATCH=0 LVEC_WITH_TENSOR=0 LVEC_WITH_EST=0 LVEC_WITH_ATTITUDE=0
-      size:text_os_a1     the same built with LVEC_WITH_BATCH=0 LVEC_WITH_TENSOR=0 LVEC_WITH_EST=0 LVEC_WITH_ATTITUDE=0 (a1 in)
+      size:text_os_noa1   the same built with every LVEC_WITH_* option of fsw/lvec_config.h 0
+      size:text_os_a1     the same with LVEC_WITH_A1 1 and the other options 0 (a1 in)
       size:text_o2        the same at -O2 (the library that is linked)
       size:rodata_os, size:rodata_os_noa1, size:data_bss_os   likewise
       stack:max_public    worst static stack over every public function, -O2

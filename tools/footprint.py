@@ -24,6 +24,21 @@ BAR_T, BAR_P = "m4f", "f32"  # the bars: Cortex-M4F, float
 KIB = 1024
 
 
+def build_options():
+    """The module's LVEC_WITH_* options, from their one definition (fsw/lvec_config.h)."""
+    path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "fsw", "lvec_config.h")
+    with open(path, encoding="utf-8") as f:
+        return [ln.split()[1] for ln in f if ln.startswith("#ifndef LVEC_WITH_")]
+
+
+OPTS = build_options()
+OPTS_OTHER = [o for o in OPTS if o != "LVEC_WITH_A1"]
+SMALLEST_MD = " ".join("`%s=0`" % o for o in OPTS)
+A1_ONLY_MD = " ".join("`%s=0`" % o for o in OPTS_OTHER)
+SMALLEST_TXT = " ".join("%s=0" % o for o in OPTS)
+A1_ONLY_TXT = " ".join("%s=0" % o for o in OPTS_OTHER)
+
+
 def read_bench(path):
     b, order = {}, []
     with open(path, encoding="utf-8") as f:
@@ -118,12 +133,11 @@ def main(argv):
          "%s instr" % fmt(gb("state_check")), gb("state_check"), 64, "64 instr"),
         ("prediction core (the state's core block, float, without a1)",
          "%s B" % fmt(gb("size:core_bytes")), gb("size:core_bytes"), 128, "128 B"),
-        ("module .text at -Os, the smallest module (`LVEC_WITH_A1=0` `LVEC_WITH_BATCH=0` "
-         "`LVEC_WITH_TENSOR=0` `LVEC_WITH_EST=0` `LVEC_WITH_ATTITUDE=0`)", "%s B" % fmt(gb("size:text_os_noa1")),
+        ("module .text at -Os, the smallest module (%s)" % SMALLEST_MD, "%s B" % fmt(gb("size:text_os_noa1")),
          gb("size:text_os_noa1"), 8 * KIB, "8 KiB"),
-        ("module .text at -Os, with a1 (`LVEC_WITH_BATCH=0` `LVEC_WITH_TENSOR=0` `LVEC_WITH_EST=0` `LVEC_WITH_ATTITUDE=0`)",
+        ("module .text at -Os, with a1 (%s)" % A1_ONLY_MD,
          "%s B" % fmt(gb("size:text_os_a1")), gb("size:text_os_a1"), 12 * KIB, "12 KiB"),
-        ("module .text at -Os, the default build (every option 1: a1, batch, tensor, estimator, attitude)",
+        ("module .text at -Os, the default build (every option 1: %s)" % " ".join("`%s`" % o for o in OPTS),
          "%s B" % fmt(gb("size:text_os")), gb("size:text_os"), 12 * KIB, "12 KiB"),
         ("worst stack, every public function (restore included), -O2 static",
          stack_cell(pub["O2"], pub_p), gb("stack:max_public"), 512, "512 B"),
@@ -218,7 +232,7 @@ def main(argv):
             if wp is not None and wp[0] > 512:
                 path = rep.stat[(BAR_T, BAR_P, bld, wp[2])][2]
                 w("- Stack, -%s: the worst path is %s (frames in bytes); the state is %s bytes "
-                  "(core %s, a1 %s, model %s); in the smallest module (-Os, `LVEC_WITH_A1=0` and the other options 0) the worst "
+                  "(core %s, a1 %s, model %s); in the smallest module (-Os, every option 0) the worst "
                   "public function takes %s B." % (
                       bld, path, fmt(gb("sizeof_lvec_state")), fmt(gb("size:core_bytes")),
                       fmt(gb("size:a1_bytes")), fmt(gb("size:model_bytes")),
@@ -245,7 +259,7 @@ def main(argv):
       "over the init sweep (both init calls); the build's own part of it, passing the arguments and "
       "keeping the principal frame for it, is outside this figure. The estimator "
       "(test/bench/bench.c): `lvec_est_update` the mean of 64 consecutive daily updates with the "
-      "a priori a0 +30 %%, its `:max` the largest of 32 daily updates for each e of the sweep, each "
+      "a priori a0 +30 %, its `:max` the largest of 32 daily updates for each e of the sweep, each "
       "timed from the same copy of the estimator (the copy's cost removed); `lvec_est_update_a1` "
       "with a1 estimated (the splitting, κ1 column); `lvec_est_get`, `lvec_est_state` (the build, "
       "with a1 in use: the elliptic plan), `lvec_est_init` on that estimator; `lvec_predict_jac` at "
@@ -328,8 +342,8 @@ def main(argv):
     w("| target precision | build | text | rodata | data | bss |")
     w("|---|---|---|---|---|---|")
     for t, p in TP:
-        for bld, label in (("Os", "-Os"), ("Os-noa1", "-Os, LVEC_WITH_A1=0 LVEC_WITH_BATCH=0 LVEC_WITH_TENSOR=0 LVEC_WITH_EST=0 LVEC_WITH_ATTITUDE=0"),
-                           ("Os-a1", "-Os, LVEC_WITH_BATCH=0 LVEC_WITH_TENSOR=0 LVEC_WITH_EST=0 LVEC_WITH_ATTITUDE=0"), ("O2", "-O2")):
+        for bld, label in (("Os", "-Os"), ("Os-noa1", "-Os, " + SMALLEST_TXT),
+                           ("Os-a1", "-Os, " + A1_ONLY_TXT), ("O2", "-O2")):
             tot = rep.sect.get((t, p, bld), {}).get("TOTAL")
             w("| %s %s | %s | %s |" % (t, p, label, " | ".join(fmt(x) for x in tot) if tot
                                        else "? | ? | ? | ?"))
@@ -349,8 +363,8 @@ def main(argv):
     w("\n## Worst-case stack (bytes)\n")
     w("Static: tools/stack-report.py on the `-fcallgraph-info=su` graphs (a '+' marks a lower "
       "bound); painted: test/bench/stack_probe.c in QEMU with the -O2 library (includes the "
-      "probe's own call). The column \"-Os no a1\" is the smallest module (`LVEC_WITH_A1=0` "
-      "`LVEC_WITH_BATCH=0` `LVEC_WITH_TENSOR=0` `LVEC_WITH_EST=0` `LVEC_WITH_ATTITUDE=0`): '-' where it has no such function.\n")
+      "probe's own call). The column \"-Os no a1\" is the smallest module (%s): '-' where "
+      "it has no such function.\n" % SMALLEST_MD)
     fns = rep.functions()
     w("| function | " + " | ".join("%s %s -Os / -Os no a1 / -O2 / painted" % tp for tp in TP) + " |")
     w("|---|" + "---|" * len(TP))

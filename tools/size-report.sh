@@ -3,8 +3,8 @@
 # Usage: tools/size-report.sh [BUILD_DIR]     (default build; needs `make cross` objects)
 # For each target (m4f, rv32) and precision (f32, f64), and each build of the
 # module - -Os (fsw-Os/), -O2 (fsw/, the library that is linked and benched)
-# -Os with LVEC_WITH_A1=0 LVEC_WITH_BATCH=0 LVEC_WITH_TENSOR=0 LVEC_WITH_EST=0 LVEC_WITH_ATTITUDE=0 (fsw-Os-noa1/, the smallest module)
-# and -Os with a1 but LVEC_WITH_BATCH=0 LVEC_WITH_TENSOR=0 LVEC_WITH_EST=0 LVEC_WITH_ATTITUDE=0 (fsw-Os-a1/) - the objects of that precision's
+# -Os with every LVEC_WITH_* option of fsw/lvec_config.h 0 (fsw-Os-noa1/, the smallest module)
+# and -Os with a1 but the other options 0 (fsw-Os-a1/; mk/cross.mk builds both) - the objects of that precision's
 # library, fsw/lvec_<p>.o (the unity translation unit) and fsw/lvec_common.o:
 #   - .text/.rodata/.data/.bss bytes per object and in total (from `size -A`,
 #     sections summed by prefix; -ffunction-sections names them .text.<fn>);
