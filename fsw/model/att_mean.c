@@ -69,10 +69,7 @@ static LVEC_COLD void lvec_att_mean(const lvec_attblk *a, const lvec_att_aux *x,
     si /= (lvec_real)LVEC_ATT_NF;
     dG = -a0r * (eF[0] * sr + eF[1] * si);
     L = x->L - dG;
-    Imin = (x->I[0] < x->I[2]) ? x->I[0] : x->I[2];
-    Imax = (x->I[0] < x->I[2]) ? x->I[2] : x->I[0];
-    Imin = (x->I[1] < Imin) ? x->I[1] : Imin;
-    Imax = (x->I[1] > Imax) ? x->I[1] : Imax;
+    lvec_moment_range(x->I, &Imin, &Imax);
     if (!(Tm > LVEC_R(0.0)) || !(L >= LVEC_DOM(LVEC_L_MIN))) {
         *Lm = x->L;
         *Dm = x->D;

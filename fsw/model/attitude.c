@@ -235,8 +235,8 @@ static void lvec_att_circ(lvec_attblk *a, lvec_att_aux *x, lvec_real sc, lvec_re
 
 /*
  * The torque-free motion of principal moments I_P (axes V, columns in the
- * body frame) with |L| = L and D (within [Imin, Imax] but for 8 eps: the
- * build checks it), through the body-frame direction l_B (its sign on the
+ * body frame) with |L| = L and D (within [Imin, Imax] but for rounding: the
+ * build checks it by lvec_D_onto_moments), through the body-frame direction l_B (its sign on the
  * circulation axis, and l itself for a rigid spin), torque axis k_B (unit):
  * the block's frame, amplitudes, rates, Landen and theta constants, and x.
  * sep is the polhode's (D - I2)/(Imax - Imin). Returns LVEC_OK or
@@ -247,7 +247,6 @@ static LVEC_COLD lvec_status lvec_att_setup(const lvec_real I_P[3], lvec_real V_
                                             const lvec_real k_B[3], lvec_real sep_tol, lvec_attblk *a,
                                             lvec_att_aux *x)
 {
-    const lvec_real tol = LVEC_R(8.0) * LVEC_EPS;
     lvec_real V[3][3], lP[3], Imin, Imid, Imax, e31, sep = LVEC_R(0.0);
     int lo = 0, mi = 1, hi = 2, t, i, j, ic;
     bool rigid;
@@ -282,13 +281,9 @@ static LVEC_COLD lvec_status lvec_att_setup(const lvec_real I_P[3], lvec_real V_
     Imin = I_P[lo];
     Imid = I_P[mi];
     Imax = I_P[hi];
-    if (D <= Imin * (LVEC_R(1.0) + tol)) {
-        D = Imin;
-    } else if (D >= Imax * (LVEC_R(1.0) - tol)) {
-        D = Imax;
-    } else {
-        /* inside (Imin, Imax) */
-    }
+    /* within the moments but for rounding: the build checked it (D of the
+     * measurement; a converted mean D comes from inside) */
+    (void)lvec_D_onto_moments(Imin, Imax, &D);
     e31 = Imax - Imin;
     if (e31 > LVEC_R(0.0)) {
         sep = (D - Imid) / e31;

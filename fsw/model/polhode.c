@@ -113,22 +113,47 @@ static void lvec_polhode_sort(const lvec_real I_P[3], const lvec_real k_P[3], lv
     }
 }
 
+#if LVEC_WITH_ATTITUDE
+/* The smallest and the largest of three moments [kg m^2], in any order (the
+ * attitude's: the build's check of its D, its mean actions). */
+static void lvec_moment_range(const lvec_real I[3], lvec_real *Imin, lvec_real *Imax)
+{
+    const lvec_real lo01 = (I[1] < I[0]) ? I[1] : I[0], hi01 = (I[1] < I[0]) ? I[0] : I[1];
+    *Imin = (I[2] < lo01) ? I[2] : lo01;
+    *Imax = (I[2] > hi01) ? I[2] : hi01;
+}
+#endif
+
+/* The rule for a D [kg m^2] against the extreme moments Imin <= Imax (the
+ * polhode's, the attitude's, and the build's check of the anchor attitude's D
+ * use it): beyond either by more than LVEC_POLHODE_ROUND relative,
+ * LVEC_E_ENERGY; within that distance of one, *D is snapped onto it. The
+ * differences are compared, as the snap forms them (Imax + tol rounds up past
+ * a D that is more than tol above Imax: such a D would pass and not be
+ * snapped, and D - Imax < 0 reach a square root). */
+static lvec_status lvec_D_onto_moments(lvec_real Imin, lvec_real Imax, lvec_real *D)
+{
+    const lvec_real tol1 = LVEC_POLHODE_ROUND * Imin, tol3 = LVEC_POLHODE_ROUND * Imax;
+    const lvec_real d1 = *D - Imin, d3 = *D - Imax;
+    if (!(d1 >= -tol1) || !(d3 <= tol3)) {
+        return LVEC_E_ENERGY;
+    }
+    if (lvec_abs(d1) <= tol1) {
+        *D = Imin;
+    } else if (lvec_abs(d3) <= tol3) {
+        *D = Imax;
+    } else {
+        /* D inside (Imin, Imax) */
+    }
+    return LVEC_OK;
+}
+
 /* D onto [I1, I3] (rounding) and onto an equal pair (physical). */
 static lvec_status lvec_polhode_snap(lvec_polhode_in *in, lvec_real D)
 {
     const lvec_real *I = in->I;
-    const lvec_real tol1 = LVEC_POLHODE_ROUND * I[0], tol3 = LVEC_POLHODE_ROUND * I[2];
-    /* the differences, as the snap below forms them (I3 + tol3 rounds up past a D
-     * that is more than tol3 above I3: such a D passed and was not snapped) */
-    if (!(D - I[0] >= -tol1) || !(D - I[2] <= tol3)) {
+    if (lvec_D_onto_moments(I[0], I[2], &D) != LVEC_OK) {
         return LVEC_E_ENERGY;
-    }
-    if (lvec_abs(D - I[0]) <= tol1) {
-        D = I[0];
-    } else if (lvec_abs(D - I[2]) <= tol3) {
-        D = I[2];
-    } else {
-        /* D inside (I1, I3) */
     }
     if ((I[0] == I[1] || I[1] == I[2]) && lvec_abs(D - I[1]) <= LVEC_POLHODE_SNAP * I[1]) {
         D = I[1];

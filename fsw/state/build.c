@@ -140,18 +140,11 @@ static LVEC_COLD lvec_status lvec_build_polhode(const lvec_cfg *cfg, const lvec_
         rc = lvec_polhode_avg(b->I_P, b->k_P, pr->L, pr->D, pr->cos_lk, cfg->sep_tol, &b->ph);
     }
 #if LVEC_WITH_ATTITUDE
-    /* the attitude's D: within the moments but for rounding, as D */
+    /* the attitude's D: within the moments but for rounding, by D's rule */
     if (rc == LVEC_OK && lvec_prim_has_att(pr)) {
-        const lvec_real tol = LVEC_R(8.0) * LVEC_EPS;
-        lvec_real lo = b->I_P[0], hi = b->I_P[0];
-        int i;
-        for (i = 1; i < 3; i++) { /* bound: 3 */
-            lo = (b->I_P[i] < lo) ? b->I_P[i] : lo;
-            hi = (b->I_P[i] > hi) ? b->I_P[i] : hi;
-        }
-        if (!(pr->att_D >= lo * (LVEC_R(1.0) - tol)) || !(pr->att_D <= hi * (LVEC_R(1.0) + tol))) {
-            rc = LVEC_E_ENERGY;
-        }
+        lvec_real D = pr->att_D, Imin, Imax; /* the snap is the attitude setup's, not kept here */
+        lvec_moment_range(b->I_P, &Imin, &Imax);
+        rc = lvec_D_onto_moments(Imin, Imax, &D);
     }
 #endif
     return rc;
