@@ -178,9 +178,9 @@ typedef struct lvec_f64_est_out { LVEC_EST_OUT_FIELDS(LVEC_DECLARE_FIELD, double
  * layout at compile time in fsw/state/state.c):
  */
 #if LVEC_WITH_ATTITUDE
-/* the illumination (32 / 56) and attitude (280 / 608) blocks, and the anchor's attitude (24 / 48) */
-#define LVEC_ATT_BYTES_F32_ 336u
-#define LVEC_ATT_BYTES_F64_ 712u
+/* the illumination (32 / 56) and attitude (288 / 616) blocks, and the anchor's attitude (24 / 48) */
+#define LVEC_ATT_BYTES_F32_ 344u
+#define LVEC_ATT_BYTES_F64_ 720u
 #else
 #define LVEC_ATT_BYTES_F32_ 0u
 #define LVEC_ATT_BYTES_F64_ 0u

@@ -23,8 +23,8 @@ static LVEC_HOT lvec_status lvec_att_at(const lvec_state_impl *s, lvec_time_t t,
     const lvec_attblk *a = &s->att;
     lvec_where w;
     lvec_real q_T[4];
-    uint64_t dpq, dxq, fx, fp;
-    int64_t dt, rev;
+    uint64_t dpq, dxq;
+    int64_t dt;
     lvec_status rc;
     if (a->status != (uint32_t)LVEC_OK) {
         return (lvec_status)a->status;
@@ -37,9 +37,8 @@ static LVEC_HOT lvec_status lvec_att_at(const lvec_state_impl *s, lvec_time_t t,
         return rc;
     }
     lvec_att_frame_at(a, &s->core, w.dN, w.d, an->cos_nu, an->sin_nu, w.cs[0], w.cs[1], q_T, &dpq, &dxq);
-    lvec_phase_at(a->wx_hi, a->wx_lo, dt, &rev, &fx);
-    lvec_phase_at(a->wp_hi, a->wp_lo, dt, &rev, &fp);
-    lvec_att_eval(a, a->x0 + fx + dxq, fp + dpq, q_T, att);
+    lvec_att_eval(a, a->x0 + lvec_phase_frac(a->wx_hi, a->wx_lo, dt) + dxq,
+                  lvec_phase_frac(a->wp_hi, a->wp_lo, dt) + dpq, q_T, att);
     return LVEC_OK;
 }
 

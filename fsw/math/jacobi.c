@@ -82,13 +82,17 @@ static void lvec_jacobi_init(lvec_real m, lvec_real m1, lvec_real agm, lvec_jaco
 #endif
 
 /* sn, cn, dn at theta = pi u / (2K) from s = sin theta, c = cos theta: the
- * ascending Landen steps over the moduli k, k1m of lvec_landen. */
-static LVEC_HOT void lvec_jacobi_up(const lvec_real *kl, const lvec_real *k1m, lvec_real s, lvec_real c,
-                                    lvec_real *sn, lvec_real *cn, lvec_real *dn)
+ * ascending Landen steps over the first nk (0..LVEC_JACOBI_ITER) moduli k,
+ * k1m of lvec_landen. A step whose k is below eps/16 leaves s, c and d = 1
+ * exactly as they are (1 + k and 1 + k s^2 round to 1, and 1 - 2 k s^2 to
+ * 1), and the k_n decrease with n, so the steps past the last k_n >= eps/16
+ * may be left out (nk) with the same result bit for bit. */
+static LVEC_HOT void lvec_jacobi_up(const lvec_real *kl, const lvec_real *k1m, int nk, lvec_real s,
+                                    lvec_real c, lvec_real *sn, lvec_real *cn, lvec_real *dn)
 {
     lvec_real d = LVEC_R(1.0);
     int n;
-    for (n = LVEC_JACOBI_ITER - 1; n >= 0; n--) { /* bound: LVEC_JACOBI_ITER */
+    for (n = nk - 1; n >= 0; n--) { /* bound: LVEC_JACOBI_ITER (nk) */
         lvec_real k = kl[n];
         lvec_real ks2 = k * s * s;
         lvec_real inv = LVEC_R(1.0) / (LVEC_R(1.0) + ks2);
@@ -110,7 +114,7 @@ static void lvec_jacobi_theta(const lvec_jacobi_prep *jp, lvec_real theta, lvec_
 {
     lvec_real s, c;
     lvec_sincos(theta, &s, &c);
-    lvec_jacobi_up(jp->k, jp->k1m, s, c, sn, cn, dn);
+    lvec_jacobi_up(jp->k, jp->k1m, LVEC_JACOBI_ITER, s, c, sn, cn, dn);
 }
 #endif
 

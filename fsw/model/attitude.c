@@ -164,12 +164,26 @@ static lvec_real lvec_att_theta(lvec_attblk *a, lvec_real m, lvec_real sig0)
     q2j = q * q;
     rj = rho;
     bj = bq;
+    /* the ascending steps that act (lvec_jacobi_up: a step of k_n < eps/16
+     * changes nothing) */
+    for (n = 0; n < LVEC_JACOBI_ITER; n++) { /* bound: LVEC_JACOBI_ITER */
+        if (a->lk[n] >= LVEC_EPS / LVEC_R(16.0)) {
+            a->n_up = (uint32_t)n + 1u;
+        }
+    }
     for (j = 0; j < LVEC_THETA_TERMS; j++) { /* bound: LVEC_THETA_TERMS; term j + 1 */
         const lvec_real sgn = ((j % 2) == 0) ? LVEC_R(-1.0) : LVEC_R(1.0);
         const lvec_real al = sgn * qp * rj, be = sgn * qp * bj;
         const lvec_real jr = (lvec_real)j;
         a->gam[j] = al + be;
         a->del[j] = be - al;
+        /* the terms that act: those left out move Theta by less than eps/16
+         * each (and the terms fall off as q^(j^2 - j), so all of them by
+         * less than eps/8 together, below the tail that LVEC_ATT_F_TRUNC
+         * allows) */
+        if (lvec_abs(a->gam[j]) + lvec_abs(a->del[j]) >= LVEC_EPS / LVEC_R(16.0)) {
+            a->n_th = (uint32_t)j + 1u;
+        }
         th0 += al + be;
         dsum += (jr + LVEC_R(1.0)) * (be - al);
         qp *= q2j;
@@ -294,6 +308,8 @@ static LVEC_COLD lvec_status lvec_att_setup(const lvec_real I_P[3], lvec_real V_
         sep = (D - Imid) / e31;
     }
     a->flags = 0u;
+    a->n_up = 0u;
+    a->n_th = 0u;
     x->L = L;
     x->D = D;
     rigid = (e31 == LVEC_R(0.0)) || (D == Imid && (Imid == Imin || Imid == Imax));
@@ -345,6 +361,9 @@ static LVEC_HOT void lvec_att_body(const lvec_attblk *a, lvec_real x, lvec_real 
 {
     lvec_real wr = LVEC_R(1.0), wi = LVEC_R(0.0), zr, zi, h0, h1, b0;
     const int mode = lvec_att_mode(a);
+    /* the counts of the steps and terms that act, within their arrays */
+    const int n_up = (a->n_up < (uint32_t)LVEC_JACOBI_ITER) ? (int)a->n_up : LVEC_JACOBI_ITER;
+    const int n_th = (a->n_th < (uint32_t)LVEC_THETA_TERMS) ? (int)a->n_th : LVEC_THETA_TERMS;
     if (mode == LVEC_ATT_MODE_RIGID) {
         l[0] = a->amp[0];
         l[1] = a->amp[1];
@@ -362,8 +381,8 @@ static LVEC_HOT void lvec_att_body(const lvec_attblk *a, lvec_real x, lvec_real 
             const lvec_real s2 = LVEC_R(2.0) * s1 * c1;
             lvec_real cj = c2, sj = s2;
             int j;
-            lvec_jacobi_up(a->lk, a->lk1m, s1, c1, &sn, &cn, &dn);
-            for (j = 0; j < LVEC_THETA_TERMS; j++) { /* bound: LVEC_THETA_TERMS */
+            lvec_jacobi_up(a->lk, a->lk1m, n_up, s1, c1, &sn, &cn, &dn);
+            for (j = 0; j < n_th; j++) { /* bound: LVEC_THETA_TERMS (n_th) */
                 const lvec_real cn2 = cj * c2 - sj * s2;
                 gr += a->gam[j] * cj;
                 gi += a->del[j] * sj;
@@ -467,9 +486,9 @@ static LVEC_COLD void lvec_att_onto(lvec_attblk *a, const lvec_real l_O[3])
 static LVEC_HOT void lvec_att_eval(const lvec_attblk *a, uint64_t xq, uint64_t pq, const lvec_real q_T[4],
                                    lvec_att *out)
 {
-    const lvec_real x = lvec_wrap_pi(lvec_phase_angle(xq));
+    const lvec_real x = lvec_wrap_pi(lvec_phase_angle_abs(xq));
     lvec_real sp, cp, q[4], l[3], w_C[3];
-    lvec_sincos(lvec_phase_angle(pq), &sp, &cp);
+    lvec_sincos(lvec_phase_angle_abs(pq), &sp, &cp);
     lvec_att_body(a, x, cp, sp, q, l);
     lvec_quat_mul(a->q_OF0, q, q);
     lvec_quat_mul(q, a->q_CB, q);

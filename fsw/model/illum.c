@@ -35,7 +35,7 @@ static lvec_real lvec_illum_f(const lvec_real co[3], const lvec_real *kl, const 
 {
     lvec_real s, c, sn, cn, dn;
     lvec_sincos(th, &s, &c);
-    lvec_jacobi_up(kl, k1m, s, c, &sn, &cn, &dn);
+    lvec_jacobi_up(kl, k1m, LVEC_JACOBI_ITER, s, c, &sn, &cn, &dn);
     return co[0] * cn + co[1] * sn + co[2] * dn;
 }
 

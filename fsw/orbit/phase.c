@@ -174,18 +174,28 @@ static bool lvec_phase_rate_period(uint64_t period_ns, uint64_t *rate_hi, uint64
     return true;
 }
 
-static LVEC_HOT void lvec_phase_at(uint64_t rate_hi, uint64_t rate_lo, int64_t dt, int64_t *rev,
-                                   uint64_t *frac_q64)
+/* u rate 2^64 for u = |dt| [ms] >= 0: the whole revolutions into *whole and
+ * the fraction of one (Q0.64) returned (lvec_phase_at and lvec_phase_frac;
+ * inline, so a caller that drops *whole does not form its products). */
+static inline uint64_t lvec_phase_mul(uint64_t rate_hi, uint64_t rate_lo, uint64_t u, uint64_t *whole)
 {
-    const uint64_t u = (dt < 0) ? ((uint64_t)0u - (uint64_t)dt) : (uint64_t)dt;
     const uint32_t u0 = (uint32_t)u, u1 = (uint32_t)(u >> 32);
     const uint32_t g0 = (uint32_t)rate_lo, g1 = (uint32_t)(rate_lo >> 32);
-    uint64_t ph, pl, frac, whole;
+    uint64_t ph, pl, frac;
     mul64(u, rate_hi, &ph, &pl);
     /* (u rate_lo) >> 64 without u0 g0 and the carries below 2^64: at most two
      * units of 2^-64 rev short (three in all, with the truncation) */
     frac = pl + (mul32(u1, g1) + (mul32(u0, g1) >> 32) + (mul32(u1, g0) >> 32));
-    whole = ph + ((frac < pl) ? 1u : 0u);
+    *whole = ph + ((frac < pl) ? 1u : 0u);
+    return frac;
+}
+
+static LVEC_HOT void lvec_phase_at(uint64_t rate_hi, uint64_t rate_lo, int64_t dt, int64_t *rev,
+                                   uint64_t *frac_q64)
+{
+    const uint64_t u = (dt < 0) ? ((uint64_t)0u - (uint64_t)dt) : (uint64_t)dt;
+    uint64_t whole;
+    uint64_t frac = lvec_phase_mul(rate_hi, rate_lo, u, &whole);
     if (dt < 0) {
         /* -(whole + frac 2^-64) = -(whole + 1) + (2^64 - frac) 2^-64 */
         if (frac != 0u) {
@@ -198,6 +208,18 @@ static LVEC_HOT void lvec_phase_at(uint64_t rate_hi, uint64_t rate_lo, int64_t d
     }
     *frac_q64 = frac;
 }
+
+#if LVEC_WITH_ATTITUDE
+/* The fraction of lvec_phase_at alone (Q0.64, the same bits): a phase whose
+ * whole turns nobody reads (the attitude's). */
+static LVEC_HOT uint64_t lvec_phase_frac(uint64_t rate_hi, uint64_t rate_lo, int64_t dt)
+{
+    const uint64_t u = (dt < 0) ? ((uint64_t)0u - (uint64_t)dt) : (uint64_t)dt;
+    uint64_t whole;
+    const uint64_t frac = lvec_phase_mul(rate_hi, rate_lo, u, &whole);
+    return (dt < 0) ? (uint64_t)0u - frac : frac;
+}
+#endif
 
 /* The signed Q0.64 fraction q as turns in [-1/2, 1/2), full relative
  * precision near 0 in both precisions (both words: near perihelion, small
@@ -240,20 +262,38 @@ static uint64_t lvec_turn_q64(lvec_real f)
     return ((uint64_t)hi << 32) | (uint64_t)lo;
 }
 
-/* frac(dN f) in turns, in [-1/2, 1/2), for f given as lvec_turn_q64(f):
- * the product is exact modulo whole turns (mod 2^64: whole turns drop out).
- * An absolute 2^-32 turn (1.5e-9 rad) is far below the float build's phase
- * rounding, so it keeps the high word only; the double build both. */
-static LVEC_HOT lvec_real lvec_turn_frac(int32_t dN, uint64_t f_q64)
+/* The signed Q0.64 fraction q as turns in [-1/2, 1/2) to an absolute 2^-32
+ * turn (1.5e-9 rad): a phase that is used as an angle of order one, whose
+ * own rounding in float (6e-8 relative) is far coarser, keeps the high word
+ * only in the float build (one conversion); the double build both words
+ * (lvec_q64_turns, exact to rounding). */
+static LVEC_HOT lvec_real lvec_q64_turns_abs(uint64_t q)
 {
-    const uint64_t ph = (uint64_t)(int64_t)dN * f_q64;
 #if LVEC_DOUBLE
-    return lvec_q64_turns(ph);
+    return lvec_q64_turns(q);
 #else
-    const uint32_t hi = (uint32_t)(ph >> 32);
+    const uint32_t hi = (uint32_t)(q >> 32);
     /* the high word as a signed count of 2^-32 turns (two's complement, no
      * implementation-defined conversion) */
     const int32_t sh = (hi >= 0x80000000u) ? (-(int32_t)(~hi) - 1) : (int32_t)hi;
     return (lvec_real)sh * TWOM32;
 #endif
+}
+
+#if LVEC_WITH_ATTITUDE
+/* 2 pi frac [rad] in [-pi, pi] of a Q0.64 fraction, to the absolute
+ * precision of lvec_q64_turns_abs (the attitude's phases). */
+static LVEC_HOT lvec_real lvec_phase_angle_abs(uint64_t frac_q64)
+{
+    return lvec_q64_turns_abs(frac_q64) * LVEC_2PI;
+}
+#endif
+
+/* frac(dN f) in turns, in [-1/2, 1/2), for f given as lvec_turn_q64(f):
+ * the product is exact modulo whole turns (mod 2^64: whole turns drop out),
+ * to lvec_q64_turns_abs (an absolute 2^-32 turn is far below the float
+ * build's phase rounding). */
+static LVEC_HOT lvec_real lvec_turn_frac(int32_t dN, uint64_t f_q64)
+{
+    return lvec_q64_turns_abs((uint64_t)(int64_t)dN * f_q64);
 }

@@ -89,6 +89,8 @@
     X(uint32_t, check, 1, "-", "integrity sum over the block's other words")                       \
     X(uint32_t, status, 1, "-", "what lvec_*_predict_attitude returns: LVEC_OK or why none is known") \
     X(uint32_t, flags, 1, "-", "LVEC_ATT_F_*")                                                     \
+    X(uint32_t, n_up, 1, "-", "ascending Landen steps that act: the last n with k_n >= eps/16")      \
+    X(uint32_t, n_th, 1, "-", "theta terms that act: the last j with |gam_j| + |del_j| >= eps/16")   \
     X(int64_t, t0, 1, "ms", "epoch of the anchor")                                                 \
     X(uint64_t, x0, 1, "2^-64 turn", "polhode phase x = pi u / (2K) at t0")                        \
     X(uint64_t, wx_hi, 1, "2^-64 turn/ms", "polhode phase rate in fixed point: wx_hi 2^-64 ...")  \
