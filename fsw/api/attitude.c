@@ -22,7 +22,7 @@ static LVEC_HOT lvec_status lvec_att_at(const lvec_state_impl *s, lvec_time_t t,
 {
     const lvec_attblk *a = &s->att;
     lvec_where w;
-    lvec_real q_T[4];
+    lvec_real q_OF[4];
     uint64_t dpq, dxq;
     int64_t dt;
     lvec_status rc;
@@ -36,9 +36,9 @@ static LVEC_HOT lvec_status lvec_att_at(const lvec_state_impl *s, lvec_time_t t,
     if (rc != LVEC_OK) {
         return rc;
     }
-    lvec_att_frame_at(a, &s->core, w.dN, w.d, an->cos_nu, an->sin_nu, w.cs[0], w.cs[1], q_T, &dpq, &dxq);
+    lvec_att_frame_at(a, &s->core, w.dN, w.d, an->cos_nu, an->sin_nu, w.cs[0], w.cs[1], q_OF, &dpq, &dxq);
     lvec_att_eval(a, a->x0 + lvec_phase_frac(a->wx_hi, a->wx_lo, dt) + dxq,
-                  lvec_phase_frac(a->wp_hi, a->wp_lo, dt) + dpq, q_T, att);
+                  lvec_phase_frac(a->wp_hi, a->wp_lo, dt) + dpq, q_OF, att);
     return LVEC_OK;
 }
 

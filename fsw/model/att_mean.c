@@ -37,9 +37,9 @@ static LVEC_COLD void lvec_att_mean(const lvec_attblk *a, const lvec_att_aux *x,
     lvec_real kO[3], l0[3], eF[3], Tm, sr = LVEC_R(0.0), si = LVEC_R(0.0), dG, L, Imin, Imax;
     int j, n;
     lvec_quat_rotate(q_BO, k_B, kO);
-    lvec_quat_rotate(a->q_OF0, e_z, l0);
+    lvec_quat_rotate(x->q_OF0, e_z, l0);
     Tm = LVEC_R(0.5) * x->L * (x->L / x->D) + a0r * lvec_dot3(e_r, kO) - a0r * x->F * lvec_dot3(e_r, l0);
-    lvec_quat_unrotate(a->q_OF0, e_r, eF);
+    lvec_quat_unrotate(x->q_OF0, e_r, eF);
     for (j = 0; j < LVEC_ATT_NF; j++) { /* bound: LVEC_ATT_NF */
         const lvec_real jr = (lvec_real)j;
         const lvec_real th = LVEC_2PI * jr / (lvec_real)LVEC_ATT_NF;

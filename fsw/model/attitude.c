@@ -76,6 +76,7 @@ typedef struct {
     lvec_real F;      /* [-] <l.k> of this motion (torque axis on (a, b, c)) */
     lvec_real kC[3];  /* [-] torque axis on (a, b, c) */
     lvec_real lC[3];  /* [-] the anchor's l on (a, b, c) */
+    lvec_real q_OF0[4]; /* [-] the anchor's L frame (z = l at t0) -> OXYZ, its phases folded in */
 } lvec_att_aux;
 
 static int lvec_att_mode(const lvec_attblk *a)
@@ -418,13 +419,12 @@ static LVEC_HOT void lvec_att_body(const lvec_attblk *a, lvec_real x, lvec_real 
  * on (a, b, c), lC (lvec_att_setup): x0 from the
  * direction of (l_b / A_b, l_a / A_a) by the inverse Landen steps (only
  * the direction: an l a little off the polhode of D is harmless), and the
- * anchor frame q_OF0 = q_BO (x) q_CB* (x) q_LC* (x0, no precession).
+ * anchor frame x->q_OF0 = q_BO (x) q_CB* (x) q_LC* (x0, no precession).
  */
-static LVEC_COLD void lvec_att_anchor(lvec_attblk *a, const lvec_real lC[3], const lvec_real q_BO[4],
-                                      lvec_time_t t0)
+static LVEC_COLD void lvec_att_anchor(lvec_attblk *a, lvec_att_aux *x, const lvec_real q_BO[4], lvec_time_t t0)
 {
     lvec_real x0 = LVEC_R(0.0), q[4], l[3], tmp[4];
-    const lvec_real lc0 = lC[0], lc1 = lC[1];
+    const lvec_real lc0 = x->lC[0], lc1 = x->lC[1];
     const int mode = lvec_att_mode(a);
     if (mode != LVEC_ATT_MODE_RIGID && a->amp[0] > LVEC_R(0.0) && a->amp[1] != LVEC_R(0.0)) {
         const lvec_real sn = lc1 / a->amp[1], cn = lc0 / a->amp[0];
@@ -443,8 +443,8 @@ static LVEC_COLD void lvec_att_anchor(lvec_attblk *a, const lvec_real lC[3], con
     lvec_att_body(a, x0, LVEC_R(1.0), LVEC_R(0.0), q, l);
     lvec_quat_unit(q);
     lvec_quat_mul_conj(q_BO, a->q_CB, tmp);
-    lvec_quat_mul_conj(tmp, q, a->q_OF0);
-    lvec_quat_unit(a->q_OF0);
+    lvec_quat_mul_conj(tmp, q, x->q_OF0);
+    lvec_quat_unit(x->q_OF0);
     a->x0 = lvec_sturn_q64(x0 / LVEC_2PI);
     a->t0 = t0;
 }
@@ -466,33 +466,32 @@ static LVEC_COLD void lvec_att_anchor(lvec_attblk *a, const lvec_real lC[3], con
  * one lie in the same quadrant of (a, b) with l_c >= 0, so 1 + u . l_O >= 1
  * (no antipode).
  */
-static LVEC_COLD void lvec_att_onto(lvec_attblk *a, const lvec_real l_O[3])
+static LVEC_COLD void lvec_att_onto(lvec_att_aux *x, const lvec_real l_O[3])
 {
     const lvec_real e_z[3] = {LVEC_R(0.0), LVEC_R(0.0), LVEC_R(1.0)};
     lvec_real u[3], g[4];
-    lvec_quat_rotate(a->q_OF0, e_z, u);
+    lvec_quat_rotate(x->q_OF0, e_z, u);
     lvec_quat_arc(u, l_O, g);
     lvec_quat_unit(g);
-    lvec_quat_mul(g, a->q_OF0, a->q_OF0);
-    lvec_quat_unit(a->q_OF0);
+    lvec_quat_mul(g, x->q_OF0, x->q_OF0);
+    lvec_quat_unit(x->q_OF0);
 }
 
 /*
- * The attitude at polhode phase xq and precession phase pq (Q0.64 turns),
- * in the frame turned by q_T (unnormalised, any non-zero norm) from the
- * anchor's: q_BO = q_T (x) q_OF0 (x) q_LC (x) q_CB, normalised once;
- * omega_B from the body's l on (a, b, c).
+ * The attitude at polhode phase xq and precession phase pq (Q0.64 turns)
+ * in the L frame q_OF = q_T (x) q_OF0 (the anchor's frame carried to t,
+ * model/att_frame.c; unnormalised, any non-zero norm): q_BO = q_OF (x) q_LC
+ * (x) q_CB, normalised once; omega_B from the body's l on (a, b, c).
  */
-static LVEC_HOT void lvec_att_eval(const lvec_attblk *a, uint64_t xq, uint64_t pq, const lvec_real q_T[4],
+static LVEC_HOT void lvec_att_eval(const lvec_attblk *a, uint64_t xq, uint64_t pq, const lvec_real q_OF[4],
                                    lvec_att *out)
 {
     const lvec_real x = lvec_wrap_pi(lvec_phase_angle_abs(xq));
     lvec_real sp, cp, q[4], l[3], w_C[3];
     lvec_sincos(lvec_phase_angle_abs(pq), &sp, &cp);
     lvec_att_body(a, x, cp, sp, q, l);
-    lvec_quat_mul(a->q_OF0, q, q);
+    lvec_quat_mul(q_OF, q, q);
     lvec_quat_mul(q, a->q_CB, q);
-    lvec_quat_mul(q_T, q, q);
     lvec_quat_unit(q);
     out->q_BO[0] = q[0];
     out->q_BO[1] = q[1];

@@ -261,14 +261,14 @@ static LVEC_COLD lvec_status lvec_build_att_motion(const lvec_cfg *cfg, const lv
     rc = lvec_att_setup(pf.I, pf.V, *Lm, *Dm, l_B, k_B, cfg->sep_tol, a, &x);
     if (rc == LVEC_OK && measured && a0 != LVEC_R(0.0)) {
         const lvec_real rr = cfg->r0 * (LVEC_R(1.0) + cfg->e * cn0) / cfg->p; /* r0 / R */
-        lvec_att_anchor(a, x.lC, q, pr->t0);
+        lvec_att_anchor(a, &x, q, pr->t0);
         lvec_att_mean(a, &x, q, k_B, a0 * rr * rr, cn0, sn0, Lm, Dm);
         __builtin_memset(a, 0, sizeof *a);
         rc = lvec_att_setup(pf.I, pf.V, *Lm, *Dm, l_B, k_B, cfg->sep_tol, a, &x);
     }
     if (rc == LVEC_OK) {
-        lvec_att_anchor(a, x.lC, q, pr->t0);
-        lvec_att_onto(a, l_O);
+        lvec_att_anchor(a, &x, q, pr->t0);
+        lvec_att_onto(&x, l_O);
         rc = lvec_att_frame_init(a, &x, &b->kap, cA_e, cn0, sn0, a0 * kscale);
     }
     return rc;

@@ -100,7 +100,6 @@
     X(uint64_t, tw_orbit, 1, "2^-64 turn", "secular twist of the precession phase per orbit")     \
     X(uint64_t, dx_orbit, 1, "2^-64 turn", "secular first-order shift of the polhode phase per orbit") \
     X(Real, q_CB, 4, "-", "body -> canonical frame (a, b, c): c the circulation axis, l . e_c > 0")  \
-    X(Real, q_OF0, 4, "-", "the anchor's L frame (z = l at t0) -> OXYZ, the anchor's phases folded in") \
     X(Real, amp, 3, "-", "l = (A_a cn, A_b sn, A_c dn) on (a, b, c); l itself for a rigid spin")    \
     X(Real, wl, 3, "rad/s", "|L| / I_a, |L| / I_b, |L| / I_c")                                       \
     X(Real, r, 1, "-", "|A_b| / A_a, finite at a pure spin")                                         \
@@ -108,8 +107,8 @@
     X(Real, del, LVEC_THETA_TERMS, "-", "its sin 2jx coefficients")                                  \
     X(Real, lk, LVEC_JACOBI_ITER, "-", "descending Landen moduli k_1 .. k_N of the polhode's m")     \
     X(Real, lk1m, LVEC_JACOBI_ITER, "-", "1 - k_n")                                                  \
-    X(Real, hnu0, 2, "-", "cos(nu0/2), -sin(nu0/2): the turn by -nu0 about Y")                       \
-    X(Real, w_ne, 2, "-", "(n, e_r) components of the axis l turns about in the turning frame")      \
+    X(Real, q_NF0, 4, "-", "q_Y(-nu0) (x) q_OF0: the anchor's L frame (z = l at t0, its phases folded in) -> OXYZ, turned by -nu0 about Y") \
+    X(Real, q_WF0, 4, "-", "(0, 0, w_n, w_e) (x) q_NF0, w the unit axis l turns about in the turning frame") \
     X(Real, tw_z, 1, "turn", "twist of the precession phase per unit Z = int l.e_r dnu")             \
     X(Real, dx_z, 1, "turn", "first-order shift of the polhode phase per unit Z")                    \
     X(Real, inv_w, 1, "-", "1 / |Omega|")
