@@ -2,7 +2,8 @@
  * test_phase.c - the fixed-point orbital phase (fsw/orbit/phase.c) against
  * long-double arithmetic, the whole-orbit turns (lvec_turn_q64,
  * lvec_turn_frac) against exact 128-bit integer arithmetic, and the
- * integer-time helpers at the int64 edges. The functions are static in the
+ * integer-time helpers at the int64 edges, and the attitude's phase helpers
+ * (lvec_phase_frac, lvec_sincos_turn). The functions are static in the
  * module's translation unit, which this test includes.
  */
 #include <setjmp.h>
@@ -290,6 +291,50 @@ static void test_turn_frac(void **unused)
 #endif
 }
 
+/* The attitude's phase helpers: lvec_phase_frac gives lvec_phase_at's
+ * fraction bit for bit (rates with and without a low word, both signs of
+ * dt), and lvec_sincos_turn the sine and cosine of the turn fraction to the
+ * kernel's error plus, in float, the 2^-32 turn it keeps. */
+static void test_phase_frac_sincos_turn(void **unused)
+{
+    static const uint64_t his[] = {0x0000000123456789ull, 0x00ABCDEF01234567ull, 0x7FFFFFFFFFFFFFFFull, 1ull};
+    static const uint64_t los[] = {0u, 0x8000000000000001ull, 0xFFFFFFFFFFFFFFFFull};
+    static const int64_t dts[] = {0, 1, -1, 86400000, -86400000, 1099511627776ll, -3155760000000ll,
+                                  INT64_MAX, INT64_MIN + 1};
+    static const uint64_t fs[] = {0u, 1u, (uint64_t)1 << 61, ((uint64_t)1 << 61) - 1u, (uint64_t)1 << 62,
+                                  (uint64_t)1 << 63, 3ull << 62, (7ull << 61) + 5u, UINT64_MAX,
+                                  0x123456789ABCDEF0ull, 0xFEDCBA9876543210ull};
+    const long double tol = LVEC_DOUBLE ? 4e-16L : 2.5e-7L;
+    long double worst = 0.0L;
+    size_t i, j, k;
+    (void)unused;
+    for (i = 0; i < sizeof his / sizeof his[0]; i++) {
+        for (j = 0; j < sizeof los / sizeof los[0]; j++) {
+            for (k = 0; k < sizeof dts / sizeof dts[0]; k++) {
+                uint64_t frac;
+                int64_t rev;
+                lvec_phase_at(his[i], los[j], dts[k], &rev, &frac);
+                assert_true(lvec_phase_frac(his[i], los[j], dts[k]) == frac);
+            }
+        }
+    }
+    for (i = 0; i < sizeof fs / sizeof fs[0] + 200u; i++) {
+        /* the listed edges, then a deterministic sweep of the circle */
+        const uint64_t f = (i < sizeof fs / sizeof fs[0]) ? fs[i] : (uint64_t)i * 0x9E3779B97F4A7C15ull;
+        const long double a = 6.28318530717958647692528676655900577L * ((long double)f / 18446744073709551616.0L);
+        lvec_real s, c;
+        lvec_sincos_turn(f, &s, &c);
+        worst = fmaxl(worst, fmaxl(fabsl((long double)s - sinl(a)), fabsl((long double)c - cosl(a))));
+    }
+    print_message("sincos_turn: largest error %.3Le (bound %.1Le)\n", worst, tol);
+    assert_true(worst <= tol);
+    {
+        lvec_real s, c;
+        lvec_sincos_turn(0u, &s, &c);
+        assert_true(s == LVEC_R(0.0) && c == LVEC_R(1.0));
+    }
+}
+
 static void test_time_diff_edges(void **unused)
 {
     int64_t d = 42;
@@ -313,6 +358,7 @@ int main(void)
         cmocka_unit_test(test_phase_vs_long_double),
         cmocka_unit_test(test_phase_angle),
         cmocka_unit_test(test_turn_frac),
+        cmocka_unit_test(test_phase_frac_sincos_turn),
         cmocka_unit_test(test_time_diff_edges),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -19,6 +19,9 @@
  *      error of 1 - r^2/2 is carried (fdlibm's trick) into the sum, and rl
  *      enters to first order: sin += rl (1 - r^2/2), cos -= rl r.
  *   4. Quadrant k mod 4 swaps and negates. No loops, no tables.
+ *   Steps 3 and 4 are lvec_sincos_red; a phase held as a Q0.64 fraction of
+ *   a turn (the attitude's) reduces exactly in integers instead
+ *   (lvec_sincos_turn, orbit/phase.c) and enters at step 3 without rl.
  *
  * Error (measured by test/test_math.c against host libm in long double,
  * sweep of |x| <= LVEC_SINCOS_XMAX): see docs/math.md. In short: at most
@@ -78,6 +81,26 @@
 #define SC_CPOLY(z) (SC_C0 + (z) * (SC_C1 + (z) * SC_C2))
 #endif
 
+/* Steps 3 and 4: sin and cos of q pi/2 + r + *rl for the reduced argument
+ * r, |r| <= pi/4 (plus rounding), its error *rl (|rl| <= ulp(r); rl NULL:
+ * none, the reduction was exact) and the quadrant q (any integer, used
+ * mod 4). Inline, so that rl NULL leaves no trace of its terms
+ * (lvec_sincos_turn). */
+static inline void lvec_sincos_red(lvec_real r, const lvec_real *rl, int32_t q, lvec_real *s, lvec_real *c)
+{
+    const lvec_real z = r * r;
+    const lvec_real hz = LVEC_R(0.5) * z;
+    const lvec_real w = LVEC_R(1.0) - hz;
+    const lvec_real sr = (rl != NULL) ? r + (r * z * SC_SPOLY(z) + *rl * w) : r + r * z * SC_SPOLY(z);
+    const lvec_real cr =
+        w + (((LVEC_R(1.0) - w) - hz) + ((rl != NULL) ? (z * z * SC_CPOLY(z) - r * *rl) : z * z * SC_CPOLY(z)));
+
+    const lvec_real a = (q & 1) ? cr : sr; /* sin(x) up to sign */
+    const lvec_real b = (q & 1) ? sr : cr; /* cos(x) up to sign */
+    *s = (q & 2) ? -a : a;
+    *c = ((q + 1) & 2) ? -b : b;
+}
+
 /* sin and cos of x, finite with |x| <= LVEC_SINCOS_XMAX: the callers
  * guarantee it (the rotation phase, |phi| <= 2 pi (1 + LVEC_KAPPA_MAX) + pi;
  * the Jacobi kernels' reduced argument, |theta| <= pi; the a1 and bench
@@ -90,17 +113,7 @@ static LVEC_HOT void lvec_sincos(lvec_real x, lvec_real *s, lvec_real *c)
     const lvec_real w3 = kf * SC_PIO2_3;
     const lvec_real r = r2 - w3;
     const lvec_real rl = (r2 - r) - w3;
-
-    const lvec_real z = r * r;
-    const lvec_real hz = LVEC_R(0.5) * z;
-    const lvec_real w = LVEC_R(1.0) - hz;
-    const lvec_real sr = r + (r * z * SC_SPOLY(z) + rl * w);
-    const lvec_real cr = w + (((LVEC_R(1.0) - w) - hz) + (z * z * SC_CPOLY(z) - r * rl));
-
-    const lvec_real a = (q & 1) ? cr : sr; /* sin(x) up to sign */
-    const lvec_real b = (q & 1) ? sr : cr; /* cos(x) up to sign */
-    *s = (q & 2) ? -a : a;
-    *c = ((q + 1) & 2) ? -b : b;
+    lvec_sincos_red(r, &rl, q, s, c);
 }
 
 #if LVEC_WITH_EST

@@ -44,7 +44,8 @@ static LVEC_COLD void lvec_att_mean(const lvec_attblk *a, const lvec_att_aux *x,
         const lvec_real jr = (lvec_real)j;
         const lvec_real th = LVEC_2PI * jr / (lvec_real)LVEC_ATT_NF;
         lvec_real q[4], l[3], kF[3], s, c, wr = LVEC_R(1.0), wi = LVEC_R(0.0);
-        lvec_att_body(a, x0 + th, LVEC_R(1.0), LVEC_R(0.0), q, l);
+        lvec_sincos(x0 + th, &s, &c);
+        lvec_att_body(a, s, c, LVEC_R(1.0), LVEC_R(0.0), q, l);
         lvec_quat_unit(q);
         lvec_quat_rotate(q, x->kC, kF);
         lvec_sincos(th, &s, &c);

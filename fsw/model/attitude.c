@@ -353,12 +353,13 @@ static LVEC_COLD lvec_status lvec_att_setup(const lvec_real I_P[3], lvec_real V_
 
 /*
  * The canonical-frame l and the unnormalised quaternion q_LC (canonical ->
- * L frame) at polhode phase x [rad] and precession phasor (cphi, sphi).
+ * L frame) at polhode phase x, given as (s1, c1) = (sin x, cos x) (not
+ * read for l fixed in the body), and precession phasor (cphi, sphi).
  * |q|^2 = 2 (1 + l_c) |h|^2 with l_c >= 0 and |h| >= sqrt(2) |W|, |W| >= a
  * positive bound (neither factor of W vanishes): never zero.
  */
-static LVEC_HOT void lvec_att_body(const lvec_attblk *a, lvec_real x, lvec_real cphi, lvec_real sphi,
-                                   lvec_real q[4], lvec_real l[3])
+static LVEC_HOT void lvec_att_body(const lvec_attblk *a, lvec_real s1, lvec_real c1, lvec_real cphi,
+                                   lvec_real sphi, lvec_real q[4], lvec_real l[3])
 {
     lvec_real wr = LVEC_R(1.0), wi = LVEC_R(0.0), zr, zi, h0, h1, b0;
     const int mode = lvec_att_mode(a);
@@ -370,8 +371,7 @@ static LVEC_HOT void lvec_att_body(const lvec_attblk *a, lvec_real x, lvec_real 
         l[1] = a->amp[1];
         l[2] = a->amp[2];
     } else {
-        lvec_real s1, c1, sn, cn, dn, pr, gr = LVEC_R(1.0), gi = LVEC_R(0.0);
-        lvec_sincos(x, &s1, &c1);
+        lvec_real sn, cn, dn, pr, gr = LVEC_R(1.0), gi = LVEC_R(0.0);
         if (mode == LVEC_ATT_MODE_AXISYM) {
             sn = s1;
             cn = c1;
@@ -423,7 +423,7 @@ static LVEC_HOT void lvec_att_body(const lvec_attblk *a, lvec_real x, lvec_real 
  */
 static LVEC_COLD void lvec_att_anchor(lvec_attblk *a, lvec_att_aux *x, const lvec_real q_BO[4], lvec_time_t t0)
 {
-    lvec_real x0 = LVEC_R(0.0), q[4], l[3], tmp[4];
+    lvec_real x0 = LVEC_R(0.0), q[4], l[3], tmp[4], sx, cx;
     const lvec_real lc0 = x->lC[0], lc1 = x->lC[1];
     const int mode = lvec_att_mode(a);
     if (mode != LVEC_ATT_MODE_RIGID && a->amp[0] > LVEC_R(0.0) && a->amp[1] != LVEC_R(0.0)) {
@@ -440,7 +440,8 @@ static LVEC_COLD void lvec_att_anchor(lvec_attblk *a, lvec_att_aux *x, const lve
             x0 = lvec_jacobi_inv(kc, a->lk, sn, cn);
         }
     }
-    lvec_att_body(a, x0, LVEC_R(1.0), LVEC_R(0.0), q, l);
+    lvec_sincos(x0, &sx, &cx);
+    lvec_att_body(a, sx, cx, LVEC_R(1.0), LVEC_R(0.0), q, l);
     lvec_quat_unit(q);
     lvec_quat_mul_conj(q_BO, a->q_CB, tmp);
     lvec_quat_mul_conj(tmp, q, x->q_OF0);
@@ -486,10 +487,13 @@ static LVEC_COLD void lvec_att_onto(lvec_att_aux *x, const lvec_real l_O[3])
 static LVEC_HOT void lvec_att_eval(const lvec_attblk *a, uint64_t xq, uint64_t pq, const lvec_real q_OF[4],
                                    lvec_att *out)
 {
-    const lvec_real x = lvec_wrap_pi(lvec_phase_angle_abs(xq));
-    lvec_real sp, cp, q[4], l[3], w_C[3];
-    lvec_sincos(lvec_phase_angle_abs(pq), &sp, &cp);
-    lvec_att_body(a, x, cp, sp, q, l);
+    const bool rigid = lvec_att_mode(a) == LVEC_ATT_MODE_RIGID;
+    lvec_real sx = LVEC_R(0.0), cx = LVEC_R(1.0), sp, cp, q[4], l[3], w_C[3];
+    if (!rigid) {
+        lvec_sincos_turn(xq, &sx, &cx);
+    }
+    lvec_sincos_turn(pq, &sp, &cp);
+    lvec_att_body(a, sx, cx, cp, sp, q, l);
     lvec_quat_mul(q_OF, q, q);
     lvec_quat_mul(q, a->q_CB, q);
     lvec_quat_unit(q);
@@ -501,5 +505,5 @@ static LVEC_HOT void lvec_att_eval(const lvec_attblk *a, uint64_t xq, uint64_t p
     w_C[1] = a->wl[1] * l[1];
     w_C[2] = a->wl[2] * l[2];
     lvec_quat_unrotate(a->q_CB, w_C, out->omega_B);
-    out->phase = (lvec_att_mode(a) == LVEC_ATT_MODE_RIGID) ? LVEC_R(0.0) : x;
+    out->phase = rigid ? LVEC_R(0.0) : lvec_wrap_pi(lvec_phase_angle_abs(xq));
 }

@@ -211,12 +211,14 @@ static LVEC_HOT void lvec_phase_at(uint64_t rate_hi, uint64_t rate_lo, int64_t d
 
 #if LVEC_WITH_ATTITUDE
 /* The fraction of lvec_phase_at alone (Q0.64, the same bits): a phase whose
- * whole turns nobody reads (the attitude's). */
+ * whole turns nobody reads (the attitude's). A rate without a low word (in
+ * float every rate of 2^-40 turn/ms or more: lvec_phase_rate's x is then an
+ * integer) takes the low word of u rate_hi alone, the same bits. */
 static LVEC_HOT uint64_t lvec_phase_frac(uint64_t rate_hi, uint64_t rate_lo, int64_t dt)
 {
     const uint64_t u = (dt < 0) ? ((uint64_t)0u - (uint64_t)dt) : (uint64_t)dt;
     uint64_t whole;
-    const uint64_t frac = lvec_phase_mul(rate_hi, rate_lo, u, &whole);
+    const uint64_t frac = (rate_lo == 0u) ? u * rate_hi : lvec_phase_mul(rate_hi, rate_lo, u, &whole);
     return (dt < 0) ? (uint64_t)0u - frac : frac;
 }
 #endif
@@ -286,6 +288,19 @@ static LVEC_HOT lvec_real lvec_q64_turns_abs(uint64_t q)
 static LVEC_HOT lvec_real lvec_phase_angle_abs(uint64_t frac_q64)
 {
     return lvec_q64_turns_abs(frac_q64) * LVEC_2PI;
+}
+
+/* sin and cos of the angle 2 pi f of a Q0.64 fraction f of a turn: the
+ * nearest quarter turn k from the top bits, the remainder f - k/4 exact in
+ * integers, so the reduction carries no error (lvec_sincos's step 2 is
+ * that remainder times 2 pi, one rounding, to lvec_q64_turns_abs) and
+ * lvec_sincos's kernel does the rest. Error: the kernel's, plus 2^-32 turn
+ * absolute in float. */
+static LVEC_HOT void lvec_sincos_turn(uint64_t f, lvec_real *s, lvec_real *c)
+{
+    const uint64_t k = (f + ((uint64_t)1u << 61)) >> 62; /* mod 2^64: 0 .. 3 */
+    const uint64_t t = f - (k << 62);                      /* in [-1/8, 1/8) turn, two's complement */
+    lvec_sincos_red(lvec_q64_turns_abs(t) * LVEC_2PI, NULL, (int32_t)k, s, c);
 }
 #endif
 
