@@ -15,8 +15,10 @@
  * caught (as are most others). A flip in the check word itself makes it
  * disagree with the sum. The words are read as 32-bit loads of the block
  * (the blocks are 8-byte aligned, may_alias: state/layout.h).
- * Cost: one add per word, the loads four at a time (LDM): the 120-byte float
- * core takes about 30 adds (docs/footprint.md gives the measured count). The
+ * Cost: one load and one add per word but the first two (the first is the
+ * id the caller has just compared, so C + id is a constant): the 112-byte
+ * float core takes 26 of each (gcc -O2 for the M4F forms one LDR per word,
+ * seldom an LDRD; docs/footprint.md gives the measured count). The
  * checkpoint, which leaves the processor, carries a real CRC-32.
  * Loop bound: the block's size / 16 (8 for the float core).
  */
@@ -68,14 +70,16 @@ static const lvec_state_impl *lvec_cimpl(const lvec_state *st)
 /* Inline and unrolled where the build optimises for speed (the size is then a
  * constant at every call), a plain loop where it optimises for size (-Os). */
 /* C + the sum of the block's 32-bit words but the check (the second),
- * mod 2^32; bytes % 8 == 0 (blocks are whole 64-bit words), so the words
+ * mod 2^32, with id, the block's identity, for its first word (the value
+ * that word has or is about to have: the callers know it, so C + id is a
+ * constant); bytes % 8 == 0 (blocks are whole 64-bit words), so the words
  * after the first two are 4k or 4k + 2. Four
  * words per step; inline at every call, so the size is a constant and the
- * loop unrolls into paired loads (LDRD) and adds. */
-static LVEC_HOT uint32_t lvec_block_sum(const void *blk, size_t bytes)
+ * loop unrolls completely. */
+static LVEC_HOT uint32_t lvec_block_sum(const void *blk, size_t bytes, uint32_t id)
 {
     const uint32_t *w = (const uint32_t *)__builtin_assume_aligned(blk, 8);
-    uint32_t s = 0x4C564543u + w[0]; /* C: "LVEC" */
+    uint32_t s = 0x4C564543u + id; /* C: "LVEC" */
     size_t i = 2u;
     if ((bytes & 8u) == 0u) { /* words 2.. are not a multiple of four: two first */
         s += w[2] + w[3];
@@ -97,7 +101,7 @@ static void lvec_block_seal(void *blk, size_t bytes, uint32_t id)
     uint8_t *b = (uint8_t *)blk;
     uint32_t chk;
     __builtin_memcpy(b, &id, sizeof id);
-    chk = lvec_block_sum(blk, bytes);
+    chk = lvec_block_sum(blk, bytes, id);
     __builtin_memcpy(&b[4], &chk, sizeof chk);
 }
 
@@ -112,7 +116,7 @@ static LVEC_HOT lvec_status lvec_block_check(const void *blk, size_t bytes, uint
     if (have != id) {
         return LVEC_E_STATE;
     }
-    return (chk == lvec_block_sum(blk, bytes)) ? LVEC_OK : LVEC_E_CORRUPT;
+    return (chk == lvec_block_sum(blk, bytes, id)) ? LVEC_OK : LVEC_E_CORRUPT;
 }
 
 #define LVEC_CORE_ID LVEC_BLOCK_ID('C')
