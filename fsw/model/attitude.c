@@ -76,6 +76,7 @@ typedef struct {
     lvec_real F;      /* [-] <l.k> of this motion (torque axis on (a, b, c)) */
     lvec_real kC[3];  /* [-] torque axis on (a, b, c) */
     lvec_real lC[3];  /* [-] the anchor's l on (a, b, c) */
+    lvec_real q_OF0[4]; /* [-] the anchor's L frame (z = l at t0) -> OXYZ, its phases folded in */
 } lvec_att_aux;
 
 static int lvec_att_mode(const lvec_attblk *a)
@@ -164,12 +165,26 @@ static lvec_real lvec_att_theta(lvec_attblk *a, lvec_real m, lvec_real sig0)
     q2j = q * q;
     rj = rho;
     bj = bq;
+    /* the ascending steps that act (lvec_jacobi_up: a step of k_n < eps/16
+     * changes nothing) */
+    for (n = 0; n < LVEC_JACOBI_ITER; n++) { /* bound: LVEC_JACOBI_ITER */
+        if (a->lk[n] >= LVEC_EPS / LVEC_R(16.0)) {
+            a->n_up = (uint32_t)n + 1u;
+        }
+    }
     for (j = 0; j < LVEC_THETA_TERMS; j++) { /* bound: LVEC_THETA_TERMS; term j + 1 */
         const lvec_real sgn = ((j % 2) == 0) ? LVEC_R(-1.0) : LVEC_R(1.0);
         const lvec_real al = sgn * qp * rj, be = sgn * qp * bj;
         const lvec_real jr = (lvec_real)j;
         a->gam[j] = al + be;
         a->del[j] = be - al;
+        /* the terms that act: those left out move Theta by less than eps/16
+         * each (and the terms fall off as q^(j^2 - j), so all of them by
+         * less than eps/8 together, below the tail that LVEC_ATT_F_TRUNC
+         * allows) */
+        if (lvec_abs(a->gam[j]) + lvec_abs(a->del[j]) >= LVEC_EPS / LVEC_R(16.0)) {
+            a->n_th = (uint32_t)j + 1u;
+        }
         th0 += al + be;
         dsum += (jr + LVEC_R(1.0)) * (be - al);
         qp *= q2j;
@@ -289,6 +304,8 @@ static LVEC_COLD lvec_status lvec_att_setup(const lvec_real I_P[3], lvec_real V_
         sep = (D - Imid) / e31;
     }
     a->flags = 0u;
+    a->n_up = 0u;
+    a->n_th = 0u;
     x->L = L;
     x->D = D;
     rigid = (e31 == LVEC_R(0.0)) || (D == Imid && (Imid == Imin || Imid == Imax));
@@ -331,22 +348,25 @@ static LVEC_COLD lvec_status lvec_att_setup(const lvec_real I_P[3], lvec_real V_
 
 /*
  * The canonical-frame l and the unnormalised quaternion q_LC (canonical ->
- * L frame) at polhode phase x [rad] and precession phasor (cphi, sphi).
+ * L frame) at polhode phase x, given as (s1, c1) = (sin x, cos x) (not
+ * read for l fixed in the body), and precession phasor (cphi, sphi).
  * |q|^2 = 2 (1 + l_c) |h|^2 with l_c >= 0 and |h| >= sqrt(2) |W|, |W| >= a
  * positive bound (neither factor of W vanishes): never zero.
  */
-static LVEC_HOT void lvec_att_body(const lvec_attblk *a, lvec_real x, lvec_real cphi, lvec_real sphi,
-                                   lvec_real q[4], lvec_real l[3])
+static LVEC_HOT void lvec_att_body(const lvec_attblk *a, lvec_real s1, lvec_real c1, lvec_real cphi,
+                                   lvec_real sphi, lvec_real q[4], lvec_real l[3])
 {
     lvec_real wr = LVEC_R(1.0), wi = LVEC_R(0.0), zr, zi, h0, h1, b0;
     const int mode = lvec_att_mode(a);
+    /* the counts of the steps and terms that act, within their arrays */
+    const int n_up = (a->n_up < (uint32_t)LVEC_JACOBI_ITER) ? (int)a->n_up : LVEC_JACOBI_ITER;
+    const int n_th = (a->n_th < (uint32_t)LVEC_THETA_TERMS) ? (int)a->n_th : LVEC_THETA_TERMS;
     if (mode == LVEC_ATT_MODE_RIGID) {
         l[0] = a->amp[0];
         l[1] = a->amp[1];
         l[2] = a->amp[2];
     } else {
-        lvec_real s1, c1, sn, cn, dn, pr, gr = LVEC_R(1.0), gi = LVEC_R(0.0);
-        lvec_sincos(x, &s1, &c1);
+        lvec_real sn, cn, dn, pr, gr = LVEC_R(1.0), gi = LVEC_R(0.0);
         if (mode == LVEC_ATT_MODE_AXISYM) {
             sn = s1;
             cn = c1;
@@ -357,8 +377,8 @@ static LVEC_HOT void lvec_att_body(const lvec_attblk *a, lvec_real x, lvec_real 
             const lvec_real s2 = LVEC_R(2.0) * s1 * c1;
             lvec_real cj = c2, sj = s2;
             int j;
-            lvec_jacobi_up(a->lk, a->lk1m, s1, c1, &sn, &cn, &dn);
-            for (j = 0; j < LVEC_THETA_TERMS; j++) { /* bound: LVEC_THETA_TERMS */
+            lvec_jacobi_up(a->lk, a->lk1m, n_up, s1, c1, &sn, &cn, &dn);
+            for (j = 0; j < n_th; j++) { /* bound: LVEC_THETA_TERMS (n_th) */
                 const lvec_real cn2 = cj * c2 - sj * s2;
                 gr += a->gam[j] * cj;
                 gi += a->del[j] * sj;
@@ -394,13 +414,12 @@ static LVEC_HOT void lvec_att_body(const lvec_attblk *a, lvec_real x, lvec_real 
  * on (a, b, c), lC (lvec_att_setup): x0 from the
  * direction of (l_b / A_b, l_a / A_a) by the inverse Landen steps (only
  * the direction: an l a little off the polhode of D is harmless), and the
- * anchor frame q_OF0 = q_BO (x) q_CB* (x) q_LC* (x0, no precession).
+ * anchor frame x->q_OF0 = q_BO (x) q_CB* (x) q_LC* (x0, no precession).
  */
-static LVEC_COLD void lvec_att_anchor(lvec_attblk *a, const lvec_real lC[3], const lvec_real q_BO[4],
-                                      lvec_time_t t0)
+static LVEC_COLD void lvec_att_anchor(lvec_attblk *a, lvec_att_aux *x, const lvec_real q_BO[4], lvec_time_t t0)
 {
-    lvec_real x0 = LVEC_R(0.0), q[4], l[3], tmp[4];
-    const lvec_real lc0 = lC[0], lc1 = lC[1];
+    lvec_real x0 = LVEC_R(0.0), q[4], l[3], tmp[4], sx, cx;
+    const lvec_real lc0 = x->lC[0], lc1 = x->lC[1];
     const int mode = lvec_att_mode(a);
     if (mode != LVEC_ATT_MODE_RIGID && a->amp[0] > LVEC_R(0.0) && a->amp[1] != LVEC_R(0.0)) {
         const lvec_real sn = lc1 / a->amp[1], cn = lc0 / a->amp[0];
@@ -416,11 +435,12 @@ static LVEC_COLD void lvec_att_anchor(lvec_attblk *a, const lvec_real lC[3], con
             x0 = lvec_jacobi_inv(kc, a->lk, sn, cn);
         }
     }
-    lvec_att_body(a, x0, LVEC_R(1.0), LVEC_R(0.0), q, l);
+    lvec_sincos(x0, &sx, &cx);
+    lvec_att_body(a, sx, cx, LVEC_R(1.0), LVEC_R(0.0), q, l);
     lvec_quat_unit(q);
     lvec_quat_mul_conj(q_BO, a->q_CB, tmp);
-    lvec_quat_mul_conj(tmp, q, a->q_OF0);
-    lvec_quat_unit(a->q_OF0);
+    lvec_quat_mul_conj(tmp, q, x->q_OF0);
+    lvec_quat_unit(x->q_OF0);
     a->x0 = lvec_sturn_q64(x0 / LVEC_2PI);
     a->t0 = t0;
 }
@@ -442,33 +462,35 @@ static LVEC_COLD void lvec_att_anchor(lvec_attblk *a, const lvec_real lC[3], con
  * one lie in the same quadrant of (a, b) with l_c >= 0, so 1 + u . l_O >= 1
  * (no antipode).
  */
-static LVEC_COLD void lvec_att_onto(lvec_attblk *a, const lvec_real l_O[3])
+static LVEC_COLD void lvec_att_onto(lvec_att_aux *x, const lvec_real l_O[3])
 {
     const lvec_real e_z[3] = {LVEC_R(0.0), LVEC_R(0.0), LVEC_R(1.0)};
     lvec_real u[3], g[4];
-    lvec_quat_rotate(a->q_OF0, e_z, u);
+    lvec_quat_rotate(x->q_OF0, e_z, u);
     lvec_quat_arc(u, l_O, g);
     lvec_quat_unit(g);
-    lvec_quat_mul(g, a->q_OF0, a->q_OF0);
-    lvec_quat_unit(a->q_OF0);
+    lvec_quat_mul(g, x->q_OF0, x->q_OF0);
+    lvec_quat_unit(x->q_OF0);
 }
 
 /*
- * The attitude at polhode phase xq and precession phase pq (Q0.64 turns),
- * in the frame turned by q_T (unnormalised, any non-zero norm) from the
- * anchor's: q_BO = q_T (x) q_OF0 (x) q_LC (x) q_CB, normalised once;
- * omega_B from the body's l on (a, b, c).
+ * The attitude at polhode phase xq and precession phase pq (Q0.64 turns)
+ * in the L frame q_OF = q_T (x) q_OF0 (the anchor's frame carried to t,
+ * model/att_frame.c; unnormalised, any non-zero norm): q_BO = q_OF (x) q_LC
+ * (x) q_CB, normalised once; omega_B from the body's l on (a, b, c).
  */
-static LVEC_HOT void lvec_att_eval(const lvec_attblk *a, uint64_t xq, uint64_t pq, const lvec_real q_T[4],
+static LVEC_HOT void lvec_att_eval(const lvec_attblk *a, uint64_t xq, uint64_t pq, const lvec_real q_OF[4],
                                    lvec_att *out)
 {
-    const lvec_real x = lvec_wrap_pi(lvec_phase_angle(xq));
-    lvec_real sp, cp, q[4], l[3], w_C[3];
-    lvec_sincos(lvec_phase_angle(pq), &sp, &cp);
-    lvec_att_body(a, x, cp, sp, q, l);
-    lvec_quat_mul(a->q_OF0, q, q);
+    const bool rigid = lvec_att_mode(a) == LVEC_ATT_MODE_RIGID;
+    lvec_real sx = LVEC_R(0.0), cx = LVEC_R(1.0), sp, cp, q[4], l[3], w_C[3];
+    if (!rigid) {
+        lvec_sincos_turn(xq, &sx, &cx);
+    }
+    lvec_sincos_turn(pq, &sp, &cp);
+    lvec_att_body(a, sx, cx, cp, sp, q, l);
+    lvec_quat_mul(q_OF, q, q);
     lvec_quat_mul(q, a->q_CB, q);
-    lvec_quat_mul(q_T, q, q);
     lvec_quat_unit(q);
     out->q_BO[0] = q[0];
     out->q_BO[1] = q[1];
@@ -478,5 +500,5 @@ static LVEC_HOT void lvec_att_eval(const lvec_attblk *a, uint64_t xq, uint64_t p
     w_C[1] = a->wl[1] * l[1];
     w_C[2] = a->wl[2] * l[2];
     lvec_quat_unrotate(a->q_CB, w_C, out->omega_B);
-    out->phase = (lvec_att_mode(a) == LVEC_ATT_MODE_RIGID) ? LVEC_R(0.0) : x;
+    out->phase = rigid ? LVEC_R(0.0) : lvec_wrap_pi(lvec_phase_angle_abs(xq));
 }
