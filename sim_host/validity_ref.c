@@ -100,6 +100,19 @@ int vr_eval(const vr_in *restrict in, vr_out *restrict o)
     if (e31 <= VR_R(0.0) || D <= I1 || D >= I3 || in->t_nut <= VR_R(0.0)) {
         /* l fixed in the body (sphere, pure spin): rigid rotation about l, one line */
         vr_real c = vabs(in->F), sn = VR_SQRT(vmax(VR_R(0.0), VR_R(1.0) - c * c));
+        if (e31 > VR_R(0.0) && (I1 == I2 || I2 == I3) && VR_R(2.0) * vabs(D - I2) < e31 && in->I[2] == I2 &&
+            o->rate_p > VR_R(0.0)) {
+            /* D on an equal pair (nearer it than the odd moment), body z one of the pair, a torque:
+             * every l in the pair's plane is a rigid spin, and off it l circulates about the odd
+             * axis at a rate proportional to its component along that axis, l.k sweeping +-1. The
+             * torque drifts l in the body along l x k, out of the plane: a nutation of amplitude
+             * 1 and omega_n -> 0 (eps_ax unbounded), no first-order theory and no bound. With z
+             * the odd axis (l.k = 0 kept) or a sphere (l.k kept by the drift) l stays put. */
+            o->omega_p = L / D;
+            o->eps_tr = o->eps_ax = o->eps_res = o->W = o->S = VR_R(0.0);
+            o->reasons = VR_R_SLOWNUT;
+            return 0;
+        }
         o->omega_p = L / D;
         tr0 = sn / o->omega_p;
         tr1 = (c * sn + VR_R(0.5) * sn * sn) / o->omega_p;

@@ -13,7 +13,8 @@
  *      bodies, the class on 95 %);
  *   3. k on body x or y is k = z of the permuted body; k off the principal
  *      axes is LVEC_DEGRADED with LVEC_VAL_R_DOMAIN and the trivial bound;
- *      the exact separatrix is LVEC_INVALID; a torque or an orbit fast against
+ *      the exact separatrix is LVEC_INVALID, and so is a spin in the plane of an
+ *      equal pair that holds k (LVEC_VAL_R_SLOWNUT); a torque or an orbit fast against
  *      the spin is LVEC_INVALID with its reason; extreme inputs of the domain
  *      saturate without a floating-point trap (the -fpe variants);
  *   4. err_bound of every prediction (predict, predict_angles, predict_sun) is
@@ -335,6 +336,42 @@ static void test_edges(void **state)
         assert_int_equal(vinit(&a, &st, &cfg), LVEC_OK);
         assert_int_equal(lvec_diag(&st, &d), LVEC_OK);
         assert_int_equal(d.reasons & LVEC_VAL_R_SEPARATRIX, 0u);
+    }
+    /* a spin in the plane of an equal pair (D snapped onto the pair, l fixed in the body): with k
+     * one of the pair the torque starts a nutation about the odd axis that sweeps l.k through
+     * +-1 (omega_n -> 0, docs/validity.md): INVALID with SLOWNUT and no bound, as the reference;
+     * with k the odd axis, a sphere, or no torque the fixed l holds and nothing is flagged */
+    {
+        static const double Is[][3] = {{2.0, 0.7, 2.0}, {3.0, 4.5, 3.0}, {2.0, 0.7, 2.0}, {2.0, 2.0, 0.7}, {2.0, 2.0, 2.0},
+                                       {2.0, 0.7, 2.0}};
+        static const double ws[][3] = {{0.0, 0.0, 0.2}, {0.2, 0.0, 1e-4}, {0.12, 0.0, 0.16}, {0.2, 0.0, 0.0}, {0.0, 0.0, 0.2},
+                                       {0.0, 0.0, 0.2}};
+        static const int flag[] = {1, 1, 1, 0, 0, 0};
+        int i, j;
+        for (i = 0; i < 6; i++) {
+            vbody b = {{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, {0.0, 0.0, 1.0}, i == 5 ? 0.0 : 1e-6, i == 5 ? 0.0 : 5e-7, 0.3};
+            vr_out vo;
+            for (j = 0; j < 3; j++) {
+                b.I[j] = Is[i][j];
+                b.w[j] = ws[i][j];
+            }
+            assert_int_equal(vinit(&b, &st, &cfg), LVEC_OK);
+            assert_int_equal(lvec_diag(&st, &d), LVEC_OK);
+            vref(&cfg, &d, &vo);
+            printf("    pair case %d: t_nut %g, F %.3f, class %u reasons 0x%03x (reference %d 0x%03x)\n", i, (double)d.t_nut,
+                   (double)d.F, d.validity, d.reasons, vo.cls, vo.reasons);
+            assert_true(d.t_nut == LVEC_R(0.0));
+            assert_int_equal(d.validity, (unsigned)vo.cls);
+            assert_int_equal(d.reasons, vo.reasons);
+            if (flag[i]) {
+                assert_int_equal(d.validity, LVEC_INVALID);
+                assert_int_equal(d.reasons, LVEC_VAL_R_SLOWNUT);
+                assert_true(d.c0 == LVEC_R(3.14159265358979323846) && d.c1 == LVEC_R(0.0));
+            } else {
+                assert_int_equal(d.reasons & LVEC_VAL_R_SLOWNUT, 0u);
+                assert_true(d.c0 < LVEC_R(0.01));
+            }
+        }
     }
     /* a larger torque gives a larger bound and, far enough, INVALID */
     {

@@ -157,6 +157,20 @@ static void lvec_val_fixed(lvec_real F, lvec_val_work *w)
     w->tr1 = (c * sn + LVEC_R(0.5) * sn * sn) / w->wp;
 }
 
+/* l fixed in the body with D on an equal pair of moments (the polhode's snap: sep = 0, not a
+ * sphere), k one of the pair, under a torque: l is not held there. Any l in the plane of the
+ * pair is a rigid spin, and off it l circulates about the odd axis at a rate proportional to
+ * its component along that axis (0 on the plane), sweeping l.k through +-1: the torque's own
+ * drift of l in the body (along l x k, out of the plane) starts a nutation with omega_n -> 0
+ * and amplitude 1, eps_ax = rate / omega_n unbounded. With k the odd axis (l.k = 0 held) or
+ * a sphere (l.k held by the drift itself) the fixed l holds. */
+static bool lvec_val_neutral(lvec_real sep, const lvec_val_work *w)
+{
+    const uint32_t zpair = (w->I1 == w->I2) ? 0u : 1u; /* k's sorted position in the pair (ties low) */
+    return sep == LVEC_R(0.0) && w->I1 < w->I3 && (w->I1 == w->I2 || w->I2 == w->I3) && w->zs == zpair &&
+           w->rate > LVEC_R(0.0);
+}
+
 /* The geometry of a circulating polhode: circulation axis c (Ic), the other end axis (Io). */
 typedef struct {
     lvec_real Ic, Io, dc, dof, ecm, eom, d2, e31, m1, Q;
@@ -364,6 +378,7 @@ static LVEC_COLD void lvec_validity_of(const lvec_cfg *cfg, lvec_real a0, lvec_r
     lvec_model *m = &s->model;
     lvec_val_work w;
     lvec_real g, eps_tr, eps_ax, eps_res;
+    uint32_t nob = 0u; /* the reason where no bound is formed */
     const bool on_axis = lvec_val_axis(I_P, k_P, &w);
     const lvec_real rp = cfg->p / (LVEC_R(1.0) + cfg->e);
     w.L = L;
@@ -394,19 +409,21 @@ static LVEC_COLD void lvec_validity_of(const lvec_cfg *cfg, lvec_real a0, lvec_r
     if (t_nut > LVEC_R(0.0)) {
         lvec_val_circulating(t_nut, b->ph.m1, &w, m);
     } else if (w.I1 < w.I2 && w.I2 < w.I3 && w.D == w.I2) {
-        w.form = 3; /* on the separatrix (lvec_regime SEPARATRIX) */
+        nob = LVEC_VAL_R_SEPARATRIX; /* on the separatrix (lvec_regime SEPARATRIX) */
+        m->sep_margin = LVEC_R(0.0);
+    } else if (lvec_val_neutral(b->ph.sep, &w)) {
+        nob = LVEC_VAL_R_SLOWNUT;
     } else {
         lvec_val_fixed(b->ph.F, &w);
     }
-    if (w.form == 3) {
-        /* on the separatrix: the averaged theory does not hold, no bound */
-        m->sep_margin = LVEC_R(0.0);
+    if (nob != 0u) {
+        /* the averaged theory does not hold, no bound */
         m->eps_res = LVEC_R(0.0);
         m->W = LVEC_R(0.0);
         m->S = LVEC_R(0.0);
         core->c0 = LVEC_PI;
         core->c1 = LVEC_R(0.0);
-        m->reasons |= LVEC_VAL_R_SEPARATRIX;
+        m->reasons |= nob;
         m->validity = (uint32_t)LVEC_INVALID;
         return;
     }
