@@ -81,16 +81,16 @@ static lvec_real lvec_val_min(lvec_real x, lvec_real y) { return (x < y) ? x : y
 static lvec_real lvec_val_mean_inv(lvec_real Q, lvec_real m1)
 {
     lvec_real a = LVEC_R(1.0), b = lvec_sqrt(m1), p = lvec_sqrt(LVEC_R(1.0) + Q);
-    lvec_real prod = LVEC_R(1.0), S = LVEC_R(0.0);
+    lvec_real hprod = LVEC_R(0.5), S = LVEC_R(0.0); /* hprod: prod_{j<n} e_j / 2 (exact halves) */
     int n;
     for (n = 0; n < LVEC_VAL_MEAN_ITER; n++) { /* bound: LVEC_VAL_MEAN_ITER */
-        const lvec_real ip2 = LVEC_R(1.0) / (p * p), q = a * b / p, term = prod * LVEC_R(0.5) * ip2;
+        const lvec_real ip2 = LVEC_R(1.0) / (p * p), q = a * b / p, term = hprod * ip2;
         lvec_real an;
         S += term;
         if (term <= LVEC_VAL_MEANTOL * S) {
             break;
         }
-        prod *= (p * p - q * q) * ip2 * LVEC_R(0.125);
+        hprod *= (p * p - q * q) * ip2 * LVEC_R(0.125);
         p = LVEC_R(0.5) * (p + q);
         an = LVEC_R(0.5) * (a + b);
         b = lvec_sqrt(a * b);
@@ -153,8 +153,12 @@ static void lvec_val_fixed(lvec_real F, lvec_val_work *w)
     const lvec_real c = lvec_abs(F), sn = lvec_sqrt(lvec_val_max(LVEC_R(0.0), LVEC_R(1.0) - c * c));
     w->D = lvec_val_min(lvec_val_max(w->D, w->I1), w->I3);
     w->wp = w->L / w->D;
+    w->wn = LVEC_R(0.0);
+    w->form = -1;
     w->tr0 = sn / w->wp;
     w->tr1 = (c * sn + LVEC_R(0.5) * sn * sn) / w->wp;
+    w->ax0 = LVEC_R(0.0);
+    w->rs0 = LVEC_R(0.0);
 }
 
 /* l fixed in the body with D on an equal pair of moments (the polhode's snap: sep = 0, not a
@@ -191,7 +195,8 @@ static lvec_real lvec_val_dn(const lvec_val_circ *g, lvec_val_work *w)
     const lvec_real smin = lvec_sqrt(lvec_val_max(LVEC_R(0.0), LVEC_R(1.0) - a2));
     const lvec_real psi = lvec_val_div(LVEC_R(0.5) * w->L * lvec_abs(LVEC_R(1.0) / g->Io - LVEC_R(1.0) / g->Ic) *
                                            (g->Q / (LVEC_R(1.0) + g->Q)), w->wn);
-    const lvec_real x1 = lvec_val_min(LVEC_R(1.0), LVEC_R(0.5) * (lvec_val_mul(smax, psi) + LVEC_R(0.5) * (smax - smin)));
+    /* smax <= 1: smax psi <= psi <= LVEC_VAL_BIG, a plain product */
+    const lvec_real x1 = lvec_val_min(LVEC_R(1.0), LVEC_R(0.5) * (smax * psi + LVEC_R(0.5) * (smax - smin)));
     const lvec_real rr = lvec_val_div(w->wp, w->wn);
     const lvec_real h1 = rr + LVEC_R(0.5); /* rounded below */
     lvec_real d, dfl, jr1 = LVEC_R(3.0);
@@ -261,11 +266,11 @@ static lvec_real lvec_val_sep(const lvec_val_circ *g, const lvec_val_work *w)
     const lvec_real axy = lvec_sqrt(lvec_val_min(LVEC_R(1.0), sx) * lvec_val_min(LVEC_R(1.0), sy));
     const lvec_real umax = lvec_val_max(lvec_abs(LVEC_R(1.0) - D / I3), D / I1 - LVEC_R(1.0));
     const lvec_real slow = lvec_val_div(D * lvec_abs(LVEC_R(1.0) / Ix - LVEC_R(1.0) / Iy) * axy, w->wn);
-    const lvec_real dD = lvec_val_mul(LVEC_R(2.0) * D, lvec_val_mul(w->rate, umax / w->wp + slow));
     if (I2 == I1 || I2 == I3) {
         return LVEC_VAL_BIG; /* two equal moments: no separatrix to cross (as the module's flag) */
     }
-    return lvec_val_div(g->d2, dD);
+    /* d2 / dD as (d2 / 2D) / (rate (umax/wp + slow)): d2 / 2D < I3 / I1 <= 1e15 */
+    return lvec_val_div(g->d2 / (LVEC_R(2.0) * D), lvec_val_mul(w->rate, umax / w->wp + slow));
 }
 
 /* A circulating polhode (I1 < D < I3, t_nut > 0): precession, nutation, lines, separatrix
@@ -377,7 +382,7 @@ static LVEC_COLD void lvec_validity_of(const lvec_cfg *cfg, lvec_real a0, lvec_r
     lvec_core *core = &s->core;
     lvec_model *m = &s->model;
     lvec_val_work w;
-    lvec_real g, eps_tr, eps_ax, eps_res;
+    lvec_real g, ws, eps_tr, eps_ax, eps_res;
     uint32_t nob = 0u; /* the reason where no bound is formed */
     const bool on_axis = lvec_val_axis(I_P, k_P, &w);
     const lvec_real rp = cfg->p / (LVEC_R(1.0) + cfg->e);
@@ -390,31 +395,32 @@ static LVEC_COLD void lvec_validity_of(const lvec_cfg *cfg, lvec_real a0, lvec_r
     w.A0 = lvec_val_div(lvec_val_mul(lvec_abs(a0) * g, g), L);
     w.A1 = (a1 != LVEC_R(0.0)) ? lvec_val_div(lvec_val_mul(lvec_abs(a1) * g, g), L) : LVEC_R(0.0);
     w.rate = lvec_val_min(w.A0 + w.A1, LVEC_VAL_BIG);
-    m->eps_torque = lvec_val_div(lvec_val_mul(w.rate, w.I3), L);
-    m->eps_orbit = lvec_val_div(w.fl * w.I3, L);
-    w.wn = LVEC_R(0.0);
-    w.tr0 = LVEC_R(0.0);
+    /* over the spin rate |L|/I3 (>= 1e-18 over the domain) */
+    ws = L / w.I3;
+    m->eps_torque = lvec_val_div(w.rate, ws);
+    m->eps_orbit = lvec_val_div(w.fl, ws);
     w.tr1 = LVEC_R(0.0);
-    w.ax0 = LVEC_R(0.0);
     w.ax1 = LVEC_R(0.0);
-    w.rs0 = LVEC_R(0.0);
     w.rs1 = LVEC_R(0.0);
-    w.form = -1;
-    m->eps_nut = LVEC_R(0.0);
-    m->res = LVEC_R(1.0);
-    m->sep_margin = LVEC_VAL_BIG;
     m->reasons = on_axis ? 0u : LVEC_VAL_R_DOMAIN;
     /* the polhode sets t_nut > 0 only where l circulates with D strictly inside (I1, I3), not
-     * snapped and not on the separatrix (model/polhode.c): there D is the caller's D */
+     * snapped and not on the separatrix (model/polhode.c): there D is the caller's D. The a1
+     * lines start at 0 (each form writes them only where A1 > 0); the a0 lines and the rest
+     * are written by each case. */
     if (t_nut > LVEC_R(0.0)) {
         lvec_val_circulating(t_nut, b->ph.m1, &w, m);
-    } else if (w.I1 < w.I2 && w.I2 < w.I3 && w.D == w.I2) {
-        nob = LVEC_VAL_R_SEPARATRIX; /* on the separatrix (lvec_regime SEPARATRIX) */
-        m->sep_margin = LVEC_R(0.0);
-    } else if (lvec_val_neutral(b->ph.sep, &w)) {
-        nob = LVEC_VAL_R_SLOWNUT;
     } else {
-        lvec_val_fixed(b->ph.F, &w);
+        m->eps_nut = LVEC_R(0.0);
+        m->res = LVEC_R(1.0);
+        m->sep_margin = LVEC_VAL_BIG;
+        if (w.I1 < w.I2 && w.I2 < w.I3 && w.D == w.I2) {
+            nob = LVEC_VAL_R_SEPARATRIX; /* on the separatrix (lvec_regime SEPARATRIX) */
+            m->sep_margin = LVEC_R(0.0);
+        } else if (lvec_val_neutral(b->ph.sep, &w)) {
+            nob = LVEC_VAL_R_SLOWNUT;
+        } else {
+            lvec_val_fixed(b->ph.F, &w);
+        }
     }
     if (nob != 0u) {
         /* the averaged theory does not hold, no bound */
