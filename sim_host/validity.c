@@ -645,7 +645,9 @@ static void write_doc(FILE *o, study_t *st, const char *fig)
             en->r[en->n - 2].worst, en->r[en->n - 2].vo.eps_nut, en->r[en->n - 1].worst, en->r[en->n - 1].vo.eps_nut, VR_NUT_DEG,
             VR_NUT_INV);
     fprintf(o, "| near-axisymmetric bodies | the pair's split delta | no effect of its own: err within x%.2f (z the symmetry "
-               "axis) and x%.2f (z in the pair) over delta = 0.3 .. 0 | nothing special (the other indicators) |\n\n",
+               "axis) and x%.2f (z in the pair) over delta = 0.3 .. 0; but at delta = 0 exactly, with l in the plane of the pair "
+               "and z one of the pair, l is only neutrally held (section 4) | the other indicators; that one case INVALID "
+               "`SLOWNUT` |\n\n",
             axmax / axmin, apmax / apmin);
     fprintf(o, "Calibration (`calib`, seed %llu, %ld samples): coverage **%.1f %%**, sharpness **%.2f**, recall **%ld/%ld**, "
                "false alarms %.1f %%. Held-out (`holdout`, seed %llu, %ld samples, not tuned on): coverage **%.1f %%**, "
@@ -655,9 +657,11 @@ static void write_doc(FILE *o, study_t *st, const char *fig)
     for (k = 0; k < NREC && st->rec_n > 0; k++) {
         mc_vstats sr_;
         mc_vstats_of(st->rec[k], st->rec_n, NULL, &sr_);
-        fprintf(o, "Earlier held-out set %d (seed %llu), whose one miss changed `S` (section 5), with the current code: coverage "
-                   "%.1f %%, sharpness %.2f, recall %ld/%ld, false alarms %.1f %%.\n\n", k + 1, rec_seeds[k], 100.0 * sr_.coverage,
-                sr_.sharp_med, sr_.big_flagged, sr_.big, 100.0 * sr_.fa_rate);
+        fprintf(o, "Earlier held-out set %d (seed %llu), %s (section 5), with the current code: coverage "
+                   "%.1f %%, sharpness %.2f, recall %ld/%ld, false alarms %.1f %%.\n\n", k + 1, rec_seeds[k],
+                k == 0 ? "whose one miss changed `S`"
+                       : "whose one miss changed `S` and whose three misses on a re-run added the equal-pair rule of section 4",
+                100.0 * sr_.coverage, sr_.sharp_med, sr_.big_flagged, sr_.big, 100.0 * sr_.fa_rate);
     }
     fprintf(o, "## 1. How the error is made\n\n");
     fprintf(o, "**Method.** Every number below compares the flight module (double build, `avg_run_f64`) with the full "
@@ -816,7 +820,7 @@ static void write_doc(FILE *o, study_t *st, const char *fig)
     fprintf(o, "| `VR_R_TORQUE` | 0x01 | torque not small against the spin | eps_torque > %g, or bH > lim with eps_tr the largest wobble term | eps_torque > %g, or W > %g rad with eps_tr the largest |\n", VR_EPS_DEG, VR_EPS_INV, VR_W_INV);
     fprintf(o, "| `VR_R_ORBIT` | 0x02 | orbit not slow against the spin | eps_orbit > %g | eps_orbit > %g |\n", VR_EPS_DEG, VR_EPS_INV);
     fprintf(o, "| `VR_R_NUTATION` | 0x04 | orbit not slow against the nutation | eps_nut > %g | eps_nut > %g |\n", VR_NUT_DEG, VR_NUT_INV);
-    fprintf(o, "| `VR_R_SLOWNUT` | 0x08 | torque not small against the nutation | bH > lim with eps_ax the largest wobble term | W > %g rad with eps_ax the largest |\n", VR_W_INV);
+    fprintf(o, "| `VR_R_SLOWNUT` | 0x08 | torque not small against the nutation | bH > lim with eps_ax the largest wobble term | W > %g rad with eps_ax the largest, or l fixed in the body with D on an equal pair of moments, z one of the pair, and a torque (omega_n -> 0, below) |\n", VR_W_INV);
     fprintf(o, "| `VR_R_RESONANCE` | 0x10 | precession near a multiple of the nutation | bH > lim with eps_res the largest | W > %g rad with eps_res the largest |\n", VR_W_INV);
     fprintf(o, "| `VR_R_SEPARATRIX` | 0x20 | the torque's excursion of D can reach the separatrix | sep_margin < %g | sep_margin < %g (and D = I2) |\n", VR_SEP_DEG, VR_SEP_INV);
     fprintf(o, "| `VR_R_SECULAR` | 0x40 | the second-order drift dominates | bH > lim with c1 2 pi H_REF > c0 | - |\n");
@@ -832,41 +836,48 @@ static void write_doc(FILE *o, study_t *st, const char *fig)
                "table with the prefix `LVEC_VAL_R_`, without `VR_R_INPUT` (the module has checked its inputs before) and with "
                "`LVEC_VAL_R_DOMAIN` (0x100): a torque axis k not on a principal axis (beyond a 1e-4 rounding allowance) is "
                "outside what this study calibrated, so the class is at least DEGRADED and the bound the trivial `c0 = pi, "
-               "c1 = 0`. The exact separatrix D = I2 is INVALID with `c0 = pi`. The module and this reference agree to "
+               "c1 = 0`. The exact separatrix D = I2 is INVALID with `c0 = pi`, and so is (`SLOWNUT`) a spin in the plane of "
+               "an equal pair of moments that holds k: the polhode snaps D onto the pair (docs/polhode.md) and takes l as "
+               "fixed in the body, but every l in that plane is a rigid spin and l is only neutrally held there; the torque "
+               "drifts l in the body along l x k, out of the plane, and off it l circulates about the odd axis at a rate "
+               "proportional to its component along that axis, so l.k sweeps through +-1 at a nutation rate that starts "
+               "at 0 (eps_ax = rate amp / omega_n with amp = 1 and omega_n -> 0; the full dynamics of seed 4242's samples "
+               "431 and 632 show l turning through the pair's plane, l.k over most of [-1, 1] within an orbit). With "
+               "k the odd axis (l.k = 0 stays) or a sphere (l.k stays: the drift is normal to k) the fixed l holds and "
+               "nothing is flagged. Where no bound is formed, W = S = 0. The module and this reference agree to "
                "1e-15 relative in double with the same class and reasons on 400 random bodies (test/test_validity.c), and the "
                "Monte Carlo below checks the module's own class and each prediction's own err_bound (double build); the "
                "reference's class is counted beside it.\n\n");
     /* the measured cost (issue 10): figures of `make bench` on the commits named, not re-measured by this run */
     fprintf(o, "**Its cost** (Cortex-M4F float, -O2, QEMU `-icount`, `make bench`; docs/footprint.md has the current "
                "figures and the bar). The validity step of a build alone, `lvec_validity_of` (the bench's row of that "
-               "name, a1 = 0): 740 instructions in the worst case of the init sweep, 667 on the mean (RV32IMF, whose "
-               "counter is exact: 681 and 620) against a bar of 500: **missed**. Init with it and with the call "
-               "removed (a scratch build, the same harness; mean / worst case): `lvec_init_omega` 3577 / 3615 against "
-               "2914 / 2900, `lvec_init_lt` 3284 / 3375 against 2636 / 2630, so the validity adds 648-745 (RV32IMF "
-               "598-672); on the port as merged (298c1b5) it added 986-1040 (RV32IMF 889-942). A prediction's "
-               "`err_bound` costs 12 (mean) to 15 (worst case) instructions of `lvec_predict` and 4 of its integrity "
-               "check (the core's 8 more bytes): within the bar of 20.\n\n");
-    fprintf(o, "Where the step goes (an instruction trace of the nominal init_omega, dn form, a1 = 0: 656 "
-               "instructions): the mean precession rate's series (`lvec_val_mean_inv`, the AGM-like sum of section 1) "
-               "131, the dn form's lines 96, the separatrix margin 79, the rest of the circulating case (geometry, "
-               "omega_p, the nutation rate) 72, the class 50, the principal axis of k and the sorted moments 46, the "
-               "torque and orbit rates, eps, the sums, S, c0 and c1 about 180. 69 of the instructions are "
-               "comparisons, each with its flag transfer and branch or select: every ratio and product that can "
-               "leave the float range over the module's input domain saturates at 1e30. Cut from the port, with the "
-               "same bits in float and double (every indicator, c0, c1, class, reasons and err_bound of 52,000 "
-               "init_omega and init_lt anchors over the input domain, with and without FP traps): the principal "
-               "frame is formed once per build and carried to the step (it was formed again there), the step "
-               "writes into the state's blocks directly, the a1 lines are formed only where the a1 rate is not "
-               "zero, an INVALID threshold is tested only where its DEGRADED one holds, the polhode's own 1 - k^2 "
-               "is used, and a saturation is dropped where the domain bounds the quantity (the resonant lines: a "
-               "numerator <= 1 over at least the orbit rate, >= 3.1e-26; the first product of a torque's rate, < "
-               "2e18). Not done: folding the series into the polhode's AGM loop (it runs the same AGM steps; about "
-               "20 instructions net, with the loop's fixed count and the series' own stop to reconcile), dropping "
-               "the other saturations (the domain does not bound those quantities: rates over a nutation rate "
-               "that can be 0), and an early exit once the class is INVALID (the reasons, W, S, c0 and c1 of such "
-               "anchors would then differ from this reference's; the sweep's near-separatrix anchors are INVALID only "
-               "after the separatrix margin, most of the work). Reaching 500 would take a formulation with fewer "
-               "saturation points, which changes the bits and so the calibration.\n\n");
+               "name, a1 = 0): 635 instructions on the mean, 705 in the worst case of the init sweep (RV32IMF, whose "
+               "counter is exact: 588 and 647), against a bar of 500: **missed**. Before the last cuts (commit 123f268) "
+               "it was 666 / 740, and on the port as merged (298c1b5) init with it against init with the call removed "
+               "showed 986-1040 instructions added (RV32IMF 889-942); at 123f268 that difference was 648-745. The "
+               "equal-pair rule of this section costs nothing on a circulating anchor (it is tested only where l is "
+               "fixed in the body). A prediction's `err_bound` costs 12 (mean) to 15 (worst case) instructions of "
+               "`lvec_predict` and 4 of its integrity check (the core's 8 more bytes): within the bar of 20.\n\n");
+    fprintf(o, "Where the step goes (an instruction trace of the bench's nominal anchor, dn form, a1 = 0: 623 instructions "
+               "of the step itself): the mean precession rate's series (`lvec_val_mean_inv`, the AGM-like sum of section 1) "
+               "about 126, the dn form's lines 97, the separatrix margin 75, the class 50, the principal axis of k and the "
+               "sorted moments 37, the rest (geometry, omega_p's clamp, the nutation rate, the torque and orbit rates, eps, "
+               "the sums, S, c0 and c1) about 240; the saturating ratio and product alone are 77 and 47 of them. Every "
+               "ratio and product that can leave the float range over the module's input domain saturates at 1e30, each "
+               "a comparison with its flag transfer and branch. Cut from the port, with the same bits in float and "
+               "double: the principal frame is formed once per build and carried to the step, the step writes into the "
+               "state's blocks directly, the a1 lines are formed only where the a1 rate is not zero, an INVALID threshold "
+               "is tested only where its DEGRADED one holds, the polhode's own 1 - k^2 is used, a saturation is dropped "
+               "where the domain bounds the quantity (the resonant lines; the first product of a torque's rate; smax psi, "
+               "smax <= 1), the series carries its half product, and each case writes its own lines instead of zeroing "
+               "them first. With rounding-level changes (no class, reason, c0 or c1 of the double module changed on any "
+               "sample of the four Monte Carlo sets of section 5): eps_torque and eps_orbit over |L|/I3 formed once, and "
+               "the separatrix margin as (|D - I2| / 2D) / (rate (...)), one saturating product fewer. Not done: folding "
+               "the series into the polhode's AGM loop (about 20 instructions net, with the loop's fixed count and the "
+               "series' own stop to reconcile), dropping the other saturations (the domain does not bound those "
+               "quantities: rates over a nutation rate that can be 0), and an early exit once the class is INVALID (the "
+               "reasons, W, S, c0 and c1 of such anchors would then differ from this reference's). Reaching 500 would "
+               "take a formulation with fewer saturation points.\n\n");
 
     fprintf(o, "## 5. Calibration and held-out Monte Carlo\n\n");
     fprintf(o, "**Distributions** (`sim_host/montecarlo.c`, `draw_user`; each sample from its own generator seeded by "
@@ -891,7 +902,8 @@ static void write_doc(FILE *o, study_t *st, const char *fig)
                "800 samples of the calibration seed (and 300 of seed 1); the calibration set below is those 800 and %ld more "
                "of the same seed. Two held-out sets were run before the current code, once each, and each had one miss "
                "that changed how `S` is formed (no constant changed); the generated docs/validity.md of those runs are in "
-               "git (commits 4fedd1a and d636627):\n\n", st->cal_n > 800 ? st->cal_n - 800 : 0);
+               "git (commits 4fedd1a and d636627). The second, re-run with the code of the held-out set (commit 123f268), "
+               "had three misses, which added the equal-pair rule (no constant changed either):\n\n", st->cal_n > 800 ? st->cal_n - 800 : 0);
     fprintf(o, "1. Seed %llu, with `S = kappa_a (%.1f rate_p/omega_p + [F = 0] (eps_ax + eps_res))`: coverage 99.0 %%, sharpness "
                "5.80, recall 98 of 99. The miss, sample %ld, is a body whose z circulates (F = %.3f), omega_p / omega_n = %.4g, near "
                "the line omega_p - 2 omega_n: a near-resonant line drives a drift whatever F is, so `S` took `eps_res` for every "
@@ -906,8 +918,25 @@ static void write_doc(FILE *o, study_t *st, const char *fig)
                "err/err_bound %.2f, class %s%s.\n\n", rec_seeds[1], rec_miss[1], st->missed[1].vo.amp, st->missed[1].vo.res_ratio,
             st->missed[1].rate, st->missed[1].vo.c1, st->missed[1].worst, cls_name(st->missed[1].vo.cls),
             st->missed[1].worst > 1.0 ? " (flagged, but still above its bound: only VALID promises the bound)" : "");
-    fprintf(o, "Both seeds are therefore no longer held out; they are shown again below with the current code, for the record. "
-               "The held-out set (seed %llu) was drawn and run once after the second change.\n\n", st->hold_seed);
+    {
+        static const long pair_miss[3] = {431, 589, 632};
+        fprintf(o, "3. Seed %llu again (after the held-out set below): coverage 98.8 %%, sharpness 6.67, recall 86 of 89. The "
+                   "misses, samples %ld, %ld and %ld (errors 0.10, 0.19 and 1.5 rad), are exactly axisymmetric bodies spinning "
+                   "in the plane of the equal pair with z one of the pair (F -1.000, -1.000, -0.002): D snapped onto the pair, "
+                   "l fixed in the body, omega_n = eps_ax = eps_nut = 0, and no indicator saw the neutral drift of section 4; "
+                   "that case became INVALID `SLOWNUT` with no bound. Re-run now, their classes:", rec_seeds[1], pair_miss[0],
+                pair_miss[1], pair_miss[2]);
+        for (k = 0; k < 3; k++) {
+            const mc_vsample *v = (NREC > 1 && st->rec_n > pair_miss[k]) ? &st->rec[1][pair_miss[k]] : NULL;
+            fprintf(o, "%s %s", k == 0 ? "" : ",", v != NULL && v->ok ? cls_name(v->cls) : "(not run)");
+        }
+        fprintf(o, ". Of the other sets only seed %llu has such a sample with z in the pair (sample 829, error 2.9 rad, "
+                   "DEGRADED `SECULAR` before, INVALID `SLOWNUT` now); seed %llu has one with z the odd axis (sample 708, "
+                   "error 8e-6 rad, VALID before and now), seed %llu none.\n\n", rec_seeds[0], st->hold_seed, st->cal_seed);
+    }
+    fprintf(o, "All three seeds are therefore no longer held out; they are shown again below with the current code, for the "
+               "record. The held-out set (seed %llu) was drawn and run once after the second change; the equal-pair rule "
+               "came after it and changes none of its classes.\n\n", st->hold_seed);
     st_miss_set(st, mc_report(o, "Calibration set", MC_DIST_CALIB, st->cal_seed, st->cal_n, st->cal, st->cal_wall, st->cal_cpu));
     st_miss_set(st, mc_report(o, "Held-out set", MC_DIST_HOLDOUT, st->hold_seed, st->hold_n, st->hold, st->hold_wall, st->hold_cpu));
     for (k = 0; k < NREC && st->rec_n > 0; k++) {
