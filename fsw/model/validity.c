@@ -63,10 +63,12 @@ static lvec_real lvec_val_div(lvec_real x, lvec_real y)
     return (y > x * LVEC_VAL_IBIG) ? x / y : LVEC_VAL_BIG;
 }
 
-/* x y for 0 <= x, y <= LVEC_VAL_BIG, LVEC_VAL_BIG where it would exceed it. */
+/* x y for 0 <= x <= LVEC_VAL_BIG, 0 <= y < 1e8 LVEC_VAL_BIG, LVEC_VAL_BIG where it would exceed
+ * it: the test (x / LVEC_VAL_BIG) y <= 1 cannot overflow (and where x / LVEC_VAL_BIG underflows,
+ * x y is far below the limit). */
 static lvec_real lvec_val_mul(lvec_real x, lvec_real y)
 {
-    return (y <= LVEC_R(1.0) || x <= LVEC_VAL_BIG / y) ? x * y : LVEC_VAL_BIG;
+    return (x * LVEC_VAL_IBIG * y <= LVEC_R(1.0)) ? x * y : LVEC_VAL_BIG;
 }
 
 static lvec_real lvec_val_max(lvec_real x, lvec_real y) { return (x > y) ? x : y; }
@@ -85,12 +87,15 @@ static lvec_real lvec_val_mean_inv(lvec_real Q, lvec_real m1)
     int n;
     for (n = 0; n < LVEC_VAL_MEAN_ITER; n++) { /* bound: LVEC_VAL_MEAN_ITER */
         const lvec_real ip2 = LVEC_R(1.0) / (p * p), q = a * b / p, term = hprod * ip2;
+        const lvec_real en = (p * p - q * q) * ip2 * LVEC_R(0.125);
         lvec_real an;
         S += term;
-        if (term <= LVEC_VAL_MEANTOL * S) {
+        /* the next term is term e_n (p_n / p_{n+1})^2 <= 4 term e_n (p_{n+1} >= p_n / 2), and
+         * the ones after it shrink faster still: stop when 4 term e_n <= tol S */
+        if (term * en <= (LVEC_R(0.25) * LVEC_VAL_MEANTOL) * S) {
             break;
         }
-        hprod *= (p * p - q * q) * ip2 * LVEC_R(0.125);
+        hprod *= en;
         p = LVEC_R(0.5) * (p + q);
         an = LVEC_R(0.5) * (a + b);
         b = lvec_sqrt(a * b);
@@ -103,6 +108,7 @@ static lvec_real lvec_val_mean_inv(lvec_real Q, lvec_real m1)
 typedef struct {
     lvec_real I1, I2, I3;      /* [kg m^2] sorted moments */
     lvec_real L, D;            /* [kg m^2/s], [kg m^2] (D clamped to [I1, I3]) */
+    lvec_real ws;              /* [rad/s] |L| / I3 */
     lvec_real A0, A1, rate;    /* [rad/s] torque rates at perihelion: a0, a1 and their sum */
     lvec_real fl;              /* [rad/s] orbit rate at perihelion: the detuning floor; over the
                                 * domain (mu >= 1e-6, p <= 1e15) >= 3.1e-26, so x / max(d, fl) for
@@ -135,14 +141,24 @@ static bool lvec_val_axis(const lvec_real I_P[3], const lvec_real k_P[3], lvec_v
         c = I_P[2];
         off = lvec_val_max(a0, a1);
     }
-    /* c: the moment of k's axis */
-    w->zs = ((a < c) ? 1u : 0u) + ((b < c) ? 1u : 0u);
+    /* c: the moment of k's axis; a <= b the other two, then c's sorted place (ties low) */
     if (a > b) { t = a; a = b; b = t; }
-    if (b > c) { t = b; b = c; c = t; }
-    if (a > b) { t = a; a = b; b = t; }
-    w->I1 = a;
-    w->I2 = b;
-    w->I3 = c;
+    if (c <= a) {
+        w->zs = 0u;
+        w->I1 = c;
+        w->I2 = a;
+        w->I3 = b;
+    } else if (c <= b) {
+        w->zs = 1u;
+        w->I1 = a;
+        w->I2 = c;
+        w->I3 = b;
+    } else {
+        w->zs = 2u;
+        w->I1 = a;
+        w->I2 = b;
+        w->I3 = c;
+    }
     return off <= LVEC_VAL_AXIS_TOL;
 }
 
@@ -191,8 +207,9 @@ static lvec_real lvec_val_dn(const lvec_val_circ *g, lvec_val_work *w)
 {
     const lvec_real a2 = lvec_val_min((g->Ic / w->D) * (g->dof / g->e31), LVEC_R(1.0));
     const lvec_real a = lvec_sqrt(a2), sm1 = lvec_sqrt(g->m1);
-    const lvec_real smax = lvec_sqrt(lvec_val_max(LVEC_R(0.0), LVEC_R(1.0) - a2 * g->m1));
-    const lvec_real smin = lvec_sqrt(lvec_val_max(LVEC_R(0.0), LVEC_R(1.0) - a2));
+    /* a2 <= 1 and m1 <= 1: both differences are >= 0 as rounded */
+    const lvec_real smax = lvec_sqrt(LVEC_R(1.0) - a2 * g->m1);
+    const lvec_real smin = lvec_sqrt(LVEC_R(1.0) - a2);
     const lvec_real psi = lvec_val_div(LVEC_R(0.5) * w->L * lvec_abs(LVEC_R(1.0) / g->Io - LVEC_R(1.0) / g->Ic) *
                                            (g->Q / (LVEC_R(1.0) + g->Q)), w->wn);
     /* smax <= 1: smax psi <= psi <= LVEC_VAL_BIG, a plain product */
@@ -264,7 +281,7 @@ static lvec_real lvec_val_sep(const lvec_val_circ *g, const lvec_val_work *w)
     const lvec_real sx = (w->zs == 0u) ? sM : sA, sy = (w->zs == 2u) ? sM : sB;
     const lvec_real Ix = (w->zs == 0u) ? I2 : I1, Iy = (w->zs == 2u) ? I2 : I3;
     const lvec_real axy = lvec_sqrt(lvec_val_min(LVEC_R(1.0), sx) * lvec_val_min(LVEC_R(1.0), sy));
-    const lvec_real umax = lvec_val_max(lvec_abs(LVEC_R(1.0) - D / I3), D / I1 - LVEC_R(1.0));
+    const lvec_real umax = lvec_val_max(LVEC_R(1.0) - D / I3, D / I1 - LVEC_R(1.0)); /* D < I3 */
     const lvec_real slow = lvec_val_div(D * lvec_abs(LVEC_R(1.0) / Ix - LVEC_R(1.0) / Iy) * axy, w->wn);
     if (I2 == I1 || I2 == I3) {
         return LVEC_VAL_BIG; /* two equal moments: no separatrix to cross (as the module's flag) */
@@ -295,10 +312,12 @@ static void lvec_val_circulating(lvec_real t_nut, lvec_real m1, lvec_val_work *w
      * polhode's m1 = (d2 / dof) (e31 / ecm), at most 1 */
     g.m1 = m1;
     g.Q = (g.Ic / g.Io) * (g.eom / g.ecm);
-    w->wn = lvec_val_div(LVEC_2PI, t_nut);
+    /* t_nut = pi (or 2 pi) / (agm |L| beta), agm <= 1, |L| <= 1.8e12, beta <= 1/I1 <= 1e6 over
+     * the domain: wn = 2 pi / t_nut <= 3.6e18, a plain division */
+    w->wn = LVEC_2PI / t_nut;
     w->wp = w->L / g.Ic + w->L * (LVEC_R(1.0) / g.Io - LVEC_R(1.0) / g.Ic) * lvec_val_mean_inv(g.Q, g.m1);
     /* between |L|/Imax and |L|/Imin, also where the sum cancels in rounding (Imax/Imin ~ 1/eps) */
-    w->wp = lvec_val_min(lvec_val_max(w->wp, w->L / w->I3), w->L / w->I1);
+    w->wp = lvec_val_min(lvec_val_max(w->wp, w->ws), w->L / w->I1);
     m->eps_nut = lvec_val_div(w->fl, w->wn);
     if (w->zs == c) {
         w->form = 0;
@@ -382,7 +401,7 @@ static LVEC_COLD void lvec_validity_of(const lvec_cfg *cfg, lvec_real a0, lvec_r
     lvec_core *core = &s->core;
     lvec_model *m = &s->model;
     lvec_val_work w;
-    lvec_real g, ws, eps_tr, eps_ax, eps_res;
+    lvec_real g, eps_tr, eps_ax, eps_res;
     uint32_t nob = 0u; /* the reason where no bound is formed */
     const bool on_axis = lvec_val_axis(I_P, k_P, &w);
     const lvec_real rp = cfg->p / (LVEC_R(1.0) + cfg->e);
@@ -396,9 +415,9 @@ static LVEC_COLD void lvec_validity_of(const lvec_cfg *cfg, lvec_real a0, lvec_r
     w.A1 = (a1 != LVEC_R(0.0)) ? lvec_val_div(lvec_val_mul(lvec_abs(a1) * g, g), L) : LVEC_R(0.0);
     w.rate = lvec_val_min(w.A0 + w.A1, LVEC_VAL_BIG);
     /* over the spin rate |L|/I3 (>= 1e-18 over the domain) */
-    ws = L / w.I3;
-    m->eps_torque = lvec_val_div(w.rate, ws);
-    m->eps_orbit = lvec_val_div(w.fl, ws);
+    w.ws = L / w.I3;
+    m->eps_torque = lvec_val_div(w.rate, w.ws);
+    m->eps_orbit = lvec_val_div(w.fl, w.ws);
     w.tr1 = LVEC_R(0.0);
     w.ax1 = LVEC_R(0.0);
     w.rs1 = LVEC_R(0.0);
