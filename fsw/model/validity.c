@@ -410,9 +410,9 @@ static LVEC_COLD void lvec_validity_of(const lvec_cfg *cfg, lvec_real a0, lvec_r
     /* orbit and torque at perihelion */
     g = cfg->r0 / rp;
     w.fl = (lvec_sqrt(cfg->mu / cfg->p) / cfg->p) * ((LVEC_R(1.0) + cfg->e) * (LVEC_R(1.0) + cfg->e));
-    /* |a| <= 1e3 and g <= 2e15 over the domain: |a| g < 2e18 needs no saturation */
-    w.A0 = lvec_val_div(lvec_val_mul(lvec_abs(a0) * g, g), L);
-    w.A1 = (a1 != LVEC_R(0.0)) ? lvec_val_div(lvec_val_mul(lvec_abs(a1) * g, g), L) : LVEC_R(0.0);
+    /* |a| <= 1e3 and g <= 2e15 over the domain: |a| g g < 4e33 is finite, the ratio saturates */
+    w.A0 = lvec_val_div(lvec_abs(a0) * g * g, L);
+    w.A1 = (a1 != LVEC_R(0.0)) ? lvec_val_div(lvec_abs(a1) * g * g, L) : LVEC_R(0.0);
     w.rate = lvec_val_min(w.A0 + w.A1, LVEC_VAL_BIG);
     /* over the spin rate |L|/I3 (>= 1e-18 over the domain) */
     w.ws = L / w.I3;
