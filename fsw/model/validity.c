@@ -63,10 +63,12 @@ static lvec_real lvec_val_div(lvec_real x, lvec_real y)
     return (y > x * LVEC_VAL_IBIG) ? x / y : LVEC_VAL_BIG;
 }
 
-/* x y for 0 <= x, y <= LVEC_VAL_BIG, LVEC_VAL_BIG where it would exceed it. */
+/* x y for 0 <= x <= LVEC_VAL_BIG, 0 <= y < 1e8 LVEC_VAL_BIG, LVEC_VAL_BIG where it would exceed
+ * it: the test (x / LVEC_VAL_BIG) y <= 1 cannot overflow (and where x / LVEC_VAL_BIG underflows,
+ * x y is far below the limit). */
 static lvec_real lvec_val_mul(lvec_real x, lvec_real y)
 {
-    return (y <= LVEC_R(1.0) || x <= LVEC_VAL_BIG / y) ? x * y : LVEC_VAL_BIG;
+    return (x * LVEC_VAL_IBIG * y <= LVEC_R(1.0)) ? x * y : LVEC_VAL_BIG;
 }
 
 static lvec_real lvec_val_max(lvec_real x, lvec_real y) { return (x > y) ? x : y; }
@@ -81,16 +83,19 @@ static lvec_real lvec_val_min(lvec_real x, lvec_real y) { return (x < y) ? x : y
 static lvec_real lvec_val_mean_inv(lvec_real Q, lvec_real m1)
 {
     lvec_real a = LVEC_R(1.0), b = lvec_sqrt(m1), p = lvec_sqrt(LVEC_R(1.0) + Q);
-    lvec_real prod = LVEC_R(1.0), S = LVEC_R(0.0);
+    lvec_real hprod = LVEC_R(0.5), S = LVEC_R(0.0); /* hprod: prod_{j<n} e_j / 2 (exact halves) */
     int n;
     for (n = 0; n < LVEC_VAL_MEAN_ITER; n++) { /* bound: LVEC_VAL_MEAN_ITER */
-        const lvec_real ip2 = LVEC_R(1.0) / (p * p), q = a * b / p, term = prod * LVEC_R(0.5) * ip2;
+        const lvec_real ip2 = LVEC_R(1.0) / (p * p), q = a * b / p, term = hprod * ip2;
+        const lvec_real en = (p * p - q * q) * ip2 * LVEC_R(0.125);
         lvec_real an;
         S += term;
-        if (term <= LVEC_VAL_MEANTOL * S) {
+        /* the next term is term e_n (p_n / p_{n+1})^2 <= 4 term e_n (p_{n+1} >= p_n / 2), and
+         * the ones after it shrink faster still: stop when 4 term e_n <= tol S */
+        if (term * en <= (LVEC_R(0.25) * LVEC_VAL_MEANTOL) * S) {
             break;
         }
-        prod *= (p * p - q * q) * ip2 * LVEC_R(0.125);
+        hprod *= en;
         p = LVEC_R(0.5) * (p + q);
         an = LVEC_R(0.5) * (a + b);
         b = lvec_sqrt(a * b);
@@ -103,6 +108,7 @@ static lvec_real lvec_val_mean_inv(lvec_real Q, lvec_real m1)
 typedef struct {
     lvec_real I1, I2, I3;      /* [kg m^2] sorted moments */
     lvec_real L, D;            /* [kg m^2/s], [kg m^2] (D clamped to [I1, I3]) */
+    lvec_real ws;              /* [rad/s] |L| / I3 */
     lvec_real A0, A1, rate;    /* [rad/s] torque rates at perihelion: a0, a1 and their sum */
     lvec_real fl;              /* [rad/s] orbit rate at perihelion: the detuning floor; over the
                                 * domain (mu >= 1e-6, p <= 1e15) >= 3.1e-26, so x / max(d, fl) for
@@ -135,14 +141,24 @@ static bool lvec_val_axis(const lvec_real I_P[3], const lvec_real k_P[3], lvec_v
         c = I_P[2];
         off = lvec_val_max(a0, a1);
     }
-    /* c: the moment of k's axis */
-    w->zs = ((a < c) ? 1u : 0u) + ((b < c) ? 1u : 0u);
+    /* c: the moment of k's axis; a <= b the other two, then c's sorted place (ties low) */
     if (a > b) { t = a; a = b; b = t; }
-    if (b > c) { t = b; b = c; c = t; }
-    if (a > b) { t = a; a = b; b = t; }
-    w->I1 = a;
-    w->I2 = b;
-    w->I3 = c;
+    if (c <= a) {
+        w->zs = 0u;
+        w->I1 = c;
+        w->I2 = a;
+        w->I3 = b;
+    } else if (c <= b) {
+        w->zs = 1u;
+        w->I1 = a;
+        w->I2 = c;
+        w->I3 = b;
+    } else {
+        w->zs = 2u;
+        w->I1 = a;
+        w->I2 = b;
+        w->I3 = c;
+    }
     return off <= LVEC_VAL_AXIS_TOL;
 }
 
@@ -153,8 +169,26 @@ static void lvec_val_fixed(lvec_real F, lvec_val_work *w)
     const lvec_real c = lvec_abs(F), sn = lvec_sqrt(lvec_val_max(LVEC_R(0.0), LVEC_R(1.0) - c * c));
     w->D = lvec_val_min(lvec_val_max(w->D, w->I1), w->I3);
     w->wp = w->L / w->D;
+    w->wn = LVEC_R(0.0);
+    w->form = -1;
     w->tr0 = sn / w->wp;
     w->tr1 = (c * sn + LVEC_R(0.5) * sn * sn) / w->wp;
+    w->ax0 = LVEC_R(0.0);
+    w->rs0 = LVEC_R(0.0);
+}
+
+/* l fixed in the body with D on an equal pair of moments (the polhode's snap: sep = 0, not a
+ * sphere), k one of the pair, under a torque: l is not held there. Any l in the plane of the
+ * pair is a rigid spin, and off it l circulates about the odd axis at a rate proportional to
+ * its component along that axis (0 on the plane), sweeping l.k through +-1: the torque's own
+ * drift of l in the body (along l x k, out of the plane) starts a nutation with omega_n -> 0
+ * and amplitude 1, eps_ax = rate / omega_n unbounded. With k the odd axis (l.k = 0 held) or
+ * a sphere (l.k held by the drift itself) the fixed l holds. */
+static bool lvec_val_neutral(lvec_real sep, const lvec_val_work *w)
+{
+    const uint32_t zpair = (w->I1 == w->I2) ? 0u : 1u; /* k's sorted position in the pair (ties low) */
+    return sep == LVEC_R(0.0) && w->I1 < w->I3 && (w->I1 == w->I2 || w->I2 == w->I3) && w->zs == zpair &&
+           w->rate > LVEC_R(0.0);
 }
 
 /* The geometry of a circulating polhode: circulation axis c (Ic), the other end axis (Io). */
@@ -173,11 +207,13 @@ static lvec_real lvec_val_dn(const lvec_val_circ *g, lvec_val_work *w)
 {
     const lvec_real a2 = lvec_val_min((g->Ic / w->D) * (g->dof / g->e31), LVEC_R(1.0));
     const lvec_real a = lvec_sqrt(a2), sm1 = lvec_sqrt(g->m1);
-    const lvec_real smax = lvec_sqrt(lvec_val_max(LVEC_R(0.0), LVEC_R(1.0) - a2 * g->m1));
-    const lvec_real smin = lvec_sqrt(lvec_val_max(LVEC_R(0.0), LVEC_R(1.0) - a2));
+    /* a2 <= 1 and m1 <= 1: both differences are >= 0 as rounded */
+    const lvec_real smax = lvec_sqrt(LVEC_R(1.0) - a2 * g->m1);
+    const lvec_real smin = lvec_sqrt(LVEC_R(1.0) - a2);
     const lvec_real psi = lvec_val_div(LVEC_R(0.5) * w->L * lvec_abs(LVEC_R(1.0) / g->Io - LVEC_R(1.0) / g->Ic) *
                                            (g->Q / (LVEC_R(1.0) + g->Q)), w->wn);
-    const lvec_real x1 = lvec_val_min(LVEC_R(1.0), LVEC_R(0.5) * (lvec_val_mul(smax, psi) + LVEC_R(0.5) * (smax - smin)));
+    /* smax <= 1: smax psi <= psi <= LVEC_VAL_BIG, a plain product */
+    const lvec_real x1 = lvec_val_min(LVEC_R(1.0), LVEC_R(0.5) * (smax * psi + LVEC_R(0.5) * (smax - smin)));
     const lvec_real rr = lvec_val_div(w->wp, w->wn);
     const lvec_real h1 = rr + LVEC_R(0.5); /* rounded below */
     lvec_real d, dfl, jr1 = LVEC_R(3.0);
@@ -245,13 +281,13 @@ static lvec_real lvec_val_sep(const lvec_val_circ *g, const lvec_val_work *w)
     const lvec_real sx = (w->zs == 0u) ? sM : sA, sy = (w->zs == 2u) ? sM : sB;
     const lvec_real Ix = (w->zs == 0u) ? I2 : I1, Iy = (w->zs == 2u) ? I2 : I3;
     const lvec_real axy = lvec_sqrt(lvec_val_min(LVEC_R(1.0), sx) * lvec_val_min(LVEC_R(1.0), sy));
-    const lvec_real umax = lvec_val_max(lvec_abs(LVEC_R(1.0) - D / I3), D / I1 - LVEC_R(1.0));
+    const lvec_real umax = lvec_val_max(LVEC_R(1.0) - D / I3, D / I1 - LVEC_R(1.0)); /* D < I3 */
     const lvec_real slow = lvec_val_div(D * lvec_abs(LVEC_R(1.0) / Ix - LVEC_R(1.0) / Iy) * axy, w->wn);
-    const lvec_real dD = lvec_val_mul(LVEC_R(2.0) * D, lvec_val_mul(w->rate, umax / w->wp + slow));
     if (I2 == I1 || I2 == I3) {
         return LVEC_VAL_BIG; /* two equal moments: no separatrix to cross (as the module's flag) */
     }
-    return lvec_val_div(g->d2, dD);
+    /* d2 / dD as (d2 / 2D) / (rate (umax/wp + slow)): d2 / 2D < I3 / I1 <= 1e15 */
+    return lvec_val_div(g->d2 / (LVEC_R(2.0) * D), lvec_val_mul(w->rate, umax / w->wp + slow));
 }
 
 /* A circulating polhode (I1 < D < I3, t_nut > 0): precession, nutation, lines, separatrix
@@ -276,10 +312,12 @@ static void lvec_val_circulating(lvec_real t_nut, lvec_real m1, lvec_val_work *w
      * polhode's m1 = (d2 / dof) (e31 / ecm), at most 1 */
     g.m1 = m1;
     g.Q = (g.Ic / g.Io) * (g.eom / g.ecm);
-    w->wn = lvec_val_div(LVEC_2PI, t_nut);
+    /* t_nut = pi (or 2 pi) / (agm |L| beta), agm <= 1, |L| <= 1.8e12, beta <= 1/I1 <= 1e6 over
+     * the domain: wn = 2 pi / t_nut <= 3.6e18, a plain division */
+    w->wn = LVEC_2PI / t_nut;
     w->wp = w->L / g.Ic + w->L * (LVEC_R(1.0) / g.Io - LVEC_R(1.0) / g.Ic) * lvec_val_mean_inv(g.Q, g.m1);
     /* between |L|/Imax and |L|/Imin, also where the sum cancels in rounding (Imax/Imin ~ 1/eps) */
-    w->wp = lvec_val_min(lvec_val_max(w->wp, w->L / w->I3), w->L / w->I1);
+    w->wp = lvec_val_min(lvec_val_max(w->wp, w->ws), w->L / w->I1);
     m->eps_nut = lvec_val_div(w->fl, w->wn);
     if (w->zs == c) {
         w->form = 0;
@@ -364,6 +402,7 @@ static LVEC_COLD void lvec_validity_of(const lvec_cfg *cfg, lvec_real a0, lvec_r
     lvec_model *m = &s->model;
     lvec_val_work w;
     lvec_real g, eps_tr, eps_ax, eps_res;
+    uint32_t nob = 0u; /* the reason where no bound is formed */
     const bool on_axis = lvec_val_axis(I_P, k_P, &w);
     const lvec_real rp = cfg->p / (LVEC_R(1.0) + cfg->e);
     w.L = L;
@@ -371,42 +410,45 @@ static LVEC_COLD void lvec_validity_of(const lvec_cfg *cfg, lvec_real a0, lvec_r
     /* orbit and torque at perihelion */
     g = cfg->r0 / rp;
     w.fl = (lvec_sqrt(cfg->mu / cfg->p) / cfg->p) * ((LVEC_R(1.0) + cfg->e) * (LVEC_R(1.0) + cfg->e));
-    /* |a| <= 1e3 and g <= 2e15 over the domain: |a| g < 2e18 needs no saturation */
-    w.A0 = lvec_val_div(lvec_val_mul(lvec_abs(a0) * g, g), L);
-    w.A1 = (a1 != LVEC_R(0.0)) ? lvec_val_div(lvec_val_mul(lvec_abs(a1) * g, g), L) : LVEC_R(0.0);
+    /* |a| <= 1e3 and g <= 2e15 over the domain: |a| g g < 4e33 is finite, the ratio saturates */
+    w.A0 = lvec_val_div(lvec_abs(a0) * g * g, L);
+    w.A1 = (a1 != LVEC_R(0.0)) ? lvec_val_div(lvec_abs(a1) * g * g, L) : LVEC_R(0.0);
     w.rate = lvec_val_min(w.A0 + w.A1, LVEC_VAL_BIG);
-    m->eps_torque = lvec_val_div(lvec_val_mul(w.rate, w.I3), L);
-    m->eps_orbit = lvec_val_div(w.fl * w.I3, L);
-    w.wn = LVEC_R(0.0);
-    w.tr0 = LVEC_R(0.0);
+    /* over the spin rate |L|/I3 (>= 1e-18 over the domain) */
+    w.ws = L / w.I3;
+    m->eps_torque = lvec_val_div(w.rate, w.ws);
+    m->eps_orbit = lvec_val_div(w.fl, w.ws);
     w.tr1 = LVEC_R(0.0);
-    w.ax0 = LVEC_R(0.0);
     w.ax1 = LVEC_R(0.0);
-    w.rs0 = LVEC_R(0.0);
     w.rs1 = LVEC_R(0.0);
-    w.form = -1;
-    m->eps_nut = LVEC_R(0.0);
-    m->res = LVEC_R(1.0);
-    m->sep_margin = LVEC_VAL_BIG;
     m->reasons = on_axis ? 0u : LVEC_VAL_R_DOMAIN;
     /* the polhode sets t_nut > 0 only where l circulates with D strictly inside (I1, I3), not
-     * snapped and not on the separatrix (model/polhode.c): there D is the caller's D */
+     * snapped and not on the separatrix (model/polhode.c): there D is the caller's D. The a1
+     * lines start at 0 (each form writes them only where A1 > 0); the a0 lines and the rest
+     * are written by each case. */
     if (t_nut > LVEC_R(0.0)) {
         lvec_val_circulating(t_nut, b->ph.m1, &w, m);
-    } else if (w.I1 < w.I2 && w.I2 < w.I3 && w.D == w.I2) {
-        w.form = 3; /* on the separatrix (lvec_regime SEPARATRIX) */
     } else {
-        lvec_val_fixed(b->ph.F, &w);
+        m->eps_nut = LVEC_R(0.0);
+        m->res = LVEC_R(1.0);
+        m->sep_margin = LVEC_VAL_BIG;
+        if (w.I1 < w.I2 && w.I2 < w.I3 && w.D == w.I2) {
+            nob = LVEC_VAL_R_SEPARATRIX; /* on the separatrix (lvec_regime SEPARATRIX) */
+            m->sep_margin = LVEC_R(0.0);
+        } else if (lvec_val_neutral(b->ph.sep, &w)) {
+            nob = LVEC_VAL_R_SLOWNUT;
+        } else {
+            lvec_val_fixed(b->ph.F, &w);
+        }
     }
-    if (w.form == 3) {
-        /* on the separatrix: the averaged theory does not hold, no bound */
-        m->sep_margin = LVEC_R(0.0);
+    if (nob != 0u) {
+        /* the averaged theory does not hold, no bound */
         m->eps_res = LVEC_R(0.0);
         m->W = LVEC_R(0.0);
         m->S = LVEC_R(0.0);
         core->c0 = LVEC_PI;
         core->c1 = LVEC_R(0.0);
-        m->reasons |= LVEC_VAL_R_SEPARATRIX;
+        m->reasons |= nob;
         m->validity = (uint32_t)LVEC_INVALID;
         return;
     }
