@@ -69,7 +69,7 @@
     X(LVEC_E_TIME, "time arithmetic would overflow, or too many revolutions from the anchor")      \
     X(LVEC_E_UNSUPPORTED, "a1 != 0 without LVEC_WITH_A1, a tensor or oblique k_B without LVEC_WITH_TENSOR, or an attitude call without LVEC_WITH_ATTITUDE")           \
     X(LVEC_E_QUAT, "quaternion not unit")                                                          \
-    X(LVEC_E_STATE, "state not initialised, or of another precision or layout version")            \
+    X(LVEC_E_STATE, "state not initialised, of another precision or state version; checkpoint of another version") \
     X(LVEC_E_RANGE, "a value or a derived quantity outside the module's range")                    \
     X(LVEC_E_TOL, "a tolerance outside its range")                                                 \
     X(LVEC_E_COS_LK, "cos(L, k) outside [-1, 1]")                                               \

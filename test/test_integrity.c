@@ -1,6 +1,6 @@
 /*
  * test_integrity.c - the state's blocks and their integrity checks, and
- * checkpoint/restore (layout version 4: five blocks, a checkpoint of the
+ * checkpoint/restore (state version 5: five blocks; checkpoint version 4: a checkpoint of the
  * configuration and the anchor's primary quantities, its attitude included).
  *   - the state has no padding and one writer: inits into storage pre-filled
  *     with different bytes are byte-identical, and so are re-anchored and
@@ -356,7 +356,7 @@ static void test_checkpoint_layout(void **unused)
     assert_int_equal(used, 36u + 31u * R + 4u);
     /* header */
     assert_memory_equal(buf, "LVCK", 4);
-    assert_int_equal(ck_le(&buf[4], 2), 4u); /* layout version 4 */
+    assert_int_equal(ck_le(&buf[4], 2), 4u); /* checkpoint version 4 */
     assert_int_equal(ck_le(&buf[6], 2), LVEC_DOUBLE ? 64u : 32u);
     assert_int_equal(ck_le(&buf[8], 4), LVEC_CKPT_SIZE);
     /* configuration: integers, then reals, in table order */

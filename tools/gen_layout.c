@@ -155,9 +155,9 @@ static void blocks(void)
     printf("\n### Checkpoint, %s build (`LVEC_F%d_CKPT_SIZE` = %u B, ckpt/ckpt.c)\n\n", p, 8 * R,
            (unsigned)(LVEC_DOUBLE ? LVEC_F64_CKPT_SIZE : LVEC_F32_CKPT_SIZE));
     printf("| offset | bytes | field |\n|---|---|---|\n");
-    printf("| 0 | 4 | magic 0x4B43564C (bytes `L V C K`) |\n| 4 | 2 | layout version (%u) |\n"
+    printf("| 0 | 4 | magic 0x4B43564C (bytes `L V C K`) |\n| 4 | 2 | checkpoint version (%u, `LVEC_CKPT_VERSION`) |\n"
            "| 6 | 2 | precision (%u) |\n| 8 | 4 | total length n, CRC included |\n",
-           (unsigned)LVEC_LAYOUT_VERSION, (unsigned)LVEC_PRECISION_ID);
+           (unsigned)LVEC_CKPT_VERSION, (unsigned)LVEC_PRECISION_ID);
     {
 #define CK_NAME(type, name, count, ...) #name,
         static const char *const cfg_names[] = {LVEC_CFG_INT_FIELDS(CK_NAME) LVEC_CFG_REAL_FIELDS(CK_NAME, Real)};

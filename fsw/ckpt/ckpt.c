@@ -14,7 +14,7 @@
  * Layout (docs/interface.md, "Checkpoint layout"; generated from the tables):
  *   offset  size  field
  *   0       4     magic 0x4B43564C, bytes "LVCK"
- *   4       2     LVEC_LAYOUT_VERSION
+ *   4       2     LVEC_CKPT_VERSION
  *   6       2     precision: 32 (float build) or 64 (double build)
  *   8       4     total length n in bytes, CRC included (LVEC_F32/F64_CKPT_SIZE)
  *   12      n-16  the configuration's integer fields, its real fields, the
@@ -86,7 +86,7 @@ lvec_status LVEC_API(checkpoint)(const lvec_state *st, uint8_t *buf, size_t len,
         return LVEC_E_RANGE;
     }
     lvec_put_le(&buf[0], CKPT_MAGIC, 4u);
-    lvec_put_le(&buf[4], LVEC_LAYOUT_VERSION, 2u);
+    lvec_put_le(&buf[4], LVEC_CKPT_VERSION, 2u);
     lvec_put_le(&buf[6], LVEC_PRECISION_ID, 2u);
     lvec_put_le(&buf[8], CKPT_SIZE, 4u);
     (void)lvec_fields_put(&s->model.prim, lvec_prim_fields, LVEC_NFIELDS(lvec_prim_fields), buf,
@@ -113,7 +113,7 @@ lvec_status LVEC_API(restore)(lvec_state *st, const uint8_t *buf, size_t len)
         lvec_crc32(buf, (size_t)n - 4u) != lvec_get_le(&buf[n - 4u], 4u)) {
         return LVEC_E_CORRUPT;
     }
-    if (lvec_get_le(&buf[4], 2u) != LVEC_LAYOUT_VERSION ||
+    if (lvec_get_le(&buf[4], 2u) != LVEC_CKPT_VERSION ||
         lvec_get_le(&buf[6], 2u) != LVEC_PRECISION_ID) {
         return LVEC_E_STATE;
     }

@@ -14,7 +14,7 @@
  *   model  the configuration and the anchor's primary quantities that every
  *          re-anchor and restore rebuilds the state from, and the telemetry.
  *          Checked by re-anchoring, lvec_*_diag and lvec_*_checkpoint.
- * Each block begins with its identity word (LVEC_BLOCK_ID: block, layout
+ * Each block begins with its identity word (LVEC_BLOCK_ID: block, state
  * version, precision) and its integrity check (state/state.c), and has no
  * padding (asserted in state/state.c), so the check covers every byte.
  *
@@ -28,8 +28,17 @@
 #ifndef LVEC_LAYOUT_H
 #define LVEC_LAYOUT_H
 
-/** Layout version of the state and of the checkpoint. */
-#define LVEC_LAYOUT_VERSION 4u
+/** Version of the state's block layout, in every block's identity word
+ *  (LVEC_BLOCK_ID): bumped when a block's fields change, so that a state of
+ *  another layout (kept in RAM across a software update) is refused with
+ *  LVEC_E_STATE rather than read with the wrong fields. 5: the attitude
+ *  block's Landen and theta counts and folded frame constants. */
+#define LVEC_STATE_VERSION 5u
+/** Version of the checkpoint format (fsw/ckpt/ckpt.c: the primary
+ *  quantities' table): bumped only when the checkpoint's fields change, so
+ *  that a software update that re-lays out the state still restores the
+ *  checkpoints the previous one wrote. */
+#define LVEC_CKPT_VERSION 4u
 
 #define LVEC_CORE_FIELDS(X, Real)                                                                     \
     X(uint32_t, id, 1, "-", "LVEC_BLOCK_ID('C')")                                                  \
@@ -244,9 +253,9 @@ typedef struct LVEC_MAY_ALIAS {
     lvec_model model;
 } lvec_state_impl;
 
-/** Identity word of a block: 'L', the block's letter, the layout version, the precision. */
+/** Identity word of a block: 'L', the block's letter, the state version, the precision. */
 #define LVEC_BLOCK_ID(tag)                                                                         \
-    (((uint32_t)'L' << 24) | ((uint32_t)(tag) << 16) | ((uint32_t)LVEC_LAYOUT_VERSION << 8) |      \
+    (((uint32_t)'L' << 24) | ((uint32_t)(tag) << 16) | ((uint32_t)LVEC_STATE_VERSION << 8) |      \
      (uint32_t)LVEC_PRECISION_ID)
 
 #endif /* LVEC_LAYOUT_H */

@@ -409,7 +409,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             buf[i] = byte(&s);
         }
         memcpy(buf, "LVCK", 4);
-        ck_put_le(&buf[4], LVEC_LAYOUT_VERSION, 2);
+        ck_put_le(&buf[4], LVEC_CKPT_VERSION, 2);
         ck_put_le(&buf[6], LVEC_PRECISION_ID, 2);
         ck_put_le(&buf[8], LVEC_CKPT_SIZE, 4);
         ck_reseal(buf);

@@ -203,7 +203,7 @@ static inline void ck_reseal(uint8_t *buf)
 static inline int ck_header_ok(const uint8_t *buf, size_t len)
 {
     return len >= LVEC_CKPT_SIZE && memcmp(buf, "LVCK", 4) == 0 &&
-           ck_le(&buf[4], 2) == LVEC_LAYOUT_VERSION && ck_le(&buf[6], 2) == LVEC_PRECISION_ID &&
+           ck_le(&buf[4], 2) == LVEC_CKPT_VERSION && ck_le(&buf[6], 2) == LVEC_PRECISION_ID &&
            ck_le(&buf[8], 4) == LVEC_CKPT_SIZE &&
            ck_le(&buf[LVEC_CKPT_SIZE - 4u], 4) == lvec_crc32(buf, LVEC_CKPT_SIZE - 4u);
 }
