@@ -259,6 +259,14 @@ static uint64_t one(bfn f)
     return n > harness8 ? (n - harness8 + KREP / 2u) / KREP : 0u;
 }
 
+/* one(f), kept in *m where it is the largest yet (a sweep's worst case). */
+static uint64_t one_max(bfn f, uint64_t *m)
+{
+    const uint64_t n = one(f);
+    *m = n > *m ? n : *m;
+    return n;
+}
+
 static void put(const char *what, uint64_t v)
 {
     tgt_puts("bench ");
@@ -533,26 +541,18 @@ int main(void)
             }
             P = period_ms();
             for (unsigned k = 0; k < 32; k++) {
-                uint64_t n;
                 C.t = sweep_t(k, P);
-                n = one(f_predict);
-                mx[2] = n > mx[2] ? n : mx[2];
-                n = one(f_predict_angles);
-                mx[7] = n > mx[7] ? n : mx[7];
+                (void)one_max(f_predict, &mx[2]);
+                (void)one_max(f_predict_angles, &mx[7]);
                 sun_vec(LVEC_R(6.2831853) * (((lvec_real)k + urand()) / LVEC_R(32.0)) - LVEC_R(3.1415926), C.v);
-                n = one(f_predict_sun);
-                mx[3] = n > mx[3] ? n : mx[3];
-                n = one(f_sun_check);
-                mx[4] = n > mx[4] ? n : mx[4];
+                (void)one_max(f_predict_sun, &mx[3]);
+                (void)one_max(f_sun_check, &mx[4]);
                 st2 = C.st;
-                n = one(f_reanchor_epoch);
-                mx[5] = n > mx[5] ? n : mx[5];
+                (void)one_max(f_reanchor_epoch, &mx[5]);
                 C.e = es[ie];
                 C.y = LVEC_R(6.2831853) * (((lvec_real)k + urand()) / LVEC_R(32.0)) - LVEC_R(3.1415926);
-                n = one(f_kepler);
-                mx[6] = n > mx[6] ? n : mx[6];
-                n = one(f_predict_jac);
-                mx[8] = n > mx[8] ? n : mx[8];
+                (void)one_max(f_kepler, &mx[6]);
+                (void)one_max(f_predict_jac, &mx[8]);
             }
             { /* the update: 32 days, each timed from the same copy, the copy removed */
                 uint64_t cp;
@@ -587,11 +587,9 @@ int main(void)
                     C.v[i] /= qn;
                 }
                 C.t = BENCH_T0 + (lvec_time_t)(urand() * P);
-                uint64_t n = one(f_init_omega);
-                mx[0] = n > mx[0] ? n : mx[0];
+                (void)one_max(f_init_omega, &mx[0]);
                 bad |= validity_setup(0);
-                n = one(f_validity);
-                mx[10] = n > mx[10] ? n : mx[10];
+                (void)one_max(f_validity, &mx[10]);
                 bad |= BENCH_NAME(kern_validity_differs)(&st3, &sva);
             }
             { /* init_lt: m over [0, 1 - 1e-6], both regimes, and other bodies */
@@ -611,15 +609,12 @@ int main(void)
                     for (unsigned k = 0; k < 8; k++) {
                         lvec_real D = (b == 0) ? d_for_m(ms[k % 4], (int)(k / 4))
                                                : bodies[b][2] + (bodies[b][0] - bodies[b][2]) * urand();
-                        uint64_t n;
                         C.T = L * L / (LVEC_R(2.0) * D);
                         C.cz = (k % 2) ? LVEC_R(0.7) : LVEC_R(-0.3);
                         C.t = BENCH_T0 + (lvec_time_t)(urand() * P);
-                        n = one(f_init_lt);
-                        mx[1] = n > mx[1] ? n : mx[1];
+                        (void)one_max(f_init_lt, &mx[1]);
                         bad |= validity_setup(1);
-                        n = one(f_validity);
-                        mx[10] = n > mx[10] ? n : mx[10];
+                        (void)one_max(f_validity, &mx[10]);
                         bad |= BENCH_NAME(kern_validity_differs)(&st3, &sva);
                         if (sink != LVEC_OK) {
                             tgt_puts("bench: init_lt sweep point refused, status ");
@@ -681,17 +676,15 @@ int main(void)
                 for (unsigned k = 0; k < 32; k++) {
                     uint64_t n;
                     C.t = sweep_t(k, P);
-                    n = one(f_predict_attitude);
+                    n = one_max(f_predict_attitude, &kall);
                     if (sink != LVEC_OK) {
                         refused("predict_attitude refused in the sweep, case", a);
                         refused("... with status", (uint64_t)sink);
                         bad = 1;
                     }
                     ka[ac[a].kind] = n > ka[ac[a].kind] ? n : ka[ac[a].kind];
-                    kall = n > kall ? n : kall;
-                    n = one(f_illum);
+                    (void)one_max(f_illum, &kill);
                     bad |= sink != LVEC_OK;
-                    kill = n > kill ? n : kill;
                 }
             }
         }
