@@ -257,7 +257,7 @@ static void lvec_att_circ(lvec_attblk *a, lvec_att_aux *x, lvec_real sc, lvec_re
  * sep is the polhode's (D - I2)/(Imax - Imin). Returns LVEC_OK or
  * LVEC_E_RANGE (a phase rate of 1 turn/ms or more). Writes a; x.
  */
-static LVEC_COLD lvec_status lvec_att_setup(const lvec_real I_P[3], lvec_real V_in[3][3],
+static LVEC_COLD lvec_status lvec_att_setup(const lvec_real I_P[3], const lvec_real V_in[3][3],
                                             lvec_real L, lvec_real D, const lvec_real l_B[3],
                                             const lvec_real k_B[3], lvec_real sep_tol, lvec_attblk *a,
                                             lvec_att_aux *x)

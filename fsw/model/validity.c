@@ -388,13 +388,14 @@ static void lvec_val_class(lvec_real eps_tr, lvec_real eps_ax, const lvec_core *
  * after it): c0, c1 into the core, the indicators, class and reasons into the model block's
  * telemetry. Inputs checked by the build: the anchor's |L| and D (pr), and of its checks (b)
  * the principal frame I_P, k_P (moments in the domain), the polhode averages on it (t_nut, F,
- * m1 = 1 - k^2) and kappa; cfg checked, its orbit used (cfg may be the model block's own
- * copy: it is read before any write); a0, a1 the torque the build uses: cfg's, or the
- * estimator's in its place. pr and b do not point into s.
+ * m1 = 1 - k^2), the torque the build uses (a0, a1: cfg's, or the estimator's in its place)
+ * and its kappa; cfg checked, its orbit used (cfg may be the model block's own copy: it is
+ * read before any write). pr and b do not point into s.
  */
-static LVEC_COLD void lvec_validity_of(const lvec_cfg *cfg, lvec_real a0, lvec_real a1, const lvec_prim *pr,
-                                       const lvec_build_in *b, lvec_state_impl *s)
+static LVEC_COLD void lvec_validity_of(const lvec_cfg *cfg, const lvec_prim *pr, const lvec_build_in *b,
+                                       lvec_state_impl *s)
 {
+    const lvec_real a0 = b->a0, a1 = b->a1;
     const lvec_real *I_P = b->I_P, *k_P = b->k_P;
     const lvec_real L = pr->L, D = pr->D, t_nut = b->ph.t_nut;
     const lvec_real kk = lvec_abs(b->kap.k0) + lvec_abs(b->kap.k1);

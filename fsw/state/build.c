@@ -135,7 +135,11 @@ typedef struct {
 static LVEC_COLD lvec_status lvec_build_polhode(const lvec_cfg *cfg, const lvec_prim *pr,
                                                 lvec_build_in *b)
 {
+#if LVEC_WITH_ATTITUDE
+    lvec_status rc = lvec_principal_of(cfg, b->I_P, b->k_P, b->V_P);
+#else
     lvec_status rc = lvec_principal_of(cfg, b->I_P, b->k_P, NULL);
+#endif
     if (rc == LVEC_OK) {
         rc = lvec_polhode_avg(b->I_P, b->k_P, pr->L, pr->D, pr->cos_lk, cfg->sep_tol, &b->ph);
     }
@@ -150,19 +154,20 @@ static LVEC_COLD lvec_status lvec_build_polhode(const lvec_cfg *cfg, const lvec_
     return rc;
 }
 
-/* The checks of a build after the polhode averages: the orbit, kappa of the
- * torque (tq, or cfg's where tq is NULL), the anomaly at t0, and l at t0 in
- * the turning frame (nothing written). cfg is checked by the caller. */
+/* The checks of a build after the polhode averages: the orbit, the torque
+ * the build uses (tq, or cfg's where tq is NULL: into b, the one place it is
+ * chosen) and its kappa, the anomaly at t0, and l at t0 in the turning frame
+ * (into b; nothing of the state written). cfg is checked by the caller. */
 static LVEC_COLD lvec_status lvec_build_orbit(const lvec_cfg *cfg, const lvec_torque *tq,
                                               const lvec_prim *pr, lvec_build_in *b)
 {
     lvec_anomaly an;
     lvec_real l[3]; /* [-] unit l at t0 in OXYZ */
     lvec_status rc = lvec_orbit_of(cfg, &b->orb);
+    b->a0 = (tq != NULL) ? tq->a0 : cfg->a0;
+    b->a1 = (tq != NULL) ? tq->a1 : cfg->a1;
     if (rc == LVEC_OK) {
-        const lvec_real a0 = (tq != NULL) ? tq->a0 : cfg->a0;
-        const lvec_real a1 = (tq != NULL) ? tq->a1 : cfg->a1;
-        rc = lvec_kappa_of(a0, a1, b->ph.F, b->ph.G, lvec_kscale_of(cfg), pr->L, &b->kap);
+        rc = lvec_kappa_of(b->a0, b->a1, b->ph.F, b->ph.G, lvec_kscale_of(cfg), pr->L, &b->kap);
     }
     if (rc == LVEC_OK) {
         rc = lvec_anomaly_at(&b->orb, pr->t0, &an);
@@ -218,24 +223,18 @@ static LVEC_COLD lvec_status lvec_build_a1(const lvec_build_in *b, const lvec_re
  * status: LVEC_OK, LVEC_E_ATT_A1 (a1 != 0), LVEC_E_NO_ATTITUDE, or
  * LVEC_E_RANGE (a rate of this body beyond the fixed point's range; the
  * block then holds nothing but its status). Cannot fail otherwise. */
-static LVEC_COLD lvec_status lvec_build_att_motion(const lvec_cfg *cfg, const lvec_torque *tq,
-                                                   const lvec_prim *pr, const lvec_build_in *b,
-                                                   const lvec_real cA_e,
+static LVEC_COLD lvec_status lvec_build_att_motion(const lvec_cfg *cfg, const lvec_prim *pr,
+                                                   const lvec_build_in *b, const lvec_real cA_e,
                                                    bool measured, lvec_attblk *a, lvec_real *Lm,
                                                    lvec_real *Dm)
 {
-    lvec_principal pf;
     lvec_att_aux x;
     lvec_real q[4], l_O[3], l_B[3], k_B[3], sn0, cn0, qn;
-    const lvec_real kscale = (cfg->r0 / lvec_sqrt(cfg->p)) * (cfg->r0 / lvec_sqrt(cfg->mu));
-    /* the torque the build uses (the estimator's in place of cfg's: lvec_*_est_state) */
-    const lvec_real a0 = (tq != NULL) ? tq->a0 : cfg->a0;
-    const lvec_real a1 = (tq != NULL) ? tq->a1 : cfg->a1;
     lvec_status rc;
     int i;
     *Lm = pr->att_L;
     *Dm = pr->att_D;
-    if (a1 != LVEC_R(0.0)) {
+    if (b->a1 != LVEC_R(0.0)) {
         return LVEC_E_ATT_A1;
     }
     if (!lvec_prim_has_att(pr)) {
@@ -245,24 +244,23 @@ static LVEC_COLD lvec_status lvec_build_att_motion(const lvec_cfg *cfg, const lv
     for (i = 0; i < 4; i++) { /* bound: 4 */
         q[i] = pr->att_q[i] / qn;
     }
-    (void)lvec_principal_of(cfg, pf.I, pf.k, pf.V); /* checked by the build's polhode step; the axes */
     lvec_torque_axis_B(cfg, k_B);
     lvec_l_unit(pr, l_O);
     lvec_quat_unrotate(q, l_O, l_B);
     sn0 = b->sc0[0];
     cn0 = b->sc0[1];
-    rc = lvec_att_setup(pf.I, pf.V, *Lm, *Dm, l_B, k_B, cfg->sep_tol, a, &x);
-    if (rc == LVEC_OK && measured && a0 != LVEC_R(0.0)) {
+    rc = lvec_att_setup(b->I_P, b->V_P, *Lm, *Dm, l_B, k_B, cfg->sep_tol, a, &x);
+    if (rc == LVEC_OK && measured && b->a0 != LVEC_R(0.0)) {
         const lvec_real rr = cfg->r0 * (LVEC_R(1.0) + cfg->e * cn0) / cfg->p; /* r0 / R */
         lvec_att_anchor(a, &x, q, pr->t0);
-        lvec_att_mean(a, &x, q, k_B, a0 * rr * rr, cn0, sn0, Lm, Dm);
+        lvec_att_mean(a, &x, q, k_B, b->a0 * rr * rr, cn0, sn0, Lm, Dm);
         __builtin_memset(a, 0, sizeof *a);
-        rc = lvec_att_setup(pf.I, pf.V, *Lm, *Dm, l_B, k_B, cfg->sep_tol, a, &x);
+        rc = lvec_att_setup(b->I_P, b->V_P, *Lm, *Dm, l_B, k_B, cfg->sep_tol, a, &x);
     }
     if (rc == LVEC_OK) {
         lvec_att_anchor(a, &x, q, pr->t0);
         lvec_att_onto(&x, l_O);
-        rc = lvec_att_frame_init(a, &x, &b->kap, cA_e, cn0, sn0, a0 * kscale);
+        rc = lvec_att_frame_init(a, &x, &b->kap, cA_e, cn0, sn0, b->a0 * lvec_kscale_of(cfg));
     }
     return rc;
 }
@@ -270,14 +268,14 @@ static LVEC_COLD lvec_status lvec_build_att_motion(const lvec_cfg *cfg, const lv
 /* The illumination and attitude blocks (after the core: the frame reads its
  * rotation constants). *Lm, *Dm: the attitude's actions for the model's
  * primary quantities. Cannot fail. */
-static LVEC_COLD void lvec_build_att(const lvec_cfg *cfg, const lvec_torque *tq, const lvec_prim *pr,
+static LVEC_COLD void lvec_build_att(const lvec_cfg *cfg, const lvec_prim *pr,
                                      const lvec_build_in *b, bool measured, lvec_state_impl *s, lvec_real *Lm, lvec_real *Dm)
 {
     lvec_attblk *a = &s->att;
     lvec_status rc;
     lvec_illum_write(&b->ph, pr->cos_lk, &s->illum);
     __builtin_memset(a, 0, sizeof *a);
-    rc = lvec_build_att_motion(cfg, tq, pr, b, s->core.cA_nr[1], measured, a, Lm, Dm);
+    rc = lvec_build_att_motion(cfg, pr, b, s->core.cA_nr[1], measured, a, Lm, Dm);
     if (rc != LVEC_OK) {
         __builtin_memset(a, 0, sizeof *a);
     }
@@ -300,17 +298,15 @@ static LVEC_COLD void lvec_core_write(const lvec_cfg *cfg, const lvec_build_in *
     lvec_block_seal(core, sizeof *core, LVEC_CORE_ID);
 }
 
-/* The model block: the configuration (with the torque tq unless NULL), the
+/* The model block: the configuration (with the torque the build uses), the
  * primary quantities (with the attitude's actions as built), the telemetry. */
-static LVEC_COLD void lvec_model_write(const lvec_cfg *cfg, const lvec_torque *tq, const lvec_prim *pr,
+static LVEC_COLD void lvec_model_write(const lvec_cfg *cfg, const lvec_prim *pr,
                                        const lvec_build_in *b, lvec_real period_nu, const lvec_real att_LD[2],
                                        lvec_model *m)
 {
     lvec_cfg_store(cfg, m);
-    if (tq != NULL) {
-        m->cfg.a0 = tq->a0;
-        m->cfg.a1 = tq->a1;
-    }
+    m->cfg.a0 = b->a0;
+    m->cfg.a1 = b->a1;
     m->prim = *pr;
 #if LVEC_WITH_ATTITUDE
     m->prim.att_L = att_LD[0];
@@ -388,14 +384,14 @@ static lvec_status lvec_build_torque(lvec_state_impl *s, const lvec_cfg *cfg, co
      * validity.c; cannot fail) into the core's c0, c1 and the model block's telemetry, from
      * the principal frame of the polhode step and the torque the build uses (the estimator's
      * in place of cfg's: lvec_*_est_state); then the two blocks are completed and sealed */
-    lvec_validity_of(cfg, (tq != NULL) ? tq->a0 : cfg->a0, (tq != NULL) ? tq->a1 : cfg->a1, pr, &b, s);
+    lvec_validity_of(cfg, pr, &b, s);
     lvec_core_write(cfg, &b, flags, &s->core);
 #if LVEC_WITH_ATTITUDE
-    lvec_build_att(cfg, tq, pr, &b, measured, s, &att_LD[0], &att_LD[1]);
+    lvec_build_att(cfg, pr, &b, measured, s, &att_LD[0], &att_LD[1]);
 #else
     (void)measured;
 #endif
-    lvec_model_write(cfg, tq, pr, &b, period_nu, att_LD, &s->model);
+    lvec_model_write(cfg, pr, &b, period_nu, att_LD, &s->model);
     return LVEC_OK;
 }
 

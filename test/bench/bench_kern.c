@@ -95,13 +95,15 @@ int BENCH_NAME(kern_validity_prep)(const lvec_state *st)
         lvec_polhode_avg(vk.b.I_P, vk.b.k_P, vk.pr.L, vk.pr.D, vk.pr.cos_lk, vk.cfg.sep_tol, &vk.b.ph) != LVEC_OK) {
         return 1;
     }
+    vk.b.a0 = vk.cfg.a0;
+    vk.b.a1 = vk.cfg.a1;
     vk.b.kap.k0 = m->kappa0;
     vk.b.kap.k1 = m->kappa1;
     return 0;
 }
 void BENCH_NAME(kern_validity)(lvec_state *scratch)
 {
-    lvec_validity_of(&vk.cfg, vk.cfg.a0, vk.cfg.a1, &vk.pr, &vk.b, lvec_impl(scratch));
+    lvec_validity_of(&vk.cfg, &vk.pr, &vk.b, lvec_impl(scratch));
 }
 /* 1 if the scratch state's validity (c0, c1, class, reasons) differs from st's. */
 int BENCH_NAME(kern_validity_differs)(const lvec_state *scratch, const lvec_state *st)
