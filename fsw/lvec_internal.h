@@ -91,6 +91,17 @@
 #define LVEC_HOT
 #endif
 
+/** A small step of the prediction path inlined wherever the build optimises,
+ *  for size too (-Os): its own frame, saved registers and return address
+ *  would otherwise add to the predict family's stack (the 192 B bar of
+ *  docs/footprint.md; at -Os the 64-bit phase product alone was a 24 B
+ *  frame under the anomaly's). Not inlined at -O0. */
+#if defined(__OPTIMIZE__)
+#define LVEC_FLAT inline __attribute__((__always_inline__))
+#else
+#define LVEC_FLAT inline
+#endif
+
 /** A large step of a build (the polhode averages, the a1 plan): never
  *  inlined, so that its locals share the stack with its siblings' instead of
  *  adding to the caller's frame (the 512 B stack bar of docs/footprint.md). */

@@ -93,7 +93,7 @@ static void lvec_angles_of(const lvec_real c[3], lvec_real nu, lvec_angles *ang)
 }
 
 /* The shared start of the time predictions: arguments, integrity, anomaly. */
-static LVEC_HOT lvec_status lvec_predict_at(const lvec_state *st, lvec_time_t t, lvec_out *out,
+static LVEC_FLAT lvec_status lvec_predict_at(const lvec_state *st, lvec_time_t t, lvec_out *out,
                                    lvec_real c[3], lvec_anomaly *an)
 {
     const lvec_state_impl *s;

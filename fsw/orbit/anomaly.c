@@ -21,7 +21,7 @@ typedef struct {
 
 /* The revolution of the nearest perihelion and the mean anomaly M in [-pi, pi]
  * at mission time t; false if t - t_peri overflows. */
-static LVEC_HOT bool lvec_mean_anomaly_at(const lvec_orbit *o, lvec_time_t t, int64_t *rev,
+static LVEC_FLAT bool lvec_mean_anomaly_at(const lvec_orbit *o, lvec_time_t t, int64_t *rev,
                                           lvec_real *M)
 {
     int64_t dt;

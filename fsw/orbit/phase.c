@@ -34,10 +34,10 @@
 #define TWOM64 LVEC_R(5.42101086242752217003726400434970855712890625e-20)
 
 /* 32 x 32 -> 64 bit product (one UMULL on ARMv7-M, MUL + MULHU on RV32). */
-static inline uint64_t mul32(uint32_t a, uint32_t b) { return (uint64_t)a * (uint64_t)b; }
+static LVEC_FLAT uint64_t mul32(uint32_t a, uint32_t b) { return (uint64_t)a * (uint64_t)b; }
 
 /* 64 x 64 -> 128 bit unsigned product, *hi:*lo. */
-static inline void mul64(uint64_t a, uint64_t b, uint64_t *hi, uint64_t *lo)
+static LVEC_FLAT void mul64(uint64_t a, uint64_t b, uint64_t *hi, uint64_t *lo)
 {
     const uint32_t a0 = (uint32_t)a, a1 = (uint32_t)(a >> 32);
     const uint32_t b0 = (uint32_t)b, b1 = (uint32_t)(b >> 32);
@@ -177,7 +177,7 @@ static bool lvec_phase_rate_period(uint64_t period_ns, uint64_t *rate_hi, uint64
 /* u rate 2^64 for u = |dt| [ms] >= 0: the whole revolutions into *whole and
  * the fraction of one (Q0.64) returned (lvec_phase_at and lvec_phase_frac;
  * inline, so a caller that drops *whole does not form its products). */
-static inline uint64_t lvec_phase_mul(uint64_t rate_hi, uint64_t rate_lo, uint64_t u, uint64_t *whole)
+static LVEC_FLAT uint64_t lvec_phase_mul(uint64_t rate_hi, uint64_t rate_lo, uint64_t u, uint64_t *whole)
 {
     const uint32_t u0 = (uint32_t)u, u1 = (uint32_t)(u >> 32);
     const uint32_t g0 = (uint32_t)rate_lo, g1 = (uint32_t)(rate_lo >> 32);
