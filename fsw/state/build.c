@@ -221,8 +221,9 @@ static LVEC_COLD lvec_status lvec_build_a1(const lvec_build_in *b, const lvec_re
  * (model/att_mean.c) when the torque acts (a0 != 0): *Lm, *Dm receive the
  * actions the block is built from (the anchor's as given otherwise). The
  * status: LVEC_OK, LVEC_E_ATT_A1 (a1 != 0), LVEC_E_NO_ATTITUDE, or
- * LVEC_E_RANGE (a rate of this body beyond the fixed point's range; the
- * block then holds nothing but its status). Cannot fail otherwise. */
+ * LVEC_E_RANGE (a rate of this body beyond the fixed point's range). On
+ * any status but LVEC_OK the block is left all zero, as it came (the caller
+ * then writes the status alone). Cannot fail otherwise. */
 static LVEC_COLD lvec_status lvec_build_att_motion(const lvec_cfg *cfg, const lvec_prim *pr,
                                                    const lvec_build_in *b, const lvec_real cA_e,
                                                    bool measured, lvec_attblk *a, lvec_real *Lm,
@@ -262,6 +263,9 @@ static LVEC_COLD lvec_status lvec_build_att_motion(const lvec_cfg *cfg, const lv
         lvec_att_onto(&x, l_O);
         rc = lvec_att_frame_init(a, &x, &b->kap, cA_e, cn0, sn0, b->a0 * lvec_kscale_of(cfg));
     }
+    if (rc != LVEC_OK) {
+        __builtin_memset(a, 0, sizeof *a); /* a setup's or the frame's partial writes */
+    }
     return rc;
 }
 
@@ -276,9 +280,6 @@ static LVEC_COLD void lvec_build_att(const lvec_cfg *cfg, const lvec_prim *pr,
     lvec_illum_write(&b->ph, pr->cos_lk, &s->illum);
     __builtin_memset(a, 0, sizeof *a);
     rc = lvec_build_att_motion(cfg, pr, b, s->core.cA_nr[1], measured, a, Lm, Dm);
-    if (rc != LVEC_OK) {
-        __builtin_memset(a, 0, sizeof *a);
-    }
     a->status = (uint32_t)rc;
     lvec_block_seal(a, sizeof *a, LVEC_ATT_ID);
 }
