@@ -17,7 +17,7 @@
  * where dn_n is formed as 1 - 2 k s^2 / (1 + k s^2) while k s^2 < 1/2 (exact
  * 1 at s = 0) and as ((1 - k) + k c^2) / (1 + k s^2) beyond. Every step is products and sums of positive terms, so each of sn, cn, dn
  * keeps its relative accuracy (cn near u = K included, which matters near the
- * separatrix, m -> 1). One lvec_sincos and LVEC_JACOBI_ITER divisions per
+ * separatrix, m -> 1). One lvec_sincos and at most LVEC_JACOBI_ITER divisions per
  * point; no trigonometry inside the loop.
  *
  * Inverse (setup only). The amplitude obeys phi_{n+1} = 2 phi_n - eps_n with
@@ -113,8 +113,14 @@ static void lvec_jacobi_theta(const lvec_jacobi_prep *jp, lvec_real theta, lvec_
                        lvec_real *cn, lvec_real *dn)
 {
     lvec_real s, c;
+    int nk = LVEC_JACOBI_ITER;
+    /* the steps that act: those past the last k_n >= eps/16 change nothing
+     * (lvec_jacobi_up), and the k_n decrease */
+    while (nk > 0 && jp->k[nk - 1] < LVEC_EPS / LVEC_R(16.0)) { /* bound: LVEC_JACOBI_ITER */
+        nk--;
+    }
     lvec_sincos(theta, &s, &c);
-    lvec_jacobi_up(jp->k, jp->k1m, LVEC_JACOBI_ITER, s, c, sn, cn, dn);
+    lvec_jacobi_up(jp->k, jp->k1m, nk, s, c, sn, cn, dn);
 }
 #endif
 

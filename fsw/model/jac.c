@@ -117,7 +117,7 @@ static void lvec_jrot_build(lvec_real k0, lvec_real W, lvec_real phi, lvec_real 
 }
 
 /* v <- R v = v + s (w_hat x v) + C (w_hat (w_hat . v) - v) */
-static void lvec_jrot_apply(const lvec_jrot *r, lvec_real v[3])
+static LVEC_HOT void lvec_jrot_apply(const lvec_jrot *r, lvec_real v[3])
 {
     const lvec_real s = r->s, C = r->C, wy = r->wy, wz = r->wz;
     const lvec_real x = v[0], y = v[1], z = v[2];
@@ -128,7 +128,7 @@ static void lvec_jrot_apply(const lvec_jrot *r, lvec_real v[3])
 }
 
 /* out = D v */
-static void lvec_jrot_dk(const lvec_jrot *r, const lvec_real v[3], lvec_real out[3])
+static LVEC_HOT void lvec_jrot_dk(const lvec_jrot *r, const lvec_real v[3], lvec_real out[3])
 {
     const lvec_real s = r->s, C = r->C, wy = r->wy, wz = r->wz, uy = r->uy, uz = r->uz;
     const lvec_real dc = r->dc, ds = r->ds;
