@@ -104,6 +104,40 @@ typedef struct {
     uint32_t flags;    /* LVEC_EST_F_COARSE */
 } lvec_est_prior;
 
+/* Entry j of the row f of Phi times P (its first nx rows), summed from 0
+ * in the order of m. */
+static LVEC_HOT lvec_real lvec_est_rowP(const lvec_real f[4], const lvec_real P[10], int j, int nx)
+{
+    lvec_real acc = ((LVEC_R(0.0) + f[0] * P[LVEC_PK(0, j)]) + f[1] * P[LVEC_PK(1, j)]) + f[2] * P[LVEC_PK(2, j)];
+    if (nx == 4) {
+        acc += f[3] * P[LVEC_PK(3, j)];
+    }
+    return acc;
+}
+
+/* P- = Phi P Phi^T (Phi = [[Phi]; [0, I]]) from P into Pn, nx 3 or 4 (a
+ * constant where it is inlined: every sum written out, no index table at
+ * run time); the kappa block is unchanged. */
+static LVEC_HOT void lvec_est_cov_prop(lvec_real Phi[2][4], const lvec_real P[10], int nx, lvec_real Pn[10])
+{
+    int i;
+    for (i = 0; i < 2; i++) { /* bound: 2 */
+        /* row i of Phi P */
+        const lvec_real T0 = lvec_est_rowP(Phi[i], P, 0, nx), T1 = lvec_est_rowP(Phi[i], P, 1, nx);
+        const lvec_real T2 = lvec_est_rowP(Phi[i], P, 2, nx);
+        const lvec_real T3 = (nx == 4) ? lvec_est_rowP(Phi[i], P, 3, nx) : LVEC_R(0.0);
+        if (i == 0) {
+            Pn[0] = T0 * Phi[0][0] + T1 * Phi[0][1] + T2 * Phi[0][2] + T3 * Phi[0][3];
+        }
+        Pn[LVEC_PK(i, 1)] = T0 * Phi[1][0] + T1 * Phi[1][1] + T2 * Phi[1][2] + T3 * Phi[1][3];
+        Pn[LVEC_PK(i, 2)] = T2;
+        Pn[LVEC_PK(i, 3)] = T3;
+    }
+    Pn[7] = P[7];
+    Pn[8] = P[8];
+    Pn[9] = P[9];
+}
+
 /* The propagation of e to the anomaly an of a time not before the epoch
  * (so dN >= 0; LVEC_E_TIME beyond LVEC_EST_DREV_MAX orbits, LVEC_E_RANGE
  * beyond the splitting's range).
@@ -115,7 +149,7 @@ static LVEC_COLD lvec_status lvec_est_prop(const lvec_est_impl *e, const lvec_an
     const int nx = lvec_est_dim(e);
     const int64_t dN = (int64_t)an->rev - (int64_t)e->rev;
     const uint32_t mode = ((e->flags & LVEC_EST_F_A1) != 0u) ? (LVEC_PROP_SPLIT | LVEC_PROP_K1) : 0u;
-    int i, j, m;
+    int i, j;
     if (dN > LVEC_EST_DREV_MAX) {
         return LVEC_E_TIME;
     }
@@ -153,23 +187,10 @@ static LVEC_COLD lvec_status lvec_est_prop(const lvec_est_impl *e, const lvec_an
         }
         pr->flags = ((jp.flags & LVEC_JAC_F_COARSE) != 0u) ? LVEC_EST_F_COARSE : 0u;
     }
-    for (i = 0; i < 10; i++) { /* bound: 10; the kappa block is unchanged */
-        pr->P[i] = e->P[i];
-    }
-    for (i = 0; i < 2; i++) { /* bound: 2 */
-        lvec_real T[4] = {LVEC_R(0.0), LVEC_R(0.0), LVEC_R(0.0), LVEC_R(0.0)}; /* row i of Phi P */
-        for (j = 0; j < nx; j++) { /* bound: 4 */
-            lvec_real acc = LVEC_R(0.0);
-            for (m = 0; m < nx; m++) { /* bound: 4 */
-                acc += Phi[i][m] * e->P[LVEC_PK(m, j)];
-            }
-            T[j] = acc;
-        }
-        for (j = i; j < 2; j++) { /* bound: 2 */
-            pr->P[LVEC_PK(i, j)] = T[0] * Phi[j][0] + T[1] * Phi[j][1] + T[2] * Phi[j][2] + T[3] * Phi[j][3];
-        }
-        pr->P[LVEC_PK(i, 2)] = T[2];
-        pr->P[LVEC_PK(i, 3)] = T[3];
+    if (nx == 4) {
+        lvec_est_cov_prop(Phi, e->P, 4, pr->P);
+    } else {
+        lvec_est_cov_prop(Phi, e->P, 3, pr->P);
     }
     adnu = lvec_abs(LVEC_2PI * (lvec_real)dN + (an->nu - e->nu));
     pr->P[0] += e->q[0] * adnu;
@@ -213,6 +234,42 @@ static void lvec_est_reset(const lvec_est_prior *pr, const lvec_real cn[3], int 
     P[4] = A[1][0] * M[1][0] + A[1][1] * M[1][1];
 }
 
+/* Row i of the gain, K = P- H^T S^-1 (g = S00, S01, S11, 1/det, r0, r1; h0,
+ * h1 rows 0 and 1 of P-): dx_i = K_i r, and row i of P+ = P- - K H P- in
+ * place, its entries j >= i below nx. */
+static LVEC_HOT void lvec_est_gain_row(lvec_real P[10], const lvec_real h0[4], const lvec_real h1[4],
+                                       const lvec_real g[6], int i, int nx, lvec_real dx[4])
+{
+    const lvec_real K0 = (h0[i] * g[2] - h1[i] * g[1]) * g[3];
+    const lvec_real K1 = (h1[i] * g[0] - h0[i] * g[1]) * g[3];
+    dx[i] = K0 * g[4] + K1 * g[5];
+    if (i == 0) {
+        P[0] -= K0 * h0[0] + K1 * h1[0];
+    }
+    if (i <= 1) {
+        P[LVEC_PK(i, 1)] -= K0 * h0[1] + K1 * h1[1];
+    }
+    if (i <= 2) {
+        P[LVEC_PK(i, 2)] -= K0 * h0[2] + K1 * h1[2];
+    }
+    if (nx == 4) {
+        P[LVEC_PK(i, 3)] -= K0 * h0[3] + K1 * h1[3];
+    }
+}
+
+/* The gain's rows 0 .. nx - 1 (lvec_est_gain_row), nx 3 or 4: a constant
+ * where it is inlined, every sum written out. */
+static LVEC_HOT void lvec_est_gain(lvec_real P[10], const lvec_real h0[4], const lvec_real h1[4],
+                                   const lvec_real g[6], int nx, lvec_real dx[4])
+{
+    lvec_est_gain_row(P, h0, h1, g, 0, nx, dx);
+    lvec_est_gain_row(P, h0, h1, g, 1, nx, dx);
+    lvec_est_gain_row(P, h0, h1, g, 2, nx, dx);
+    if (nx == 4) {
+        lvec_est_gain_row(P, h0, h1, g, 3, nx, dx);
+    }
+}
+
 /*
  * The measurement step on the propagated state pr at the anomaly an of time
  * t, y_c the measurement in the turning frame at an: residual, gate, gain,
@@ -252,12 +309,12 @@ static LVEC_COLD lvec_status lvec_est_meas(lvec_est_impl *e, lvec_time_t t, cons
         h1[j] = P[LVEC_PK(1, j)];
     }
     dx[3] = LVEC_R(0.0);
-    for (i = 0; i < nx; i++) { /* bound: 4 */
-        const lvec_real K0 = (h0[i] * S11 - h1[i] * S01) * idet;
-        const lvec_real K1 = (h1[i] * S00 - h0[i] * S01) * idet;
-        dx[i] = K0 * r0 + K1 * r1;
-        for (j = i; j < nx; j++) { /* bound: 4 */
-            P[LVEC_PK(i, j)] -= K0 * h0[j] + K1 * h1[j];
+    {
+        const lvec_real g[6] = {S00, S01, S11, idet, r0, r1};
+        if (nx == 4) {
+            lvec_est_gain(P, h0, h1, g, 4, dx);
+        } else {
+            lvec_est_gain(P, h0, h1, g, 3, dx);
         }
     }
     for (i = 0; i < 3; i++) { /* bound: 3 */
