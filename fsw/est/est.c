@@ -68,7 +68,7 @@ static LVEC_HOT lvec_status lvec_est_check(const lvec_est_impl *e)
 {
     return lvec_block_check(e, sizeof *e, LVEC_EST_ID);
 }
-static void lvec_est_seal(lvec_est_impl *e) { lvec_block_seal(e, sizeof *e, LVEC_EST_ID); }
+static void lvec_est_seal(lvec_est_impl *e) { lvec_block_seal_inline(e, sizeof *e, LVEC_EST_ID); }
 
 /* Index of (i, j) in the packed upper triangle of a symmetric 4 x 4 matrix. */
 static const uint8_t lvec_est_pk[4][4] = {{0u, 1u, 2u, 3u}, {1u, 4u, 5u, 6u}, {2u, 5u, 7u, 8u}, {3u, 6u, 8u, 9u}};

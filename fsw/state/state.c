@@ -95,8 +95,10 @@ static LVEC_HOT uint32_t lvec_block_sum(const void *blk, size_t bytes, uint32_t 
 }
 
 /* Set a block's id and check (after every write of it). blk points to the
- * block, whose first two words are id and check. */
-static void lvec_block_seal(void *blk, size_t bytes, uint32_t id)
+ * block, whose first two words are id and check. Inline where a caller
+ * wants the sum unrolled on its constant size (the estimator's update);
+ * lvec_block_seal is the one copy for the others. */
+static LVEC_HOT void lvec_block_seal_inline(void *blk, size_t bytes, uint32_t id)
 {
     uint8_t *b = (uint8_t *)blk;
     uint32_t chk;
@@ -104,6 +106,7 @@ static void lvec_block_seal(void *blk, size_t bytes, uint32_t id)
     chk = lvec_block_sum(blk, bytes, id);
     __builtin_memcpy(&b[4], &chk, sizeof chk);
 }
+static void lvec_block_seal(void *blk, size_t bytes, uint32_t id) { lvec_block_seal_inline(blk, bytes, id); }
 
 /* LVEC_OK if the block has this id and its check holds. (Inline: the size
  * is a constant at every call, so the sum unrolls completely.) */
