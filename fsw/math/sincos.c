@@ -116,6 +116,19 @@ static LVEC_HOT void lvec_sincos(lvec_real x, lvec_real *s, lvec_real *c)
     lvec_sincos_red(r, &rl, q, s, c);
 }
 
+#if LVEC_WITH_A1 && LVEC_WITH_EST
+/* lvec_sincos for |x| <= LVEC_SINCOS_SMALL, where step 1 gives k = 0 (|x
+ * 2/pi| < 1/2 with its rounding) and step 2 leaves r = x, rl = +0: the same
+ * result bit for bit, without the reduction (the splitting's kick angle,
+ * model/jac.c). */
+#define LVEC_SINCOS_SMALL LVEC_R(0.78)
+static LVEC_HOT void lvec_sincos_small(lvec_real x, lvec_real *s, lvec_real *c)
+{
+    const lvec_real rl = LVEC_R(0.0);
+    lvec_sincos_red(x, &rl, 0, s, c);
+}
+#endif
+
 #if LVEC_WITH_EST
 /* lvec_sincos in a frame of its own: the one copy the estimator and the
  * derivatives call (model/jac.c, est/, api/jac.c, api/est.c), off the

@@ -63,25 +63,39 @@
  * 1 - c_m^2 >= 2/3: the normalisation divides by at least 0.8. */
 static void lvec_tangent_basis(const lvec_real c[3], lvec_real b1[3], lvec_real b2[3])
 {
+    /* on locals: the outputs cannot be read back through c (the callers
+     * pass three distinct vectors) */
+    const lvec_real cx = c[0], cy = c[1], cz = c[2];
     int m = 0;
-    lvec_real inv;
-    if (lvec_abs(c[1]) < lvec_abs(c[m])) {
+    lvec_real cm = cx, x, y, z, inv;
+    if (lvec_abs(cy) < lvec_abs(cx)) {
         m = 1;
+        cm = cy;
     }
-    if (lvec_abs(c[2]) < lvec_abs(c[m])) {
+    if (lvec_abs(cz) < lvec_abs(cm)) {
         m = 2;
+        cm = cz;
     }
-    b1[0] = -c[m] * c[0];
-    b1[1] = -c[m] * c[1];
-    b1[2] = -c[m] * c[2];
-    b1[m] += LVEC_R(1.0);
-    inv = LVEC_R(1.0) / lvec_sqrt(lvec_dot3(b1, b1));
-    b1[0] *= inv;
-    b1[1] *= inv;
-    b1[2] *= inv;
-    b2[0] = c[1] * b1[2] - c[2] * b1[1];
-    b2[1] = c[2] * b1[0] - c[0] * b1[2];
-    b2[2] = c[0] * b1[1] - c[1] * b1[0];
+    x = -cm * cx;
+    y = -cm * cy;
+    z = -cm * cz;
+    if (m == 0) {
+        x += LVEC_R(1.0);
+    } else if (m == 1) {
+        y += LVEC_R(1.0);
+    } else {
+        z += LVEC_R(1.0);
+    }
+    inv = LVEC_R(1.0) / lvec_sqrt(x * x + y * y + z * z);
+    x *= inv;
+    y *= inv;
+    z *= inv;
+    b1[0] = x;
+    b1[1] = y;
+    b1[2] = z;
+    b2[0] = cy * z - cz * y;
+    b2[1] = cz * x - cx * z;
+    b2[2] = cx * y - cy * x;
 }
 
 /* 1 - cos x from s = sin x, c = cos x: s^2 / (1 + c) where c > 0 (no
@@ -203,28 +217,39 @@ static void lvec_split_half(const lvec_jrot *r, lvec_jprop *o, bool k1col, bool 
     lvec_jrot_apply(r, o->J[1]);
 }
 
-/* Kick B(h): the rotation about e_z by alpha = k1 h c_z, |alpha| <= pi/4. */
+/* Column v through the kick: v <- Rz(alpha) v + da (e_z x B c), (cx, cy) =
+ * B c, C = 1 - cos alpha, s = sin alpha. */
+static LVEC_HOT void lvec_kick_col(lvec_real v[3], lvec_real s, lvec_real C, lvec_real da, lvec_real cx,
+                                   lvec_real cy)
+{
+    const lvec_real jx = v[0], jy = v[1];
+    v[0] = jx - (C * jx + s * jy) - da * cy;
+    v[1] = jy + (s * jx - C * jy) + da * cx;
+}
+
+/* Kick B(h): the rotation about e_z by alpha = k1 h c_z, |alpha| <= pi/4
+ * (plus rounding: lvec_sincos beyond LVEC_SINCOS_SMALL). */
 static void lvec_split_kick(lvec_real k1, lvec_real h, lvec_jprop *o, bool k1col)
 {
     const lvec_real kh = k1 * h;
+    const lvec_real al = kh * o->c[2];
     lvec_real *c = o->c;
     lvec_real s, co, C, cx, cy;
-    int j;
-    lvec_sincos_call(kh * c[2], &s, &co);
+    if (lvec_abs(al) <= LVEC_SINCOS_SMALL) {
+        lvec_sincos_small(al, &s, &co);
+    } else {
+        lvec_sincos_call(al, &s, &co);
+    }
     C = lvec_one_minus_cos(s, co);
     cx = c[0] - (C * c[0] + s * c[1]);
     cy = c[1] + (s * c[0] - C * c[1]);
     c[0] = cx;
     c[1] = cy;
-    for (j = 0; j < (k1col ? 4 : 3); j++) { /* bound: 4 */
-        lvec_real *Jj = o->J[j];
-        const lvec_real jx = Jj[0], jy = Jj[1];
-        lvec_real da = kh * Jj[2];
-        if (j == 3) {
-            da += h * c[2];
-        }
-        Jj[0] = jx - (C * jx + s * jy) - da * cy;
-        Jj[1] = jy + (s * jx - C * jy) + da * cx;
+    lvec_kick_col(o->J[0], s, C, kh * o->J[0][2], cx, cy);
+    lvec_kick_col(o->J[1], s, C, kh * o->J[1][2], cx, cy);
+    lvec_kick_col(o->J[2], s, C, kh * o->J[2][2], cx, cy);
+    if (k1col) {
+        lvec_kick_col(o->J[3], s, C, kh * o->J[3][2] + h * c[2], cx, cy);
     }
 }
 
