@@ -26,10 +26,12 @@
  * Splitting (kappa1 != 0, LVEC_WITH_A1). Omega x c = Omega0 x c + kappa1 c_z
  * (e_z x c), both parts exact rotations: A(h) the one above, B(h) about e_z by
  * alpha = kappa1 h c_z (c_z is constant under B). Strang: S(h) =
- * A(h/2) B(h) A(h/2), n substeps h = Delta nu / n; exact for kappa1 = 0,
- * second order, |c| kept to rounding. Its derivatives are those of the
- * discrete map (the chain rule through every factor), so the estimator
- * linearises exactly the propagation it uses:
+ * A(h/2) B(h) A(h/2), n substeps h = Delta nu / n, the two half steps that
+ * meet between substeps taken as one A(h) (its sine and cosine from the
+ * half step's); exact for kappa1 = 0, second order, |c| kept to rounding.
+ * Its derivatives are those of the discrete map (the chain rule through
+ * every factor), so the estimator linearises exactly the propagation it
+ * uses:
  *   A: J_j <- R J_j, J_3 <- R J_3 + D c (c before the rotation);
  *   B: J_j <- Rz(alpha) J_j + dalpha_j (e_z x B c),
  *      dalpha_j = kappa1 h (J_j)_z (+ h c_z for J_4).
@@ -130,6 +132,23 @@ static void lvec_jrot_build(lvec_real k0, lvec_real W, lvec_real phi, lvec_real 
     r->ds = dphi * r->s;
 }
 
+#if LVEC_WITH_A1
+/* The rotation by 2 phi from r, the one by phi with phi' = dphi (the
+ * splitting's A(h) = A(h/2)^2, whose D(h) = D R + R D is the derivative of
+ * the rotation by 2 phi): sin 2phi = 2 s cos phi, 1 - cos 2phi = 2 s^2 (no
+ * cancellation), phi' doubled; the axis and u are r's. */
+static void lvec_jrot_double(const lvec_jrot *r, lvec_real dphi, lvec_jrot *f)
+{
+    const lvec_real d2 = LVEC_R(2.0) * dphi;
+    *f = *r;
+    f->s = LVEC_R(2.0) * r->s * (LVEC_R(1.0) - r->C);
+    f->C = LVEC_R(2.0) * r->s * r->s;
+    f->dc = d2 * (LVEC_R(1.0) - f->C);
+    f->ds = d2 * f->s;
+}
+#endif
+
+
 /* v <- R v = v + s (w_hat x v) + C (w_hat (w_hat . v) - v) */
 static LVEC_HOT void lvec_jrot_apply(const lvec_jrot *r, lvec_real v[3])
 {
@@ -192,9 +211,9 @@ typedef struct {
 } lvec_jprop;
 
 #if LVEC_WITH_A1
-/* Half step A(h/2) of the splitting on c and its columns (o->c, o->J); the
- * kappa0 column takes D c with c before the rotation. first: the first half
- * step, where the kappa columns are still zero. */
+/* Step A(h/2) or A(h) (r) of the splitting on c and its columns (o->c,
+ * o->J); the kappa0 column takes D c with c before the rotation. first: the
+ * first half step, where the kappa columns are still zero. */
 static void lvec_split_half(const lvec_jrot *r, lvec_jprop *o, bool k1col, bool first)
 {
     lvec_real d[3];
@@ -229,7 +248,7 @@ static LVEC_HOT void lvec_kick_col(lvec_real v[3], lvec_real s, lvec_real C, lve
 
 /* Kick B(h): the rotation about e_z by alpha = k1 h c_z, |alpha| <= pi/4
  * (plus rounding: lvec_sincos beyond LVEC_SINCOS_SMALL). */
-static void lvec_split_kick(lvec_real k1, lvec_real h, lvec_jprop *o, bool k1col)
+static LVEC_HOT void lvec_split_kick(lvec_real k1, lvec_real h, lvec_jprop *o, bool k1col)
 {
     const lvec_real kh = k1 * h;
     const lvec_real al = kh * o->c[2];
@@ -295,6 +314,9 @@ static lvec_status lvec_jac_prop(lvec_real k0, lvec_real k1, uint32_t mode, uint
     const bool k1col = (mode & LVEC_PROP_K1) != 0u;
     lvec_real phi, dphi;
     lvec_jrot r;
+#if LVEC_WITH_A1
+    lvec_jrot rf; /* A(h), the splitting's inner steps */
+#endif
     uint32_t n = 0u;
     int i;
 #if LVEC_WITH_A1
@@ -339,11 +361,18 @@ static lvec_status lvec_jac_prop(lvec_real k0, lvec_real k1, uint32_t mode, uint
     }
 #if LVEC_WITH_A1
     if (n != 0u) {
-        for (i = 0; i < (int)n; i++) { /* bound: LVEC_SPLIT_NMAX */
-            lvec_split_half(&r, o, k1col, i == 0);
-            lvec_split_kick(k1, h, o, k1col);
-            lvec_split_half(&r, o, k1col, false);
+        /* A(h/2) B(h) [A(h) B(h)]^(n-1) A(h/2): the half steps that meet
+         * between substeps taken as one */
+        lvec_split_half(&r, o, k1col, true);
+        lvec_split_kick(k1, h, o, k1col);
+        if (n > 1u) {
+            lvec_jrot_double(&r, dphi, &rf);
+            for (i = 1; i < (int)n; i++) { /* bound: LVEC_SPLIT_NMAX */
+                lvec_split_half(&rf, o, k1col, false);
+                lvec_split_kick(k1, h, o, k1col);
+            }
         }
+        lvec_split_half(&r, o, k1col, false);
     } else
 #endif
     {
