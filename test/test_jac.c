@@ -11,7 +11,7 @@
  *   - the splitting (kappa1 != 0): second-order convergence to the
  *     variational equations, its derivatives against differences of its own
  *     map, one day with the automatic substeps, its error constant behind
- *     the substep rule (600 random cases, seed 77), its kappa1 column at
+ *     the substep rule (1800 random cases, seed 77), its kappa1 column at
  *     kappa1 = 0 against the closed form;
  *   - lvec_predict_jac on a state with a1 in use against differences of
  *     lvec_predict and against DOP853;
@@ -324,24 +324,37 @@ static double urand(void)
 
 static void test_split_constant(void **state)
 {
-    /* one splitting step's error <= 0.06 |kappa1| W1^2 h^3 (the substep rule),
-     * W1 = 1 + |kappa0| + |kappa1|, over random kappa0, kappa1 in [-3, 3],
-     * directions and h in [0.002, 0.052] (seed 77, 600 cases; truth:
-     * long-double RK4, 400 steps) */
+    /* one splitting step's error <= 0.1 |kappa1| (1 + kappa0^2 + kappa1^2) h^3
+     * (the substep rule; the measured worst is 1/12, with kappa0 and kappa1
+     * near 0), over random directions and three sets of 600 cases (seed 77;
+     * truth: long-double RK4, 400 steps): kappa0, kappa1 in [-3, 3] and h in
+     * [0.002, 0.052]; |kappa0| <= 0.25, |kappa1| in [1e-3, 0.1] (log-uniform),
+     * the same h; |kappa0|, |kappa1| in [1e-3, 1000] (log-uniform) and
+     * W1 h <= 0.04 (the kappa1 column's rule), where the bound is at least
+     * 1e-11 (above the double build's rounding) */
     double worst = 0.0;
-    int i, j;
+    int i, j, n = 0;
     (void)state;
     rng_s = 77u;
-    for (i = 0; i < 600; i++) {
-        const double k0 = 6.0 * urand() - 3.0, k1 = 6.0 * urand() - 3.0;
-        const double h = 0.002 + 0.05 * urand(), nu0 = 6.0 * urand() - 3.0;
+    for (i = 0; i < 1800; i++) {
+        const int set = i / 600;
+        const double sg0 = (urand() < 0.5) ? -1.0 : 1.0, sg1 = (urand() < 0.5) ? -1.0 : 1.0;
+        const double u0 = urand(), u1 = urand(), uh = urand(), nu0 = 6.0 * urand() - 3.0;
+        const double k0 = (set == 0) ? 6.0 * u0 - 3.0 : (set == 1) ? 0.5 * u0 - 0.25 : sg0 * 1e-3 * pow(1e6, u0);
+        const double k1 = (set == 0) ? 6.0 * u1 - 3.0 : (set == 1) ? sg1 * 1e-3 * pow(100.0, u1) : sg1 * 1e-3 * pow(1e6, u1);
         const double W1 = 1.0 + fabs(k0) + fabs(k1);
+        const double h = (set < 2) ? 0.002 + 0.05 * uh : (1e-4 + 0.04 * uh) / W1;
+        const double M = fabs(k1) * (1.0 + k0 * k0 + k1 * k1) * h * h * h;
         jcase c = {k0, k1, LVEC_PROP_SPLIT, 1u, nu0, h, {urand() - 0.5, urand() - 0.5, urand() - 0.5}};
         anom a0, a1;
         lvec_real l0r[3], lr[3], J[4][3], b[2][3];
         lvec_jprop jp;
         long double L0[3], L1[3];
         double d[3];
+        if (set == 2 && M < 1e-11) {
+            continue;
+        }
+        n++;
         unit_r(c.l0, l0r);
         assert_int_equal(kern(&c, k0, k1, l0r, &a0, &a1, lr, J, b, &jp), LVEC_OK);
         for (j = 0; j < 3; j++) {
@@ -353,12 +366,12 @@ static void test_split_constant(void **state)
             d[j] = (double)lr[j] - (double)L1[j];
         }
         /* less the build's rounding (a few ulp of 1 over the step) */
-        worst = fmax(worst, (nrm3(d) - (LVEC_DOUBLE ? 0.0 : 4e-7)) / (fabs(k1) * W1 * W1 * h * h * h));
+        worst = fmax(worst, (nrm3(d) - (LVEC_DOUBLE ? 0.0 : 4e-7)) / M);
     }
-    print_message("splitting step error / (|kappa1| W1^2 h^3): at most %.4f over 600 random cases (seed 77; "
-                  "the substep rule assumes 0.06%s)\n",
-                  worst, LVEC_DOUBLE ? "" : "; float: less 4e-7 of rounding");
-    assert_true(worst <= 0.06);
+    print_message("splitting step error / (|kappa1| (1 + kappa0^2 + kappa1^2) h^3): at most %.4f over %d random "
+                  "cases (seed 77; the substep rule assumes 0.1%s)\n",
+                  worst, n, LVEC_DOUBLE ? "" : "; float: less 4e-7 of rounding");
+    assert_true(worst <= 0.1);
 }
 
 /* ---- lvec_predict_jac on states ------------------------------------------------ */

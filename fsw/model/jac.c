@@ -35,11 +35,13 @@
  *   A: J_j <- R J_j, J_3 <- R J_3 + D c (c before the rotation);
  *   B: J_j <- Rz(alpha) J_j + dalpha_j (e_z x B c),
  *      dalpha_j = kappa1 h (J_j)_z (+ h c_z for J_4).
- * Local error <= 0.045 |kappa1| W1^2 h^3, W1 = 1 + |kappa0| + |kappa1| (600
- * random cases, test/test_jac.c); n is the smallest count with
- * 0.06 |kappa1| W1^2 h^3 <= 6e-8 (half an ulp of 1 in float), |kappa1| h <= pi/4
- * and, with the kappa1 column, W1 h <= 0.04 (that column's relative error
- * ~0.06 (W1 h)^2 <= 1e-4), at most LVEC_SPLIT_NMAX (LVEC_JAC_F_COARSE beyond).
+ * Local error <= 0.084 |kappa1| (W^2 + kappa1^2) h^3, W^2 = 1 + kappa0^2
+ * (1/12 at the worst, kappa0 and kappa1 near 0; random cases over
+ * |kappa| <= 1000 in test/test_jac.c); n is the smallest count with
+ * 0.1 |kappa1| (1 + kappa0^2 + kappa1^2) h^3 <= 6e-8 (half an ulp of 1 in
+ * float), |kappa1| h <= pi/4 and, with the kappa1 column, W1 h <= 0.04, W1 =
+ * 1 + |kappa0| + |kappa1| (that column's relative error ~0.06 (W1 h)^2 <=
+ * 1e-4), at most LVEC_SPLIT_NMAX (LVEC_JAC_F_COARSE beyond).
  * Loop bounds: LVEC_SPLIT_NMAX substeps (and as many tries of the count),
  * 4 columns, 3 components.
  */
@@ -53,7 +55,7 @@
 #define LVEC_SPLIT_HMAX LVEC_R(64.0)
 /* the substep rule (see the top) */
 #define LVEC_SPLIT_TOL LVEC_R(6.0e-8)
-#define LVEC_SPLIT_C LVEC_R(0.06)
+#define LVEC_SPLIT_C LVEC_R(0.1)
 #define LVEC_SPLIT_HVAR LVEC_R(0.04)
 /* largest W |Delta nu| / 2 of a splitting propagation: the half step's
  * phase stays well inside lvec_sincos's domain */
@@ -274,13 +276,13 @@ static LVEC_HOT void lvec_split_kick(lvec_real k1, lvec_real h, lvec_jprop *o, b
 
 /* The substep count of the splitting over |Delta nu| = a (see the top);
  * *coarse when it was capped at LVEC_SPLIT_NMAX. (The kick's own bound,
- * |kappa1| h <= pi/4, follows from the first rule, W1 >= |kappa1|: the
- * caller checks it for a count it is given.) */
+ * |kappa1| h <= pi/4, follows from the first rule, 1 + kappa0^2 + kappa1^2
+ * >= kappa1^2: the caller checks it for a count it is given or capped.) */
 static uint32_t lvec_split_count(lvec_real k0, lvec_real k1, lvec_real a, bool k1col, bool *coarse)
 {
     const lvec_real ak1 = lvec_abs(k1);
     const lvec_real W1 = LVEC_R(1.0) + lvec_abs(k0) + ak1;
-    const lvec_real X = LVEC_SPLIT_C * ak1 * W1 * W1 * a * a * a;
+    const lvec_real X = LVEC_SPLIT_C * ak1 * (LVEC_R(1.0) + k0 * k0 + k1 * k1) * a * a * a;
     const lvec_real Y = k1col ? W1 * a : LVEC_R(0.0);
     uint32_t n;
     lvec_real rn = LVEC_R(1.0);
