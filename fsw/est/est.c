@@ -86,10 +86,13 @@ static lvec_real lvec_eig_max2(lvec_real a, lvec_real b, lvec_real d)
 
 /* Sum of |v_i|: finite exactly when every v_i is, for values far below
  * overflow as every quantity here is. */
-static lvec_real lvec_abs_sum(const lvec_real *v, int n)
+static LVEC_HOT lvec_real lvec_abs_sum(const lvec_real *v, int n)
 {
     lvec_real a = LVEC_R(0.0);
     int i;
+#ifndef __OPTIMIZE_SIZE__
+#pragma GCC unroll 10
+#endif
     for (i = 0; i < n; i++) { /* bound: n <= 10 */
         a += lvec_abs(v[i]);
     }
@@ -224,6 +227,9 @@ static void lvec_est_reset(const lvec_est_prior *pr, const lvec_real cn[3], int 
         A[i][0] = M[i][0] * P[0] + M[i][1] * P[1];
         A[i][1] = M[i][0] * P[1] + M[i][1] * P[4];
     }
+#ifndef __OPTIMIZE_SIZE__
+#pragma GCC unroll 2
+#endif
     for (j = 2; j < nx; j++) { /* bound: 4; P_lk <- M P_lk */
         const lvec_real u = P[LVEC_PK(0, j)], v = P[LVEC_PK(1, j)];
         P[LVEC_PK(0, j)] = M[0][0] * u + M[0][1] * v;
@@ -304,6 +310,9 @@ static LVEC_COLD lvec_status lvec_est_meas(lvec_est_impl *e, lvec_time_t t, cons
     idet = LVEC_R(1.0) / det;
     /* K = P- H^T S^-1 row by row, P+ = P- - K H P- in place (H P- = rows 0
      * and 1 of P-) */
+#ifndef __OPTIMIZE_SIZE__
+#pragma GCC unroll 4
+#endif
     for (j = 0; j < 4; j++) { /* bound: 4 */
         h0[j] = P[LVEC_PK(0, j)];
         h1[j] = P[LVEC_PK(1, j)];
@@ -317,6 +326,9 @@ static LVEC_COLD lvec_status lvec_est_meas(lvec_est_impl *e, lvec_time_t t, cons
             lvec_est_gain(P, h0, h1, g, 3, dx);
         }
     }
+#ifndef __OPTIMIZE_SIZE__
+#pragma GCC unroll 3
+#endif
     for (i = 0; i < 3; i++) { /* bound: 3 */
         cn[i] = pr->c[i] + dx[0] * pr->p[0][i] + dx[1] * pr->p[1][i];
     }
@@ -349,6 +361,9 @@ static LVEC_COLD lvec_status lvec_est_meas(lvec_est_impl *e, lvec_time_t t, cons
     }
     e->kappa[0] = kn[0];
     e->kappa[1] = kn[1];
+#ifndef __OPTIMIZE_SIZE__
+#pragma GCC unroll 10
+#endif
     for (i = 0; i < 10; i++) { /* bound: 10 */
         e->P[i] = P[i];
     }
