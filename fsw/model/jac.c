@@ -135,18 +135,17 @@ static void lvec_jrot_build(lvec_real k0, lvec_real W, lvec_real phi, lvec_real 
 }
 
 #if LVEC_WITH_A1
-/* The rotation by 2 phi from r, the one by phi with phi' = dphi (the
+/* r, the rotation by phi with phi' = dphi, made the one by 2 phi (the
  * splitting's A(h) = A(h/2)^2, whose D(h) = D R + R D is the derivative of
  * the rotation by 2 phi): sin 2phi = 2 s cos phi, 1 - cos 2phi = 2 s^2 (no
- * cancellation), phi' doubled; the axis and u are r's. */
-static void lvec_jrot_double(const lvec_jrot *r, lvec_real dphi, lvec_jrot *f)
+ * cancellation), phi' doubled; the axis and u stay. */
+static void lvec_jrot_double(lvec_jrot *r, lvec_real dphi)
 {
-    const lvec_real d2 = LVEC_R(2.0) * dphi;
-    *f = *r;
-    f->s = LVEC_R(2.0) * r->s * (LVEC_R(1.0) - r->C);
-    f->C = LVEC_R(2.0) * r->s * r->s;
-    f->dc = d2 * (LVEC_R(1.0) - f->C);
-    f->ds = d2 * f->s;
+    const lvec_real d2 = LVEC_R(2.0) * dphi, s = r->s;
+    r->s = LVEC_R(2.0) * s * (LVEC_R(1.0) - r->C);
+    r->C = LVEC_R(2.0) * s * s;
+    r->dc = d2 * (LVEC_R(1.0) - r->C);
+    r->ds = d2 * r->s;
 }
 #endif
 
@@ -249,8 +248,10 @@ static LVEC_HOT void lvec_kick_col(lvec_real v[3], lvec_real s, lvec_real C, lve
 }
 
 /* Kick B(h): the rotation about e_z by alpha = k1 h c_z, |alpha| <= pi/4
- * (plus rounding: lvec_sincos beyond LVEC_SINCOS_SMALL). */
-static LVEC_HOT void lvec_split_kick(lvec_real k1, lvec_real h, lvec_jprop *o, bool k1col)
+ * (plus rounding: lvec_sincos beyond LVEC_SINCOS_SMALL). A frame of its
+ * own: inlined twice, its locals made lvec_jac_prop's frame the deepest
+ * part of the estimator's stack. */
+static LVEC_COLD void lvec_split_kick(lvec_real k1, lvec_real h, lvec_jprop *o, bool k1col)
 {
     const lvec_real kh = k1 * h;
     const lvec_real al = kh * o->c[2];
@@ -317,7 +318,6 @@ static lvec_status lvec_jac_prop(lvec_real k0, lvec_real k1, uint32_t mode, uint
     lvec_real phi, dphi;
     lvec_jrot r;
 #if LVEC_WITH_A1
-    lvec_jrot rf; /* A(h), the splitting's inner steps */
 #endif
     uint32_t n = 0u;
     int i;
@@ -368,11 +368,17 @@ static lvec_status lvec_jac_prop(lvec_real k0, lvec_real k1, uint32_t mode, uint
         lvec_split_half(&r, o, k1col, true);
         lvec_split_kick(k1, h, o, k1col);
         if (n > 1u) {
-            lvec_jrot_double(&r, dphi, &rf);
+            /* r made A(h) for the inner steps, A(h/2) again after them */
+            const lvec_real s = r.s, C = r.C, dc = r.dc, ds = r.ds;
+            lvec_jrot_double(&r, dphi);
             for (i = 1; i < (int)n; i++) { /* bound: LVEC_SPLIT_NMAX */
-                lvec_split_half(&rf, o, k1col, false);
+                lvec_split_half(&r, o, k1col, false);
                 lvec_split_kick(k1, h, o, k1col);
             }
+            r.s = s;
+            r.C = C;
+            r.dc = dc;
+            r.ds = ds;
         }
         lvec_split_half(&r, o, k1col, false);
     } else
