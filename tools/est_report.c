@@ -215,16 +215,21 @@ static const char *const deriv =
     "accepts, the kappa1 column included: it tells how observable a1 is from there.\n\n"
     "**With kappa1 != 0 (splitting).** `Omega x c = Omega0 x c + kappa1 c_z (e_z x c)`, both parts "
     "exact rotations: `A(h)` the rotation above, `B(h)` about `e_z` by `alpha = kappa1 h c_z` (`c_z` "
-    "is constant under B). Strang: `S(h) = A(h/2) B(h) A(h/2)`, n substeps of `h = Delta nu / n`; "
-    "exact for kappa1 = 0, second order, `|c|` kept. The derivatives are those of the discrete map "
+    "is constant under B). Strang: `S(h) = A(h/2) B(h) A(h/2)`, n substeps of `h = Delta nu / n` "
+    "(the two half steps that meet between substeps taken as one `A(h)`); exact for kappa1 = 0, "
+    "second order, `|c|` kept. The derivatives are those of the discrete map "
     "(the chain rule through every factor), so the filter linearises exactly the propagation it "
     "uses:\n\n"
     "    A:  J_j <- R J_j,   J_3 <- R J_3 + D c   (c before the rotation)\n"
-    "    B:  J_j <- Rz(alpha) J_j + dalpha_j (e_z x B c),   dalpha_j = kappa1 h (J_j)_z  (+ h c_z for J_4)\n\n"
-    "The substep rule: n is the smallest count with `0.06 |kappa1| W1^2 h^3 <= 6e-8` (half an ulp of 1 "
-    "in float; W1 = 1 + |kappa0| + |kappa1|; the constant measured below, 600 random cases), "
-    "`|kappa1| h <= pi/4` and, with the kappa1 column, `W1 h <= 0.04` (that column's relative error "
-    "~1e-4), at most 64 (`LVEC_JAC_F_COARSE`, `LVEC_EST_F_COARSE` beyond), `|Delta nu| <= 64 rad`. "
+    "    B:  J_j <- Rz(alpha) J_j + dalpha_j (e_z x B c),   dalpha_j = kappa1 h (J_j)_z  (+ h c_z for J_4)\n\n";
+/* The derivation goes on (C99 literals hold at most 4095 characters). */
+static const char *const deriv2 =
+    "The substep rule: n is the smallest count with `0.1 |kappa1| (1 + kappa0^2 + kappa1^2) h^3 <= "
+    "6e-8` (half an ulp of 1 in float; a step's error is at most `|kappa1| (1 + kappa0^2 + kappa1^2) "
+    "h^3 / 12`, reached with kappa0 and kappa1 near 0: the constant measured below, random cases over "
+    "|kappa| <= 1000), `|kappa1| h <= pi/4` and, with the kappa1 column, `W1 h <= 0.04` (W1 = 1 + "
+    "|kappa0| + |kappa1|; that column's relative error ~1e-4), at most 64 (`LVEC_JAC_F_COARSE`, "
+    "`LVEC_EST_F_COARSE` beyond), `|Delta nu| <= 64 rad`. "
     "`lvec_*_predict_jac` on a state with a1 in use returns the exact elliptic prediction in `out` "
     "and the splitting's derivatives, within 64 rad of nu of the anchor (`LVEC_E_RANGE` beyond).\n\n"
     "**Why not the variational equations of the elliptic solution.** The a1 solution (model/a1.c) "
@@ -355,6 +360,7 @@ int main(int argc, char **argv)
     }
     fputs(intro, o);
     fputs(deriv, o);
+    fputs(deriv2, o);
     fputs(filt, o);
     fputs(valid, o);
     fputs("### float (f32)\n\n", o);
@@ -413,11 +419,12 @@ int main(int argc, char **argv)
             bar_row(o, what, k, 512, "B", note);
         }
         fprintf(o, "\nWith a1 in use the derivatives' cost grows with the span: %ld instructions 30 days "
-                   "from the anchor (%ld substeps, the cap). The other calls (means): `lvec_est_get` "
+                   "from the anchor (%ld substeps%s). The other calls (means): `lvec_est_get` "
                    "%ld, `lvec_est_init` %ld, `lvec_est_state` %ld (a build: with a1 in use, the "
                    "elliptic plan). RISC-V rv32imf float: update %ld (max %ld), jac %ld (max %ld). "
                    "docs/footprint.md has every call on every target.\n\n",
                 bench_val(bench, tp, "lvec_predict_jac_a1_30d"), bench_val(bench, tp, "lvec_predict_jac_a1_30d:nsub"),
+                (bench_val(bench, tp, "lvec_predict_jac_a1_30d:nsub") >= 64) ? ", the cap" : "",
                 bench_val(bench, tp, "lvec_est_get"), bench_val(bench, tp, "lvec_est_init"),
                 bench_val(bench, tp, "lvec_est_state"), bench_val(bench, "rv32,f32", "lvec_est_update"),
                 bench_val(bench, "rv32,f32", "lvec_est_update:max"), bench_val(bench, "rv32,f32", "lvec_predict_jac"),
