@@ -26,18 +26,22 @@
  * Splitting (kappa1 != 0, LVEC_WITH_A1). Omega x c = Omega0 x c + kappa1 c_z
  * (e_z x c), both parts exact rotations: A(h) the one above, B(h) about e_z by
  * alpha = kappa1 h c_z (c_z is constant under B). Strang: S(h) =
- * A(h/2) B(h) A(h/2), n substeps h = Delta nu / n; exact for kappa1 = 0,
- * second order, |c| kept to rounding. Its derivatives are those of the
- * discrete map (the chain rule through every factor), so the estimator
- * linearises exactly the propagation it uses:
+ * A(h/2) B(h) A(h/2), n substeps h = Delta nu / n, the two half steps that
+ * meet between substeps taken as one A(h) (its sine and cosine from the
+ * half step's); exact for kappa1 = 0, second order, |c| kept to rounding.
+ * Its derivatives are those of the discrete map (the chain rule through
+ * every factor), so the estimator linearises exactly the propagation it
+ * uses:
  *   A: J_j <- R J_j, J_3 <- R J_3 + D c (c before the rotation);
  *   B: J_j <- Rz(alpha) J_j + dalpha_j (e_z x B c),
  *      dalpha_j = kappa1 h (J_j)_z (+ h c_z for J_4).
- * Local error <= 0.045 |kappa1| W1^2 h^3, W1 = 1 + |kappa0| + |kappa1| (600
- * random cases, test/test_jac.c); n is the smallest count with
- * 0.06 |kappa1| W1^2 h^3 <= 6e-8 (half an ulp of 1 in float), |kappa1| h <= pi/4
- * and, with the kappa1 column, W1 h <= 0.04 (that column's relative error
- * ~0.06 (W1 h)^2 <= 1e-4), at most LVEC_SPLIT_NMAX (LVEC_JAC_F_COARSE beyond).
+ * Local error <= 0.084 |kappa1| (W^2 + kappa1^2) h^3, W^2 = 1 + kappa0^2
+ * (1/12 at the worst, kappa0 and kappa1 near 0; random cases over
+ * |kappa| <= 1000 in test/test_jac.c); n is the smallest count with
+ * 0.1 |kappa1| (1 + kappa0^2 + kappa1^2) h^3 <= 6e-8 (half an ulp of 1 in
+ * float), |kappa1| h <= pi/4 and, with the kappa1 column, W1 h <= 0.04, W1 =
+ * 1 + |kappa0| + |kappa1| (that column's relative error ~0.06 (W1 h)^2 <=
+ * 1e-4), at most LVEC_SPLIT_NMAX (LVEC_JAC_F_COARSE beyond).
  * Loop bounds: LVEC_SPLIT_NMAX substeps (and as many tries of the count),
  * 4 columns, 3 components.
  */
@@ -51,7 +55,7 @@
 #define LVEC_SPLIT_HMAX LVEC_R(64.0)
 /* the substep rule (see the top) */
 #define LVEC_SPLIT_TOL LVEC_R(6.0e-8)
-#define LVEC_SPLIT_C LVEC_R(0.06)
+#define LVEC_SPLIT_C LVEC_R(0.1)
 #define LVEC_SPLIT_HVAR LVEC_R(0.04)
 /* largest W |Delta nu| / 2 of a splitting propagation: the half step's
  * phase stays well inside lvec_sincos's domain */
@@ -63,25 +67,39 @@
  * 1 - c_m^2 >= 2/3: the normalisation divides by at least 0.8. */
 static void lvec_tangent_basis(const lvec_real c[3], lvec_real b1[3], lvec_real b2[3])
 {
+    /* on locals: the outputs cannot be read back through c (the callers
+     * pass three distinct vectors) */
+    const lvec_real cx = c[0], cy = c[1], cz = c[2];
     int m = 0;
-    lvec_real inv;
-    if (lvec_abs(c[1]) < lvec_abs(c[m])) {
+    lvec_real cm = cx, x, y, z, inv;
+    if (lvec_abs(cy) < lvec_abs(cx)) {
         m = 1;
+        cm = cy;
     }
-    if (lvec_abs(c[2]) < lvec_abs(c[m])) {
+    if (lvec_abs(cz) < lvec_abs(cm)) {
         m = 2;
+        cm = cz;
     }
-    b1[0] = -c[m] * c[0];
-    b1[1] = -c[m] * c[1];
-    b1[2] = -c[m] * c[2];
-    b1[m] += LVEC_R(1.0);
-    inv = LVEC_R(1.0) / lvec_sqrt(lvec_dot3(b1, b1));
-    b1[0] *= inv;
-    b1[1] *= inv;
-    b1[2] *= inv;
-    b2[0] = c[1] * b1[2] - c[2] * b1[1];
-    b2[1] = c[2] * b1[0] - c[0] * b1[2];
-    b2[2] = c[0] * b1[1] - c[1] * b1[0];
+    x = -cm * cx;
+    y = -cm * cy;
+    z = -cm * cz;
+    if (m == 0) {
+        x += LVEC_R(1.0);
+    } else if (m == 1) {
+        y += LVEC_R(1.0);
+    } else {
+        z += LVEC_R(1.0);
+    }
+    inv = LVEC_R(1.0) / lvec_sqrt(x * x + y * y + z * z);
+    x *= inv;
+    y *= inv;
+    z *= inv;
+    b1[0] = x;
+    b1[1] = y;
+    b1[2] = z;
+    b2[0] = cy * z - cz * y;
+    b2[1] = cz * x - cx * z;
+    b2[2] = cx * y - cy * x;
 }
 
 /* 1 - cos x from s = sin x, c = cos x: s^2 / (1 + c) where c > 0 (no
@@ -116,8 +134,24 @@ static void lvec_jrot_build(lvec_real k0, lvec_real W, lvec_real phi, lvec_real 
     r->ds = dphi * r->s;
 }
 
+#if LVEC_WITH_A1
+/* r, the rotation by phi with phi' = dphi, made the one by 2 phi (the
+ * splitting's A(h) = A(h/2)^2, whose D(h) = D R + R D is the derivative of
+ * the rotation by 2 phi): sin 2phi = 2 s cos phi, 1 - cos 2phi = 2 s^2 (no
+ * cancellation), phi' doubled; the axis and u stay. */
+static void lvec_jrot_double(lvec_jrot *r, lvec_real dphi)
+{
+    const lvec_real d2 = LVEC_R(2.0) * dphi, s = r->s;
+    r->s = LVEC_R(2.0) * s * (LVEC_R(1.0) - r->C);
+    r->C = LVEC_R(2.0) * s * s;
+    r->dc = d2 * (LVEC_R(1.0) - r->C);
+    r->ds = d2 * r->s;
+}
+#endif
+
+
 /* v <- R v = v + s (w_hat x v) + C (w_hat (w_hat . v) - v) */
-static void lvec_jrot_apply(const lvec_jrot *r, lvec_real v[3])
+static LVEC_HOT void lvec_jrot_apply(const lvec_jrot *r, lvec_real v[3])
 {
     const lvec_real s = r->s, C = r->C, wy = r->wy, wz = r->wz;
     const lvec_real x = v[0], y = v[1], z = v[2];
@@ -128,7 +162,7 @@ static void lvec_jrot_apply(const lvec_jrot *r, lvec_real v[3])
 }
 
 /* out = D v */
-static void lvec_jrot_dk(const lvec_jrot *r, const lvec_real v[3], lvec_real out[3])
+static LVEC_HOT void lvec_jrot_dk(const lvec_jrot *r, const lvec_real v[3], lvec_real out[3])
 {
     const lvec_real s = r->s, C = r->C, wy = r->wy, wz = r->wz, uy = r->uy, uz = r->uz;
     const lvec_real dc = r->dc, ds = r->ds;
@@ -178,9 +212,9 @@ typedef struct {
 } lvec_jprop;
 
 #if LVEC_WITH_A1
-/* Half step A(h/2) of the splitting on c and its columns (o->c, o->J); the
- * kappa0 column takes D c with c before the rotation. first: the first half
- * step, where the kappa columns are still zero. */
+/* Step A(h/2) or A(h) (r) of the splitting on c and its columns (o->c,
+ * o->J); the kappa0 column takes D c with c before the rotation. first: the
+ * first half step, where the kappa columns are still zero. */
 static void lvec_split_half(const lvec_jrot *r, lvec_jprop *o, bool k1col, bool first)
 {
     lvec_real d[3];
@@ -203,40 +237,53 @@ static void lvec_split_half(const lvec_jrot *r, lvec_jprop *o, bool k1col, bool 
     lvec_jrot_apply(r, o->J[1]);
 }
 
-/* Kick B(h): the rotation about e_z by alpha = k1 h c_z, |alpha| <= pi/4. */
-static void lvec_split_kick(lvec_real k1, lvec_real h, lvec_jprop *o, bool k1col)
+/* Column v through the kick: v <- Rz(alpha) v + da (e_z x B c), (cx, cy) =
+ * B c, C = 1 - cos alpha, s = sin alpha. */
+static LVEC_HOT void lvec_kick_col(lvec_real v[3], lvec_real s, lvec_real C, lvec_real da, lvec_real cx,
+                                   lvec_real cy)
+{
+    const lvec_real jx = v[0], jy = v[1];
+    v[0] = jx - (C * jx + s * jy) - da * cy;
+    v[1] = jy + (s * jx - C * jy) + da * cx;
+}
+
+/* Kick B(h): the rotation about e_z by alpha = k1 h c_z, |alpha| <= pi/4
+ * (plus rounding: lvec_sincos beyond LVEC_SINCOS_SMALL). A frame of its
+ * own: inlined twice, its locals made lvec_jac_prop's frame the deepest
+ * part of the estimator's stack. */
+static LVEC_COLD void lvec_split_kick(lvec_real k1, lvec_real h, lvec_jprop *o, bool k1col)
 {
     const lvec_real kh = k1 * h;
+    const lvec_real al = kh * o->c[2];
     lvec_real *c = o->c;
     lvec_real s, co, C, cx, cy;
-    int j;
-    lvec_sincos_call(kh * c[2], &s, &co);
+    if (lvec_abs(al) <= LVEC_SINCOS_SMALL) {
+        lvec_sincos_small(al, &s, &co);
+    } else {
+        lvec_sincos_call(al, &s, &co);
+    }
     C = lvec_one_minus_cos(s, co);
     cx = c[0] - (C * c[0] + s * c[1]);
     cy = c[1] + (s * c[0] - C * c[1]);
     c[0] = cx;
     c[1] = cy;
-    for (j = 0; j < (k1col ? 4 : 3); j++) { /* bound: 4 */
-        lvec_real *Jj = o->J[j];
-        const lvec_real jx = Jj[0], jy = Jj[1];
-        lvec_real da = kh * Jj[2];
-        if (j == 3) {
-            da += h * c[2];
-        }
-        Jj[0] = jx - (C * jx + s * jy) - da * cy;
-        Jj[1] = jy + (s * jx - C * jy) + da * cx;
+    lvec_kick_col(o->J[0], s, C, kh * o->J[0][2], cx, cy);
+    lvec_kick_col(o->J[1], s, C, kh * o->J[1][2], cx, cy);
+    lvec_kick_col(o->J[2], s, C, kh * o->J[2][2], cx, cy);
+    if (k1col) {
+        lvec_kick_col(o->J[3], s, C, kh * o->J[3][2] + h * c[2], cx, cy);
     }
 }
 
 /* The substep count of the splitting over |Delta nu| = a (see the top);
  * *coarse when it was capped at LVEC_SPLIT_NMAX. (The kick's own bound,
- * |kappa1| h <= pi/4, follows from the first rule, W1 >= |kappa1|: the
- * caller checks it for a count it is given.) */
+ * |kappa1| h <= pi/4, follows from the first rule, 1 + kappa0^2 + kappa1^2
+ * >= kappa1^2: the caller checks it for a count it is given or capped.) */
 static uint32_t lvec_split_count(lvec_real k0, lvec_real k1, lvec_real a, bool k1col, bool *coarse)
 {
     const lvec_real ak1 = lvec_abs(k1);
     const lvec_real W1 = LVEC_R(1.0) + lvec_abs(k0) + ak1;
-    const lvec_real X = LVEC_SPLIT_C * ak1 * W1 * W1 * a * a * a;
+    const lvec_real X = LVEC_SPLIT_C * ak1 * (LVEC_R(1.0) + k0 * k0 + k1 * k1) * a * a * a;
     const lvec_real Y = k1col ? W1 * a : LVEC_R(0.0);
     uint32_t n;
     lvec_real rn = LVEC_R(1.0);
@@ -270,6 +317,8 @@ static lvec_status lvec_jac_prop(lvec_real k0, lvec_real k1, uint32_t mode, uint
     const bool k1col = (mode & LVEC_PROP_K1) != 0u;
     lvec_real phi, dphi;
     lvec_jrot r;
+#if LVEC_WITH_A1
+#endif
     uint32_t n = 0u;
     int i;
 #if LVEC_WITH_A1
@@ -314,11 +363,24 @@ static lvec_status lvec_jac_prop(lvec_real k0, lvec_real k1, uint32_t mode, uint
     }
 #if LVEC_WITH_A1
     if (n != 0u) {
-        for (i = 0; i < (int)n; i++) { /* bound: LVEC_SPLIT_NMAX */
-            lvec_split_half(&r, o, k1col, i == 0);
-            lvec_split_kick(k1, h, o, k1col);
-            lvec_split_half(&r, o, k1col, false);
+        /* A(h/2) B(h) [A(h) B(h)]^(n-1) A(h/2): the half steps that meet
+         * between substeps taken as one */
+        lvec_split_half(&r, o, k1col, true);
+        lvec_split_kick(k1, h, o, k1col);
+        if (n > 1u) {
+            /* r made A(h) for the inner steps, A(h/2) again after them */
+            const lvec_real s = r.s, C = r.C, dc = r.dc, ds = r.ds;
+            lvec_jrot_double(&r, dphi);
+            for (i = 1; i < (int)n; i++) { /* bound: LVEC_SPLIT_NMAX */
+                lvec_split_half(&r, o, k1col, false);
+                lvec_split_kick(k1, h, o, k1col);
+            }
+            r.s = s;
+            r.C = C;
+            r.dc = dc;
+            r.ds = ds;
         }
+        lvec_split_half(&r, o, k1col, false);
     } else
 #endif
     {
