@@ -214,21 +214,23 @@ static LVEC_COLD lvec_status lvec_build_a1(const lvec_build_in *b, const lvec_re
 #endif
 
 #if LVEC_WITH_ATTITUDE
-/* The anchor's attitude into the attitude block a (zeroed first; sealed by
- * the caller): the torque-free motion of the principal frame through l and
+/* The anchor's attitude into the attitude block of s (zeroed first; sealed by
+ * the caller; its frame reads the core's rotation constants): the
+ * torque-free motion of the principal frame through l and
  * q = att_q / |att_q|, its anchor phases, the frame's constants. measured:
  * att_L and att_D are a measurement's, converted first to their means
- * (model/att_mean.c) when the torque acts (a0 != 0): *Lm, *Dm receive the
- * actions the block is built from (the anchor's as given otherwise). The
+ * (model/att_mean.c) when the torque acts (a0 != 0): LD receives the
+ * actions the block is built from, |L| and D (the anchor's as given otherwise). The
  * status: LVEC_OK, LVEC_E_ATT_A1 (a1 != 0), LVEC_E_NO_ATTITUDE, or
  * LVEC_E_RANGE (a rate of this body beyond the fixed point's range). On
  * any status but LVEC_OK the block is left all zero, as it came (the caller
  * then writes the status alone). Cannot fail otherwise. */
 static LVEC_COLD lvec_status lvec_build_att_motion(const lvec_cfg *cfg, const lvec_prim *pr,
-                                                   const lvec_build_in *b, const lvec_real cA_e,
-                                                   bool measured, lvec_attblk *a, lvec_real *Lm,
-                                                   lvec_real *Dm)
+                                                   const lvec_build_in *b, bool measured,
+                                                   lvec_state_impl *s, lvec_real LD[2])
 {
+    lvec_attblk *a = &s->att;
+    lvec_real *Lm = &LD[0], *Dm = &LD[1];
     lvec_att_aux x;
     lvec_real q[4], l_O[3], l_B[3], k_B[3], sn0, cn0, qn;
     lvec_status rc;
@@ -261,7 +263,7 @@ static LVEC_COLD lvec_status lvec_build_att_motion(const lvec_cfg *cfg, const lv
     if (rc == LVEC_OK) {
         lvec_att_anchor(a, &x, q, pr->t0);
         lvec_att_onto(&x, l_O);
-        rc = lvec_att_frame_init(a, &x, &b->kap, cA_e, cn0, sn0, b->a0 * lvec_kscale_of(cfg));
+        rc = lvec_att_frame_init(a, &x, &b->kap, s->core.cA_nr[1], cn0, sn0, b->a0 * lvec_kscale_of(cfg));
     }
     if (rc != LVEC_OK) {
         __builtin_memset(a, 0, sizeof *a); /* a setup's or the frame's partial writes */
@@ -270,16 +272,16 @@ static LVEC_COLD lvec_status lvec_build_att_motion(const lvec_cfg *cfg, const lv
 }
 
 /* The illumination and attitude blocks (after the core: the frame reads its
- * rotation constants). *Lm, *Dm: the attitude's actions for the model's
+ * rotation constants). LD: the attitude's actions (|L|, D) for the model's
  * primary quantities. Cannot fail. */
 static LVEC_COLD void lvec_build_att(const lvec_cfg *cfg, const lvec_prim *pr,
-                                     const lvec_build_in *b, bool measured, lvec_state_impl *s, lvec_real *Lm, lvec_real *Dm)
+                                     const lvec_build_in *b, bool measured, lvec_state_impl *s, lvec_real LD[2])
 {
     lvec_attblk *a = &s->att;
     lvec_status rc;
     lvec_illum_write(&b->ph, pr->cos_lk, &s->illum);
     __builtin_memset(a, 0, sizeof *a);
-    rc = lvec_build_att_motion(cfg, pr, b, s->core.cA_nr[1], measured, a, Lm, Dm);
+    rc = lvec_build_att_motion(cfg, pr, b, measured, s, LD);
     a->status = (uint32_t)rc;
     lvec_block_seal(a, sizeof *a, LVEC_ATT_ID);
 }
@@ -388,7 +390,7 @@ static lvec_status lvec_build_torque(lvec_state_impl *s, const lvec_cfg *cfg, co
     lvec_validity_of(cfg, pr, &b, s);
     lvec_core_write(cfg, &b, flags, &s->core);
 #if LVEC_WITH_ATTITUDE
-    lvec_build_att(cfg, pr, &b, measured, s, &att_LD[0], &att_LD[1]);
+    lvec_build_att(cfg, pr, &b, measured, s, att_LD);
 #else
     (void)measured;
 #endif
