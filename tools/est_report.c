@@ -225,9 +225,10 @@ static const char *const deriv =
 /* The derivation goes on (C99 literals hold at most 4095 characters). */
 static const char *const deriv2 =
     "The substep rule: n is the smallest count with `0.1 |kappa1| (1 + kappa0^2 + kappa1^2) h^3 <= "
-    "6e-8` (half an ulp of 1 in float; a step's error is at most `|kappa1| (1 + kappa0^2 + kappa1^2) "
-    "h^3 / 12`, reached with kappa0 and kappa1 near 0: the constant measured below, random cases over "
-    "|kappa| <= 1000), `|kappa1| h <= pi/4` and, with the kappa1 column, `W1 h <= 0.04` (W1 = 1 + "
+    "6e-8` (half an ulp of 1 in float; a step's error over `|kappa1| (1 + kappa0^2 + kappa1^2) h^3` "
+    "stays below 0.1, its largest values with kappa0 and kappa1 near 0: test/test_jac.c measures the "
+    "ratio on random cases up to |kappa| = 1000, the figures below), `|kappa1| h <= pi/4` and, with "
+    "the kappa1 column, `W1 h <= 0.04` (W1 = 1 + "
     "|kappa0| + |kappa1|; that column's relative error ~1e-4), at most 64 (`LVEC_JAC_F_COARSE`, "
     "`LVEC_EST_F_COARSE` beyond), `|Delta nu| <= 64 rad`. "
     "`lvec_*_predict_jac` on a state with a1 in use returns the exact elliptic prediction in `out` "
