@@ -108,19 +108,25 @@ static LVEC_HOT void lvec_jacobi_up(const lvec_real *kl, const lvec_real *k1m, i
     *dn = d;
 }
 
+/* The ascending Landen steps that act over the moduli kl: 1 + the last n with
+ * k_n >= eps/16 (0 if none). The steps past it change nothing, bit for bit
+ * (lvec_jacobi_up), so that many are all lvec_jacobi_up needs. */
+static int lvec_jacobi_steps(const lvec_real *kl)
+{
+    int nk = LVEC_JACOBI_ITER;
+    while (nk > 0 && kl[nk - 1] < LVEC_EPS / LVEC_R(16.0)) { /* bound: LVEC_JACOBI_ITER */
+        nk--;
+    }
+    return nk;
+}
+
 #if LVEC_WITH_A1
 static void lvec_jacobi_theta(const lvec_jacobi_prep *jp, lvec_real theta, lvec_real *sn,
                        lvec_real *cn, lvec_real *dn)
 {
     lvec_real s, c;
-    int nk = LVEC_JACOBI_ITER;
-    /* the steps that act: those past the last k_n >= eps/16 change nothing
-     * (lvec_jacobi_up), and the k_n decrease */
-    while (nk > 0 && jp->k[nk - 1] < LVEC_EPS / LVEC_R(16.0)) { /* bound: LVEC_JACOBI_ITER */
-        nk--;
-    }
     lvec_sincos(theta, &s, &c);
-    lvec_jacobi_up(jp->k, jp->k1m, nk, s, c, sn, cn, dn);
+    lvec_jacobi_up(jp->k, jp->k1m, lvec_jacobi_steps(jp->k), s, c, sn, cn, dn);
 }
 #endif
 

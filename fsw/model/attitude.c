@@ -165,13 +165,7 @@ static lvec_real lvec_att_theta(lvec_attblk *a, lvec_real m, lvec_real sig0)
     q2j = q * q;
     rj = rho;
     bj = bq;
-    /* the ascending steps that act (lvec_jacobi_up: a step of k_n < eps/16
-     * changes nothing) */
-    for (n = 0; n < LVEC_JACOBI_ITER; n++) { /* bound: LVEC_JACOBI_ITER */
-        if (a->lk[n] >= LVEC_EPS / LVEC_R(16.0)) {
-            a->n_up = (uint32_t)n + 1u;
-        }
-    }
+    a->n_up = (uint32_t)lvec_jacobi_steps(a->lk); /* the ascending steps that act */
     for (j = 0; j < LVEC_THETA_TERMS; j++) { /* bound: LVEC_THETA_TERMS; term j + 1 */
         const lvec_real sgn = ((j % 2) == 0) ? LVEC_R(-1.0) : LVEC_R(1.0);
         const lvec_real al = sgn * qp * rj, be = sgn * qp * bj;
