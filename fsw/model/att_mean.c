@@ -11,7 +11,8 @@
  * part of e_r in the anchor's L frame, K_n the Fourier coefficients of the
  * transverse part of k there in the polhode phase from the anchor's. The
  * K_n come from LVEC_ATT_NF samples of the attitude over one polhode period
- * (a direct transform, summed sample by sample); a term within 1e-3 of a
+ * (a direct transform, summed sample by sample, each sample's harmonics by
+ * Clenshaw's recurrence: lvec_att_mean); a term within 1e-3 of a
  * resonance n omega_x + Omega_psi = 0 is dropped (the averaging
  * itself excludes resonances). Init only.
  */

@@ -35,9 +35,9 @@
  *   A: J_j <- R J_j, J_3 <- R J_3 + D c (c before the rotation);
  *   B: J_j <- Rz(alpha) J_j + dalpha_j (e_z x B c),
  *      dalpha_j = kappa1 h (J_j)_z (+ h c_z for J_4).
- * Local error <= 0.084 |kappa1| (W^2 + kappa1^2) h^3, W^2 = 1 + kappa0^2
- * (1/12 at the worst, kappa0 and kappa1 near 0; random cases over
- * |kappa| <= 1000 in test/test_jac.c); n is the smallest count with
+ * Local error below 0.1 |kappa1| (1 + kappa0^2 + kappa1^2) h^3, largest
+ * with kappa0 and kappa1 near 0 (test/test_jac.c measures the ratio on
+ * random cases over |kappa| <= 1000); n is the smallest count with
  * 0.1 |kappa1| (1 + kappa0^2 + kappa1^2) h^3 <= 6e-8 (half an ulp of 1 in
  * float), |kappa1| h <= pi/4 and, with the kappa1 column, W1 h <= 0.04, W1 =
  * 1 + |kappa0| + |kappa1| (that column's relative error ~0.06 (W1 h)^2 <=
@@ -148,7 +148,6 @@ static void lvec_jrot_double(lvec_jrot *r, lvec_real dphi)
     r->ds = d2 * r->s;
 }
 #endif
-
 
 /* v <- R v = v + s (w_hat x v) + C (w_hat (w_hat . v) - v) */
 static LVEC_HOT void lvec_jrot_apply(const lvec_jrot *r, lvec_real v[3])
@@ -317,8 +316,6 @@ static lvec_status lvec_jac_prop(lvec_real k0, lvec_real k1, uint32_t mode, uint
     const bool k1col = (mode & LVEC_PROP_K1) != 0u;
     lvec_real phi, dphi;
     lvec_jrot r;
-#if LVEC_WITH_A1
-#endif
     uint32_t n = 0u;
     int i;
 #if LVEC_WITH_A1
